@@ -1,0 +1,12 @@
+#pragma once
+// Sub-commands of the wristlab command line. Each adds itself to the app; its callback throws
+// InputError for bad input, which main() turns into one line on stderr and exit code 2.
+
+#include <CLI/CLI.hpp>
+
+namespace wristlab::cli {
+
+void add_inverse_dynamics_command(CLI::App& app);
+void add_simulate_command(CLI::App& app);
+
+}  // namespace wristlab::cli

@@ -1,0 +1,33 @@
+// wristlab: the command line. Parsing, printing and exit codes only; the physics is in the library.
+#include <exception>
+#include <iostream>
+
+#include "commands.hpp"
+#include "wristlab/error.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"wristlab: dynamics and control of wrist and forearm movements (Peaden 2013)"};
+  app.set_version_flag("--version", std::string("wristlab ") + WRISTLAB_VERSION);
+  app.require_subcommand(1);
+  wristlab::cli::add_inverse_dynamics_command(app);
+  wristlab::cli::add_simulate_command(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::Success& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::cerr << "wristlab: " << e.what() << " (see --help)\n";
+    return 2;
+  } catch (const wristlab::InputError& e) {
+    std::cerr << "wristlab: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "wristlab: internal error: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}

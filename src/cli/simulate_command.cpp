@@ -1,0 +1,151 @@
+// wristlab simulate: forward simulation of a planned minimum-jerk movement's inverse-dynamics
+// torques, or of a torque file, written as a CSV time series.
+#include <algorithm>
+#include <cmath>
+#include <iostream>
+#include <numbers>
+#include <sstream>
+
+#include "commands.hpp"
+#include "wristlab/atomic_file.hpp"
+#include "wristlab/csv.hpp"
+#include "wristlab/dynamics.hpp"
+#include "wristlab/error.hpp"
+#include "wristlab/parameters_toml.hpp"
+#include "wristlab/simulator.hpp"
+#include "wristlab/trajectory.hpp"
+
+namespace wristlab::cli {
+namespace {
+
+constexpr double kDeg = std::numbers::pi / 180.0;
+
+struct Options {
+  std::string params = "mean";
+  std::vector<double> start_deg{0.0, 0.0, 0.0};
+  std::vector<double> end_deg;
+  double duration = 0.5;
+  double settle = 1.0;
+  std::string torque_file;
+  double dt = 1e-3;
+  double rtol = 1e-8;
+  double atol = 1e-10;
+  std::string output = "-";
+};
+
+// Piecewise-linear torque from a CSV with time,tau_alpha,tau_beta,tau_gamma; held after the end.
+struct TorqueTable {
+  std::vector<double> t;
+  std::vector<Eigen::Vector3d> tau;
+  Eigen::Vector3d at(double time) const {
+    if (time <= t.front()) return tau.front();
+    if (time >= t.back()) return tau.back();
+    const auto k = static_cast<std::size_t>(std::upper_bound(t.begin(), t.end(), time) - t.begin());
+    const double w = (time - t[k - 1]) / (t[k] - t[k - 1]);
+    return (1.0 - w) * tau[k - 1] + w * tau[k];
+  }
+};
+
+TorqueTable read_torques(const std::string& path) {
+  const CsvTable c = read_csv_file(path);
+  const std::size_t ct = c.column("time"), ca = c.column("tau_alpha"), cb = c.column("tau_beta"),
+                    cg = c.column("tau_gamma");
+  if (c.rows.size() < 2) throw InputError(c.source + ": a torque file needs at least two rows");
+  TorqueTable tt;
+  for (std::size_t r = 0; r < c.rows.size(); ++r) {
+    const double t = c.number(r, ct);
+    if (!tt.t.empty() && !(t > tt.t.back()))
+      throw InputError(c.where(r, ct) + ": time must increase strictly");
+    tt.t.push_back(t);
+    tt.tau.emplace_back(c.number(r, ca), c.number(r, cb), c.number(r, cg));
+  }
+  return tt;
+}
+
+Eigen::Vector3d degrees(const std::vector<double>& v, const char* option) {
+  if (v.size() != 3) throw InputError(std::string(option) + " takes three angles: alpha,beta,gamma");
+  return Eigen::Vector3d(v[0], v[1], v[2]) * kDeg;
+}
+
+void run(const Options& o) {
+  const Parameters p = resolve_parameters(o.params);
+  const Eigen::Vector3d q0 = degrees(o.start_deg, "--start-deg");
+  if (o.torque_file.empty() == o.end_deg.empty())
+    throw InputError("simulate: give either --end-deg (a planned movement) or --torque-file");
+  if (!(o.settle >= 0.0)) throw InputError("--settle must be >= 0");
+
+  SimulatorOptions so;
+  so.output_dt = o.dt;
+  so.relative_tolerance = o.rtol;
+  so.absolute_tolerance = o.atol;
+  TorqueLaw law;
+  std::optional<MinimumJerkMovement> plan;
+  TorqueTable table;
+  if (!o.end_deg.empty()) {
+    plan.emplace(q0, degrees(o.end_deg, "--end-deg"), o.duration);
+    law = [&p, &plan](double t, const Eigen::Vector3d&, const Eigen::Vector3d&) {
+      const JointSample s = plan->sample(t);
+      return inverse_dynamics_total(p, s.q, s.qd, s.qdd);
+    };
+    so.t_end = o.duration + o.settle;
+    so.breakpoints = {o.duration};
+  } else {
+    table = read_torques(o.torque_file);
+    law = [&table](double t, const Eigen::Vector3d&, const Eigen::Vector3d&) { return table.at(t); };
+    so.t_start = table.t.front();
+    so.t_end = table.t.back() + o.settle;
+    so.breakpoints = table.t;
+  }
+  // The simulation starts at rest in q0, held there by the torque the law gives at the start
+  // (for a planned movement: the static torque of q0).
+  const SimulationResult r = simulate(p, q0, Eigen::Vector3d::Zero(), law, so);
+  if (!r.ok()) throw NumericalError("simulate: " + r.message);
+
+  std::ostringstream out;
+  out << "time,alpha,beta,gamma,alpha_dot,beta_dot,gamma_dot,alpha_ddot,beta_ddot,gamma_ddot,"
+         "tau_alpha,tau_beta,tau_gamma";
+  if (plan) out << ",alpha_planned,beta_planned,gamma_planned";
+  out << '\n';
+  for (std::size_t k = 0; k < r.t.size(); ++k) {
+    const Eigen::Vector3d tau = law(r.t[k], r.q[k], r.qd[k]);
+    const Eigen::Vector3d qdd = forward_acceleration(p, r.q[k], r.qd[k], tau);
+    out << format_double(r.t[k]);
+    for (const Eigen::Vector3d* v : {&r.q[k], &r.qd[k], &qdd, &tau})
+      for (int j = 0; j < 3; ++j) out << ',' << format_double((*v)[j]);
+    if (plan) {
+      const Eigen::Vector3d qp = plan->sample(r.t[k]).q;
+      for (int j = 0; j < 3; ++j) out << ',' << format_double(qp[j]);
+    }
+    out << '\n';
+  }
+  if (o.output == "-") std::cout << out.str() << std::flush;
+  else write_file_atomically(o.output, [&](std::ostream& f) { f << out.str(); });
+  std::cerr << "simulate: " << r.t.size() << " samples, " << r.steps << " integrator steps, "
+            << r.rhs_evaluations << " right-hand-side evaluations\n";
+}
+
+}  // namespace
+
+void add_simulate_command(CLI::App& app) {
+  auto o = std::make_shared<Options>();
+  CLI::App* sub = app.add_subcommand(
+      "simulate",
+      "Forward simulation (SUNDIALS CVODE) of a minimum-jerk movement's inverse-dynamics torques "
+      "(--end-deg), or of a torque file (--torque-file: time,tau_alpha,tau_beta,tau_gamma)");
+  sub->add_option("--params", o->params, "male | female | mean | FILE.toml")->capture_default_str();
+  sub->add_option("--start-deg", o->start_deg, "initial posture alpha,beta,gamma [deg], at rest")
+      ->delimiter(',')->expected(3)->capture_default_str();
+  sub->add_option("--end-deg", o->end_deg, "final posture of the planned movement [deg]")
+      ->delimiter(',')->expected(3);
+  sub->add_option("--duration", o->duration, "planned movement duration [s]")->capture_default_str();
+  sub->add_option("--settle", o->settle, "time simulated after the movement or torque file [s]")
+      ->capture_default_str();
+  sub->add_option("--torque-file", o->torque_file, "CSV of torques to apply (held after its end)");
+  sub->add_option("--dt", o->dt, "output sample spacing [s]")->capture_default_str();
+  sub->add_option("--rtol", o->rtol, "integrator relative tolerance")->capture_default_str();
+  sub->add_option("--atol", o->atol, "integrator absolute tolerance")->capture_default_str();
+  sub->add_option("--output", o->output, "output CSV; - for standard output")->capture_default_str();
+  sub->callback([o] { run(*o); });
+}
+
+}  // namespace wristlab::cli
