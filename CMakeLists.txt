@@ -59,7 +59,7 @@ if(WRISTLAB_BUILD_TESTS)
   find_package(GTest REQUIRED)
   include(GoogleTest)
   file(GLOB WRISTLAB_TESTS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/*_test.cpp)
-  add_executable(wristlab_tests ${WRISTLAB_TESTS})
+  add_executable(wristlab_tests ${WRISTLAB_TESTS} ${PROJECT_SOURCE_DIR}/tests/test_support.cpp)
   target_link_libraries(wristlab_tests PRIVATE wristlab_core GTest::gtest GTest::gtest_main)
   target_compile_definitions(wristlab_tests PRIVATE
     WRISTLAB_CLI_PATH="$<TARGET_FILE:wristlab>")

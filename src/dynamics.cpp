@@ -50,6 +50,10 @@ Eigen::Matrix3d mass_matrix(const Parameters& p, const Eigen::Vector3d& q, Appro
       const Eigen::Matrix3d J = angular_velocity_jacobian(q);
       M.noalias() = J.transpose() * hand_inertia(p).asDiagonal() * J;
       M(0, 0) += p.I_Ay;
+      // Exactly symmetric (the product above can differ in the last bit across the diagonal).
+      M(1, 0) = M(0, 1);
+      M(2, 0) = M(0, 2);
+      M(2, 1) = M(1, 2);
       return M;
     }
     case Approximation::kLinearized: {  // Eq. 2-6

@@ -30,6 +30,16 @@ double number_of(const toml::node& node, const std::string& source, const std::s
   return *v;
 }
 
+// Where a key stands (toml++ keeps the key's position; fall back on its value's).
+std::string key_location(const std::string& source, const toml::key& k, const toml::node& value) {
+  if (k.source().begin.line > 0) {
+    std::ostringstream os;
+    os << source << ':' << k.source().begin.line << ':' << k.source().begin.column;
+    return os.str();
+  }
+  return toml_location(source, value);
+}
+
 }  // namespace
 
 std::string toml_location(const std::string& source, const toml::node& node) {
@@ -63,7 +73,7 @@ Parameters parameters_from_toml(const toml::table& table, const std::string& sou
       const ParameterField* field =
           find_parameter_field(is_scale ? name.substr(0, name.size() - 6) : name);
       if (!field)
-        throw InputError(toml_location(source, node) + ": unknown key '" + key +
+        throw InputError(key_location(source, k, node) + ": unknown key '" + key +
                          "' (valid: " + valid_keys() + ")");
       if (is_scale != (pass == 1)) continue;
       const double v = number_of(node, source, key);

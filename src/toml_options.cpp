@@ -90,7 +90,11 @@ void TomlOptions::finish() const {
     if (read_.count(std::string(k.str()))) continue;
     std::string valid;
     for (const std::string& r : read_) valid += (valid.empty() ? "" : ", ") + r;
-    throw InputError(toml_location(source_, n) + ": unknown key '" + full_key(std::string(k.str())) +
+    std::string at = toml_location(source_, n);
+    if (k.source().begin.line > 0)
+      at = source_ + ":" + std::to_string(k.source().begin.line) + ":" +
+           std::to_string(k.source().begin.column);
+    throw InputError(at + ": unknown key '" + full_key(std::string(k.str())) +
                      "' (valid: " + valid + ")");
   }
 }

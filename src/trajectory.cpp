@@ -25,6 +25,7 @@ MinimumJerkMovement::MinimumJerkMovement(const Eigen::Vector3d& q0, const Eigen:
 }
 
 JointSample MinimumJerkMovement::sample(double t) const {
+  if (t >= duration_) return {end_, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
   const MinimumJerkProfile s = minimum_jerk_profile(t, duration_);
   return {q0_ + s.s * dq_, s.sd * dq_, s.sdd * dq_};
 }

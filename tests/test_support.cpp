@@ -1,0 +1,68 @@
+#include "test_support.hpp"
+
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <fstream>
+#include <numbers>
+#include <random>
+#include <sstream>
+
+namespace wristlab::test {
+
+TempDir::TempDir() {
+  std::random_device rd;
+  path_ = std::filesystem::temp_directory_path() /
+          ("wristlab-test-" + std::to_string(rd()) + std::to_string(rd()));
+  std::filesystem::create_directories(path_);
+}
+
+TempDir::~TempDir() {
+  std::error_code ec;
+  std::filesystem::remove_all(path_, ec);
+}
+
+std::string TempDir::write(const std::string& name, const std::string& text) const {
+  const std::string p = file(name);
+  std::filesystem::create_directories(std::filesystem::path(p).parent_path());
+  std::ofstream(p) << text;
+  return p;
+}
+
+std::string read_text(const std::string& path) {
+  std::ifstream f(path);
+  std::stringstream ss;
+  ss << f.rdbuf();
+  return ss.str();
+}
+
+CommandResult run_cli(const std::string& args, const std::string& stdin_text) {
+  TempDir dir;
+  const std::string in = dir.write("stdin.txt", stdin_text);
+  const std::string out = dir.file("stdout.txt"), err = dir.file("stderr.txt");
+  const std::string cmd = std::string("'") + WRISTLAB_CLI_PATH + "' " + args + " < '" + in +
+                          "' > '" + out + "' 2> '" + err + "'";
+  const int status = std::system(cmd.c_str());
+  CommandResult r;
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  r.out = read_text(out);
+  r.err = read_text(err);
+  return r;
+}
+
+Eigen::Vector3d random_posture(unsigned seed) {
+  std::mt19937 gen(seed);
+  constexpr double d = std::numbers::pi / 180.0;
+  std::uniform_real_distribution<double> ps(-90 * d, 90 * d), w(-40 * d, 40 * d);
+  const double a = ps(gen), b = w(gen), g = w(gen);
+  return {a, b, g};
+}
+
+Eigen::Vector3d random_velocity(unsigned seed, double scale) {
+  std::mt19937 gen(seed * 7919u + 13u);
+  std::uniform_real_distribution<double> u(-scale, scale);
+  const double a = u(gen), b = u(gen), g = u(gen);
+  return {a, b, g};
+}
+
+}  // namespace wristlab::test

@@ -1,0 +1,39 @@
+#pragma once
+// Shared helpers of the test suite: temporary folders, running the CLI, reading files.
+#include <Eigen/Core>
+#include <filesystem>
+#include <string>
+
+namespace wristlab::test {
+
+/// A fresh temporary folder, removed when the object goes.
+class TempDir {
+ public:
+  TempDir();
+  ~TempDir();
+  const std::filesystem::path& path() const { return path_; }
+  std::string file(const std::string& name) const { return (path_ / name).string(); }
+  /// Writes `text` to `name` in the folder; returns the full path.
+  std::string write(const std::string& name, const std::string& text) const;
+
+ private:
+  std::filesystem::path path_;
+};
+
+/// What a command printed and returned.
+struct CommandResult {
+  int exit_code = -1;
+  std::string out;
+  std::string err;
+};
+
+/// Runs the wristlab CLI with `args` (a shell-quoted string), optional standard input.
+CommandResult run_cli(const std::string& args, const std::string& stdin_text = "");
+
+std::string read_text(const std::string& path);
+
+/// Angles in the wrist's range used by sampled tests: PS +-90 deg, FE and RUD +-40 deg.
+Eigen::Vector3d random_posture(unsigned seed);
+Eigen::Vector3d random_velocity(unsigned seed, double scale = 3.0);
+
+}  // namespace wristlab::test
