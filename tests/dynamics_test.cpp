@@ -163,6 +163,19 @@ TEST(Dynamics, GravityTorqueIsTheGradientOfThePotential) {
   EXPECT_DOUBLE_EQ(g0[2], -p.g * p.l * p.m);
 }
 
+TEST(Dynamics, StiffnessTorqueIsTheGradientOfTheElasticEnergyWithOneHalf) {
+  // Eq. 2-33 has the factor 1/2 and Eq. 2-35 drops it: only with 1/2 is K q the gradient.
+  const Parameters p = female_parameters();
+  const Vec q(0.3, -0.2, 0.1);
+  Vec grad;
+  for (int k = 0; k < 3; ++k) {
+    Vec h = Vec::Zero();
+    h[k] = kFdStep;
+    grad[k] = (elastic_potential(p, q + h) - elastic_potential(p, q - h)) / (2 * kFdStep);
+  }
+  EXPECT_LT((stiffness_torque(p, q) - grad).cwiseAbs().maxCoeff(), kFdTol);
+}
+
 TEST(Dynamics, GravityPotentialIsHeightOfTheHandCentreOfMass) {
   // V = g m z of the centre of mass at -l along the hand's y axis; z is up.
   const Parameters p = male_parameters();

@@ -95,6 +95,19 @@ TEST(Kinematics, AngularVelocityMatchesRotationMatrixDerivative) {
   }
 }
 
+TEST(Kinematics, WorldAngularVelocityIsCorrectedEq212) {
+  // Erratum (DESIGN.md): Eq. 2-11 swaps the alpha-dot and gamma-dot factors and Eq. 2-12's k
+  // component is bdot cos a - gdot sin a cos b. The corrected form equals R w.
+  for (unsigned s = 0; s < 30; ++s) {
+    const Eigen::Vector3d q = random_posture(s), qd = random_velocity(s);
+    const double a = q[0], b = q[1];
+    const Eigen::Vector3d eq212(qd[2] * std::cos(a) * std::cos(b) + qd[1] * std::sin(a),
+                                qd[0] + qd[2] * std::sin(b),
+                                qd[1] * std::cos(a) - qd[2] * std::sin(a) * std::cos(b));
+    EXPECT_LT((hand_orientation(q) * hand_angular_velocity(q, qd) - eq212).norm(), 1e-13);
+  }
+}
+
 TEST(Kinematics, JacobianDerivativeMatchesFiniteDifferences) {
   for (unsigned s = 0; s < 30; ++s) {
     const Eigen::Vector3d q = random_posture(s), qd = random_velocity(s);

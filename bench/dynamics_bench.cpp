@@ -1,0 +1,106 @@
+// Per-state cost of the model and the cost of one simulated pointing movement.
+#include <benchmark/benchmark.h>
+
+#include <numbers>
+#include <random>
+#include <vector>
+
+#include "wristlab/dynamics.hpp"
+#include "wristlab/simulator.hpp"
+#include "wristlab/trajectory.hpp"
+
+namespace {
+
+using wristlab::Parameters;
+using Vec = Eigen::Vector3d;
+
+struct States {
+  std::vector<Vec> q, qd, qdd;
+  explicit States(std::size_t n) {
+    std::mt19937 gen(42);
+    std::uniform_real_distribution<double> a(-1.5, 1.5), w(-0.7, 0.7), v(-3, 3), acc(-40, 40);
+    for (std::size_t i = 0; i < n; ++i) {
+      const double qa = a(gen), qb = w(gen), qg = w(gen);
+      q.emplace_back(qa, qb, qg);
+      const double va = v(gen), vb = v(gen), vg = v(gen);
+      qd.emplace_back(va, vb, vg);
+      const double aa = acc(gen), ab = acc(gen), ag = acc(gen);
+      qdd.emplace_back(aa, ab, ag);
+    }
+  }
+};
+
+const States& states() {
+  static const States s(1024);
+  return s;
+}
+
+void BM_InverseDynamicsComponents(benchmark::State& state) {
+  const Parameters p = wristlab::mean_parameters();
+  const States& s = states();
+  std::size_t i = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(wristlab::inverse_dynamics(p, s.q[i], s.qd[i], s.qdd[i]));
+    i = (i + 1) & 1023;
+  }
+}
+BENCHMARK(BM_InverseDynamicsComponents);
+
+void BM_InverseDynamicsTotal(benchmark::State& state) {
+  const Parameters p = wristlab::mean_parameters();
+  const States& s = states();
+  std::size_t i = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(wristlab::inverse_dynamics_total(p, s.q[i], s.qd[i], s.qdd[i]));
+    i = (i + 1) & 1023;
+  }
+}
+BENCHMARK(BM_InverseDynamicsTotal);
+
+void BM_ForwardAcceleration(benchmark::State& state) {
+  const Parameters p = wristlab::mean_parameters();
+  const States& s = states();
+  std::size_t i = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(wristlab::forward_acceleration(p, s.q[i], s.qd[i], s.qdd[i] * 0.01));
+    i = (i + 1) & 1023;
+  }
+}
+BENCHMARK(BM_ForwardAcceleration);
+
+// A 0.5 s minimum-jerk movement's inverse-dynamics torques, then 1 s of settling.
+void simulate_movement(benchmark::State& state, wristlab::IntegrationMethod method, double rtol) {
+  const Parameters p = wristlab::mean_parameters();
+  constexpr double d = std::numbers::pi / 180.0;
+  const wristlab::MinimumJerkMovement plan(Vec::Zero(), Vec(5 * d, -12 * d, 8 * d), 0.5);
+  const wristlab::TorqueLaw law = [&](double t, const Vec&, const Vec&) {
+    const wristlab::JointSample js = plan.sample(t);
+    return wristlab::inverse_dynamics_total(p, js.q, js.qd, js.qdd);
+  };
+  wristlab::SimulatorOptions o;
+  o.t_end = 1.5;
+  o.breakpoints = {0.5};
+  o.method = method;
+  o.relative_tolerance = rtol;
+  o.absolute_tolerance = rtol * 1e-2;
+  wristlab::Simulator sim;
+  long steps = 0;
+  for (auto _ : state) {
+    const wristlab::SimulationResult r = sim.run(p, Vec::Zero(), Vec::Zero(), law, o);
+    steps = r.steps;
+    benchmark::DoNotOptimize(r.q.back());
+  }
+  state.counters["steps"] = static_cast<double>(steps);
+}
+
+void BM_SimulateMovementBdf(benchmark::State& state) {
+  simulate_movement(state, wristlab::IntegrationMethod::kBdf, 1e-8);
+}
+BENCHMARK(BM_SimulateMovementBdf)->Unit(benchmark::kMicrosecond);
+
+void BM_SimulateMovementAdams(benchmark::State& state) {
+  simulate_movement(state, wristlab::IntegrationMethod::kAdams, 1e-8);
+}
+BENCHMARK(BM_SimulateMovementAdams)->Unit(benchmark::kMicrosecond);
+
+}  // namespace
