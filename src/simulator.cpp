@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <sstream>
 
 #include "wristlab/dynamics.hpp"
@@ -44,6 +45,14 @@ int rhs(sunrealtype t, N_Vector y, N_Vector ydot, void* user_data) {
   return 0;
 }
 
+// CVodeGetReturnFlagName returns a malloc'ed string that the caller must free.
+std::string flag_name(int flag) {
+  char* name = CVodeGetReturnFlagName(flag);
+  std::string out = name ? name : "unknown flag";
+  std::free(name);
+  return out;
+}
+
 // CVODE reports errors through this handler; keep the last message for the result.
 void error_handler(int, const char* module, const char* function, char* msg, void* data) {
   auto* out = static_cast<std::string*>(data);
@@ -78,7 +87,7 @@ struct Simulator::Impl {
 
   void check(int flag, const char* call) const {
     if (flag < 0)
-      throw NumericalError(std::string(call) + " failed: " + CVodeGetReturnFlagName(flag));
+      throw NumericalError(std::string(call) + " failed: " + flag_name(flag));
   }
 
   // (Re)initialises CVODE for a new run; creates the memory on first use or method change.
@@ -169,7 +178,7 @@ SimulationResult Simulator::run(const Parameters& p, const Eigen::Vector3d& q0,
       const int flag = CVode(s.mem, tout, s.y, &t, CV_NORMAL);
       if (flag < 0) {
         std::ostringstream os;
-        os << "integrator failed at t = " << t << " s: " << CVodeGetReturnFlagName(flag);
+        os << "integrator failed at t = " << t << " s: " << flag_name(flag);
         if (!prob.error.empty()) os << " (" << prob.error << ")";
         else if (!s.cvode_message.empty()) os << " (" << s.cvode_message << ")";
         r.status = SimulationStatus::kFailed;
