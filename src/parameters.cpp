@@ -81,6 +81,14 @@ const ParameterField* find_parameter_field(std::string_view name) {
   return nullptr;
 }
 
+bool apply_parameter_override(Parameters& p, std::string_view key, double value) {
+  const bool is_scale = key.size() > 6 && key.ends_with("_scale");
+  const ParameterField* f = find_parameter_field(is_scale ? key.substr(0, key.size() - 6) : key);
+  if (!f) return false;
+  f->set(p, is_scale ? f->get(p) * value : value);
+  return true;
+}
+
 Parameters male_parameters() { return from_table(&TableRow::male); }
 Parameters female_parameters() { return from_table(&TableRow::female); }
 

@@ -50,6 +50,10 @@ const std::vector<ParameterField>& parameter_fields();
 /// Field by name, or nullptr.
 const ParameterField* find_parameter_field(std::string_view name);
 
+/// Sets a parameter by config key: a field name ("K_aa": the value) or a field name with
+/// "_scale" ("K_aa_scale": multiplies the current value). Returns false for an unknown key.
+bool apply_parameter_override(Parameters& p, std::string_view key, double value);
+
 /// Checks the physical rules: positive m, l, inertias and g; symmetric K and B; K positive
 /// definite; B positive semi-definite; all values finite. Returns an empty string when valid,
 /// otherwise a message naming the parameter, its value and the rule it broke.
