@@ -13,6 +13,7 @@ option(WRISTLAB_WERROR "Treat warnings as errors" OFF)
 option(WRISTLAB_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(WRISTLAB_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(WRISTLAB_BUILD_BENCH "Build the Google Benchmark programs" ON)
+option(WRISTLAB_MPI "Build MPI execution of studies when MPI is found" ON)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(SUNDIALS REQUIRED)
@@ -23,6 +24,9 @@ find_package(nlohmann_json 3.10 REQUIRED)
 find_package(Threads REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
+if(WRISTLAB_MPI)
+  find_package(MPI COMPONENTS CXX)
+endif()
 
 add_library(wristlab_warnings INTERFACE)
 target_compile_options(wristlab_warnings INTERFACE -Wall -Wextra -Wpedantic
@@ -49,6 +53,11 @@ target_link_libraries(wristlab_core PUBLIC
   NLopt::nlopt PkgConfig::IPOPT
   tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json Threads::Threads
   wristlab_warnings)
+if(MPI_CXX_FOUND)
+  target_link_libraries(wristlab_core PUBLIC MPI::MPI_CXX)
+  target_compile_definitions(wristlab_core PUBLIC WRISTLAB_HAVE_MPI=1)
+  message(STATUS "wristlab: MPI execution of studies enabled")
+endif()
 
 file(GLOB WRISTLAB_CLI_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/cli/*.cpp)
 add_executable(wristlab ${WRISTLAB_CLI_SOURCES})
