@@ -1,0 +1,34 @@
+/// \file effort.cpp
+/// Movement effort, Eq. 3-4: the time integral of the joint-torque magnitude (with the sin(beta)
+/// cross term; full inverse dynamics) along a minimum-jerk movement from neutral to the final
+/// posture, minimised subject to pointing within 0.057 deg of the target and the joint bounds.
+
+#include <memory>
+
+#include "wristlab/movement_cost.hpp"
+
+namespace wristlab {
+namespace {
+
+class Effort final : public Hypothesis {
+ public:
+  explicit Effort(const MovementSolveOptions& o) : options_(o), rule_(o.cost) {}
+  Prediction predict(const Parameters& p, const Target& target) const override {
+    const auto cost = [&](const Eigen::Vector3d& q) { return movement_effort(p, q, rule_); };
+    return minimize_movement_cost(cost, target, options_);
+  }
+
+ private:
+  MovementSolveOptions options_;
+  MovementQuadratureRule rule_;
+};
+
+const RegisterHypothesis kRegistered(
+    "effort",
+    "minimum integral of the torque magnitude over a 0.5 s minimum-jerk movement (Eq. 3-4)",
+    [](TomlOptions& t) -> std::unique_ptr<Hypothesis> {
+      return std::make_unique<Effort>(read_movement_solve_options(t));
+    });
+
+}  // namespace
+}  // namespace wristlab

@@ -1,0 +1,104 @@
+/// \file interaction.cpp
+/// Mechanical interaction (2-DOF planning), Section 3.2.2 and Figure 3-3: FE and RUD planned
+/// and driven by a 2-DOF inverse dynamics with PS ignored; PS moves passively under the
+/// interaction torques of the 3-DOF model. See interaction.hpp for the definition.
+
+#include <cmath>
+#include <memory>
+#include <numbers>
+
+#include "wristlab/error.hpp"
+#include "wristlab/interaction.hpp"
+#include "wristlab/hypothesis.hpp"
+#include "wristlab/kinematics.hpp"
+
+namespace wristlab {
+namespace {
+
+constexpr double kDeg = std::numbers::pi / 180.0;
+
+struct InteractionOptions {
+  double duration_s = 0.5;          ///< movement duration [s]; Section 3.2.2
+  PlanModel plan_model = PlanModel::kWithGravity;
+  double settle_speed_deg_s = 1e-5; ///< Eq. 2-1 speed below which the hand is at rest [deg/s]
+  double settle_hold_s = 0.02;      ///< the speed must stay below it this long [s]
+  double settle_max_s = 10.0;       ///< longest simulated time after the movement [s]
+  SimulatorOptions simulator;       ///< tolerances, method, output spacing (see below)
+};
+
+class Interaction final : public Hypothesis {
+ public:
+  explicit Interaction(const InteractionOptions& o) : o_(o) {}
+
+  Prediction predict(const Parameters& p, const Target& target) const override {
+    Prediction pred;
+    const InteractionPlan plan(p, target, o_.duration_s, o_.plan_model);
+    SimulatorOptions so = o_.simulator;
+    so.t_start = 0.0;
+    so.t_end = o_.duration_s + o_.settle_max_s;
+    so.breakpoints = {o_.duration_s};
+    so.settling.enabled = true;
+    so.settling.speed_threshold = o_.settle_speed_deg_s * kDeg;
+    so.settling.hold_s = o_.settle_hold_s;
+    so.settling.not_before_s = o_.duration_s;
+    const TorqueLaw law = [&plan](double t, const Eigen::Vector3d&, const Eigen::Vector3d&) {
+      return plan.torque(t);
+    };
+    thread_local Simulator simulator;  // one CVODE workspace per thread, reused across targets
+    const SimulationResult r =
+        simulator.run(p, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), law, so);
+    pred.diagnostics["simulation_steps"] = static_cast<double>(r.steps);
+    pred.diagnostics["rhs_evaluations"] = static_cast<double>(r.rhs_evaluations);
+    pred.diagnostics["settle_time_s"] = r.t.empty() ? 0.0 : r.t.back();
+    pred.diagnostics["planned_beta_deg"] = plan.planned_posture()[1] / kDeg;
+    pred.diagnostics["planned_gamma_deg"] = plan.planned_posture()[2] / kDeg;
+    pred.diagnostics["fe_torque_nm"] = plan.final_torque()[1];
+    pred.diagnostics["rud_torque_nm"] = plan.final_torque()[2];
+    if (!r.ok() || r.q.empty()) {
+      pred.status = PredictionStatus::kFailed;
+      pred.reason = "simulation: " + r.message;
+      return pred;
+    }
+    pred.posture = r.q.back();
+    pred.delta_ps = pred.posture[0];
+    pred.pointing_error = angle_between(pointing_direction(pred.posture), target.direction);
+    if (r.status != SimulationStatus::kSettled) {
+      pred.status = PredictionStatus::kWarning;
+      pred.reason = "not settled within settle_max_s after the movement";
+    }
+    return pred;
+  }
+
+ private:
+  InteractionOptions o_;
+};
+
+InteractionOptions read_options(TomlOptions& t) {
+  InteractionOptions o;
+  o.duration_s = t.number("duration_s", o.duration_s, 1e-3, 100.0);
+  o.plan_model = t.string("plan_model", "with-gravity", {"with-gravity", "without-gravity"}) ==
+                         "without-gravity"
+                     ? PlanModel::kWithoutGravity
+                     : PlanModel::kWithGravity;
+  o.settle_speed_deg_s = t.number("settle_speed_deg_s", o.settle_speed_deg_s, 1e-12, 10.0);
+  o.settle_hold_s = t.number("settle_hold_s", o.settle_hold_s, 0.0, 10.0);
+  o.settle_max_s = t.number("settle_max_s", o.settle_max_s, 0.01, 1000.0);
+  // CVODE settings tuned by tests (Delta-PS within 1e-6 deg of tight tolerances).
+  o.simulator.relative_tolerance = t.number("relative_tolerance", 1e-7, 1e-14, 1e-2);
+  o.simulator.absolute_tolerance = t.number("absolute_tolerance", 1e-9, 1e-16, 1e-2);
+  o.simulator.output_dt = t.number("output_dt_s", 0.01, 1e-5, 1.0);
+  o.simulator.method =
+      t.string("method", "bdf", {"bdf", "adams"}) == "adams" ? IntegrationMethod::kAdams
+                                                             : IntegrationMethod::kBdf;
+  return o;
+}
+
+const RegisterHypothesis kRegistered(
+    "interaction",
+    "2-DOF plan in FE and RUD, PS torque at its baseline; Delta-PS is the settled PS angle",
+    [](TomlOptions& t) -> std::unique_ptr<Hypothesis> {
+      return std::make_unique<Interaction>(read_options(t));
+    });
+
+}  // namespace
+}  // namespace wristlab

@@ -1,0 +1,33 @@
+/// \file path_length.cpp
+/// Path length, Eq. 3-9: the rotation angle of the hand frame from neutral (equivalent
+/// angle-axis of the final orientation), minimised over the postures that point at the target.
+
+#include <memory>
+
+#include "wristlab/kinematics.hpp"
+#include "wristlab/static_posture.hpp"
+
+namespace wristlab {
+namespace {
+
+class PathLength final : public Hypothesis {
+ public:
+  explicit PathLength(const StaticPostureOptions& o) : options_(o) {}
+  Prediction predict(const Parameters&, const Target& target) const override {
+    const auto cost = [](const Eigen::Vector3d& q) { return rotation_angle_from_neutral(q); };
+    return minimize_static_posture_cost(cost, target, options_);
+  }
+
+ private:
+  StaticPostureOptions options_;
+};
+
+const RegisterHypothesis kRegistered(
+    "path_length",
+    "minimum rotation angle of the hand frame from neutral (Eq. 3-9)",
+    [](TomlOptions& t) -> std::unique_ptr<Hypothesis> {
+      return std::make_unique<PathLength>(read_static_posture_options(t));
+    });
+
+}  // namespace
+}  // namespace wristlab

@@ -1,0 +1,37 @@
+/// \file postural_effort.cpp
+/// Postural (end-point) effort, Eq. 3-5/3-6: the magnitude of the static joint torque
+/// K q + g(q) that holds the final posture, with the sin(beta) cross term of the non-orthogonal
+/// joint axes, minimised over the postures that point at the target.
+
+#include <memory>
+
+#include "wristlab/dynamics.hpp"
+#include "wristlab/kinematics.hpp"
+#include "wristlab/static_posture.hpp"
+
+namespace wristlab {
+namespace {
+
+class PosturalEffort final : public Hypothesis {
+ public:
+  explicit PosturalEffort(const StaticPostureOptions& o) : options_(o) {}
+  Prediction predict(const Parameters& p, const Target& target) const override {
+    const auto cost = [&p](const Eigen::Vector3d& q) {
+      return joint_torque_magnitude(static_torque(p, q), q[1]);  // Eq. 3-5 with Eq. 3-6
+    };
+    return minimize_static_posture_cost(cost, target, options_);
+  }
+
+ private:
+  StaticPostureOptions options_;
+};
+
+const RegisterHypothesis kRegistered(
+    "postural_effort",
+    "minimum magnitude of the static torque K q + g(q) holding the final posture (Eq. 3-5/3-6)",
+    [](TomlOptions& t) -> std::unique_ptr<Hypothesis> {
+      return std::make_unique<PosturalEffort>(read_static_posture_options(t));
+    });
+
+}  // namespace
+}  // namespace wristlab

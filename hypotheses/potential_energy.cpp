@@ -1,0 +1,34 @@
+/// \file potential_energy.cpp
+/// Change in potential energy, V(q_f) - V(0): elastic 1/2 q^T K q plus gravitational
+/// (dynamics.hpp), minimised over the postures that point at the target (Section 3.2.2).
+
+#include <memory>
+
+#include "wristlab/dynamics.hpp"
+#include "wristlab/static_posture.hpp"
+
+namespace wristlab {
+namespace {
+
+class PotentialEnergy final : public Hypothesis {
+ public:
+  explicit PotentialEnergy(const StaticPostureOptions& o) : options_(o) {}
+  Prediction predict(const Parameters& p, const Target& target) const override {
+    const double v0 = potential_energy(p, Eigen::Vector3d::Zero());
+    const auto cost = [&p, v0](const Eigen::Vector3d& q) { return potential_energy(p, q) - v0; };
+    return minimize_static_posture_cost(cost, target, options_);
+  }
+
+ private:
+  StaticPostureOptions options_;
+};
+
+const RegisterHypothesis kRegistered(
+    "potential_energy",
+    "minimum change in potential energy (elastic + gravitational) from neutral to the final posture",
+    [](TomlOptions& t) -> std::unique_ptr<Hypothesis> {
+      return std::make_unique<PotentialEnergy>(read_static_posture_options(t));
+    });
+
+}  // namespace
+}  // namespace wristlab

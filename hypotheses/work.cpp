@@ -1,0 +1,34 @@
+/// \file work.cpp
+/// Mechanical work, Eq. 3-3: the signed work of the joint torques (full inverse dynamics) along
+/// a minimum-jerk movement in each joint from neutral to the final posture, minimised over the
+/// final posture subject to pointing within 0.057 deg of the target and the joint bounds.
+
+#include <memory>
+
+#include "wristlab/movement_cost.hpp"
+
+namespace wristlab {
+namespace {
+
+class Work final : public Hypothesis {
+ public:
+  explicit Work(const MovementSolveOptions& o) : options_(o), rule_(o.cost) {}
+  Prediction predict(const Parameters& p, const Target& target) const override {
+    const auto cost = [&](const Eigen::Vector3d& q) { return movement_work(p, q, rule_); };
+    return minimize_movement_cost(cost, target, options_);
+  }
+
+ private:
+  MovementSolveOptions options_;
+  MovementQuadratureRule rule_;
+};
+
+const RegisterHypothesis kRegistered(
+    "work",
+    "minimum mechanical work of a 0.5 s minimum-jerk movement to the final posture (Eq. 3-3)",
+    [](TomlOptions& t) -> std::unique_ptr<Hypothesis> {
+      return std::make_unique<Work>(read_movement_solve_options(t));
+    });
+
+}  // namespace
+}  // namespace wristlab

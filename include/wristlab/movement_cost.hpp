@@ -1,0 +1,113 @@
+#pragma once
+/// \file movement_cost.hpp
+/// Path-dependent costs of the redundancy study (Section 3.2.2): a movement from neutral to a
+/// final posture q_f along a minimum-jerk profile in each joint (q(t) = s(t) q_f, duration T),
+/// the torques by full inverse dynamics (Eq. 2-2), and
+///
+///     work   (Eq. 3-3)  W = integral_0^T tau(t) . qdot(t) dt           (signed) [J]
+///     effort (Eq. 3-4)  E = integral_0^T |tau(t)|_(sin beta) dt         [N m s]
+///
+/// with |.|_(sin beta) the joint_torque_magnitude of Eq. 2-3. Rest to rest, the inertial terms
+/// do no net work, so W = V(q_f) - V(0) + integral qdot^T B qdot dt (the damping dissipation).
+///
+/// Quadrature: Gauss-Legendre on one panel [0, T] (default), or the thesis's rule, the torques
+/// evaluated every 1 ms and combined by the composite trapezoidal rule.
+
+#include <Eigen/Core>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "wristlab/hypothesis.hpp"
+#include "wristlab/optimize.hpp"
+#include "wristlab/parameters.hpp"
+#include "wristlab/targets.hpp"
+#include "wristlab/toml_options.hpp"
+
+namespace wristlab {
+
+/// How the time integrals are evaluated.
+enum class MovementQuadrature {
+  kGaussLegendre,  ///< "gauss-legendre": one panel, `gauss_nodes` nodes
+  kThesis1ms,      ///< "thesis-1ms": composite trapezoid on a `step_s` grid (Section 3.2.2)
+};
+
+/// Options of the movement costs.
+struct MovementCostOptions {
+  double duration_s = 0.5;   ///< movement duration T [s]; Section 3.2.2: 0.5 s
+  MovementQuadrature quadrature = MovementQuadrature::kGaussLegendre;
+  int gauss_nodes = 24;      ///< Gauss-Legendre nodes; tests show 24 match the 1 ms rule
+  double step_s = 1e-3;      ///< step of the thesis rule [s]; Section 3.2.2: 0.001 s
+};
+/// "" when valid, else the option, its value and the rule it broke.
+std::string validate(const MovementCostOptions& o);
+
+/// Nodes and weights of a quadrature on [0, T], built once per option set.
+class MovementQuadratureRule {
+ public:
+  explicit MovementQuadratureRule(const MovementCostOptions& o);
+  const std::vector<double>& times() const { return t_; }    ///< [s]
+  const std::vector<double>& weights() const { return w_; }  ///< [s]
+  double duration() const { return duration_; }
+
+ private:
+  std::vector<double> t_, w_;
+  double duration_;
+};
+
+/// Mechanical work of the minimum-jerk movement from neutral to q_f, Eq. 3-3 [J].
+double movement_work(const Parameters& p, const Eigen::Vector3d& q_final,
+                     const MovementQuadratureRule& rule);
+/// Movement effort, Eq. 3-4 [N m s].
+double movement_effort(const Parameters& p, const Eigen::Vector3d& q_final,
+                       const MovementQuadratureRule& rule);
+/// Damping dissipation integral qdot^T B qdot dt along the same movement [J].
+double movement_dissipation(const Parameters& p, const Eigen::Vector3d& q_final,
+                            const MovementQuadratureRule& rule);
+
+/// Gauss-Legendre nodes and weights on [-1, 1] (Newton on the Legendre polynomial).
+void gauss_legendre(int n, std::vector<double>& nodes, std::vector<double>& weights);
+
+}  // namespace wristlab
+
+// ---------------------------------------------------------------------------------------------
+// Minimising a movement cost over the final posture (work, effort)
+// ---------------------------------------------------------------------------------------------
+
+namespace wristlab {
+
+/// Options of the work and effort hypotheses (TOML keys in brackets).
+struct MovementSolveOptions {
+  MovementCostOptions cost;  ///< [duration_s, quadrature, gauss_nodes, step_s]
+  double pointing_tolerance_deg = 0.057;  ///< [pointing_tolerance_deg] Section 3.2.2
+  double fe_limit_deg = 30.0;   ///< [fe_limit_deg] |beta| bound; Section 3.2.2
+  double rud_limit_deg = 30.0;  ///< [rud_limit_deg] |gamma| bound; Section 3.2.2
+  double ps_limit_deg = 80.0;   ///< [ps_limit_deg] |alpha| bound; Section 3.2.2
+  int seed_scan_points = 33;    ///< [seed_scan_points] coarse scan of the exact pointing curve
+  int starts = 2;               ///< [starts] solver starts: the best scanned local minima first
+  NlpSolver solver = NlpSolver::kSlsqp;  ///< [solver] "slsqp" or "ipopt"
+  bool cross_check = false;     ///< [cross_check] also solve with the other solver
+  /// [agreement_tolerance_deg] largest Delta-PS difference of the two solvers before a warning.
+  double agreement_tolerance_deg = 1e-4;
+  NlpOptions nlp;               ///< solver tolerances (not configurable from TOML)
+};
+
+/// Reads the options above (strict ranges; finish() is the caller's).
+MovementSolveOptions read_movement_solve_options(TomlOptions& t);
+
+/// A cost of the final posture (through a movement to it).
+using FinalPostureCost = std::function<double(const Eigen::Vector3d& q_final)>;
+
+/// The NLP of Section 3.2.2: min cost(q) s.t. angle(pointing(q), target) <= tolerance, written
+/// smoothly as (|p(q) - d|^2 - r^2) / (2 r) <= 0 with r = 2 sin(tolerance / 2), and the bounds.
+NlpProblem movement_nlp(const FinalPostureCost& cost, const Target& target,
+                        const MovementSolveOptions& o);
+
+/// Minimises `cost` (see movement_nlp) with options.solver from options.starts starts; with
+/// cross_check also by the other solver, recording "<solver>_delta_ps_deg" and
+/// "solver_spread_deg" (Delta-PS difference) and "solver_posture_spread_deg" (largest joint
+/// difference) in diagnostics.
+Prediction minimize_movement_cost(const FinalPostureCost& cost, const Target& target,
+                                  const MovementSolveOptions& o);
+
+}  // namespace wristlab
