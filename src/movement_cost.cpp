@@ -50,7 +50,9 @@ MovementQuadratureRule::MovementQuadratureRule(const MovementCostOptions& o)
     : duration_(o.duration_s) {
   if (const std::string e = validate(o); !e.empty()) throw InputError("movement cost: " + e);
   const double T = o.duration_s;
-  if (o.quadrature == MovementQuadrature::kGaussLegendre) {
+  if (o.quadrature != MovementQuadrature::kThesis1ms) {
+    if (o.quadrature == MovementQuadrature::kGaussLegendre1ms)
+      endpoint_factor_ = o.step_s * o.step_s / 12.0;
     std::vector<double> x, w;
     gauss_legendre(o.gauss_nodes, x, w);
     for (std::size_t i = 0; i < x.size(); ++i) {
@@ -82,6 +84,8 @@ JointSample sample(const Eigen::Vector3d& qf, double t, double T) {
 
 double movement_work(const Parameters& p, const Eigen::Vector3d& qf,
                      const MovementQuadratureRule& rule) {
+  // The work integrand tau . qdot has f' = tau' . qdot + tau . qddot = 0 at both ends of a
+  // rest-to-rest movement: no trapezoid endpoint term.
   double sum = 0.0;
   for (std::size_t i = 0; i < rule.times().size(); ++i) {
     const JointSample x = sample(qf, rule.times()[i], rule.duration());
@@ -90,9 +94,32 @@ double movement_work(const Parameters& p, const Eigen::Vector3d& qf,
   return sum;
 }
 
+namespace {
+
+// d/dt of the effort integrand |tau|_(sin beta) at a movement end (qdot = qddot = 0), where
+// dtau/dt = M(q) q''' and beta' = 0: (tau^T G dtau) / |tau|_(sin beta).
+double effort_rate_at_rest(const Parameters& p, const Eigen::Vector3d& q,
+                           const Eigen::Vector3d& qddd) {
+  const Eigen::Vector3d tau = static_torque(p, q);
+  const Eigen::Vector3d dtau = mass_matrix(p, q) * qddd;
+  const double sb = std::sin(q[1]);
+  const double num = tau.dot(dtau) + sb * (tau[0] * dtau[2] + tau[2] * dtau[0]);
+  const double mag = joint_torque_magnitude(tau, q[1]);
+  return mag > 0.0 ? num / mag : 0.0;
+}
+
+}  // namespace
+
 double movement_effort(const Parameters& p, const Eigen::Vector3d& qf,
                        const MovementQuadratureRule& rule) {
   double sum = 0.0;
+  if (rule.endpoint_factor() > 0.0) {
+    // Trapezoid endpoint term (h^2/12)(f'(T) - f'(0)); s''' = 60 / T^3 at both ends.
+    const double T = rule.duration();
+    const Eigen::Vector3d qddd = 60.0 / (T * T * T) * qf;
+    sum += rule.endpoint_factor() * (effort_rate_at_rest(p, qf, qddd) -
+                                     effort_rate_at_rest(p, Eigen::Vector3d::Zero(), qddd));
+  }
   for (std::size_t i = 0; i < rule.times().size(); ++i) {
     const JointSample x = sample(qf, rule.times()[i], rule.duration());
     sum += rule.weights()[i] *
@@ -121,9 +148,11 @@ constexpr double kDegree = std::numbers::pi / 180.0;
 MovementSolveOptions read_movement_solve_options(TomlOptions& t) {
   MovementSolveOptions o;
   o.cost.duration_s = t.number("duration_s", o.cost.duration_s, 1e-3, 100.0);
-  const std::string quad = t.string("quadrature", "gauss-legendre", {"gauss-legendre", "thesis-1ms"});
-  o.cost.quadrature =
-      quad == "thesis-1ms" ? MovementQuadrature::kThesis1ms : MovementQuadrature::kGaussLegendre;
+  const std::string quad = t.string("quadrature", "gauss-legendre-1ms",
+                                    {"gauss-legendre-1ms", "gauss-legendre", "thesis-1ms"});
+  o.cost.quadrature = quad == "thesis-1ms"       ? MovementQuadrature::kThesis1ms
+                      : quad == "gauss-legendre" ? MovementQuadrature::kGaussLegendre
+                                                 : MovementQuadrature::kGaussLegendre1ms;
   o.cost.gauss_nodes = static_cast<int>(t.integer("gauss_nodes", o.cost.gauss_nodes, 2, 200));
   o.cost.step_s = t.number("step_s", o.cost.step_s, 1e-6, 1.0);
   if (o.cost.step_s > o.cost.duration_s)

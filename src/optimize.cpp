@@ -664,6 +664,9 @@ NlpResult solve_ipopt(const NlpProblem& p, const NlpVector& x0, const NlpOptions
   bool set = opts->SetIntegerValue("print_level", 0) && opts->SetStringValue("sb", "yes") &&
              opts->SetNumericValue("tol", o.tolerance) &&
              opts->SetNumericValue("constr_viol_tol", o.constraint_tolerance) &&
+             // Ipopt relaxes bounds (also of inequality constraints) by 1e-8 by default; keep
+             // the relaxation below the violation this wrapper accepts.
+             opts->SetNumericValue("bound_relax_factor", 0.1 * o.constraint_tolerance) &&
              opts->SetIntegerValue("max_iter", o.max_iterations) &&
              opts->SetStringValue("hessian_approximation", "limited-memory") &&
              opts->SetStringValue("mu_strategy", "adaptive");

@@ -10,8 +10,12 @@
 /// with |.|_(sin beta) the joint_torque_magnitude of Eq. 2-3. Rest to rest, the inertial terms
 /// do no net work, so W = V(q_f) - V(0) + integral qdot^T B qdot dt (the damping dissipation).
 ///
-/// Quadrature: Gauss-Legendre on one panel [0, T] (default), or the thesis's rule, the torques
-/// evaluated every 1 ms and combined by the composite trapezoidal rule.
+/// Quadrature: the thesis evaluated the torques every 1 ms ("thesis-1ms": composite trapezoid on
+/// that grid). The trapezoid's error is, by the Euler-Maclaurin formula, (h^2 / 12)
+/// (f'(T) - f'(0)) + O(h^4), and at the ends of a rest-to-rest minimum-jerk movement
+/// f' is known in closed form (qdot = qddot = 0, so dtau/dt = M(q) q''' there). The default,
+/// "gauss-legendre-1ms", is Gauss-Legendre on one panel plus that endpoint term: the thesis's
+/// 1 ms rule to O(h^4) at a fraction of the cost. "gauss-legendre" is the exact integral.
 
 #include <Eigen/Core>
 #include <functional>
@@ -28,16 +32,19 @@ namespace wristlab {
 
 /// How the time integrals are evaluated.
 enum class MovementQuadrature {
-  kGaussLegendre,  ///< "gauss-legendre": one panel, `gauss_nodes` nodes
-  kThesis1ms,      ///< "thesis-1ms": composite trapezoid on a `step_s` grid (Section 3.2.2)
+  kGaussLegendre1ms,  ///< "gauss-legendre-1ms": Gauss-Legendre + trapezoid endpoint term (default)
+  kGaussLegendre,     ///< "gauss-legendre": one panel, `gauss_nodes` nodes, the exact integral
+  kThesis1ms,         ///< "thesis-1ms": composite trapezoid on a `step_s` grid (Section 3.2.2)
 };
 
 /// Options of the movement costs.
 struct MovementCostOptions {
   double duration_s = 0.5;   ///< movement duration T [s]; Section 3.2.2: 0.5 s
-  MovementQuadrature quadrature = MovementQuadrature::kGaussLegendre;
-  int gauss_nodes = 24;      ///< Gauss-Legendre nodes; tests show 24 match the 1 ms rule
-  double step_s = 1e-3;      ///< step of the thesis rule [s]; Section 3.2.2: 0.001 s
+  MovementQuadrature quadrature = MovementQuadrature::kGaussLegendre1ms;
+  int gauss_nodes = 32;      ///< Gauss-Legendre nodes; 32 integrate effort to ~1e-10 relative
+  /// Step of the thesis rule [s] (also of the endpoint term); Section 3.2.2: 0.001 s. For the
+  /// endpoint term to be exact to O(h^4), duration_s should be a multiple of it.
+  double step_s = 1e-3;
 };
 /// "" when valid, else the option, its value and the rule it broke.
 std::string validate(const MovementCostOptions& o);
@@ -49,10 +56,12 @@ class MovementQuadratureRule {
   const std::vector<double>& times() const { return t_; }    ///< [s]
   const std::vector<double>& weights() const { return w_; }  ///< [s]
   double duration() const { return duration_; }
+  /// h^2 / 12 of the trapezoid endpoint term (0 unless kGaussLegendre1ms) [s^2].
+  double endpoint_factor() const { return endpoint_factor_; }
 
  private:
   std::vector<double> t_, w_;
-  double duration_;
+  double duration_, endpoint_factor_ = 0.0;
 };
 
 /// Mechanical work of the minimum-jerk movement from neutral to q_f, Eq. 3-3 [J].
@@ -84,11 +93,12 @@ struct MovementSolveOptions {
   double rud_limit_deg = 30.0;  ///< [rud_limit_deg] |gamma| bound; Section 3.2.2
   double ps_limit_deg = 80.0;   ///< [ps_limit_deg] |alpha| bound; Section 3.2.2
   int seed_scan_points = 33;    ///< [seed_scan_points] coarse scan of the exact pointing curve
-  int starts = 2;               ///< [starts] solver starts: the best scanned local minima first
+  int starts = 1;               ///< [starts] solver starts: the best scanned local minima first
   NlpSolver solver = NlpSolver::kSlsqp;  ///< [solver] "slsqp" or "ipopt"
   bool cross_check = false;     ///< [cross_check] also solve with the other solver
-  /// [agreement_tolerance_deg] largest Delta-PS difference of the two solvers before a warning.
-  double agreement_tolerance_deg = 1e-4;
+  /// [agreement_tolerance_deg] largest Delta-PS difference of the two solvers before a warning;
+  /// effort's cost is so flat near its optimum that the solvers' stopping tests leave ~3e-4 deg.
+  double agreement_tolerance_deg = 1e-3;
   NlpOptions nlp;               ///< solver tolerances (not configurable from TOML)
 };
 

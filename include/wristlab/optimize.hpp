@@ -121,7 +121,7 @@ struct NlpProblem {
 struct NlpOptions {
   double x_tolerance = 1e-12;           ///< NLopt xtol_abs on every variable
   double f_tolerance = 1e-15;           ///< NLopt ftol_rel
-  double tolerance = 1e-10;             ///< Ipopt tol (scaled KKT error)
+  double tolerance = 1e-12;             ///< Ipopt tol (scaled KKT error)
   double constraint_tolerance = 1e-10;  ///< allowed violation of each constraint (both solvers)
   int max_evaluations = 3000;           ///< NLopt maxeval (objective calls)
   int max_iterations = 300;             ///< Ipopt max_iter
