@@ -342,7 +342,7 @@ TEST(AllHypotheses, RefuseBadOptionsWithFileLineAndKey) {
     const char* expected;
   };
   const Case cases[] = {
-      {"postural_effort", "\nscan_pts = 10\n", "inline.toml:2:12: unknown key 'hypotheses.postural_effort.scan_pts'"},
+      {"postural_effort", "\nscan_pts = 10\n", "inline.toml:2:1: unknown key 'hypotheses.postural_effort.scan_pts'"},
       {"path_length", "scan_points = 1\n", "inline.toml:1:15: key 'hypotheses.path_length.scan_points' must be an integer"},
       {"work", "\n\nquadrature = \"simpson\"\n", "inline.toml:3:14: key 'hypotheses.work.quadrature'"},
       {"effort", "pointing_tolerance_deg = -1\n", "key 'hypotheses.effort.pointing_tolerance_deg' must be a number"},
