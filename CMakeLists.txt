@@ -21,6 +21,7 @@ find_package(tomlplusplus REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(Threads REQUIRED)
+find_package(Boost 1.74 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
 
@@ -47,7 +48,7 @@ target_link_libraries(wristlab_core PUBLIC
   SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared
   SUNDIALS::sunmatrixdense_shared SUNDIALS::sunlinsoldense_shared
   NLopt::nlopt PkgConfig::IPOPT
-  tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json Threads::Threads
+  tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json Threads::Threads Boost::headers
   wristlab_warnings)
 
 file(GLOB WRISTLAB_CLI_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/cli/*.cpp)

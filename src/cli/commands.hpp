@@ -8,5 +8,7 @@ namespace wristlab::cli {
 
 void add_inverse_dynamics_command(CLI::App& app);
 void add_simulate_command(CLI::App& app);
+void add_analyze_torques_command(CLI::App& app);
+void add_synthesize_command(CLI::App& app);
 
 }  // namespace wristlab::cli

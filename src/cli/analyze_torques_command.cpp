@@ -1,0 +1,84 @@
+// wristlab analyze-torques: the Chapter 2 torque analysis of a study config or one recording.
+#include <cstdlib>
+#include <filesystem>
+#include <iostream>
+
+#include "commands.hpp"
+#include "wristlab/error.hpp"
+#include "wristlab/parameters_toml.hpp"
+#include "wristlab/recording.hpp"
+#include "wristlab/torque_study.hpp"
+
+namespace wristlab::cli {
+namespace {
+
+struct Options {
+  std::string config;
+  std::string recording;
+  std::string params = "mean";
+  bool degrees = false;
+  std::string out;
+  bool plots = true;
+};
+
+// Plots are optional: a Python with matplotlib draws them from the files just written.
+void draw_plots(const std::string& dir) {
+  const std::filesystem::path script =
+      std::filesystem::path(WRISTLAB_SOURCE_DIR) / "scripts" / "plot_torques.py";
+  if (!std::filesystem::exists(script)) {
+    std::cerr << "wristlab: note: " << script.string() << " not found; no plots\n";
+    return;
+  }
+  const std::string cmd = "\"" + script.string() + "\" \"" + dir + "\"";
+  if (std::system(cmd.c_str()) != 0)
+    std::cerr << "wristlab: note: plotting failed (needs a Python with matplotlib); numbers are written\n";
+}
+
+void run(const Options& o) {
+  TorqueStudyConfig c;
+  if (!o.config.empty()) {
+    if (!o.recording.empty()) throw InputError("give either CONFIG or --recording, not both");
+    c = load_torque_study(o.config);
+  } else {
+    if (o.recording.empty()) throw InputError("analyze-torques needs CONFIG or --recording FILE");
+    if (o.out.empty()) throw InputError("--recording needs --out DIR");
+    c.name = std::filesystem::path(o.recording).stem().string();
+    c.source = o.recording;
+    c.text = "# wristlab analyze-torques --recording " + o.recording + " --params " + o.params +
+             (o.degrees ? " --degrees" : "") + "\n";
+    c.recording.angle_unit = o.degrees ? AngleUnit::kDegrees : AngleUnit::kRadians;
+    SubjectSpec s;
+    s.name = "subject";
+    s.parameters = resolve_parameters(o.params);
+    s.parameters_source = o.params;
+    s.recordings = {o.recording};
+    c.subjects.push_back(s);
+  }
+  const std::string dir = o.out.empty() ? (std::filesystem::path("results") / c.name).string() : o.out;
+  const TorqueStudyResult r = run_torque_study(c);
+  write_torque_study(c, r, dir);
+  std::cout << "analyze-torques: " << r.movements.size() << " movements of " << c.subjects.size()
+            << " subject(s) in " << r.analysis_seconds << " s -> " << dir << "\n";
+  if (o.plots) draw_plots(dir);
+}
+
+}  // namespace
+
+void add_analyze_torques_command(CLI::App& app) {
+  auto o = std::make_shared<Options>();
+  CLI::App* sub = app.add_subcommand(
+      "analyze-torques",
+      "Chapter 2 torque analysis: per-element torques (Eq. 2-3), interaction ratios (Eq. 2-4, "
+      "2-5) and approximation errors of recorded or synthetic movements");
+  sub->add_option("CONFIG", o->config, "study config (TOML), e.g. configs/chapter2-torques.toml");
+  sub->add_option("--recording", o->recording,
+                  "one recording CSV (time,alpha,beta,gamma or two-sensor orientations) instead of a config");
+  sub->add_option("--params", o->params, "with --recording: male | female | mean | FILE.toml")
+      ->capture_default_str();
+  sub->add_flag("--degrees", o->degrees, "with --recording: angle columns without unit are degrees");
+  sub->add_option("--out", o->out, "output folder (default results/<study>)");
+  sub->add_flag("!--no-plots", o->plots, "do not run scripts/plot_torques.py");
+  sub->callback([o] { run(*o); });
+}
+
+}  // namespace wristlab::cli

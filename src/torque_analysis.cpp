@@ -1,0 +1,131 @@
+#include "wristlab/torque_analysis.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "wristlab/dynamics.hpp"
+#include "wristlab/error.hpp"
+#include "wristlab/kinematics.hpp"
+
+namespace wristlab {
+namespace {
+
+Eigen::Vector3d diagonal_times(const Eigen::Matrix3d& A, const Eigen::Vector3d& x) {
+  return A.diagonal().cwiseProduct(x);
+}
+
+// Trapezoidal time integral of samples f over times t.
+struct Integrator {
+  double sum = 0.0, prev = 0.0, prev_t = 0.0;
+  bool first = true;
+  void add(double t, double f) {
+    if (!first) sum += 0.5 * (f + prev) * (t - prev_t);
+    first = false;
+    prev = f;
+    prev_t = t;
+  }
+};
+
+constexpr Approximation kApproximations[kApproximationCount] = {
+    Approximation::kNoVelocity, Approximation::kLinearized, Approximation::kDecoupled};
+
+}  // namespace
+
+const char* element_name(int e) {
+  static const char* names[4] = {"inertia", "damping", "stiffness", "gravity"};
+  return (e >= 0 && e < 4) ? names[e] : "?";
+}
+
+const char* approximation_name(int i) {
+  static const char* names[kApproximationCount] = {"no-velocity", "linearized", "decoupled"};
+  return (i >= 0 && i < kApproximationCount) ? names[i] : "?";
+}
+
+MovementTorques analyze_movement(const Parameters& p, const ProcessedSignals& s,
+                                 const MovementSegment& seg) {
+  if (seg.end > s.size() || seg.begin + 2 > seg.end || seg.peak < seg.begin || seg.peak >= seg.end)
+    throw InputError("torque analysis: segment [" + std::to_string(seg.begin) + ", " +
+                     std::to_string(seg.end) + ") is not a movement inside the recording");
+  MovementTorques out;
+  out.start_s = s.time[seg.begin];
+  out.duration_s = s.time[seg.end - 1] - s.time[seg.begin];
+  out.peak_speed = s.speed[seg.peak];
+
+  std::array<Integrator, 4> element;
+  Integrator total, main_all, inter_all;
+  std::array<Integrator, 3> main_el, inter_el;
+  std::array<Integrator, kApproximationCount> err;
+  std::array<double, kApproximationCount> err_max{};
+  double peak = 0.0;
+  for (std::size_t i = seg.begin; i < seg.end; ++i) {
+    const double t = s.time[i];
+    const Eigen::Vector3d q(s.q[0][i], s.q[1][i], s.q[2][i]);
+    const Eigen::Vector3d qd(s.qd[0][i], s.qd[1][i], s.qd[2][i]);
+    const Eigen::Vector3d qdd(s.qdd[0][i], s.qdd[1][i], s.qdd[2][i]);
+    const double beta = q[1];
+    auto mag = [beta](const Eigen::Vector3d& v) { return joint_torque_magnitude(v, beta); };
+
+    // Per element (Eq. 2-3); the velocity products belong to inertia.
+    const TorqueComponents full = inverse_dynamics(p, q, qd, qdd, Approximation::kFull);
+    const Eigen::Vector3d inertia = full.acceleration + full.velocity_product;
+    element[kInertia].add(t, mag(inertia));
+    element[kDamping].add(t, mag(full.damping));
+    element[kStiffness].add(t, mag(full.stiffness));
+    element[kGravity].add(t, mag(full.gravity));
+    const double m_total = mag(full.total);
+    total.add(t, m_total);
+    peak = std::max(peak, m_total);
+
+    // Main (diagonal) and interaction (off-diagonal, plus c) torques, Eq. 2-4 and 2-5.
+    const Eigen::Vector3d main_i = diagonal_times(mass_matrix(p, q), qdd);
+    const Eigen::Vector3d main_d = diagonal_times(p.B, qd);
+    const Eigen::Vector3d main_k = diagonal_times(p.K, q);
+    const Eigen::Vector3d inter_i = inertia - main_i;
+    const Eigen::Vector3d inter_d = full.damping - main_d;
+    const Eigen::Vector3d inter_k = full.stiffness - main_k;
+    main_el[0].add(t, mag(main_i));
+    main_el[1].add(t, mag(main_d));
+    main_el[2].add(t, mag(main_k));
+    inter_el[0].add(t, mag(inter_i));
+    inter_el[1].add(t, mag(inter_d));
+    inter_el[2].add(t, mag(inter_k));
+    main_all.add(t, mag(main_i + main_d + main_k));
+    inter_all.add(t, mag(inter_i + inter_d + inter_k));
+
+    // Approximations 1-3: |M - M'| at this instant.
+    // Approximation 1 differs from the full model by c alone (same M, B, K, g), so its torque
+    // is full.total - c, exactly what inverse_dynamics(..., kNoVelocity) gives, without
+    // evaluating M and g again; the tests check the two agree.
+    for (int a = 0; a < kApproximationCount; ++a) {
+      const Eigen::Vector3d approx =
+          kApproximations[a] == Approximation::kNoVelocity
+              ? Eigen::Vector3d(full.total - full.velocity_product)
+              : inverse_dynamics(p, q, qd, qdd, kApproximations[a]).total;
+      const double e = mag(full.total - approx);
+      err[static_cast<std::size_t>(a)].add(t, e);
+      err_max[static_cast<std::size_t>(a)] = std::max(err_max[static_cast<std::size_t>(a)], e);
+    }
+  }
+  const double T = out.duration_s;
+  for (int e = 0; e < 4; ++e) out.M[static_cast<std::size_t>(e)] = element[static_cast<std::size_t>(e)].sum / T;
+  out.mean_torque = total.sum / T;
+  out.peak_torque = peak;
+  auto ratio = [](double num, double den) { return den > 0.0 ? num / den : 0.0; };
+  out.R = ratio(inter_all.sum, main_all.sum);
+  for (std::size_t e = 0; e < 3; ++e) out.R_element[e] = ratio(inter_el[e].sum, main_el[e].sum);
+  for (std::size_t a = 0; a < static_cast<std::size_t>(kApproximationCount); ++a) {
+    out.error[a].mean_pct = ratio(100.0 * err[a].sum / T, peak);
+    out.error[a].max_pct = ratio(100.0 * err_max[a], peak);
+  }
+  return out;
+}
+
+std::vector<MovementTorques> analyze_movements(const Parameters& p, const ProcessedSignals& s,
+                                               const std::vector<MovementSegment>& segments) {
+  std::vector<MovementTorques> out;
+  out.reserve(segments.size());
+  for (const MovementSegment& seg : segments) out.push_back(analyze_movement(p, s, seg));
+  return out;
+}
+
+}  // namespace wristlab
