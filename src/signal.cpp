@@ -136,7 +136,7 @@ std::size_t default_pad_length(const SosFilter& f) {
     if (r > 0.0 && r < 1.0) tau = std::max(tau, -1.0 / std::log(r));
   }
   const std::size_t scipy = 3 * (2 * f.sections.size() + 1);
-  return std::max(scipy, static_cast<std::size_t>(std::ceil(3.0 * tau)));
+  return std::max(scipy, static_cast<std::size_t>(std::ceil(12.0 * tau)));
 }
 
 std::vector<double> filtfilt(const SosFilter& f, const std::vector<double>& x,

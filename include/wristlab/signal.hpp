@@ -47,7 +47,8 @@ std::vector<double> filter_forward(const SosFilter& filter, const std::vector<do
 std::vector<double> filtfilt(const SosFilter& filter, const std::vector<double>& x,
                              std::size_t pad_length);
 
-/// Default pad length for filtfilt: three time constants of the slowest pole, at least
+/// Default pad length for filtfilt: twelve time constants of the slowest pole (the start-up
+/// transient of a sloped signal decays by e^-12 inside the padding), at least
 /// 3 (2 sections + 1) samples as SciPy's sosfiltfilt.
 std::size_t default_pad_length(const SosFilter& filter);
 
