@@ -22,6 +22,7 @@ find_package(tomlplusplus REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(Threads REQUIRED)
+find_package(Boost 1.74 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
 if(WRISTLAB_MPI)
@@ -51,7 +52,7 @@ target_link_libraries(wristlab_core PUBLIC
   SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared
   SUNDIALS::sunmatrixdense_shared SUNDIALS::sunlinsoldense_shared
   NLopt::nlopt PkgConfig::IPOPT
-  tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json Threads::Threads
+  tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json Threads::Threads Boost::headers
   wristlab_warnings)
 if(MPI_CXX_FOUND)
   target_link_libraries(wristlab_core PUBLIC MPI::MPI_CXX)
