@@ -8,5 +8,7 @@ namespace wristlab::cli {
 
 void add_inverse_dynamics_command(CLI::App& app);
 void add_simulate_command(CLI::App& app);
+void add_run_command(CLI::App& app);
+void add_hypotheses_command(CLI::App& app);
 
 }  // namespace wristlab::cli

@@ -11,6 +11,8 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   wristlab::cli::add_inverse_dynamics_command(app);
   wristlab::cli::add_simulate_command(app);
+  wristlab::cli::add_run_command(app);
+  wristlab::cli::add_hypotheses_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -1,0 +1,79 @@
+#pragma once
+/// \file study.hpp
+/// Running a redundancy study (Chapter 3): every work item (sweep point x hypothesis x target)
+/// on a pool of std::threads, results stored by index so that they do not depend on the thread
+/// count; then a sine fit and a verdict per (sweep point, hypothesis). A target whose prediction
+/// fails (or throws) is a status on that target; the study completes.
+
+#include <cstddef>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "wristlab/experiment.hpp"
+#include "wristlab/hypothesis.hpp"
+#include "wristlab/sine_fit.hpp"
+#include "wristlab/study_config.hpp"
+#include "wristlab/targets.hpp"
+
+namespace wristlab {
+
+/// How far a run is, for progress reports.
+struct StudyProgress {
+  std::size_t done = 0;      ///< work items finished
+  std::size_t total = 0;     ///< work items in the study
+  double elapsed_s = 0.0;    ///< wall time since the run began [s]
+};
+
+/// Options of run_study().
+struct StudyRunOptions {
+  int threads = 0;  ///< worker threads; 0 = std::thread::hardware_concurrency() (at least 1)
+  /// Called from the calling thread about every progress_interval_s while predictions run,
+  /// and once at the end; may be empty.
+  std::function<void(const StudyProgress&)> on_progress;
+  double progress_interval_s = 0.25;  ///< [s], > 0
+};
+
+/// One target's prediction.
+struct TargetResult {
+  Target target;
+  Prediction prediction;
+  double seconds = 0.0;  ///< wall time of predict() [s] (not part of the numbers)
+};
+
+/// One hypothesis at one sweep point.
+struct HypothesisResult {
+  std::string name;
+  std::vector<TargetResult> targets;  ///< in target order
+  SineFit fit;                ///< of delta_ps [deg] against target angle [rad], usable targets only
+  double peak_abs_delta_ps_deg = 0.0;  ///< over usable targets (Section 3.2.3's amplitude)
+  Verdict verdict;
+  int usable_targets = 0;     ///< status ok or warning
+  int failed_targets = 0;
+  double pointing_error_mean_deg = 0.0;  ///< over usable targets
+  double pointing_error_max_deg = 0.0;
+  double seconds = 0.0;       ///< sum of the targets' predict() times [s]
+};
+
+/// One sweep point.
+struct PointResult {
+  std::vector<HypothesisResult> hypotheses;  ///< in the config's order
+};
+
+/// A finished study.
+struct StudyResult {
+  std::vector<PointResult> points;  ///< in the config's sweep order
+  int threads = 1;                  ///< threads used
+  double wall_seconds = 0.0;        ///< predictions and fits [s]
+};
+
+/// Runs every work item of `config` and fits and judges each curve.
+StudyResult run_study(const StudyConfig& config, const StudyRunOptions& options = {});
+
+/// Runs fn(0..n-1) on `threads` std::threads (the calling thread waits and calls `on_tick`
+/// about every `tick_s` with the count finished so far). Exceptions from fn are the caller's
+/// to prevent: fn must not throw.
+void parallel_for(std::size_t n, int threads, const std::function<void(std::size_t)>& fn,
+                  const std::function<void(std::size_t)>& on_tick = {}, double tick_s = 0.25);
+
+}  // namespace wristlab

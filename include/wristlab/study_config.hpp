@@ -1,0 +1,101 @@
+#pragma once
+/// \file study_config.hpp
+/// The TOML config of a redundancy study (Chapter 3), read strictly: unknown keys, wrong types
+/// and out-of-range values are InputErrors naming file:line:column and the full key, raised
+/// before anything runs or is written. docs/study.md is the reference; the defaults live in
+/// the Options structs named there (TargetOptions, SineFitOptions, ComparisonOptions).
+///
+///     study = "thesis-chapter3"          # required: letters, digits, '.', '_', '-'
+///     description = "..."                # optional
+///     output = "../results/x"            # optional, relative to this file; default results/<study>
+///     [parameters]                       # preset + overrides (parameters_toml.hpp)
+///     [targets]                          # count, radius_deg
+///     [hypotheses]                       # run = [...], and [hypotheses.<name>] option tables
+///     [sweep]                            # kind = "grid" | "zip", then KEY = [values...]
+///     [fit]                              # sine-fit options
+///     [comparison]                       # experimental fits, thesis reference, verdict tolerances
+
+#include <memory>
+#include <string>
+#include <utility>
+#include <variant>
+#include <vector>
+
+#include "wristlab/experiment.hpp"
+#include "wristlab/hypothesis.hpp"
+#include "wristlab/parameters.hpp"
+#include "wristlab/sine_fit.hpp"
+
+namespace wristlab {
+
+/// The virtual targets (Section 3.2.2).
+struct TargetOptions {
+  int count = 72;            ///< targets evenly spaced from angle 0; Section 3.2.2: 72 (5 deg apart); [1, 3600]
+  double radius_deg = 15.0;  ///< rotation from neutral [deg]; Section 3.2.2: 15 (22.5 in the second session); [0.1, 60]
+};
+
+/// A value a sweep assigns: a number (a parameter or a *_scale factor) or a preset name.
+using SweepValue = std::variant<double, std::string>;
+/// "1.5" or "\"male\"" (TOML spelling).
+std::string to_string(const SweepValue& v);
+
+/// One point of a sweep: the overrides it applies on top of [parameters] (they replace keys of
+/// the same name there) and the parameters that result.
+struct SweepPoint {
+  std::vector<std::pair<std::string, SweepValue>> overrides;  ///< in the order of the sweep keys
+  Parameters parameters;
+  /// "K_aa_scale = 3, preset = \"male\"" ("base" for the point without overrides).
+  std::string label() const;
+};
+
+/// How a sweep combines its keys. Only deterministic designs so far; a Monte Carlo design
+/// would add a kind with a seed and a sample count and produce SweepPoints the same way.
+enum class SweepKind {
+  kGrid,  ///< Cartesian product of the keys' values (first key in the file varies slowest)
+  kZip,   ///< the k-th values of all keys together (all lists of the same length)
+};
+/// "grid", "zip".
+const char* to_string(SweepKind k);
+
+/// A hypothesis to run, built from its options table.
+struct HypothesisRun {
+  std::string name;
+  std::string description;
+  std::shared_ptr<const Hypothesis> hypothesis;
+  std::string options_json;  ///< the options table as given ("{}" when absent), for the record
+};
+
+/// A fully checked study config, with every default filled in and every input loaded.
+struct StudyConfig {
+  std::string source;       ///< config file name, for errors and the record
+  std::string text;         ///< the config's text as read
+  std::string name;         ///< `study`
+  std::string description;
+  std::string parameters_json;  ///< the [parameters] table as given, for the record
+  TargetOptions targets;
+  std::vector<HypothesisRun> hypotheses;  ///< in the order of hypotheses.run
+  SweepKind sweep_kind = SweepKind::kGrid;
+  std::vector<std::string> sweep_keys;     ///< swept keys, file order (empty: no sweep)
+  std::vector<SweepPoint> sweep;           ///< at least one point (the base when no sweep)
+  SineFitOptions fit;
+  ComparisonOptions comparison;
+  std::string fits_path;     ///< experimental fits file, resolved
+  ExperimentalFits experiment;
+  std::string thesis_path;   ///< thesis reference file, resolved ("" for none)
+  std::shared_ptr<const ThesisReference> thesis;  ///< null when thesis_path is ""
+  std::string output_dir;    ///< resolved output folder
+
+  /// The config with every default of the study's own keys written out and paths resolved
+  /// (hypothesis option tables as given: their defaults are the hypotheses' own).
+  std::string resolved_toml() const;
+};
+
+/// Reads and checks a study config from text. Relative paths in it are taken relative to
+/// `base_dir`; the default output folder is results/<study> relative to the working directory.
+/// Default fits and thesis files are the project's data/ copies.
+StudyConfig parse_study_config(const std::string& text, const std::string& source,
+                               const std::string& base_dir);
+/// parse_study_config() on a file (base_dir = the file's folder).
+StudyConfig load_study_config(const std::string& path);
+
+}  // namespace wristlab

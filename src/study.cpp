@@ -1,0 +1,146 @@
+#include "wristlab/study.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <condition_variable>
+#include <exception>
+#include <mutex>
+#include <numbers>
+#include <thread>
+
+namespace wristlab {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+constexpr double kRadToDeg = 180.0 / std::numbers::pi;
+constexpr double kDegToRad = std::numbers::pi / 180.0;
+
+double seconds_since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+// One prediction, never throwing: an exception or a non-finite answer becomes a failed status.
+Prediction predict_safely(const Hypothesis& h, const Parameters& p, const Target& t) {
+  Prediction pr;
+  try {
+    pr = h.predict(p, t);
+  } catch (const std::exception& e) {
+    pr = Prediction{};
+    pr.status = PredictionStatus::kFailed;
+    pr.reason = std::string("exception: ") + e.what();
+    return pr;
+  } catch (...) {
+    pr = Prediction{};
+    pr.status = PredictionStatus::kFailed;
+    pr.reason = "exception of unknown type";
+    return pr;
+  }
+  if (pr.status != PredictionStatus::kFailed &&
+      (!std::isfinite(pr.delta_ps) || !pr.posture.allFinite() || !std::isfinite(pr.pointing_error))) {
+    pr.status = PredictionStatus::kFailed;
+    pr.reason = "non-finite prediction" + (pr.reason.empty() ? "" : " (" + pr.reason + ")");
+  }
+  return pr;
+}
+
+void summarise(HypothesisResult& h, const StudyConfig& c) {
+  std::vector<double> theta, y;
+  double err_sum = 0.0;
+  for (const TargetResult& t : h.targets) {
+    h.seconds += t.seconds;
+    if (t.prediction.status == PredictionStatus::kFailed) {
+      ++h.failed_targets;
+      continue;
+    }
+    ++h.usable_targets;
+    theta.push_back(t.target.angle_deg * kDegToRad);
+    y.push_back(t.prediction.delta_ps * kRadToDeg);
+    const double e = t.prediction.pointing_error * kRadToDeg;
+    err_sum += e;
+    h.pointing_error_max_deg = std::max(h.pointing_error_max_deg, e);
+  }
+  if (h.usable_targets > 0) h.pointing_error_mean_deg = err_sum / h.usable_targets;
+  h.fit = fit_sine(theta, y, c.fit);
+  h.peak_abs_delta_ps_deg = peak_abs(y);
+  h.verdict = compare_with_experiment(h.fit, h.peak_abs_delta_ps_deg, c.experiment, c.comparison);
+}
+
+}  // namespace
+
+void parallel_for(std::size_t n, int threads, const std::function<void(std::size_t)>& fn,
+                  const std::function<void(std::size_t)>& on_tick, double tick_s) {
+  const std::size_t workers = std::clamp<std::size_t>(static_cast<std::size_t>(std::max(threads, 1)), 1,
+                                                      std::max<std::size_t>(n, 1));
+  std::atomic<std::size_t> next{0}, done{0};
+  std::mutex m;
+  std::condition_variable cv;
+  auto work = [&] {
+    for (std::size_t i = next++; i < n; i = next++) {
+      fn(i);
+      if (++done == n) {
+        std::lock_guard<std::mutex> lock(m);
+        cv.notify_all();
+      }
+    }
+  };
+  std::vector<std::thread> pool;
+  pool.reserve(workers);
+  for (std::size_t k = 0; k < workers; ++k) pool.emplace_back(work);
+  {
+    // The calling thread reports progress until every item is done.
+    std::unique_lock<std::mutex> lock(m);
+    const auto tick = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(tick_s));
+    while (done.load() < n) {
+      cv.wait_for(lock, tick, [&] { return done.load() >= n; });
+      if (on_tick) on_tick(done.load());
+    }
+  }
+  for (std::thread& t : pool) t.join();
+}
+
+StudyResult run_study(const StudyConfig& c, const StudyRunOptions& o) {
+  const auto t0 = Clock::now();
+  StudyResult r;
+  const unsigned hw = std::thread::hardware_concurrency();
+  r.threads = o.threads > 0 ? o.threads : static_cast<int>(std::max(hw, 1u));
+
+  // Lay out every result slot first; workers only fill their own slot.
+  const std::vector<Target> targets = make_targets(c.targets.count, c.targets.radius_deg);
+  const std::size_t nt = targets.size(), nh = c.hypotheses.size(), np = c.sweep.size();
+  r.points.resize(np);
+  for (PointResult& p : r.points) {
+    p.hypotheses.resize(nh);
+    for (std::size_t h = 0; h < nh; ++h) {
+      p.hypotheses[h].name = c.hypotheses[h].name;
+      p.hypotheses[h].targets.resize(nt);
+    }
+  }
+
+  // Predictions: item i = (point, hypothesis, target) in row-major order.
+  const std::size_t items = np * nh * nt;
+  parallel_for(
+      items, r.threads,
+      [&](std::size_t i) {
+        const std::size_t t = i % nt, h = (i / nt) % nh, p = i / (nt * nh);
+        TargetResult& slot = r.points[p].hypotheses[h].targets[t];
+        const auto s0 = Clock::now();
+        slot.target = targets[t];
+        slot.prediction = predict_safely(*c.hypotheses[h].hypothesis, c.sweep[p].parameters, targets[t]);
+        slot.seconds = seconds_since(s0);
+      },
+      [&](std::size_t done) {
+        if (o.on_progress) o.on_progress({done, items, seconds_since(t0)});
+      },
+      o.progress_interval_s);
+
+  // Fits and verdicts: one item per (point, hypothesis).
+  parallel_for(np * nh, r.threads, [&](std::size_t i) {
+    summarise(r.points[i / nh].hypotheses[i % nh], c);
+  });
+  r.wall_seconds = seconds_since(t0);
+  return r;
+}
+
+}  // namespace wristlab
