@@ -1,6 +1,6 @@
 #include "wristlab/sine_fit.hpp"
 
-#include <Eigen/Dense>
+#include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -20,32 +20,46 @@ struct LinearFit {
 class Fitter {
  public:
   Fitter(const std::vector<double>& theta, const std::vector<double>& y, bool offset)
-      : theta_(theta), y_(y), offset_(offset) {}
+      : theta_(theta), y_(y), offset_(offset) {
+    for (double v : y_) yy_ += v * v;
+  }
 
   // `exact_residual`: sum the residuals explicitly; otherwise use the normal-equation identity
   // SS_res = y^T y - c^T A^T y (cheaper, accurate to ~1e-13 relative, enough to rank a scan).
   LinearFit solve(double frequency, bool exact_residual = false) {
     ++evaluations;
-    const int n = offset_ ? 3 : 2;
-    Eigen::Matrix3d ata = Eigen::Matrix3d::Zero();
-    Eigen::Vector3d aty = Eigen::Vector3d::Zero();
+    // Normal equations from scalar sums (no allocation): columns sin(B theta), cos(B theta)[, 1].
+    double ss = 0.0, sc = 0.0, cc = 0.0, s1 = 0.0, c1 = 0.0, ys = 0.0, yc = 0.0, y1 = 0.0;
     for (std::size_t k = 0; k < theta_.size(); ++k) {
       const double x = frequency * theta_[k];
-      const Eigen::Vector3d row(std::sin(x), std::cos(x), 1.0);
-      ata.noalias() += row * row.transpose();
-      aty += row * y_[k];
+      const double sn = std::sin(x), cs = std::cos(x), y = y_[k];
+      ss += sn * sn;
+      sc += sn * cs;
+      cc += cs * cs;
+      s1 += sn;
+      c1 += cs;
+      ys += y * sn;
+      yc += y * cs;
+      y1 += y;
     }
-    // Normal equations of at most three unknowns on well-scaled columns; a rank-revealing
-    // factorisation guards the near-collinear case (sin(B theta) ~ 0 for tiny B theta).
-    const Eigen::VectorXd c = ata.topLeftCorner(n, n).colPivHouseholderQr().solve(aty.head(n));
     LinearFit f;
+    Eigen::Vector3d c = Eigen::Vector3d::Zero();
+    // At most three unknowns on well-scaled columns; full pivoting guards the near-collinear
+    // case (sin(B theta) ~ 0 for tiny B theta).
+    if (offset_) {
+      Eigen::Matrix3d a;
+      a << ss, sc, s1, sc, cc, c1, s1, c1, static_cast<double>(theta_.size());
+      c = a.fullPivLu().solve(Eigen::Vector3d(ys, yc, y1));
+    } else {
+      Eigen::Matrix2d a;
+      a << ss, sc, sc, cc;
+      c.head<2>() = a.fullPivLu().solve(Eigen::Vector2d(ys, yc));
+    }
     f.a = c[0];
     f.b = c[1];
-    f.d = offset_ ? c[2] : 0.0;
+    f.d = c[2];
     if (!exact_residual) {
-      double yy = 0.0;
-      for (double v : y_) yy += v * v;
-      f.ss_res = std::max(0.0, yy - c.dot(aty.head(n)));
+      f.ss_res = std::max(0.0, yy_ - (c[0] * ys + c[1] * yc + c[2] * y1));
       return f;
     }
     for (std::size_t k = 0; k < theta_.size(); ++k) {
@@ -62,6 +76,7 @@ class Fitter {
   const std::vector<double>& theta_;
   const std::vector<double>& y_;
   bool offset_;
+  double yy_ = 0.0;  // y^T y
 };
 
 }  // namespace

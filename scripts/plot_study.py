@@ -1,0 +1,133 @@
+#!/usr/bin/env python3
+"""Plots of a wristlab study, drawn from its summary.json (the numbers never depend on them).
+
+Usage: plot_study.py SUMMARY_JSON OUTPUT_DIR
+
+Writes, as PNG and SVG:
+  delta_ps             Delta-PS of every hypothesis against target angle, one panel per sweep
+                       point (like Figure 3-7 of the thesis)
+  interaction_subjects the interaction hypotheses over the subjects' sine fits (like Figure 3-9)
+  amplitude_sweep      peak |Delta-PS| and sine amplitude against the swept parameter (sweeps only)
+"""
+import json
+import math
+import os
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+INTERACTION = ("interaction", "coupled_interaction")
+
+
+def save(fig, out_dir, name):
+    for ext in ("png", "svg"):
+        fig.savefig(os.path.join(out_dir, f"{name}.{ext}"), dpi=150 if ext == "png" else None,
+                    bbox_inches="tight")
+    plt.close(fig)
+
+
+def curve(h):
+    pts = [(t["angle_deg"], t["delta_ps_deg"]) for t in h["targets"]
+           if t["status"] != "failed" and t["delta_ps_deg"] is not None]
+    return [p[0] for p in pts], [p[1] for p in pts]
+
+
+def style_angle_axis(ax):
+    ax.set_xlim(0, 360)
+    ax.set_xticks(range(0, 361, 45))
+    ax.axhline(0.0, color="0.7", lw=0.6)
+    ax.grid(True, lw=0.3, alpha=0.5)
+
+
+def plot_delta_ps(s, out_dir):
+    points = s["sweep"]
+    n = len(points)
+    cols = 1 if n == 1 else 2
+    rows = math.ceil(n / cols)
+    fig, axes = plt.subplots(rows, cols, figsize=(8 * cols if n > 1 else 9, 4.2 * rows), squeeze=False,
+                             sharex=True)
+    for k, p in enumerate(points):
+        ax = axes[k // cols][k % cols]
+        for h in p["hypotheses"]:
+            x, y = curve(h)
+            ax.plot(x, y, marker=".", ms=3, lw=1.2, label=h["name"])
+        style_angle_axis(ax)
+        ax.set_title(p["label"] if n > 1 else f"{s['study']}: predicted change in PS")
+        ax.set_ylabel("Delta-PS [deg] (+ pronation)")
+        ax.legend(fontsize=7, ncol=2)
+    for k in range(n, rows * cols):
+        axes[k // cols][k % cols].set_visible(False)
+    for ax in axes[-1]:
+        ax.set_xlabel("target angle [deg] (0 radial deviation, 90 extension, 180 ulnar, 270 flexion)")
+    save(fig, out_dir, "delta_ps")
+
+
+def plot_interaction_subjects(s, out_dir):
+    fig, ax = plt.subplots(figsize=(9, 4.5))
+    th = [k * 0.5 for k in range(721)]
+    for j, sub in enumerate(s["experiment"]["subjects"]):
+        a, b, c = sub["amplitude_deg"], sub["frequency_cycles_per_rev"], sub["phase_deg"]
+        y = [a * math.sin(b * math.radians(t) + math.radians(c)) for t in th]
+        ax.plot(th, y, color="0.55", lw=0.7, label="subjects' sine fits (Table 3-1)" if j == 0 else None)
+    drawn = 0
+    for p in s["sweep"]:
+        for h in p["hypotheses"]:
+            if h["name"] not in INTERACTION:
+                continue
+            x, y = curve(h)
+            label = h["name"] + ("" if len(s["sweep"]) == 1 else f" ({p['label']})")
+            ax.plot(x, y, lw=2.2, label=label)
+            drawn += 1
+    style_angle_axis(ax)
+    ax.set_xlabel("target angle [deg]")
+    ax.set_ylabel("Delta-PS [deg]")
+    ax.set_title("Interaction hypotheses and the subjects' sine fits" if drawn else
+                 "Subjects' sine fits (no interaction hypothesis in this study)")
+    ax.legend(fontsize=7)
+    save(fig, out_dir, "interaction_subjects")
+
+
+def plot_amplitude_sweep(s, out_dir):
+    points = s["sweep"]
+    if len(points) < 2:
+        return
+    keys = s.get("sweep_keys", [])
+    numeric = len(keys) == 1 and all(isinstance(p["point"].get(keys[0]), (int, float)) for p in points)
+    x = [p["point"][keys[0]] for p in points] if numeric else list(range(len(points)))
+    fig, ax = plt.subplots(figsize=(8, 4.5))
+    for i, h in enumerate(points[0]["hypotheses"]):
+        peak = [p["hypotheses"][i]["peak_abs_delta_ps_deg"] for p in points]
+        amp = [p["hypotheses"][i]["fit"]["amplitude_deg"] for p in points]
+        line, = ax.plot(x, peak, marker="o", label=f"{h['name']} peak |Delta-PS|")
+        ax.plot(x, amp, marker="x", ls="--", color=line.get_color(), label=f"{h['name']} sine amplitude")
+    e = s["experiment"]["amplitude_deg"]
+    ax.axhline(e["mean"], color="k", lw=1, label="experiment, mean subject amplitude")
+    ax.axhspan(e["mean"] - e["sd"], e["mean"] + e["sd"], color="0.85", label="+- 1 SD")
+    if numeric:
+        ax.set_xlabel(keys[0])
+    else:
+        ax.set_xticks(x)
+        ax.set_xticklabels([p["label"] for p in points], rotation=20, fontsize=7)
+    ax.set_ylabel("amplitude [deg]")
+    ax.grid(True, lw=0.3, alpha=0.5)
+    ax.legend(fontsize=7)
+    save(fig, out_dir, "amplitude_sweep")
+
+
+def main():
+    if len(sys.argv) != 3:
+        sys.exit(__doc__)
+    with open(sys.argv[1]) as f:
+        s = json.load(f)
+    out_dir = sys.argv[2]
+    plot_delta_ps(s, out_dir)
+    plot_interaction_subjects(s, out_dir)
+    plot_amplitude_sweep(s, out_dir)
+    print(f"plots: written to {out_dir}", file=sys.stderr)
+
+
+if __name__ == "__main__":
+    main()
