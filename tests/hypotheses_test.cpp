@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "test_support.hpp"
+
 #include <Eigen/Geometry>
 #include <Eigen/LU>
 #include <cmath>
@@ -300,27 +302,27 @@ TEST(CoupledInteraction, PointsExactlyWithThePsTorqueAtBaseline) {
 TEST(AllHypotheses, AreContinuousAroundTheCircle) {
   const Parameters p = mean_parameters();
   const std::vector<Target> fine = every(2.5);  // the 72 targets at 5 deg and their midpoints
-  for (const HypothesisInfo& info : registered_hypotheses()) {
-    const auto h = make_hypothesis(info.name);
+  for (const std::string& name : test::project_hypotheses()) {
+    const auto h = make_hypothesis(name);
     std::vector<double> d;
     for (const Target& t : fine) {
       const Prediction pr = h->predict(p, t);
-      EXPECT_EQ(pr.status, PredictionStatus::kOk) << info.name << " " << t.angle_deg << ": " << pr.reason;
+      EXPECT_EQ(pr.status, PredictionStatus::kOk) << name << " " << t.angle_deg << ": " << pr.reason;
       d.push_back(pr.delta_ps / kDeg);
     }
     double jump_fine = 0, jump_coarse = 0;
     const std::size_t n = d.size();
     for (std::size_t i = 0; i < n; ++i) jump_fine = std::max(jump_fine, std::abs(d[(i + 1) % n] - d[i]));
     for (std::size_t i = 0; i < n; i += 2) jump_coarse = std::max(jump_coarse, std::abs(d[(i + 2) % n] - d[i]));
-    EXPECT_LT(jump_fine, 0.7 * jump_coarse) << info.name;
+    EXPECT_LT(jump_fine, 0.7 * jump_coarse) << name;
   }
 }
 
 TEST(AllHypotheses, AreDeterministicAndThreadSafe) {
   const Parameters p = mean_parameters();
   const std::vector<Target> targets = every(10.0);
-  for (const HypothesisInfo& info : registered_hypotheses()) {
-    const auto h = make_hypothesis(info.name);
+  for (const std::string& name : test::project_hypotheses()) {
+    const auto h = make_hypothesis(name);
     std::vector<double> serial, parallel(targets.size());
     for (const Target& t : targets) serial.push_back(h->predict(p, t).delta_ps);
     std::thread a([&] {
@@ -331,7 +333,7 @@ TEST(AllHypotheses, AreDeterministicAndThreadSafe) {
     });
     a.join();
     b.join();
-    for (std::size_t i = 0; i < targets.size(); ++i) EXPECT_EQ(serial[i], parallel[i]) << info.name;
+    for (std::size_t i = 0; i < targets.size(); ++i) EXPECT_EQ(serial[i], parallel[i]) << name;
   }
 }
 

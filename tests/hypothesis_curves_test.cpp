@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include "test_support.hpp"
+
 #include <cmath>
 #include <cstdio>
 #include <numbers>
@@ -32,8 +34,8 @@ void harmonic(const std::vector<double>& y, int k, double& A, double& C) {
 TEST(HypothesisCurves, PrintsThe72TargetCurvesAndTheyAreContinuous) {
   const Parameters p = mean_parameters();
   const std::vector<Target> targets = make_targets(72, 15.0);
-  for (const HypothesisInfo& info : registered_hypotheses()) {
-    const auto h = make_hypothesis(info.name);
+  for (const std::string& name : test::project_hypotheses()) {
+    const auto h = make_hypothesis(name);
     std::vector<double> d;
     double max_err = 0, sum_err = 0;
     int not_ok = 0;
@@ -51,7 +53,7 @@ TEST(HypothesisCurves, PrintsThe72TargetCurvesAndTheyAreContinuous) {
     harmonic(d, 2, A2, C2);
     std::printf("%-20s peak|dPS| %7.3f deg  1/rev A %7.3f C %6.1f  2/rev A %7.3f C %6.1f  "
                 "pointing err mean %.3f max %.3f deg  not-ok %d\n",
-                info.name.c_str(), peak, A1, C1, A2, C2, sum_err / 72, max_err, not_ok);
+                name.c_str(), peak, A1, C1, A2, C2, sum_err / 72, max_err, not_ok);
     std::printf("  curve:");
     for (std::size_t i = 0; i < d.size(); ++i) std::printf(" %.4f", d[i]);
     std::printf("\n");

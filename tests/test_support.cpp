@@ -50,6 +50,11 @@ CommandResult run_cli(const std::string& args, const std::string& stdin_text) {
   return r;
 }
 
+std::vector<std::string> project_hypotheses() {
+  return {"coupled_interaction", "effort", "interaction", "path_length",
+          "postural_effort", "potential_energy", "work"};
+}
+
 Eigen::Vector3d random_posture(unsigned seed) {
   std::mt19937 gen(seed);
   constexpr double d = std::numbers::pi / 180.0;

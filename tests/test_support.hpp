@@ -3,6 +3,7 @@
 #include <Eigen/Core>
 #include <filesystem>
 #include <string>
+#include <vector>
 
 namespace wristlab::test {
 
@@ -31,6 +32,9 @@ struct CommandResult {
 CommandResult run_cli(const std::string& args, const std::string& stdin_text = "");
 
 std::string read_text(const std::string& path);
+
+/// The hypotheses of hypotheses/ (the test suite registers test-only ones besides).
+std::vector<std::string> project_hypotheses();
 
 /// Angles in the wrist's range used by sampled tests: PS +-90 deg, FE and RUD +-40 deg.
 Eigen::Vector3d random_posture(unsigned seed);

@@ -10,5 +10,7 @@ void add_inverse_dynamics_command(CLI::App& app);
 void add_simulate_command(CLI::App& app);
 void add_analyze_torques_command(CLI::App& app);
 void add_synthesize_command(CLI::App& app);
+void add_run_command(CLI::App& app);
+void add_hypotheses_command(CLI::App& app);
 
 }  // namespace wristlab::cli

@@ -13,6 +13,8 @@ int main(int argc, char** argv) {
   wristlab::cli::add_simulate_command(app);
   wristlab::cli::add_analyze_torques_command(app);
   wristlab::cli::add_synthesize_command(app);
+  wristlab::cli::add_run_command(app);
+  wristlab::cli::add_hypotheses_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
