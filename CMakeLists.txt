@@ -47,6 +47,13 @@ target_include_directories(wristlab_core PUBLIC ${PROJECT_SOURCE_DIR}/include)
 target_compile_definitions(wristlab_core PUBLIC
   WRISTLAB_VERSION="${PROJECT_VERSION}"
   WRISTLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# MPI comes first: Ipopt's sequential MUMPS carries a dummy MPI (libmpiseq) whose C symbols
+# would otherwise shadow OpenMPI's (the dynamic linker takes the first library that defines one).
+if(MPI_CXX_FOUND)
+  target_link_libraries(wristlab_core PUBLIC MPI::MPI_CXX)
+  target_compile_definitions(wristlab_core PUBLIC WRISTLAB_HAVE_MPI=1)
+  message(STATUS "wristlab: MPI execution of studies enabled")
+endif()
 target_link_libraries(wristlab_core PUBLIC
   Eigen3::Eigen
   SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared
@@ -54,11 +61,6 @@ target_link_libraries(wristlab_core PUBLIC
   NLopt::nlopt PkgConfig::IPOPT
   tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json Threads::Threads Boost::headers
   wristlab_warnings)
-if(MPI_CXX_FOUND)
-  target_link_libraries(wristlab_core PUBLIC MPI::MPI_CXX)
-  target_compile_definitions(wristlab_core PUBLIC WRISTLAB_HAVE_MPI=1)
-  message(STATUS "wristlab: MPI execution of studies enabled")
-endif()
 
 file(GLOB WRISTLAB_CLI_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/cli/*.cpp)
 add_executable(wristlab ${WRISTLAB_CLI_SOURCES})

@@ -70,34 +70,45 @@ void summarise(HypothesisResult& h, const StudyConfig& c) {
 }  // namespace
 
 void parallel_for(std::size_t n, int threads, const std::function<void(std::size_t)>& fn,
-                  const std::function<void(std::size_t)>& on_tick, double tick_s) {
+                  const std::function<void(std::size_t)>& on_tick, double tick_s,
+                  const std::function<bool()>& stop) {
   const std::size_t workers = std::clamp<std::size_t>(static_cast<std::size_t>(std::max(threads, 1)), 1,
                                                       std::max<std::size_t>(n, 1));
-  std::atomic<std::size_t> next{0}, done{0};
+  std::atomic<std::size_t> next{0}, done{0}, running{workers};
   std::mutex m;
   std::condition_variable cv;
   auto work = [&] {
-    for (std::size_t i = next++; i < n; i = next++) {
+    for (std::size_t i = next++; i < n && !(stop && stop()); i = next++) {
       fn(i);
-      if (++done == n) {
-        std::lock_guard<std::mutex> lock(m);
-        cv.notify_all();
-      }
+      ++done;
+    }
+    if (--running == 0) {
+      std::lock_guard<std::mutex> lock(m);
+      cv.notify_all();
     }
   };
   std::vector<std::thread> pool;
   pool.reserve(workers);
   for (std::size_t k = 0; k < workers; ++k) pool.emplace_back(work);
   {
-    // The calling thread reports progress until every item is done.
+    // The calling thread reports progress until every worker has finished.
     std::unique_lock<std::mutex> lock(m);
     const auto tick = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(tick_s));
-    while (done.load() < n) {
-      cv.wait_for(lock, tick, [&] { return done.load() >= n; });
+    while (running.load() > 0) {
+      cv.wait_for(lock, tick, [&] { return running.load() == 0; });
       if (on_tick) on_tick(done.load());
     }
   }
   for (std::thread& t : pool) t.join();
+}
+
+std::size_t study_items(const StudyConfig& c) {
+  return c.sweep.size() * c.hypotheses.size() * static_cast<std::size_t>(c.targets.count);
+}
+
+const Prediction& StudyResult::item(std::size_t i) const {
+  const std::size_t nh = points.at(0).hypotheses.size(), nt = points[0].hypotheses.at(0).targets.size();
+  return points.at(i / (nt * nh)).hypotheses.at((i / nt) % nh).targets.at(i % nt).prediction;
 }
 
 StudyResult run_study(const StudyConfig& c, const StudyRunOptions& o) {
@@ -118,27 +129,48 @@ StudyResult run_study(const StudyConfig& c, const StudyRunOptions& o) {
     }
   }
 
-  // Predictions: item i = (point, hypothesis, target) in row-major order.
+  // Predictions: item i = (point, hypothesis, target) in row-major order. Items finished
+  // earlier are reused; items outside this run's slice stay "not computed".
   const std::size_t items = np * nh * nt;
+  std::vector<std::size_t> todo;
+  for (std::size_t i = 0; i < items; ++i) {
+    const std::size_t t = i % nt, h = (i / nt) % nh, p = i / (nt * nh);
+    TargetResult& slot = r.points[p].hypotheses[h].targets[t];
+    slot.target = targets[t];
+    if (o.finished) {
+      if (const auto it = o.finished->find(i); it != o.finished->end()) {
+        slot.prediction = it->second;
+        ++r.reused;
+        continue;
+      }
+    }
+    slot.prediction.status = PredictionStatus::kFailed;
+    slot.prediction.reason = kNotComputedHere;
+    if (o.slice.owns(i)) todo.push_back(i);
+  }
+  std::atomic<std::size_t> computed{0};
   parallel_for(
-      items, r.threads,
-      [&](std::size_t i) {
+      todo.size(), r.threads,
+      [&](std::size_t k) {
+        const std::size_t i = todo[k];
         const std::size_t t = i % nt, h = (i / nt) % nh, p = i / (nt * nh);
         TargetResult& slot = r.points[p].hypotheses[h].targets[t];
         const auto s0 = Clock::now();
-        slot.target = targets[t];
         slot.prediction = predict_safely(*c.hypotheses[h].hypothesis, c.sweep[p].parameters, targets[t]);
         slot.seconds = seconds_since(s0);
+        ++computed;
+        if (o.on_item_done) o.on_item_done(i, slot.prediction);
       },
       [&](std::size_t done) {
-        if (o.on_progress) o.on_progress({done, items, seconds_since(t0)});
+        if (o.on_progress) o.on_progress({done + r.reused, r.reused + todo.size(), seconds_since(t0)});
       },
-      o.progress_interval_s);
+      o.progress_interval_s, o.stop_requested);
+  r.computed = computed.load();
+  r.complete = r.computed + r.reused == items;
 
-  // Fits and verdicts: one item per (point, hypothesis).
-  parallel_for(np * nh, r.threads, [&](std::size_t i) {
-    summarise(r.points[i / nh].hypotheses[i % nh], c);
-  });
+  // Fits and verdicts, one item per (point, hypothesis), once every prediction is there.
+  if (r.complete)
+    parallel_for(np * nh, r.threads, [&](std::size_t i) { summarise(r.points[i / nh].hypotheses[i % nh], c); });
   r.wall_seconds = seconds_since(t0);
   return r;
 }

@@ -7,8 +7,11 @@
 
 #include <cstddef>
 #include <functional>
+#include <map>
 #include <string>
 #include <vector>
+
+#include "wristlab/distributed.hpp"
 
 #include "wristlab/experiment.hpp"
 #include "wristlab/hypothesis.hpp"
@@ -32,7 +35,24 @@ struct StudyRunOptions {
   /// and once at the end; may be empty.
   std::function<void(const StudyProgress&)> on_progress;
   double progress_interval_s = 0.25;  ///< [s], > 0
+
+  /// The work items this process computes (an MPI rank's or a --shard's part); items outside
+  /// it, and not in `finished`, are left as failed with reason kNotComputedHere.
+  WorkSlice slice;
+  /// Items finished earlier (a journal, other ranks, other shards): taken as they are.
+  const std::map<std::size_t, Prediction>* finished = nullptr;
+  /// Called from the worker threads as each item is computed (e.g. Journal::record).
+  std::function<void(std::size_t, const Prediction&)> on_item_done;
+  /// Polled before each item starts; once it returns true no new item starts (Ctrl-C).
+  std::function<bool()> stop_requested;
 };
+
+/// Reason of the items a run did not compute (outside its slice, or stopped).
+inline constexpr const char* kNotComputedHere = "not computed in this run";
+
+/// The number of work items of a study: sweep points x hypotheses x targets. Item i is
+/// (point i / (H T), hypothesis (i / T) mod H, target i mod T).
+std::size_t study_items(const StudyConfig& config);
 
 /// One target's prediction.
 struct TargetResult {
@@ -65,6 +85,12 @@ struct StudyResult {
   std::vector<PointResult> points;  ///< in the config's sweep order
   int threads = 1;                  ///< threads used
   double wall_seconds = 0.0;        ///< predictions and fits [s]
+  std::size_t computed = 0;         ///< items computed by this run
+  std::size_t reused = 0;           ///< items taken from StudyRunOptions::finished
+  bool complete = false;            ///< every item is computed or reused (fits are meaningful)
+
+  /// The prediction of item i (see study_items()).
+  const Prediction& item(std::size_t i) const;
 };
 
 /// Runs every work item of `config` and fits and judges each curve.
@@ -72,8 +98,9 @@ StudyResult run_study(const StudyConfig& config, const StudyRunOptions& options 
 
 /// Runs fn(0..n-1) on `threads` std::threads (the calling thread waits and calls `on_tick`
 /// about every `tick_s` with the count finished so far). Exceptions from fn are the caller's
-/// to prevent: fn must not throw.
+/// to prevent: fn must not throw. When `stop` returns true no further item starts.
 void parallel_for(std::size_t n, int threads, const std::function<void(std::size_t)>& fn,
-                  const std::function<void(std::size_t)>& on_tick = {}, double tick_s = 0.25);
+                  const std::function<void(std::size_t)>& on_tick = {}, double tick_s = 0.25,
+                  const std::function<bool()>& stop = {});
 
 }  // namespace wristlab

@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "commands.hpp"
+#include "plots.hpp"
 #include "wristlab/error.hpp"
 #include "wristlab/parameters_toml.hpp"
 #include "wristlab/recording.hpp"
@@ -20,19 +21,6 @@ struct Options {
   std::string out;
   bool plots = true;
 };
-
-// Plots are optional: a Python with matplotlib draws them from the files just written.
-void draw_plots(const std::string& dir) {
-  const std::filesystem::path script =
-      std::filesystem::path(WRISTLAB_SOURCE_DIR) / "scripts" / "plot_torques.py";
-  if (!std::filesystem::exists(script)) {
-    std::cerr << "wristlab: note: " << script.string() << " not found; no plots\n";
-    return;
-  }
-  const std::string cmd = "\"" + script.string() + "\" \"" + dir + "\"";
-  if (std::system(cmd.c_str()) != 0)
-    std::cerr << "wristlab: note: plotting failed (needs a Python with matplotlib); numbers are written\n";
-}
 
 void run(const Options& o) {
   TorqueStudyConfig c;
@@ -59,7 +47,7 @@ void run(const Options& o) {
   write_torque_study(c, r, dir);
   std::cout << "analyze-torques: " << r.movements.size() << " movements of " << c.subjects.size()
             << " subject(s) in " << r.analysis_seconds << " s -> " << dir << "\n";
-  if (o.plots) draw_plots(dir);
+  if (o.plots) draw_plots("plot_torques.py", {dir}, "analyze-torques");
 }
 
 }  // namespace

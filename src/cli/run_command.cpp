@@ -1,23 +1,22 @@
-// wristlab run CONFIG: a redundancy study from its TOML config; numbers first (written
-// atomically), plots afterwards (skipped by --no-plots). Progress on stderr.
-#include <fcntl.h>
-#include <spawn.h>
-#include <sys/wait.h>
+// wristlab run CONFIG and wristlab merge CONFIG: a redundancy study from its TOML config;
+// numbers first (written atomically), plots afterwards (skipped by --no-plots). Progress on
+// stderr. Ctrl-C stops starting new work; what was finished stays in the journal.
 #include <unistd.h>
 
-#include <cmath>
+#include <atomic>
+#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
 #include <sstream>
 
 #include "commands.hpp"
+#include "plots.hpp"
+#include "wristlab/distributed.hpp"
 #include "wristlab/error.hpp"
 #include "wristlab/study.hpp"
 #include "wristlab/study_config.hpp"
-#include "wristlab/study_report.hpp"
-
-extern char** environ;
+#include "wristlab/study_execution.hpp"
 
 namespace wristlab::cli {
 namespace {
@@ -27,34 +26,13 @@ struct Options {
   std::string out;
   int threads = 0;
   bool no_plots = false;
+  bool resume = false;
+  std::string shard;
 };
 
-// Runs argv without a shell; returns the exit status (or -1 when it could not start).
-int run_process(const std::vector<std::string>& argv, bool quiet) {
-  std::vector<char*> args;
-  for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
-  args.push_back(nullptr);
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  if (quiet) {
-    posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
-    posix_spawn_file_actions_addopen(&actions, 2, "/dev/null", O_WRONLY, 0);
-  }
-  pid_t pid = 0;
-  const int rc = posix_spawnp(&pid, args[0], &actions, nullptr, args.data(), environ);
-  posix_spawn_file_actions_destroy(&actions);
-  if (rc != 0) return -1;
-  int status = 0;
-  if (waitpid(pid, &status, 0) < 0) return -1;
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
-
-// The first interpreter that imports matplotlib: Debian's own, then python3 on PATH.
-std::string find_matplotlib_python() {
-  for (const char* py : {"/usr/bin/python3", "python3"})
-    if (run_process({py, "-c", "import matplotlib"}, true) == 0) return py;
-  return {};
-}
+// Set by SIGINT; the only state a signal handler may touch.
+std::atomic<bool> g_interrupted{false};
+extern "C" void on_sigint(int) { g_interrupted.store(true); }
 
 class ProgressPrinter {
  public:
@@ -80,44 +58,76 @@ class ProgressPrinter {
   double next_plain_ = 0.0;
 };
 
-void run(const Options& o) {
-  // Everything that can be wrong with the input is found here, before anything is written.
-  if (o.threads < 0) throw InputError("--threads must be >= 0 (0: one per hardware thread)");
-  StudyConfig config = load_study_config(o.config);
-  if (!o.out.empty()) config.output_dir = o.out;
-
-  StudyRunOptions ro;
-  ro.threads = o.threads;
-  ro.on_progress = ProgressPrinter(isatty(STDERR_FILENO) == 1);
-  const StudyResult result = run_study(config, ro);
-  write_study_outputs(config, result, config.output_dir);
-
+void report(const StudyConfig& config, const StudyResult& result, const char* who) {
   int failed = 0;
   for (const PointResult& p : result.points)
     for (const HypothesisResult& h : p.hypotheses) failed += h.failed_targets;
   std::ostringstream msg;
   msg.setf(std::ios::fixed);
   msg.precision(3);
-  const std::size_t n = result.points.size() * config.hypotheses.size() * config.targets.count;
-  msg << "run: " << n << " predictions (" << result.points.size() << " sweep point"
+  msg << who << ": " << study_items(config) << " predictions (" << result.points.size() << " sweep point"
       << (result.points.size() == 1 ? "" : "s") << " x " << config.hypotheses.size() << " hypotheses x "
-      << config.targets.count << " targets) in " << result.wall_seconds << " s on " << result.threads
-      << " thread" << (result.threads == 1 ? "" : "s");
+      << config.targets.count << " targets";
+  if (result.reused) msg << "; " << result.reused << " taken from earlier runs";
+  msg << ") in " << result.wall_seconds << " s on " << result.threads << " thread"
+      << (result.threads == 1 ? "" : "s");
   if (failed) msg << ", " << failed << " failed (see report.md)";
-  std::cerr << msg.str() << "\nrun: results in " << config.output_dir << " (report.md, summary.json, predictions.csv)\n";
+  std::cerr << msg.str() << "\n" << who << ": results in " << config.output_dir
+            << " (report.md, summary.json, predictions.csv)\n";
+}
 
+void plots(const StudyConfig& config, const Options& o) {
   if (o.no_plots) return;
-  // Plots come after the numbers and never change them; a missing matplotlib is reported, not fatal.
-  const std::string script = std::string(WRISTLAB_SOURCE_DIR) + "/scripts/plot_study.py";
-  const std::string py = find_matplotlib_python();
-  if (py.empty()) {
-    std::cerr << "run: no plots: no python3 that imports matplotlib (tried /usr/bin/python3, python3); "
-                 "install python3-matplotlib or use --no-plots\n";
-    return;
-  }
   const std::string summary = (std::filesystem::path(config.output_dir) / "summary.json").string();
-  if (run_process({py, script, summary, config.output_dir}, false) != 0)
-    std::cerr << "run: the plot script failed (the numbers are written)\n";
+  draw_plots("plot_study.py", {summary, config.output_dir}, "run");
+}
+
+void run(const Options& o) {
+  // Everything that can be wrong with the input is found here, before anything is written.
+  if (o.threads < 0) throw InputError("--threads must be >= 0 (0: one per hardware thread)");
+  MpiSession mpi(nullptr, nullptr);
+  StudyConfig config = load_study_config(o.config);
+  if (!o.out.empty()) config.output_dir = o.out;
+
+  StudyExecutionOptions eo;
+  eo.threads = o.threads;
+  eo.resume = o.resume;
+  if (!o.shard.empty()) {
+    if (mpi.active() && mpi.size() > 1) throw InputError("--shard cannot be combined with mpirun");
+    eo.shard = parse_shard(o.shard);
+  }
+  eo.mpi = &mpi;
+  if (mpi.rank() == 0) eo.on_progress = ProgressPrinter(isatty(STDERR_FILENO) == 1);
+  eo.stop = &g_interrupted;
+  std::signal(SIGINT, on_sigint);
+  std::signal(SIGTERM, on_sigint);
+
+  const StudyExecutionSummary s = execute_study(config, eo);
+  using Outcome = StudyExecutionSummary::Outcome;
+  switch (s.outcome) {
+    case Outcome::kOtherRank: return;
+    case Outcome::kInterrupted:
+      std::cerr << "run: interrupted; " << s.result.computed + s.result.reused
+                << " finished predictions are kept in " << s.file << "; run again with --resume\n";
+      std::exit(130);
+    case Outcome::kShardWritten:
+      std::cerr << "run: shard " << o.shard << " written to " << s.file << "; when every shard is done: "
+                << "wristlab merge " << o.config << (o.out.empty() ? "" : " --out " + o.out) << "\n";
+      return;
+    case Outcome::kWritten:
+      report(config, s.result, "run");
+      plots(config, o);
+      return;
+  }
+}
+
+void merge(const Options& o) {
+  if (o.threads < 0) throw InputError("--threads must be >= 0 (0: one per hardware thread)");
+  StudyConfig config = load_study_config(o.config);
+  if (!o.out.empty()) config.output_dir = o.out;
+  const StudyResult r = merge_study_shards(config, o.threads);
+  report(config, r, "merge");
+  plots(config, o);
 }
 
 }  // namespace
@@ -125,12 +135,25 @@ void run(const Options& o) {
 void add_run_command(CLI::App& app) {
   auto o = std::make_shared<Options>();
   CLI::App* sub = app.add_subcommand(
-      "run", "Run a redundancy study (Chapter 3) from a TOML config: predictions, sine fits, verdicts, report, plots");
+      "run", "Run a redundancy study (Chapter 3) from a TOML config: predictions, sine fits, verdicts, "
+             "report, plots. Under mpirun the work is spread over the ranks.");
   sub->add_option("config", o->config, "study config (TOML), e.g. configs/thesis-chapter3.toml")->required();
   sub->add_option("--out", o->out, "output folder (default: the config's output, else results/<study>)");
   sub->add_option("--threads", o->threads, "worker threads (0: one per hardware thread)")->capture_default_str();
   sub->add_flag("--no-plots", o->no_plots, "skip the plots (the numbers are the same)");
+  sub->add_flag("--resume", o->resume, "continue an interrupted run from its journal, recomputing nothing finished");
+  sub->add_option("--shard", o->shard, "compute only slice I of N (I/N, 1-based) for a job array; then `merge`");
   sub->callback([o] { run(*o); });
+}
+
+void add_merge_command(CLI::App& app) {
+  auto o = std::make_shared<Options>();
+  CLI::App* sub = app.add_subcommand("merge", "Join the shards of a study run with --shard I/N and write its outputs");
+  sub->add_option("config", o->config, "the study config the shards were run with")->required();
+  sub->add_option("--out", o->out, "output folder the shards were written to (default: the config's)");
+  sub->add_option("--threads", o->threads, "threads for the fits")->capture_default_str();
+  sub->add_flag("--no-plots", o->no_plots, "skip the plots");
+  sub->callback([o] { merge(*o); });
 }
 
 }  // namespace wristlab::cli
