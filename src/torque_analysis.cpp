@@ -1,5 +1,6 @@
 #include "wristlab/torque_analysis.hpp"
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 
@@ -26,9 +27,6 @@ struct Integrator {
   }
 };
 
-constexpr Approximation kApproximations[kApproximationCount] = {
-    Approximation::kNoVelocity, Approximation::kLinearized, Approximation::kDecoupled};
-
 }  // namespace
 
 const char* element_name(int e) {
@@ -39,6 +37,57 @@ const char* element_name(int e) {
 const char* approximation_name(int i) {
   static const char* names[kApproximationCount] = {"no-velocity", "linearized", "decoupled"};
   return (i >= 0 && i < kApproximationCount) ? names[i] : "?";
+}
+
+SampleTorques sample_torques(const Parameters& p, const Eigen::Vector3d& q,
+                             const Eigen::Vector3d& qd, const Eigen::Vector3d& qdd) {
+  // The trigonometry once (inverse_dynamics() evaluates it in the Jacobian, its derivative and
+  // the gravity torque, per model).
+  const double sa = std::sin(q[0]), ca = std::cos(q[0]);
+  const double sb = std::sin(q[1]), cb = std::cos(q[1]);
+  const double sg = std::sin(q[2]), cg = std::cos(q[2]);
+  // Eq. 2-29 Jacobian and its time derivative, as angular_velocity_jacobian(_dot)().
+  Eigen::Matrix3d J, Jd;
+  J << sb, 0, 1,  //
+      cb * cg, sg, 0,  //
+      -cb * sg, cg, 0;
+  Jd << cb * qd[1], 0, 0,  //
+      -sb * cg * qd[1] - cb * sg * qd[2], cg * qd[2], 0,  //
+      sb * sg * qd[1] - cb * cg * qd[2], -sg * qd[2], 0;
+  const Eigen::Vector3d I(p.I_Hx, p.I_Hy, p.I_Hz);
+
+  // Full model, term by term as mass_matrix(), velocity_product() and gravity_torque() do.
+  SampleTorques out;
+  out.sin_beta = sb;
+  Eigen::Matrix3d M;
+  M.noalias() = J.transpose() * I.asDiagonal() * J;
+  M(0, 0) += p.I_Ay;
+  M(1, 0) = M(0, 1);
+  M(2, 0) = M(0, 2);
+  M(2, 1) = M(1, 2);
+  const Eigen::Vector3d w = J * qd;
+  const Eigen::Vector3d Iw = I.cwiseProduct(w);
+  const Eigen::Vector3d body = I.cwiseProduct(Jd * qd) + w.cross(Iw);
+  const double glm = p.g * p.l * p.m;
+  TorqueComponents& f = out.full;
+  f.acceleration = M * qdd;
+  f.velocity_product = J.transpose() * body;
+  f.damping = p.B * qd;
+  f.stiffness = p.K * q;
+  f.gravity = glm * Eigen::Vector3d(sa * sg - ca * cg * sb, -cb * cg * sa, sa * sb * sg - ca * cg);
+  f.total = f.acceleration + f.velocity_product + f.damping + f.stiffness + f.gravity;
+  out.main_inertia = diagonal_times(M, qdd);
+
+  // Approximation 1 differs from the full model by c alone (same M, B, K, g).
+  out.approximation_total[0] = f.total - f.velocity_product;
+  // Approximation 2 (Eq. 2-6): linearised M and g, the full B and K.
+  out.approximation_total[1] = mass_matrix(p, q, Approximation::kLinearized) * qdd + f.damping +
+                               f.stiffness + gravity_torque(p, q, Approximation::kLinearized);
+  // Approximation 3 (Eq. 2-7): diagonal M, B, K and constant g.
+  out.approximation_total[2] =
+      diagonal_times(mass_matrix(p, q, Approximation::kDecoupled), qdd) + diagonal_times(p.B, qd) +
+      diagonal_times(p.K, q) + gravity_torque(p, q, Approximation::kDecoupled);
+  return out;
 }
 
 MovementTorques analyze_movement(const Parameters& p, const ProcessedSignals& s,
@@ -62,11 +111,15 @@ MovementTorques analyze_movement(const Parameters& p, const ProcessedSignals& s,
     const Eigen::Vector3d q(s.q[0][i], s.q[1][i], s.q[2][i]);
     const Eigen::Vector3d qd(s.qd[0][i], s.qd[1][i], s.qd[2][i]);
     const Eigen::Vector3d qdd(s.qdd[0][i], s.qdd[1][i], s.qdd[2][i]);
-    const double beta = q[1];
-    auto mag = [beta](const Eigen::Vector3d& v) { return joint_torque_magnitude(v, beta); };
+    const SampleTorques st = sample_torques(p, q, qd, qdd);
+    const TorqueComponents& full = st.full;
+    // joint_torque_magnitude() (Eq. 2-3) with sin(beta) evaluated once per sample.
+    const double sin_beta = st.sin_beta;
+    auto mag = [sin_beta](const Eigen::Vector3d& v) {
+      return std::sqrt(std::max(0.0, v.squaredNorm() + 2.0 * v[0] * v[2] * sin_beta));
+    };
 
     // Per element (Eq. 2-3); the velocity products belong to inertia.
-    const TorqueComponents full = inverse_dynamics(p, q, qd, qdd, Approximation::kFull);
     const Eigen::Vector3d inertia = full.acceleration + full.velocity_product;
     element[kInertia].add(t, mag(inertia));
     element[kDamping].add(t, mag(full.damping));
@@ -77,7 +130,7 @@ MovementTorques analyze_movement(const Parameters& p, const ProcessedSignals& s,
     peak = std::max(peak, m_total);
 
     // Main (diagonal) and interaction (off-diagonal, plus c) torques, Eq. 2-4 and 2-5.
-    const Eigen::Vector3d main_i = diagonal_times(mass_matrix(p, q), qdd);
+    const Eigen::Vector3d& main_i = st.main_inertia;
     const Eigen::Vector3d main_d = diagonal_times(p.B, qd);
     const Eigen::Vector3d main_k = diagonal_times(p.K, q);
     const Eigen::Vector3d inter_i = inertia - main_i;
@@ -93,17 +146,10 @@ MovementTorques analyze_movement(const Parameters& p, const ProcessedSignals& s,
     inter_all.add(t, mag(inter_i + inter_d + inter_k));
 
     // Approximations 1-3: |M - M'| at this instant.
-    // Approximation 1 differs from the full model by c alone (same M, B, K, g), so its torque
-    // is full.total - c, exactly what inverse_dynamics(..., kNoVelocity) gives, without
-    // evaluating M and g again; the tests check the two agree.
-    for (int a = 0; a < kApproximationCount; ++a) {
-      const Eigen::Vector3d approx =
-          kApproximations[a] == Approximation::kNoVelocity
-              ? Eigen::Vector3d(full.total - full.velocity_product)
-              : inverse_dynamics(p, q, qd, qdd, kApproximations[a]).total;
-      const double e = mag(full.total - approx);
-      err[static_cast<std::size_t>(a)].add(t, e);
-      err_max[static_cast<std::size_t>(a)] = std::max(err_max[static_cast<std::size_t>(a)], e);
+    for (std::size_t a = 0; a < static_cast<std::size_t>(kApproximationCount); ++a) {
+      const double e = mag(full.total - st.approximation_total[a]);
+      err[a].add(t, e);
+      err_max[a] = std::max(err_max[a], e);
     }
   }
   const double T = out.duration_s;

@@ -126,6 +126,41 @@ TEST(TorqueAnalysis, VelocityProductsAreInertialInteraction) {
   EXPECT_NEAR(t.error[0].mean_pct, 100.0 * c_mag / t.peak_torque, 1e-10);
 }
 
+// The fused per-sample kernel against the separate inverse_dynamics() calls of every model and
+// the mass matrix's diagonal, on general states well away from neutral (where the
+// approximations differ from the full model) and for both parameter sets.
+TEST(TorqueAnalysis, SampleKernelEqualsInverseDynamicsOfEveryModel) {
+  // The same terms in the same order; only the last bits of the products may differ [N m].
+  constexpr double kKernelTol = 1e-14;
+  for (const Parameters& p : {male_parameters(), female_parameters()}) {
+    for (int k = 0; k < 50; ++k) {
+      const Eigen::Vector3d q(0.9 * std::sin(k), 0.6 * std::cos(1.3 * k), -0.4 * std::sin(0.7 * k));
+      const Eigen::Vector3d qd(4 * std::cos(k), -3 * std::sin(2.1 * k), 5 * std::cos(0.4 * k));
+      const Eigen::Vector3d qdd(60 * std::sin(3 * k), 40 * std::cos(k), -50 * std::sin(k));
+      const SampleTorques st = sample_torques(p, q, qd, qdd);
+      const TorqueComponents full = inverse_dynamics(p, q, qd, qdd, Approximation::kFull);
+      EXPECT_LT((st.full.acceleration - full.acceleration).norm(), kKernelTol);
+      EXPECT_LT((st.full.velocity_product - full.velocity_product).norm(), kKernelTol);
+      EXPECT_LT((st.full.damping - full.damping).norm(), kKernelTol);
+      EXPECT_LT((st.full.stiffness - full.stiffness).norm(), kKernelTol);
+      EXPECT_LT((st.full.gravity - full.gravity).norm(), kKernelTol);
+      EXPECT_LT((st.full.total - full.total).norm(), kKernelTol);
+      const Eigen::Vector3d main_i = mass_matrix(p, q).diagonal().cwiseProduct(qdd);
+      EXPECT_LT((st.main_inertia - main_i).norm(), kKernelTol);
+      EXPECT_EQ(st.sin_beta, std::sin(q[1]));
+      const Approximation models[kApproximationCount] = {
+          Approximation::kNoVelocity, Approximation::kLinearized, Approximation::kDecoupled};
+      for (int a = 0; a < kApproximationCount; ++a) {
+        const Eigen::Vector3d expected = inverse_dynamics(p, q, qd, qdd, models[a]).total;
+        EXPECT_LT((st.approximation_total[static_cast<std::size_t>(a)] - expected).norm(), kKernelTol)
+            << approximation_name(a) << " at k = " << k;
+        // The approximation really differs here, so the check can fail.
+        EXPECT_GT((expected - full.total).norm(), 1e3 * kKernelTol) << approximation_name(a);
+      }
+    }
+  }
+}
+
 TEST(TorqueAnalysis, RefusesASegmentOutsideTheSignals) {
   const auto s = signals(5, [](double) { return Eigen::Vector3d::Zero(); },
                          [](double) { return Eigen::Vector3d::Zero(); },

@@ -15,6 +15,9 @@
 #include <string>
 #include <vector>
 
+#include <Eigen/Core>
+
+#include "wristlab/dynamics.hpp"
 #include "wristlab/parameters.hpp"
 #include "wristlab/signal.hpp"
 
@@ -49,6 +52,21 @@ struct MovementTorques {
   double peak_torque = 0.0;  ///< peak full-torque magnitude over the movement [N m]
   double mean_torque = 0.0;  ///< Eq. 2-3 mean magnitude of the full torque [N m]
 };
+
+/// Everything analyze_movement() needs at one sample (q, qdot, qddot) [N m], from one
+/// evaluation of the trigonometry, the Eq. 2-29 Jacobian and the mass matrix for all four
+/// models; the per-sample kernel of the analysis, equal to the separate calls named below.
+struct SampleTorques {
+  TorqueComponents full;         ///< inverse_dynamics(p, q, qd, qdd, kFull)
+  Eigen::Vector3d main_inertia;  ///< diagonal of mass_matrix(p, q) times qddot
+  /// inverse_dynamics(p, q, qd, qdd, a).total for a = no-velocity, linearized, decoupled
+  std::array<Eigen::Vector3d, kApproximationCount> approximation_total;
+  double sin_beta = 0.0;         ///< sin(q[1]), for the Eq. 2-3 magnitudes
+};
+
+/// The per-sample kernel (see SampleTorques).
+SampleTorques sample_torques(const Parameters& p, const Eigen::Vector3d& q,
+                             const Eigen::Vector3d& qd, const Eigen::Vector3d& qdd);
 
 /// Analyses samples [segment.begin, segment.end) of processed signals with parameters p.
 /// Time averages are trapezoidal integrals over the segment divided by its duration.
