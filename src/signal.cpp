@@ -1,6 +1,7 @@
 #include "wristlab/signal.hpp"
 
 #include <algorithm>
+#include <initializer_list>
 #include <cmath>
 #include <numbers>
 #include <sstream>
@@ -14,17 +15,22 @@ namespace {
 // DC gain of one section.
 double dc_gain(const Biquad& s) { return (s.b0 + s.b1 + s.b2) / (1.0 + s.a1 + s.a2); }
 
-// One pass of the cascade in place over N channels of length n at once (independent recursions
-// interleaved for instruction-level parallelism), each section starting from the steady state of
-// a constant input equal to the channel's first value (direct form II transposed:
-// y = b0 x + z1, z1 = b1 x - a1 y + z2, z2 = b2 x - a2 y). `step` is +1 forward, -1 backward
-// (then x points at the last sample).
+// Samples of N channels to filter in place: the first of each channel, their number and the
+// direction (+1 forward, -1 backward).
 template <std::size_t N>
-void pass_in_place(const SosFilter& f, const std::array<double*, N>& x, std::size_t n,
-                   std::ptrdiff_t step) {
-  if (n == 0) return;
-  std::array<double, N> u0;
-  for (std::size_t c = 0; c < N; ++c) u0[c] = x[c][0];
+struct Stretch {
+  std::array<double*, N> first;
+  std::size_t n;
+  std::ptrdiff_t step;
+};
+
+// One causal pass of the cascade in place over the concatenation of `stretches`, N channels at
+// once (independent recursions interleaved for instruction-level parallelism), each section
+// starting from the steady state of a constant input u0 (direct form II transposed:
+// y = b0 x + z1, z1 = b1 x - a1 y + z2, z2 = b2 x - a2 y).
+template <std::size_t N>
+void pass_in_place(const SosFilter& f, std::array<double, N> u0,
+                   std::initializer_list<Stretch<N>> stretches) {
   for (const Biquad& s : f.sections) {
     const double g = dc_gain(s);
     std::array<double, N> z1, z2;
@@ -32,45 +38,54 @@ void pass_in_place(const SosFilter& f, const std::array<double*, N>& x, std::siz
       z2[c] = (s.b2 - s.a2 * g) * u0[c];
       z1[c] = (s.b1 - s.a1 * g) * u0[c] + z2[c];
     }
-    std::array<double*, N> ptr = x;
-    for (std::size_t i = 0; i < n; ++i) {
-      for (std::size_t c = 0; c < N; ++c) {
-        const double in = *ptr[c];
-        const double y = s.b0 * in + z1[c];
-        z1[c] = s.b1 * in - s.a1 * y + z2[c];
-        z2[c] = s.b2 * in - s.a2 * y;
-        *ptr[c] = y;
-        ptr[c] += step;
+    for (const Stretch<N>& st : stretches) {
+      std::array<double*, N> ptr = st.first;
+      for (std::size_t i = 0; i < st.n; ++i) {
+        for (std::size_t c = 0; c < N; ++c) {
+          const double in = *ptr[c];
+          const double y = s.b0 * in + z1[c];
+          z1[c] = s.b1 * in - s.a1 * y + z2[c];
+          z2[c] = s.b2 * in - s.a2 * y;
+          *ptr[c] = y;
+          ptr[c] += st.step;
+        }
       }
     }
     for (std::size_t c = 0; c < N; ++c) u0[c] *= g;
   }
 }
 
-// Zero-phase filtering of N channels of equal length (see filtfilt()), into `out`.
+// Zero-phase filtering of N channels of equal length in place (see filtfilt()). Only the
+// odd-reflection pads (pad samples at each end) are held apart: the forward pass runs over
+// front pad, signal and back pad, the backward pass over back pad and signal (its output over
+// the front pad is not needed). No copy of the signal is made.
 template <std::size_t N>
-void filtfilt_channels(const SosFilter& f, const std::array<const std::vector<double>*, N>& in,
-                       std::size_t pad_length, const std::array<std::vector<double>*, N>& out) {
-  const std::size_t n = in[0]->size();
+void filtfilt_in_place(const SosFilter& f, const std::array<std::vector<double>*, N>& x,
+                       std::size_t pad_length) {
+  const std::size_t n = x[0]->size();
   if (n < 2) throw InputError("filtfilt: needs at least 2 samples (got " + std::to_string(n) + ")");
-  const std::size_t pad = std::min(pad_length, n - 1), m = n + 2 * pad;
-  std::array<std::vector<double>, N> e;
-  std::array<double*, N> head, tail;
+  const std::size_t pad = std::min(pad_length, n - 1);
+  std::array<std::vector<double>, N> front, back;
+  std::array<double, N> first, last;
+  Stretch<N> fwd_front{{}, pad, 1}, fwd_x{{}, n, 1}, fwd_back{{}, pad, 1};
+  Stretch<N> bwd_back{{}, pad, -1}, bwd_x{{}, n, -1};
   for (std::size_t c = 0; c < N; ++c) {
     // Odd reflection about the end values keeps the value and the slope continuous.
-    const std::vector<double>& x = *in[c];
-    e[c].resize(m);
-    for (std::size_t i = 0; i < pad; ++i) e[c][i] = 2.0 * x[0] - x[pad - i];
-    std::copy(x.begin(), x.end(), e[c].begin() + static_cast<std::ptrdiff_t>(pad));
-    for (std::size_t i = 0; i < pad; ++i) e[c][pad + n + i] = 2.0 * x[n - 1] - x[n - 2 - i];
-    head[c] = e[c].data();
-    tail[c] = e[c].data() + (m - 1);
+    std::vector<double>& v = *x[c];
+    front[c].resize(pad);
+    back[c].resize(pad);
+    for (std::size_t i = 0; i < pad; ++i) front[c][i] = 2.0 * v[0] - v[pad - i];
+    for (std::size_t i = 0; i < pad; ++i) back[c][i] = 2.0 * v[n - 1] - v[n - 2 - i];
+    first[c] = pad ? front[c][0] : v[0];
+    fwd_front.first[c] = front[c].data();
+    fwd_x.first[c] = v.data();
+    fwd_back.first[c] = back[c].data();
+    bwd_back.first[c] = back[c].data() + (pad ? pad - 1 : 0);
+    bwd_x.first[c] = v.data() + (n - 1);
   }
-  pass_in_place<N>(f, head, m, 1);
-  pass_in_place<N>(f, tail, m, -1);
-  for (std::size_t c = 0; c < N; ++c)
-    out[c]->assign(e[c].begin() + static_cast<std::ptrdiff_t>(pad),
-                   e[c].begin() + static_cast<std::ptrdiff_t>(pad + n));
+  pass_in_place<N>(f, first, {fwd_front, fwd_x, fwd_back});
+  for (std::size_t c = 0; c < N; ++c) last[c] = pad ? back[c][pad - 1] : (*x[c])[n - 1];
+  pass_in_place<N>(f, last, {bwd_back, bwd_x});
 }
 
 std::string num(double v) {
@@ -124,7 +139,7 @@ std::complex<double> frequency_response(const SosFilter& f, double frequency_hz,
 
 std::vector<double> filter_forward(const SosFilter& f, const std::vector<double>& x) {
   std::vector<double> y = x;
-  pass_in_place<1>(f, {y.data()}, y.size(), 1);
+  if (!y.empty()) pass_in_place<1>(f, {y[0]}, {{{y.data()}, y.size(), 1}});
   return y;
 }
 
@@ -141,8 +156,8 @@ std::size_t default_pad_length(const SosFilter& f) {
 
 std::vector<double> filtfilt(const SosFilter& f, const std::vector<double>& x,
                              std::size_t pad_length) {
-  std::vector<double> y;
-  filtfilt_channels<1>(f, {&x}, pad_length, {&y});
+  std::vector<double> y = x;
+  filtfilt_in_place<1>(f, {&y}, pad_length);
   return y;
 }
 
@@ -200,13 +215,14 @@ ProcessedSignals process_joint_angles(const std::vector<double>& t,
   out.sample_rate_hz = static_cast<double>(n - 1) / (t[n - 1] - t[0]);
   const SosFilter f = butterworth_lowpass(o.filter_order, o.cutoff_hz, out.sample_rate_hz);
   const std::size_t pad = default_pad_length(f);
-  // Section 2.2.1: filter, differentiate, filter, differentiate, filter.
-  filtfilt_channels<3>(f, {&q[0], &q[1], &q[2]}, pad, {&out.q[0], &out.q[1], &out.q[2]});
-  std::array<std::vector<double>, 3> d;
-  for (int j = 0; j < 3; ++j) d[j] = differentiate(t, out.q[j]);
-  filtfilt_channels<3>(f, {&d[0], &d[1], &d[2]}, pad, {&out.qd[0], &out.qd[1], &out.qd[2]});
-  for (int j = 0; j < 3; ++j) d[j] = differentiate(t, out.qd[j]);
-  filtfilt_channels<3>(f, {&d[0], &d[1], &d[2]}, pad, {&out.qdd[0], &out.qdd[1], &out.qdd[2]});
+  // Section 2.2.1: filter, differentiate, filter, differentiate, filter, each filtering in
+  // place in the output (no other signal-sized buffer is allocated).
+  out.q = q;
+  filtfilt_in_place<3>(f, {&out.q[0], &out.q[1], &out.q[2]}, pad);
+  for (std::size_t j = 0; j < 3; ++j) out.qd[j] = differentiate(t, out.q[j]);
+  filtfilt_in_place<3>(f, {&out.qd[0], &out.qd[1], &out.qd[2]}, pad);
+  for (std::size_t j = 0; j < 3; ++j) out.qdd[j] = differentiate(t, out.qd[j]);
+  filtfilt_in_place<3>(f, {&out.qdd[0], &out.qdd[1], &out.qdd[2]}, pad);
   out.speed.resize(n);
   for (std::size_t i = 0; i < n; ++i)
     out.speed[i] = angular_speed({0.0, out.q[1][i], 0.0}, {out.qd[0][i], out.qd[1][i], out.qd[2][i]});
