@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <charconv>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -507,15 +508,23 @@ void write_movements_csv(std::ostream& out, const std::vector<MovementRecord>& m
          "M_inertia,M_damping,M_stiffness,M_gravity,R,R_inertia,R_damping,R_stiffness,"
          "E_no_velocity_mean_pct,E_no_velocity_max_pct,E_linearized_mean_pct,E_linearized_max_pct,"
          "E_decoupled_mean_pct,E_decoupled_max_pct,peak_torque,mean_torque\n";
-  char buf[64];
+  // Rows are formatted into one string; numbers as printf's %.8g, by std::to_chars (which
+  // is specified to give the same text, and is several times faster than snprintf).
+  std::string text;
+  text.reserve(ms.size() * 256);
   auto put = [&](double v) {
-    std::snprintf(buf, sizeof buf, ",%.8g", v);
-    out << buf;
+    char buf[32];
+    const auto r = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::general, 8);
+    text.push_back(',');
+    text.append(buf, r.ptr);
   };
   for (const MovementRecord& m : ms) {
     const MovementTorques& t = m.torques;
-    out << m.subject << ',' << m.recording << ',' << m.speed << ',' << m.target << ',' << m.category
-        << ',' << m.direction;
+    for (const std::string* f : {&m.subject, &m.recording, &m.speed, &m.target, &m.category}) {
+      text.append(*f);
+      text.push_back(',');
+    }
+    text.append(m.direction);
     put(t.start_s);
     put(t.duration_s);
     put(t.peak_speed);
@@ -528,8 +537,9 @@ void write_movements_csv(std::ostream& out, const std::vector<MovementRecord>& m
     }
     put(t.peak_torque);
     put(t.mean_torque);
-    out << '\n';
+    text.push_back('\n');
   }
+  out << text;
 }
 
 std::string torque_report_markdown(const TorqueStudyConfig& c, const nlohmann::json& s) {
