@@ -368,10 +368,12 @@ TorqueStudyResult run_torque_study(const TorqueStudyConfig& c) {
   const std::size_t n = c.subjects.size();
   std::vector<std::vector<MovementRecord>> per_subject(n);
   std::vector<std::exception_ptr> errors(n);
+  std::vector<double> input_seconds(n, 0.0);
   std::atomic<std::size_t> next{0};
   auto worker = [&] {
     for (std::size_t i = next++; i < n; i = next++) {
       try {
+        const auto t_input = std::chrono::steady_clock::now();
         std::vector<SubjectRecording> recs;
         if (c.synthetic) {
           for (SyntheticSession& s : synthesize_subject(c, i))
@@ -380,6 +382,7 @@ TorqueStudyResult run_torque_study(const TorqueStudyConfig& c) {
           for (const std::string& path : c.subjects[i].recordings)
             recs.push_back({fs::path(path).filename().string(), read_recording(path, c.recording), {}, ""});
         }
+        input_seconds[i] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_input).count();
         per_subject[i] = analyze_subject(c.subjects[i], recs, c.signal);
       } catch (...) {
         errors[i] = std::current_exception();
@@ -397,6 +400,8 @@ TorqueStudyResult run_torque_study(const TorqueStudyConfig& c) {
     if (e) std::rethrow_exception(e);
   TorqueStudyResult r;
   r.analysis_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  for (double v : input_seconds) r.input_seconds += v;
+  r.threads = threads;
   for (auto& v : per_subject)
     for (auto& m : v) r.movements.push_back(std::move(m));
   std::vector<std::string> names;

@@ -91,6 +91,9 @@ struct TorqueStudyResult {
   std::vector<MovementRecord> movements;  ///< subject by subject, in time order
   nlohmann::json summary;                 ///< aggregates (see docs/validation-torques.md)
   double analysis_seconds = 0.0;          ///< wall time of input, processing and analysis
+  double input_seconds = 0.0;             ///< time the workers spent reading or synthesizing
+                                          ///< recordings, summed over workers [s]
+  unsigned threads = 1;                   ///< workers used
 };
 
 /// Runs the study: reads (or synthesizes, in memory) every subject's recordings and analyses

@@ -58,7 +58,9 @@ void run(const Options& o) {
   const TorqueStudyResult r = run_torque_study(c);
   write_torque_study(c, r, dir);
   std::cout << "analyze-torques: " << r.movements.size() << " movements of " << c.subjects.size()
-            << " subject(s) in " << r.analysis_seconds << " s -> " << dir << "\n";
+            << " subject(s) in " << r.analysis_seconds << " s on " << r.threads << " thread(s) ("
+            << (c.synthetic ? "synthesis" : "reading") << ": " << r.input_seconds
+            << " s of worker time) -> " << dir << "\n";
   if (o.plots) draw_plots(dir);
 }
 
