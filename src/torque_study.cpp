@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <charconv>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -367,10 +368,12 @@ TorqueStudyResult run_torque_study(const TorqueStudyConfig& c) {
   const std::size_t n = c.subjects.size();
   std::vector<std::vector<MovementRecord>> per_subject(n);
   std::vector<std::exception_ptr> errors(n);
+  std::vector<double> input_seconds(n, 0.0);
   std::atomic<std::size_t> next{0};
   auto worker = [&] {
     for (std::size_t i = next++; i < n; i = next++) {
       try {
+        const auto t_input = std::chrono::steady_clock::now();
         std::vector<SubjectRecording> recs;
         if (c.synthetic) {
           for (SyntheticSession& s : synthesize_subject(c, i))
@@ -379,6 +382,7 @@ TorqueStudyResult run_torque_study(const TorqueStudyConfig& c) {
           for (const std::string& path : c.subjects[i].recordings)
             recs.push_back({fs::path(path).filename().string(), read_recording(path, c.recording), {}, ""});
         }
+        input_seconds[i] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_input).count();
         per_subject[i] = analyze_subject(c.subjects[i], recs, c.signal);
       } catch (...) {
         errors[i] = std::current_exception();
@@ -396,6 +400,8 @@ TorqueStudyResult run_torque_study(const TorqueStudyConfig& c) {
     if (e) std::rethrow_exception(e);
   TorqueStudyResult r;
   r.analysis_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  for (double v : input_seconds) r.input_seconds += v;
+  r.threads = threads;
   for (auto& v : per_subject)
     for (auto& m : v) r.movements.push_back(std::move(m));
   std::vector<std::string> names;
@@ -507,15 +513,23 @@ void write_movements_csv(std::ostream& out, const std::vector<MovementRecord>& m
          "M_inertia,M_damping,M_stiffness,M_gravity,R,R_inertia,R_damping,R_stiffness,"
          "E_no_velocity_mean_pct,E_no_velocity_max_pct,E_linearized_mean_pct,E_linearized_max_pct,"
          "E_decoupled_mean_pct,E_decoupled_max_pct,peak_torque,mean_torque\n";
-  char buf[64];
+  // Rows are formatted into one string; numbers as printf's %.8g, by std::to_chars (which
+  // is specified to give the same text, and is several times faster than snprintf).
+  std::string text;
+  text.reserve(ms.size() * 256);
   auto put = [&](double v) {
-    std::snprintf(buf, sizeof buf, ",%.8g", v);
-    out << buf;
+    char buf[32];
+    const auto r = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::general, 8);
+    text.push_back(',');
+    text.append(buf, r.ptr);
   };
   for (const MovementRecord& m : ms) {
     const MovementTorques& t = m.torques;
-    out << m.subject << ',' << m.recording << ',' << m.speed << ',' << m.target << ',' << m.category
-        << ',' << m.direction;
+    for (const std::string* f : {&m.subject, &m.recording, &m.speed, &m.target, &m.category}) {
+      text.append(*f);
+      text.push_back(',');
+    }
+    text.append(m.direction);
     put(t.start_s);
     put(t.duration_s);
     put(t.peak_speed);
@@ -528,8 +542,9 @@ void write_movements_csv(std::ostream& out, const std::vector<MovementRecord>& m
     }
     put(t.peak_torque);
     put(t.mean_torque);
-    out << '\n';
+    text.push_back('\n');
   }
+  out << text;
 }
 
 std::string torque_report_markdown(const TorqueStudyConfig& c, const nlohmann::json& s) {
