@@ -12,5 +12,6 @@ void add_analyze_torques_command(CLI::App& app);
 void add_synthesize_command(CLI::App& app);
 void add_run_command(CLI::App& app);
 void add_hypotheses_command(CLI::App& app);
+void add_analyze_pointing_command(CLI::App& app);
 
 }  // namespace wristlab::cli

@@ -1,0 +1,62 @@
+// wristlab analyze-pointing: the pointing-experiment analysis of Section 3.2.1.
+#include <cstdlib>
+#include <filesystem>
+#include <iostream>
+
+#include "commands.hpp"
+#include "wristlab/error.hpp"
+#include "wristlab/pointing_study.hpp"
+
+namespace wristlab::cli {
+namespace {
+
+struct Options {
+  std::string config;
+  std::string out;
+  bool plots = true;
+};
+
+// Plots are optional: a Python with matplotlib draws them from the files just written.
+void draw_plots(const std::string& dir) {
+  const std::filesystem::path script =
+      std::filesystem::path(WRISTLAB_SOURCE_DIR) / "scripts" / "plot_pointing.py";
+  if (!std::filesystem::exists(script)) {
+    std::cerr << "wristlab: note: " << script.string() << " not found; no plots\n";
+    return;
+  }
+  const std::string cmd = "\"" + script.string() + "\" \"" + dir + "\"";
+  if (std::system(cmd.c_str()) != 0)
+    std::cerr << "wristlab: note: plotting failed (needs a Python with matplotlib); numbers are written\n";
+}
+
+void run(const Options& o) {
+  PointingStudyConfig c = load_pointing_study(o.config);
+  if (!o.out.empty()) c.output_dir = o.out;
+  const PointingStudyResult r = run_pointing_study(c);
+  write_pointing_study(c, r, c.output_dir);
+  std::size_t matched = 0;
+  for (const ClosedLoopCheck& k : r.closed_loop) matched += k.amplitude_ok && k.frequency_ok && k.phase_ok;
+  std::cout << "analyze-pointing: " << r.analysis.movements.size() << " outbound movements of "
+            << c.subjects.size() << " subject(s); analysis " << r.analysis_seconds << " s";
+  if (c.synthetic)
+    std::cout << " (synthesis " << r.synthesis_seconds << " s; closed loop " << matched << "/"
+              << r.closed_loop.size() << " subjects within allowance)";
+  std::cout << " -> " << c.output_dir << "\n";
+  if (o.plots) draw_plots(c.output_dir);
+}
+
+}  // namespace
+
+void add_analyze_pointing_command(CLI::App& app) {
+  auto o = std::make_shared<Options>();
+  CLI::App* sub = app.add_subcommand(
+      "analyze-pointing",
+      "Section 3.2.1 pointing analysis: Delta-PS per outbound movement, drift-corrected target "
+      "angle (Figure 3-2), subject sine fits (Table 3-1), radius and speed tests");
+  sub->add_option("CONFIG", o->config, "study config (TOML), e.g. configs/pointing-experiment.toml")->required();
+  sub->add_option("--out", o->out, "output folder (default: the config's, results/<study>)");
+  sub->add_flag("!--no-plots", o->plots, "do not run scripts/plot_pointing.py");
+  sub->callback([o] { run(*o); });
+}
+
+}  // namespace wristlab::cli
