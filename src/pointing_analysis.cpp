@@ -11,6 +11,7 @@
 #include <ostream>
 #include <set>
 #include <sstream>
+#include <tuple>
 
 #include "wristlab/error.hpp"
 #include "wristlab/kinematics.hpp"
@@ -340,8 +341,41 @@ MeanCurve mean_curve(const std::vector<PointingMovement>& movements,
   return c;
 }
 
-AmplitudeDependence amplitude_dependence(const std::vector<PointingMovement>& movements,
+std::vector<ConditionFit> condition_fits(const std::vector<PointingMovement>& movements,
                                          const std::vector<SubjectPointingFit>& fits,
+                                         const PointingOptions& options) {
+  std::map<std::string, std::size_t> subject_index;
+  for (std::size_t j = 0; j < fits.size(); ++j) subject_index[fits[j].subject] = j;
+  // Points per (subject, radius, speed), in first-seen order.
+  struct Points { std::vector<double> theta, y; };
+  std::map<std::tuple<std::size_t, double, std::string>, Points> pts;
+  for (const PointingMovement& m : movements) {
+    const auto s = subject_index.find(m.subject);
+    if (s == subject_index.end() || m.outlier) continue;
+    Points& p = pts[{s->second, m.radius_deg, m.speed}];
+    p.theta.push_back(options.drift_correction ? m.measure.target_angle : m.measure.screen_angle);
+    p.y.push_back(m.measure.delta_ps / kDeg - (options.remove_bias ? fits[s->second].bias_deg : 0.0));
+  }
+  std::vector<ConditionFit> out;
+  for (const auto& [key, p] : pts) {
+    ConditionFit c;
+    c.subject = fits[std::get<0>(key)].subject;
+    c.radius_deg = std::get<1>(key);
+    c.speed = std::get<2>(key);
+    c.points = p.y.size();
+    if (c.points < 8) {  // too few points for a 3-parameter fit to mean anything
+      c.fit.status = SineFitStatus::kTooFewPoints;
+      c.fit.message = "fewer than 8 points";
+    } else {
+      c.fit = fit_sine(p.theta, p.y, options.fit);
+    }
+    out.push_back(std::move(c));
+  }
+  return out;
+}
+
+AmplitudeDependence amplitude_dependence(const std::vector<ConditionFit>& conditions,
+                                         const std::vector<std::string>& subjects,
                                          const std::string& factor,
                                          const PointingOptions& options) {
   if (factor != "radius" && factor != "speed")
@@ -349,60 +383,37 @@ AmplitudeDependence amplitude_dependence(const std::vector<PointingMovement>& mo
   const bool by_radius = factor == "radius";
   AmplitudeDependence d;
   d.factor = factor;
-  const auto level_of = [&](const PointingMovement& m, bool radius) {
-    return radius ? format_level(m.radius_deg) : m.speed;
-  };
-  std::set<std::string> levels_set, others_set;
-  std::map<std::string, double> radius_value;
-  for (const PointingMovement& m : movements) {
-    levels_set.insert(level_of(m, by_radius));
-    others_set.insert(level_of(m, !by_radius));
-    radius_value[format_level(m.radius_deg)] = m.radius_deg;
-  }
-  d.levels.assign(levels_set.begin(), levels_set.end());
+  std::set<double> radii;
+  std::set<std::string> speeds;
+  for (const ConditionFit& c : conditions) radii.insert(c.radius_deg), speeds.insert(c.speed);
   if (by_radius)
-    std::sort(d.levels.begin(), d.levels.end(),
-              [&](const std::string& a, const std::string& b) { return radius_value[a] < radius_value[b]; });
-  const std::vector<std::string> others(others_set.begin(), others_set.end());
-  std::map<std::string, std::size_t> subject_index, level_index, other_index;
-  for (std::size_t j = 0; j < fits.size(); ++j) subject_index[fits[j].subject] = j;
+    for (double r : radii) d.levels.push_back(format_level(r));
+  else
+    d.levels.assign(speeds.begin(), speeds.end());
+  std::map<std::string, std::size_t> subject_index, level_index;
+  for (std::size_t j = 0; j < subjects.size(); ++j) subject_index[subjects[j]] = j;
   for (std::size_t i = 0; i < d.levels.size(); ++i) level_index[d.levels[i]] = i;
-  for (std::size_t k = 0; k < others.size(); ++k) other_index[others[k]] = k;
-
-  // Points per (level, subject, other level).
-  struct Points { std::vector<double> theta, y; };
-  std::vector<std::vector<std::vector<Points>>> pts(
-      d.levels.size(), std::vector<std::vector<Points>>(fits.size(), std::vector<Points>(others.size())));
-  for (const PointingMovement& m : movements) {
-    const auto s = subject_index.find(m.subject);
-    if (s == subject_index.end() || m.outlier) continue;
-    Points& p = pts[level_index[level_of(m, by_radius)]][s->second][other_index[level_of(m, !by_radius)]];
-    p.theta.push_back(options.drift_correction ? m.measure.target_angle : m.measure.screen_angle);
-    p.y.push_back(m.measure.delta_ps / kDeg - (options.remove_bias ? fits[s->second].bias_deg : 0.0));
-  }
-  std::vector<std::vector<std::vector<double>>> cells(
-      d.levels.size(), std::vector<std::vector<double>>(fits.size()));
+  std::vector<std::vector<std::vector<double>>> cells(d.levels.size(),
+                                                      std::vector<std::vector<double>>(subjects.size()));
   d.mean_amplitude_deg.assign(d.levels.size(), 0.0);
-  for (std::size_t i = 0; i < d.levels.size(); ++i) {
-    std::size_t n = 0;
-    for (std::size_t j = 0; j < fits.size(); ++j)
-      for (const Points& p : pts[i][j]) {
-        if (p.y.size() < 8) continue;  // too few points for a 3-parameter fit to mean anything
-        const SineFit f = fit_sine(p.theta, p.y, options.fit);
-        if (!f.ok()) continue;
-        cells[i][j].push_back(f.amplitude);
-        d.mean_amplitude_deg[i] += f.amplitude;
-        ++n;
-      }
-    if (n) d.mean_amplitude_deg[i] /= static_cast<double>(n);
+  std::vector<std::size_t> counts(d.levels.size(), 0);
+  for (const ConditionFit& c : conditions) {
+    const auto s = subject_index.find(c.subject);
+    if (s == subject_index.end() || !c.fit.ok()) continue;
+    const std::size_t i = level_index[by_radius ? format_level(c.radius_deg) : c.speed];
+    cells[i][s->second].push_back(c.fit.amplitude);
+    d.mean_amplitude_deg[i] += c.fit.amplitude;
+    ++counts[i];
   }
+  for (std::size_t i = 0; i < d.levels.size(); ++i)
+    if (counts[i]) d.mean_amplitude_deg[i] /= static_cast<double>(counts[i]);
   std::ostringstream t;
   t << "amplitude of per-subject, per-condition sine fits; two-way mixed ANOVA (" << factor
     << " fixed, subject random, " << (by_radius ? "speed" : "radius")
     << " levels as replicates), " << factor << " tested against " << factor
     << " x subject; level " << options.significance;
   d.test = t.str();
-  if (d.levels.size() < 2 || fits.size() < 2) {
+  if (d.levels.size() < 2 || subjects.size() < 2) {
     d.anova.ok = false;
     d.anova.message = "needs two or more levels of " + factor + " and two or more subjects";
     return d;

@@ -431,8 +431,9 @@ PointingAnalysis analyze_pointing(const std::vector<std::string>& subjects,
   a.fits_uncorrected = std::move(fits_u);
   a.mean = mean_curve(a.movements, a.fits, options, true);
   a.mean_uncorrected = mean_curve(a.movements, a.fits_uncorrected, options, false);
-  a.radius = amplitude_dependence(a.movements, a.fits, "radius", options);
-  a.speed = amplitude_dependence(a.movements, a.fits, "speed", options);
+  a.conditions = condition_fits(a.movements, a.fits, options);
+  a.radius = amplitude_dependence(a.conditions, a.subjects, "radius", options);
+  a.speed = amplitude_dependence(a.conditions, a.subjects, "speed", options);
   return a;
 }
 

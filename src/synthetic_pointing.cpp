@@ -168,9 +168,13 @@ std::vector<SyntheticPointingSession> synthesize_pointing_subject(
       };
 
       // Plan: per repetition the targets in a random order; still, outbound, still, inbound.
+      // The recording starts with the calibration pose held at neutral (recording.hpp), then
+      // PS turns to the session's initial drift at the centre.
       std::vector<Piece> pieces;
-      Eigen::Vector3d q(drift(0.0), 0.0, 0.0);
-      double t = 0.0;
+      double t = o.still_s;
+      Eigen::Vector3d q(drift(t + nominal), 0.0, 0.0);
+      pieces.push_back({t, nominal, Eigen::Vector3d::Zero(), q});
+      t += nominal;
       std::vector<std::size_t> order(static_cast<std::size_t>(o.target_count));
       for (int rep = 0; rep < o.repetitions[ri]; ++rep) {
         for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;

@@ -179,10 +179,23 @@ MeanCurve mean_curve(const std::vector<PointingMovement>& movements,
                      const std::vector<SubjectPointingFit>& fits, const PointingOptions& options,
                      bool drift_correction);
 
-/// Whether the amplitude depends on a factor (radius or speed): per subject and condition a
-/// sine fit of that condition's kept, bias-removed points; then a repeated-measures test, the
-/// two-way mixed ANOVA of statistics.hpp with the factor fixed, subject random and the levels
-/// of the other factor as replicates (the factor is tested against factor x subject).
+/// The sine fit of one subject in one condition (radius x speed): its kept, bias-removed points.
+struct ConditionFit {
+  std::string subject;
+  double radius_deg = 0.0;
+  std::string speed;
+  std::size_t points = 0;
+  SineFit fit;  ///< status too_few_points below 8 points
+};
+/// Every (subject, radius, speed) condition's fit, with the angle options.drift_correction chooses.
+std::vector<ConditionFit> condition_fits(const std::vector<PointingMovement>& movements,
+                                         const std::vector<SubjectPointingFit>& fits,
+                                         const PointingOptions& options);
+
+/// Whether the amplitude depends on a factor (radius or speed): the amplitudes of the
+/// condition fits, tested by the two-way mixed ANOVA of statistics.hpp with the factor fixed,
+/// subject random and the levels of the other factor as replicates (the factor is tested
+/// against factor x subject, a repeated-measures test).
 struct AmplitudeDependence {
   std::string factor;                       ///< "radius" or "speed"
   std::vector<std::string> levels;          ///< e.g. "15", "22.5" or "comfortable", "fast"
@@ -191,8 +204,8 @@ struct AmplitudeDependence {
   bool significant = false;                 ///< anova.ok and fixed.p < significance
   std::string test;                         ///< description of the test, for reports
 };
-AmplitudeDependence amplitude_dependence(const std::vector<PointingMovement>& movements,
-                                         const std::vector<SubjectPointingFit>& fits,
+AmplitudeDependence amplitude_dependence(const std::vector<ConditionFit>& conditions,
+                                         const std::vector<std::string>& subjects,
                                          const std::string& factor,
                                          const PointingOptions& options);
 

@@ -97,6 +97,7 @@ struct PointingAnalysis {
   std::vector<SubjectPointingFit> fits;              ///< drift-corrected angle
   std::vector<SubjectPointingFit> fits_uncorrected;  ///< screen angle (no drift correction)
   MeanCurve mean, mean_uncorrected;
+  std::vector<ConditionFit> conditions;  ///< per subject, radius and speed
   AmplitudeDependence radius, speed;
   std::vector<SessionCounts> sessions;
 };

@@ -11,6 +11,7 @@
 /// ps_variability_deg) the movement-to-movement variability, and (beta, gamma) those that put
 /// the cursor on the target (Eq. 3-7/3-8) up to a seeded endpoint scatter. This is exact: for
 /// beta = gamma = 0 the hand's frame Ry(alpha_0) turns screen angle phi into phi + alpha_0.
+/// A recording starts at neutral (the calibration pose), then turns PS to the initial drift.
 /// The inbound movement returns the cursor to the centre with PS at the drift of the next
 /// onset, alpha_0(t) = d0 + (d1 - d0) t / T + w sin(2 pi t / P + psi): a slow drift, seeded per
 /// recording. Paths are minimum jerk in joint space (trajectory.hpp) between these postures;
