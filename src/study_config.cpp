@@ -9,6 +9,7 @@
 #include "wristlab/csv.hpp"
 #include "wristlab/error.hpp"
 #include "wristlab/parameters_toml.hpp"
+#include "wristlab/sampling.hpp"
 #include "wristlab/toml_options.hpp"
 
 namespace wristlab {
@@ -130,6 +131,77 @@ std::vector<std::vector<std::size_t>> sweep_indices(const std::vector<SweepAxis>
   return out;
 }
 
+// kind = "monte-carlo": samples, seed, between_presets and [sweep.draws] KEY = {distribution = ...}.
+std::vector<SweepPoint> monte_carlo_sweep(TomlOptions& s, const Parameters& base) {
+  MonteCarloDesign d;
+  d.samples = static_cast<std::size_t>(s.integer("samples", static_cast<long>(d.samples), 1, 1000000));
+  d.seed = static_cast<std::uint64_t>(s.integer("seed", static_cast<long>(d.seed), 0, 1L << 62));
+  d.between_presets = s.boolean("between_presets", d.between_presets);
+  d.max_redraws = static_cast<int>(s.integer("max_redraws", d.max_redraws, 0, 100000));
+  if (const toml::table* draws = s.table("draws")) {
+    for (const auto& [k, node] : *draws) {
+      const std::string key(k.str());
+      TomlOptions t(node.as_table(), s.source(), "sweep.draws." + key);
+      if (!node.is_table() || !sweepable(key) || key == "preset")
+        throw InputError(toml_location(s.source(), node) + ": key 'sweep.draws." + key +
+                         "' must be a parameter (or *_scale) with a table {distribution = ...}");
+      ParameterDraw pd;
+      pd.key = key;
+      const std::string dist = t.string("distribution", "", {"normal", "lognormal", "uniform"});
+      if (dist == "normal") {
+        pd.kind = ParameterDraw::Kind::kNormal;
+        pd.a = t.number("mean", 0.0, -1e9, 1e9);
+        pd.b = t.number("sd", 0.0, 0.0, 1e9);
+      } else if (dist == "lognormal") {
+        pd.kind = ParameterDraw::Kind::kLognormal;
+        pd.a = t.number("median", 1.0, 1e-12, 1e9);
+        pd.b = t.number("log_sd", 0.0, 0.0, 10.0);
+      } else if (dist == "uniform") {
+        pd.kind = ParameterDraw::Kind::kUniform;
+        pd.a = t.number("low", 0.0, -1e9, 1e9);
+        pd.b = t.number("high", 0.0, -1e9, 1e9);
+        if (pd.b < pd.a) throw InputError(t.where("high") + " must be >= low");
+      } else {
+        throw InputError(t.where("distribution") + " is missing (normal, lognormal or uniform)");
+      }
+      t.finish();
+      d.draws.push_back(pd);
+    }
+  }
+  if (const std::string e = validate(d); !e.empty()) throw InputError(s.where("kind") + ": " + e);
+  std::vector<SweepPoint> points(d.samples);
+  for (std::size_t k = 0; k < d.samples; ++k) {
+    points[k].overrides = {{"sample", static_cast<double>(k)}};
+    try {
+      points[k].parameters = sample_subject(base, d, k);
+    } catch (const InputError& e) {
+      throw InputError(s.where("kind") + ": " + e.what());
+    }
+  }
+  return points;
+}
+
+// kind = "files": files = ["subject1.toml", ...], each a parameter file (relative to the config).
+std::vector<SweepPoint> file_sweep(TomlOptions& s, const std::string& base_dir) {
+  const toml::node* files = s.node("files");
+  const toml::array* list = files ? files->as_array() : nullptr;
+  if (!list || list->empty()) throw InputError(s.where("files") + " must be a non-empty array of parameter files");
+  std::vector<SweepPoint> points;
+  for (const toml::node& f : *list) {
+    if (!f.is_string()) throw InputError(toml_location(s.source(), f) + ": key 'sweep.files': every entry must be a path");
+    const std::string name = f.as_string()->get();
+    SweepPoint p;
+    p.overrides = {{"parameters_file", name}};
+    try {
+      p.parameters = load_parameters_file(resolve_path(name, base_dir));
+    } catch (const InputError& e) {
+      throw InputError(std::string(e.what()) + " (from " + toml_location(s.source(), f) + ": key 'sweep.files')");
+    }
+    points.push_back(std::move(p));
+  }
+  return points;
+}
+
 }  // namespace
 
 std::string to_string(const SweepValue& v) {
@@ -146,7 +218,15 @@ std::string SweepPoint::label() const {
   return s;
 }
 
-const char* to_string(SweepKind k) { return k == SweepKind::kZip ? "zip" : "grid"; }
+const char* to_string(SweepKind k) {
+  switch (k) {
+    case SweepKind::kGrid: return "grid";
+    case SweepKind::kZip: return "zip";
+    case SweepKind::kMonteCarlo: return "monte-carlo";
+    case SweepKind::kFiles: return "files";
+  }
+  return "grid";
+}
 
 StudyConfig parse_study_config(const std::string& text, const std::string& source,
                                const std::string& base_dir) {
@@ -239,7 +319,13 @@ StudyConfig parse_study_config(const std::string& text, const std::string& sourc
   {
     const toml::table* sweep = top.table("sweep");
     TomlOptions s(sweep, source, "sweep");
-    const std::string kind = s.string("kind", "grid", {"grid", "zip"});
+    const std::string kind = s.string("kind", "grid", {"grid", "zip", "monte-carlo", "files"});
+    if (kind == "monte-carlo" || kind == "files") {
+      c.sweep = kind == "files" ? file_sweep(s, base_dir) : monte_carlo_sweep(s, base);
+      c.sweep_kind = kind == "files" ? SweepKind::kFiles : SweepKind::kMonteCarlo;
+      c.sweep_keys = {kind == "files" ? "parameters_file" : "sample"};
+      s.finish();
+    } else {
     c.sweep_kind = kind == "zip" ? SweepKind::kZip : SweepKind::kGrid;
     const std::vector<SweepAxis> axes = sweep ? read_sweep_axes(*sweep, source) : std::vector<SweepAxis>{};
     for (const SweepAxis& a : axes) c.sweep_keys.push_back(a.key);
@@ -270,6 +356,7 @@ StudyConfig parse_study_config(const std::string& text, const std::string& sourc
         throw InputError(toml_location(source, first) + ": sweep point {" + p.label() + "}: " + inner);
       }
       c.sweep.push_back(std::move(p));
+    }
     }
   }
 

@@ -13,11 +13,14 @@ namespace {
 
 namespace fs = std::filesystem;
 
-StudyRunOptions run_options(const StudyExecutionOptions& o) {
+StudyRunOptions run_options(const StudyExecutionOptions& o, std::atomic<std::size_t>& started) {
   StudyRunOptions ro;
   ro.threads = o.threads;
   ro.on_progress = o.on_progress;
-  if (o.stop) ro.stop_requested = [stop = o.stop] { return stop->load(); };
+  ro.stop_requested = [stop = o.stop, max = o.max_new_items, &started] {
+    if (stop && stop->load()) return true;
+    return max > 0 && started++ >= max;
+  };
   return ro;
 }
 
@@ -58,7 +61,8 @@ std::string shard_path(const StudyConfig& c, const WorkSlice& s) {
 StudyExecutionSummary execute_study(const StudyConfig& c, const StudyExecutionOptions& o) {
   StudyExecutionSummary out;
   const std::size_t items = study_items(c);
-  StudyRunOptions ro = run_options(o);
+  std::atomic<std::size_t> started{0};
+  StudyRunOptions ro = run_options(o, started);
 
   // Over MPI: each rank computes its slice, rank 0 gathers them and finishes the study.
   if (o.mpi && o.mpi->active() && o.mpi->size() > 1) {

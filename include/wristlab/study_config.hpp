@@ -48,13 +48,14 @@ struct SweepPoint {
   std::string label() const;
 };
 
-/// How a sweep combines its keys. Only deterministic designs so far; a Monte Carlo design
-/// would add a kind with a seed and a sample count and produce SweepPoints the same way.
+/// How a sweep makes its points.
 enum class SweepKind {
-  kGrid,  ///< Cartesian product of the keys' values (first key in the file varies slowest)
-  kZip,   ///< the k-th values of all keys together (all lists of the same length)
+  kGrid,        ///< Cartesian product of the keys' values (first key in the file varies slowest)
+  kZip,         ///< the k-th values of all keys together (all lists of the same length)
+  kMonteCarlo,  ///< `samples` subjects drawn from distributions (sampling.hpp), seeded
+  kFiles,       ///< one point per parameter file (per-subject parameters)
 };
-/// "grid", "zip".
+/// "grid", "zip", "monte-carlo", "files".
 const char* to_string(SweepKind k);
 
 /// A hypothesis to run, built from its options table.

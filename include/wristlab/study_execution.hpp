@@ -26,6 +26,9 @@ struct StudyExecutionOptions {
   std::function<void(const StudyProgress&)> on_progress;
   /// Set (e.g. by a SIGINT handler) to stop starting new items; finished ones stay journaled.
   const std::atomic<bool>* stop = nullptr;
+  /// Stop after about this many newly computed items (0: no limit), e.g. for time-boxed jobs;
+  /// the run then ends as interrupted and resumes with `resume`.
+  std::size_t max_new_items = 0;
 };
 
 /// What execute_study() did.
