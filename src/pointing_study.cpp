@@ -3,6 +3,9 @@
 
 #include "wristlab/pointing_study.hpp"
 
+#include "wristlab/study_config.hpp"
+
+
 #include <algorithm>
 #include <atomic>
 #include <chrono>
@@ -12,7 +15,6 @@
 #include <iomanip>
 #include <mutex>
 #include <numbers>
-#include <regex>
 #include <sstream>
 
 #include <toml++/toml.h>
@@ -99,7 +101,7 @@ PointingStudyConfig parse_pointing_study(const std::string& text, const std::str
   TomlOptions top(&root, source, "");
   if (!top.has("study")) throw InputError(source + ": key 'study' is required");
   c.name = top.string("study", "");
-  if (!std::regex_match(c.name, std::regex("[A-Za-z0-9._-]+")))
+  if (!is_valid_study_name(c.name))
     throw InputError(top.where("study") + " must be letters, digits, '.', '_' or '-'");
   c.description = top.string("description", "");
   const std::string output = top.string("output", "");

@@ -32,12 +32,6 @@ std::string resolve_path(const std::string& p, const std::string& base_dir) {
   return (fs::path(base_dir) / path).lexically_normal().string();
 }
 
-bool valid_study_name(const std::string& s) {
-  if (s.empty() || s == "." || s == "..") return false;
-  return std::all_of(s.begin(), s.end(), [](unsigned char c) {
-    return std::isalnum(c) || c == '.' || c == '_' || c == '-';
-  });
-}
 
 // Keys a sweep may vary: the preset, any parameter, any parameter's _scale.
 bool sweepable(std::string_view key) {
@@ -204,6 +198,13 @@ std::vector<SweepPoint> file_sweep(TomlOptions& s, const std::string& base_dir) 
 
 }  // namespace
 
+bool is_valid_study_name(const std::string& s) {
+  if (s.empty() || s == "." || s == "..") return false;
+  return std::all_of(s.begin(), s.end(), [](unsigned char c) {
+    return std::isalnum(c) || c == '.' || c == '_' || c == '-';
+  });
+}
+
 std::string to_string(const SweepValue& v) {
   if (const auto* s = std::get_if<std::string>(&v)) return "\"" + *s + "\"";
   std::ostringstream os;
@@ -247,7 +248,7 @@ StudyConfig parse_study_config(const std::string& text, const std::string& sourc
   // Name, description, output folder.
   if (!top.has("study")) throw InputError(source + ": missing key 'study' (the study's name)");
   c.name = top.string("study", "");
-  if (!valid_study_name(c.name))
+  if (!is_valid_study_name(c.name))
     throw InputError(top.where("study") + " must be a name of letters, digits, '.', '_' or '-'");
   c.description = top.string("description", "");
   const std::string output = top.string("output", "");

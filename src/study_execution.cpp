@@ -1,7 +1,6 @@
 #include "wristlab/study_execution.hpp"
 
 #include <filesystem>
-#include <regex>
 #include <sstream>
 
 #include "wristlab/error.hpp"
@@ -33,6 +32,21 @@ std::string serialize_computed(const StudyResult& r, std::size_t items, const Wo
     os << i << ' ' << serialize_prediction(r.item(i)) << '\n';
   }
   return os.str();
+}
+
+// "shard-I-of-N.txt" -> (I, N); nothing for other names.
+std::optional<std::pair<std::size_t, std::size_t>> shard_name(const std::string& f) {
+  const std::string pre = "shard-", mid = "-of-", suf = ".txt";
+  if (f.rfind(pre, 0) != 0 || f.size() < pre.size() + suf.size() || !f.ends_with(suf)) return std::nullopt;
+  const std::string body = f.substr(pre.size(), f.size() - pre.size() - suf.size());
+  const auto at = body.find(mid);
+  if (at == std::string::npos) return std::nullopt;
+  const std::string i = body.substr(0, at), n = body.substr(at + mid.size());
+  const auto digits = [](const std::string& t) {
+    return !t.empty() && t.size() < 10 && t.find_first_not_of("0123456789") == std::string::npos;
+  };
+  if (!digits(i) || !digits(n)) return std::nullopt;
+  return std::pair{std::stoul(i), std::stoul(n)};
 }
 
 void parse_items(const std::string& text, const std::string& where, std::map<std::size_t, Prediction>& out) {
@@ -113,16 +127,14 @@ StudyExecutionSummary execute_study(const StudyConfig& c, const StudyExecutionOp
 }
 
 StudyResult merge_study_shards(const StudyConfig& c, int threads) {
-  const std::regex name(R"(shard-(\d+)-of-(\d+)\.txt)");
   std::map<std::size_t, Prediction> finished;
   std::size_t parts = 0;
   std::vector<bool> seen;
   if (!fs::is_directory(c.output_dir)) throw InputError(c.output_dir + ": no such folder (no shards to merge)");
   for (const auto& entry : fs::directory_iterator(c.output_dir)) {
-    std::smatch m;
-    const std::string f = entry.path().filename().string();
-    if (!std::regex_match(f, m, name)) continue;
-    const std::size_t i = std::stoul(m[1]), n = std::stoul(m[2]);
+    const auto shard = shard_name(entry.path().filename().string());
+    if (!shard) continue;
+    const auto [i, n] = *shard;
     if (parts == 0) {
       parts = n;
       seen.assign(n, false);

@@ -91,6 +91,9 @@ struct StudyConfig {
   std::string resolved_toml() const;
 };
 
+/// A study name: letters, digits, '.', '_', '-' (it names the output folder), not "." or "..".
+bool is_valid_study_name(const std::string& name);
+
 /// Reads and checks a study config from text. Relative paths in it are taken relative to
 /// `base_dir`; the default output folder is results/<study> relative to the working directory.
 /// Default fits and thesis files are the project's data/ copies.
