@@ -16,6 +16,7 @@
 #include "wristlab/csv.hpp"
 #include "wristlab/error.hpp"
 #include "wristlab/hypothesis.hpp"
+#include "wristlab/sampling.hpp"
 #include "wristlab/study.hpp"
 #include "wristlab/study_config.hpp"
 #include "wristlab/study_report.hpp"
@@ -172,7 +173,7 @@ TEST_F(StudyTest, ConfigErrorsNameFileLineColumnAndKey) {
   EXPECT_EQ(error_of(kMinimal + "[sweep]\nK_aa_scale = [1, -2]\n"),
             "cfg.toml:5:18: sweep point {K_aa_scale = -2}: key 'parameters.K_aa_scale' must be a positive factor");
   EXPECT_EQ(error_of(kMinimal + "[sweep]\nkind = \"random\"\nK_aa = [1]\n"),
-            "cfg.toml:5:8: key 'sweep.kind': 'random' is not one of grid, zip");
+            "cfg.toml:5:8: key 'sweep.kind': 'random' is not one of grid, zip, monte-carlo, files");
   EXPECT_EQ(error_of(kMinimal + "[sweep]\nkind = \"zip\"\nK_aa = [1, 2]\nK_bb = [1]\n"),
             "cfg.toml:5:8: key 'sweep.kind': kind 'zip' needs lists of one length; 'sweep.K_aa' has 2 values, 'sweep.K_bb' has 1");
   EXPECT_EQ(error_of(kMinimal + "[sweep]\npreset = [\"male\", 3]\n"),
@@ -418,6 +419,53 @@ TEST_F(StudyTest, CliRunsTheDefaultStudyWhenItsHypothesesAreRegistered) {
   const nlohmann::json j = nlohmann::json::parse(js);
   EXPECT_EQ(j.at("sweep")[0].at("hypotheses").size(), 7u);
   EXPECT_EQ(read_csv_file((out / "predictions.csv").string()).rows.size(), 7u * 72u);
+}
+
+}  // namespace
+}  // namespace wristlab
+
+namespace wristlab {
+namespace {
+
+TEST_F(StudyTest, MonteCarloSweepDrawsReproducibleSubjects) {
+  const std::string mc = kMinimal + R"([sweep]
+kind = "monte-carlo"
+samples = 5
+seed = 11
+between_presets = true
+[sweep.draws]
+K_aa_scale = { distribution = "lognormal", median = 2.0, log_sd = 0.1 }
+)";
+  const StudyConfig a = load_study_config(write("mc.toml", mc));
+  const StudyConfig b = load_study_config(write("mc2.toml", mc));
+  ASSERT_EQ(a.sweep.size(), 5u);
+  EXPECT_EQ(a.sweep_kind, SweepKind::kMonteCarlo);
+  MonteCarloDesign d;
+  d.samples = 5;
+  d.seed = 11;
+  d.between_presets = true;
+  d.draws = {{"K_aa_scale", ParameterDraw::Kind::kLognormal, 2.0, 0.1}};
+  for (std::size_t k = 0; k < 5; ++k) {
+    EXPECT_EQ(a.sweep[k].parameters.K, b.sweep[k].parameters.K);
+    EXPECT_EQ(a.sweep[k].parameters.K, sample_subject(mean_parameters(), d, k).K);
+    EXPECT_EQ(a.sweep[k].label(), "sample = " + std::to_string(k));
+  }
+  EXPECT_EQ(error_of(kMinimal + "[sweep]\nkind = \"monte-carlo\"\n[sweep.draws]\nK_aa = { distribution = \"gamma\" }\n"),
+            "cfg.toml:7:25: key 'sweep.draws.K_aa.distribution': 'gamma' is not one of normal, lognormal, uniform");
+  EXPECT_EQ(error_of(kMinimal + "[sweep]\nkind = \"monte-carlo\"\nsamples = 0\n"),
+            "cfg.toml:6:11: key 'sweep.samples' must be an integer in [1, 1000000]");
+}
+
+TEST_F(StudyTest, FileSweepLoadsOneParameterFilePerPoint) {
+  write("s1.toml", "preset = \"male\"\n");
+  write("s2.toml", "preset = \"female\"\nK_aa_scale = 2\n");
+  const StudyConfig c = load_study_config(write("f.toml", kMinimal + "[sweep]\nkind = \"files\"\nfiles = [\"s1.toml\", \"s2.toml\"]\n"));
+  ASSERT_EQ(c.sweep.size(), 2u);
+  EXPECT_EQ(c.sweep[0].parameters.m, male_parameters().m);
+  EXPECT_DOUBLE_EQ(c.sweep[1].parameters.K(0, 0), 2 * female_parameters().K(0, 0));
+  const std::string e = error_of(kMinimal + "[sweep]\nkind = \"files\"\nfiles = [\"nope.toml\"]\n");
+  EXPECT_NE(e.find("no such parameter file"), std::string::npos) << e;
+  EXPECT_NE(e.find("key 'sweep.files'"), std::string::npos) << e;
 }
 
 }  // namespace
