@@ -157,16 +157,7 @@ Verdict compare_with_experiment(const SineFit& fit, double peak_abs_deg,
 }
 
 ThesisReference load_thesis_reference(const std::string& path) {
-  if (!std::filesystem::exists(path)) throw InputError(path + ": no such thesis reference file");
-  toml::table root;
-  try {
-    root = toml::parse_file(path);
-  } catch (const toml::parse_error& e) {
-    std::ostringstream os;
-    os << path << ':' << e.source().begin.line << ':' << e.source().begin.column << ": "
-       << e.description();
-    throw InputError(os.str());
-  }
+  const toml::table root = parse_toml_file(path, "thesis reference file");
   constexpr double kBig = 1e6;
   ThesisReference ref;
   ref.source = path;

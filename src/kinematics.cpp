@@ -80,6 +80,14 @@ Eigen::Vector3d direction_from_screen(const Eigen::Vector2d& xy) {
   return {-xy[0], -std::sqrt(std::max(0.0, 1.0 - r2)), xy[1]};
 }
 
+double wrap_to_two_pi(double a) {
+  constexpr double kTwoPi = 2.0 * 3.14159265358979323846;
+  double w = std::fmod(a, kTwoPi);
+  if (w < 0.0) w += kTwoPi;
+  if (w >= kTwoPi) w = 0.0;  // fmod of a value just below 0 can round up to 2 pi
+  return w;
+}
+
 double angle_between(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
   return std::atan2(a.cross(b).norm(), a.dot(b));
 }

@@ -1,7 +1,9 @@
 #include "wristlab/parameters_toml.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <sstream>
 
 #include "wristlab/error.hpp"
@@ -50,6 +52,25 @@ std::string toml_location(const std::string& source, const toml::node& node) {
   return os.str();
 }
 
+toml::table parse_toml(const std::string& text, const std::string& source) {
+  try {
+    return toml::parse(text, source);
+  } catch (const toml::parse_error& e) {
+    std::ostringstream os;
+    os << source << ':' << e.source().begin.line << ':' << e.source().begin.column << ": "
+       << e.description();
+    throw InputError(os.str());
+  }
+}
+
+toml::table parse_toml_file(const std::string& path, const std::string& what) {
+  std::ifstream f(path, std::ios::binary);
+  if (!std::filesystem::exists(path) || !f) throw InputError(path + ": no such " + what);
+  std::ostringstream text;
+  text << f.rdbuf();
+  return parse_toml(text.str(), path);
+}
+
 Parameters parameters_from_toml(const toml::table& table, const std::string& source,
                                 const std::string& key_path) {
   Parameters p = mean_parameters();
@@ -94,16 +115,7 @@ Parameters parameters_from_toml(const toml::table& table, const std::string& sou
 }
 
 Parameters load_parameters_file(const std::string& path) {
-  if (!std::filesystem::exists(path)) throw InputError(path + ": no such parameter file");
-  toml::table root;
-  try {
-    root = toml::parse_file(path);
-  } catch (const toml::parse_error& e) {
-    std::ostringstream os;
-    os << path << ':' << e.source().begin.line << ':' << e.source().begin.column << ": "
-       << e.description();
-    throw InputError(os.str());
-  }
+  const toml::table root = parse_toml_file(path, "parameter file");
   if (const toml::node* t = root.get("parameters")) {
     if (!t->is_table())
       throw InputError(toml_location(path, *t) + ": key 'parameters' must be a table");
@@ -114,6 +126,36 @@ Parameters load_parameters_file(const std::string& path) {
     return parameters_from_toml(*t->as_table(), path, "parameters");
   }
   return parameters_from_toml(root, path, "");
+}
+
+std::string resolve_config_path(const std::string& p, const std::string& base_dir) {
+  const std::filesystem::path path(p);
+  if (path.is_absolute() || base_dir.empty()) return path.lexically_normal().string();
+  return (std::filesystem::path(base_dir) / path).lexically_normal().string();
+}
+
+ConfiguredParameters parameters_from_node(const toml::node* node, const std::string& source,
+                                          const std::string& key, const std::string& base_dir) {
+  if (!node) return {mean_parameters(), "preset mean (default)"};
+  const std::string where = toml_location(source, *node) + ": key '" + key + "'";
+  if (auto name = node->value<std::string>()) {
+    const auto presets = preset_names();
+    const bool preset = std::find(presets.begin(), presets.end(), *name) != presets.end();
+    const std::string file = resolve_config_path(*name, base_dir);
+    try {
+      return {resolve_parameters(preset ? *name : file), (preset ? "preset " : "file ") + *name};
+    } catch (const InputError& e) {
+      throw InputError(where + ": " + e.what());
+    }
+  }
+  if (const toml::table* t = node->as_table()) {
+    std::ostringstream text;
+    text << toml::toml_formatter(*t, toml::format_flags::none);
+    std::string d = text.str();
+    std::replace(d.begin(), d.end(), '\n', ' ');
+    return {parameters_from_toml(*t, source, key), d};
+  }
+  throw InputError(where + " must be a preset name, a TOML file or a table");
 }
 
 Parameters resolve_parameters(const std::string& preset_or_file) {

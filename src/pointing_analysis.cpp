@@ -22,13 +22,6 @@ namespace {
 constexpr double kPi = std::numbers::pi;
 constexpr double kDeg = kPi / 180.0;
 
-double wrap_2pi(double a) {
-  double w = std::fmod(a, 2.0 * kPi);
-  if (w < 0.0) w += 2.0 * kPi;
-  if (w >= 2.0 * kPi) w = 0.0;  // fmod of a value just below 0 can round up to 2 pi
-  return w;
-}
-
 // Checks that the header holds exactly the expected columns (any order).
 void check_columns(const CsvTable& t, const std::vector<std::string>& expected) {
   for (const std::string& name : expected) t.column(name);
@@ -138,7 +131,7 @@ double intrinsic_target_angle(const Eigen::Vector3d& q_start, const Target& targ
   // The target direction in hand components at the start; its screen coordinates in that frame
   // (x_s = -p_x, y_s = p_z, Eq. 3-1/3-2) give the angle of Figure 3-4's convention.
   const Eigen::Vector3d local = hand_orientation(q_start).transpose() * target.direction;
-  return wrap_2pi(std::atan2(-local.x(), local.z()));
+  return wrap_to_two_pi(std::atan2(-local.x(), local.z()));
 }
 
 MovementMeasure measure_movement(const Eigen::Vector3d& q_start, const Eigen::Vector3d& q_end,
@@ -146,7 +139,7 @@ MovementMeasure measure_movement(const Eigen::Vector3d& q_start, const Eigen::Ve
   MovementMeasure m;
   m.delta_ps = q_end[0] - q_start[0];
   m.target_angle = intrinsic_target_angle(q_start, target);
-  m.screen_angle = wrap_2pi(target.angle_deg * kDeg);
+  m.screen_angle = wrap_to_two_pi(target.angle_deg * kDeg);
   return m;
 }
 

@@ -34,10 +34,6 @@ namespace {
 constexpr double kPi = std::numbers::pi;
 constexpr double kDeg = kPi / 180.0;
 
-std::string resolve(const fs::path& base, const std::string& p) {
-  const fs::path path(p);
-  return path.is_absolute() ? p : (base / path).lexically_normal().string();
-}
 
 double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -85,16 +81,7 @@ nlohmann::json fits_statistics(const std::vector<SubjectPointingFit>& fits) {
 
 PointingStudyConfig parse_pointing_study(const std::string& text, const std::string& source,
                                          const std::string& base_dir) {
-  toml::table root;
-  try {
-    root = toml::parse(text, source);
-  } catch (const toml::parse_error& e) {
-    std::ostringstream s;
-    s << source << ":" << e.source().begin.line << ":" << e.source().begin.column << ": "
-      << e.description();
-    throw InputError(s.str());
-  }
-  const fs::path base(base_dir);
+  const toml::table root = parse_toml(text, source);
   PointingStudyConfig c;
   c.source = source;
   c.text = text;
@@ -105,7 +92,7 @@ PointingStudyConfig parse_pointing_study(const std::string& text, const std::str
     throw InputError(top.where("study") + " must be letters, digits, '.', '_' or '-'");
   c.description = top.string("description", "");
   const std::string output = top.string("output", "");
-  c.output_dir = output.empty() ? (fs::path("results") / c.name).string() : resolve(base, output);
+  c.output_dir = output.empty() ? (fs::path("results") / c.name).string() : resolve_config_path(output, base_dir);
   c.threads = static_cast<int>(top.integer("threads", 0, 0, 1024));
 
   {
@@ -223,25 +210,9 @@ PointingStudyConfig parse_pointing_study(const std::string& text, const std::str
       if (s.name.empty()) throw InputError(so.where("name") + " must not be empty");
       for (const PointingSubjectSpec& other : c.subjects)
         if (other.name == s.name) throw InputError(so.where("name") + ": duplicate subject '" + s.name + "'");
-      const toml::node* pn = so.node("parameters");
-      if (!pn) {
-        s.parameters = mean_parameters();
-        s.parameters_source = "preset mean (default)";
-      } else if (auto name = pn->value<std::string>()) {
-        const auto presets = preset_names();
-        const bool preset = std::find(presets.begin(), presets.end(), *name) != presets.end();
-        try {
-          s.parameters = resolve_parameters(preset ? *name : resolve(base, *name));
-        } catch (const InputError& e) {
-          throw InputError(so.where("parameters") + ": " + e.what());
-        }
-        s.parameters_source = preset ? "preset " + *name : "file " + *name;
-      } else if (const toml::table* pt = pn->as_table()) {
-        s.parameters = parameters_from_toml(*pt, source, so.full_key("parameters"));
-        s.parameters_source = "inline table";
-      } else {
-        throw InputError(so.where("parameters") + " must be a preset name, a TOML file or a table");
-      }
+      ConfiguredParameters cp = parameters_from_node(so.node("parameters"), source, so.full_key("parameters"), base_dir);
+      s.parameters = cp.parameters;
+      s.parameters_source = cp.description;
       const toml::node* sess = so.node("sessions");
       if (c.synthetic && sess)
         throw InputError(so.where("sessions") + ": not allowed with [synthetic] (sessions are synthesized)");
@@ -257,10 +228,10 @@ PointingStudyConfig parse_pointing_study(const std::string& text, const std::str
           PointingSessionSpec p;
           for (const char* req : {"recording", "targets"})
             if (!ss.has(req)) throw InputError(ss.where(req) + " is required");
-          p.recording = resolve(base, ss.string("recording", ""));
-          p.targets = resolve(base, ss.string("targets", ""));
+          p.recording = resolve_config_path(ss.string("recording", ""), base_dir);
+          p.targets = resolve_config_path(ss.string("targets", ""), base_dir);
           const std::string trials = ss.string("trials", "");
-          p.trials = trials.empty() ? "" : resolve(base, trials);
+          p.trials = trials.empty() ? "" : resolve_config_path(trials, base_dir);
           p.speed = ss.string("speed", "", {"", "comfortable", "fast"});
           p.label = ss.string("label", fs::path(p.recording).stem().string());
           ss.finish();

@@ -26,11 +26,6 @@ std::string json_of(const toml::table* t) {
   return os.str();
 }
 
-std::string resolve_path(const std::string& p, const std::string& base_dir) {
-  const fs::path path(p);
-  if (path.is_absolute() || base_dir.empty()) return path.lexically_normal().string();
-  return (fs::path(base_dir) / path).lexically_normal().string();
-}
 
 
 // Keys a sweep may vary: the preset, any parameter, any parameter's _scale.
@@ -187,7 +182,7 @@ std::vector<SweepPoint> file_sweep(TomlOptions& s, const std::string& base_dir) 
     SweepPoint p;
     p.overrides = {{"parameters_file", name}};
     try {
-      p.parameters = load_parameters_file(resolve_path(name, base_dir));
+      p.parameters = load_parameters_file(resolve_config_path(name, base_dir));
     } catch (const InputError& e) {
       throw InputError(std::string(e.what()) + " (from " + toml_location(s.source(), f) + ": key 'sweep.files')");
     }
@@ -231,15 +226,7 @@ const char* to_string(SweepKind k) {
 
 StudyConfig parse_study_config(const std::string& text, const std::string& source,
                                const std::string& base_dir) {
-  toml::table root;
-  try {
-    root = toml::parse(text, source);
-  } catch (const toml::parse_error& e) {
-    std::ostringstream os;
-    os << source << ':' << e.source().begin.line << ':' << e.source().begin.column << ": "
-       << e.description();
-    throw InputError(os.str());
-  }
+  const toml::table root = parse_toml(text, source);
   StudyConfig c;
   c.source = source;
   c.text = text;
@@ -252,7 +239,7 @@ StudyConfig parse_study_config(const std::string& text, const std::string& sourc
     throw InputError(top.where("study") + " must be a name of letters, digits, '.', '_' or '-'");
   c.description = top.string("description", "");
   const std::string output = top.string("output", "");
-  c.output_dir = output.empty() ? (fs::path("results") / c.name).string() : resolve_path(output, base_dir);
+  c.output_dir = output.empty() ? (fs::path("results") / c.name).string() : resolve_config_path(output, base_dir);
 
   // Parameters: the base set; sweep points are checked below.
   const toml::table empty;
@@ -379,11 +366,11 @@ StudyConfig parse_study_config(const std::string& text, const std::string& sourc
     TomlOptions m(top.table("comparison"), source, "comparison");
     const ComparisonOptions d;
     const std::string data_dir = std::string(WRISTLAB_SOURCE_DIR) + "/data/";
-    c.fits_path = m.has("fits") ? resolve_path(m.string("fits", ""), base_dir)
+    c.fits_path = m.has("fits") ? resolve_config_path(m.string("fits", ""), base_dir)
                                 : data_dir + "table-3-1-experimental-fits.csv";
     if (m.has("thesis")) {
       const std::string t = m.string("thesis", "");
-      c.thesis_path = t.empty() ? "" : resolve_path(t, base_dir);
+      c.thesis_path = t.empty() ? "" : resolve_config_path(t, base_dir);
     } else {
       c.thesis_path = data_dir + "thesis-chapter3.toml";
     }

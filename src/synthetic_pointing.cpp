@@ -20,13 +20,6 @@ namespace {
 constexpr double kPi = std::numbers::pi;
 constexpr double kDeg = kPi / 180.0;
 
-double wrap_2pi(double a) {
-  double w = std::fmod(a, 2.0 * kPi);
-  if (w < 0.0) w += 2.0 * kPi;
-  if (w >= 2.0 * kPi) w = 0.0;
-  return w;
-}
-
 // One planned piece of a session: a minimum-jerk movement from q0 to q1 starting at t0.
 struct Piece {
   double t0 = 0.0, duration = 0.0;
@@ -85,7 +78,7 @@ std::string SyntheticPointingOptions::validate() const {
 
 double PredictedCurve::operator()(double theta) const {
   const std::size_t n = delta_ps.size();
-  const double x = wrap_2pi(theta) / (2.0 * kPi) * static_cast<double>(n);
+  const double x = wrap_to_two_pi(theta) / (2.0 * kPi) * static_cast<double>(n);
   const std::size_t i = std::min(static_cast<std::size_t>(x), n - 1);
   const double f = x - static_cast<double>(i);
   return (1.0 - f) * delta_ps[i] + f * delta_ps[(i + 1) % n];
@@ -187,7 +180,7 @@ std::vector<SyntheticPointingSession> synthesize_pointing_subject(
           tr.start_s = t;
           tr.duration_s = nominal * jitter(o.duration_jitter);
           tr.drift = q[0];
-          tr.intrinsic_angle = wrap_2pi(target.angle_deg * kDeg + q[0]);
+          tr.intrinsic_angle = wrap_to_two_pi(target.angle_deg * kDeg + q[0]);
           tr.predicted_delta_ps = curves[ri](tr.intrinsic_angle);
           tr.delta_ps = tr.predicted_delta_ps + o.ps_variability_deg * kDeg * normal(rng);
           const Eigen::Vector2d scatter(normal(rng), normal(rng));

@@ -35,10 +35,6 @@ std::string read_text(const std::string& path) {
   return s.str();
 }
 
-std::string resolve_path(const fs::path& base, const std::string& p) {
-  const fs::path q(p);
-  return q.is_absolute() ? p : (base / q).lexically_normal().string();
-}
 
 std::vector<std::string> recordings_from_node(const toml::node& n, const std::string& where,
                                               const fs::path& base) {
@@ -56,7 +52,7 @@ std::vector<std::string> recordings_from_node(const toml::node& n, const std::st
   }
   std::vector<std::string> out;
   for (const std::string& item : items) {
-    const std::string path = resolve_path(base, item);
+    const std::string path = resolve_config_path(item, base.string());
     if (fs::is_directory(path)) {
       std::vector<std::string> found;
       for (const auto& entry : fs::directory_iterator(path))
@@ -212,15 +208,7 @@ TorqueStudyConfig load_torque_study(const std::string& path) {
   TorqueStudyConfig c;
   c.source = path;
   c.text = read_text(path);
-  toml::table root;
-  try {
-    root = toml::parse(c.text, path);
-  } catch (const toml::parse_error& e) {
-    std::ostringstream os;
-    os << path << ':' << e.source().begin.line << ':' << e.source().begin.column << ": "
-       << e.description();
-    throw InputError(os.str());
-  }
+  const toml::table root = parse_toml(c.text, path);
   const fs::path base = fs::path(path).parent_path();
   TomlOptions top(&root, path, "");
 
@@ -289,28 +277,10 @@ TorqueStudyConfig load_torque_study(const std::string& path) {
     for (const SubjectSpec& other : c.subjects)
       if (other.name == s.name) throw InputError(so.where("name") + ": duplicate subject '" + s.name + "'");
     s.sex = so.string("sex", "", {"", "male", "female"});
-    const toml::node* pn = so.node("parameters");
-    if (!pn) {
-      s.parameters = mean_parameters();
-      s.parameters_source = "preset mean (default)";
-    } else if (auto name = pn->value<std::string>()) {
-      const auto presets = preset_names();
-      const bool preset = std::find(presets.begin(), presets.end(), *name) != presets.end();
-      try {
-        s.parameters = resolve_parameters(preset ? *name : resolve_path(base, *name));
-      } catch (const InputError& e) {
-        throw InputError(so.where("parameters") + ": " + e.what());
-      }
-      s.parameters_source = preset ? "preset " + *name : "file " + *name;
-    } else if (const toml::table* pt = pn->as_table()) {
-      s.parameters = parameters_from_toml(*pt, path, so.full_key("parameters"));
-      std::ostringstream text;
-      text << toml::toml_formatter(*pt, toml::format_flags::none);
-      s.parameters_source = text.str();
-      std::replace(s.parameters_source.begin(), s.parameters_source.end(), '\n', ' ');
-    } else {
-      throw InputError(so.where("parameters") + " must be a preset name, a TOML file or a table");
-    }
+    const ConfiguredParameters cp =
+        parameters_from_node(so.node("parameters"), path, so.full_key("parameters"), base.string());
+    s.parameters = cp.parameters;
+    s.parameters_source = cp.description;
     const toml::node* rn = so.node("recordings");
     if (c.synthetic && rn)
       throw InputError(so.where("recordings") + ": not allowed with [protocol] (recordings are synthesized)");

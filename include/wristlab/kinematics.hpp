@@ -45,6 +45,9 @@ std::optional<Eigen::Vector3d> posture_for_screen_point(double alpha, const Eige
 /// hemisphere (p_y < 0). Requires x_s^2 + y_s^2 <= 1.
 Eigen::Vector3d direction_from_screen(const Eigen::Vector2d& xy);
 
+/// An angle wrapped into [0, 2 pi) [rad].
+double wrap_to_two_pi(double angle);
+
 /// Angle between two directions [rad], accurate also for tiny angles (atan2 of |a x b|, a.b).
 double angle_between(const Eigen::Vector3d& a, const Eigen::Vector3d& b);
 

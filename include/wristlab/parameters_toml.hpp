@@ -24,8 +24,26 @@ Parameters parameters_from_toml(const toml::table& table, const std::string& sou
 /// A TOML file holding a parameter table at its root or under [parameters].
 Parameters load_parameters_file(const std::string& path);
 
+/// A path as a config gives it: absolute as it is, relative to the config's folder `base_dir`.
+std::string resolve_config_path(const std::string& path, const std::string& base_dir);
+
+/// A subject's parameters as a config gives them, and where they came from.
+struct ConfiguredParameters {
+  Parameters parameters;
+  std::string description;  ///< "preset mean (default)", "preset male", "file s1.toml", or the inline table
+};
+/// The parameters a config node names: absent (the mean preset), a preset name, a parameter
+/// file (relative to `base_dir`) or an inline table. `key` is the node's full key for errors.
+ConfiguredParameters parameters_from_node(const toml::node* node, const std::string& source,
+                                          const std::string& key, const std::string& base_dir);
+
 /// "male", "female", "mean" or a path to a TOML file (as load_parameters_file()).
 Parameters resolve_parameters(const std::string& preset_or_file);
+
+/// Parses TOML text; a syntax error becomes an InputError "source:line:column: description".
+toml::table parse_toml(const std::string& text, const std::string& source);
+/// Reads and parses a TOML file; `what` names the kind of file in the error for a missing one.
+toml::table parse_toml_file(const std::string& path, const std::string& what);
 
 /// "file:line:column" for a TOML node (or just "file" when the node has no source position).
 std::string toml_location(const std::string& source, const toml::node& node);
