@@ -7,6 +7,12 @@
 
 namespace wristlab {
 
+double central_elasticity(double y0, double up, double down, double h) {
+  if (y0 == 0.0 || !std::isfinite(y0) || !std::isfinite(up) || !std::isfinite(down))
+    return std::numeric_limits<double>::quiet_NaN();
+  return (up - down) / (y0 * 2.0 * h);
+}
+
 std::vector<ParameterElasticity> elasticities(const OutputFunction& f, const Parameters& base,
                                               const std::vector<std::string>& names,
                                               const ElasticityOptions& o) {
@@ -25,14 +31,11 @@ std::vector<ParameterElasticity> elasticities(const OutputFunction& f, const Par
                          " gives an invalid parameter set: " + e);
       return f(p);
     };
-    // (dy/dp) (p / y) with dy/dp by central differences at p (1 +- h): exact for linear y.
     const double h = o.relative_step;
     const std::vector<double> up = at(1.0 + h), down = at(1.0 - h);
-    const double dlnp = 2.0 * h;
     ParameterElasticity e{name, {}};
     for (std::size_t i = 0; i < y0.size(); ++i)
-      e.values.push_back(y0[i] == 0.0 ? std::numeric_limits<double>::quiet_NaN()
-                                      : (up.at(i) - down.at(i)) / (y0[i] * dlnp));
+      e.values.push_back(central_elasticity(y0[i], up.at(i), down.at(i), h));
     out.push_back(std::move(e));
   }
   return out;

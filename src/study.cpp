@@ -10,6 +10,8 @@
 #include <numbers>
 #include <thread>
 
+#include "wristlab/study_analysis.hpp"
+
 namespace wristlab {
 namespace {
 
@@ -171,6 +173,9 @@ StudyResult run_study(const StudyConfig& c, const StudyRunOptions& o) {
   // Fits and verdicts, one item per (point, hypothesis), once every prediction is there.
   if (r.complete)
     parallel_for(np * nh, r.threads, [&](std::size_t i) { summarise(r.points[i / nh].hypotheses[i % nh], c); });
+  // Elasticities from the points' fits; parameter estimation (one-point studies of its own).
+  if (r.complete && (c.sensitivity || c.estimate))
+    r.analyses = std::make_shared<const StudyAnalyses>(analyse_study(c, r, r.threads));
   r.wall_seconds = seconds_since(t0);
   return r;
 }

@@ -6,6 +6,7 @@
 #include <sstream>
 #include <toml++/toml.h>
 
+#include "study_analysis_config.hpp"
 #include "wristlab/csv.hpp"
 #include "wristlab/error.hpp"
 #include "wristlab/parameters_toml.hpp"
@@ -313,6 +314,9 @@ StudyConfig parse_study_config(const std::string& text, const std::string& sourc
     }
   }
 
+  // Local sensitivity and parameter estimation (src/study_analysis_config.cpp).
+  detail::read_study_analyses(top, root, c);
+
   top.finish();
   return c;
 }
@@ -361,6 +365,7 @@ std::string StudyConfig::resolved_toml() const {
                          {"amplitude_ratio", comparison.amplitude_ratio},
                          {"phase_sd_factor", comparison.phase_sd_factor},
                          {"phase_min_r_squared", comparison.phase_min_r_squared}});
+  detail::write_study_analyses_toml(*this, out);
   std::ostringstream os;
   os << "# Resolved config of study '" << name << "': every default of the study's keys written out,\n"
      << "# paths made absolute. Hypothesis option tables are as given (their defaults are in code).\n"

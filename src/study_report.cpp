@@ -7,6 +7,7 @@
 
 #include "wristlab/atomic_file.hpp"
 #include "wristlab/csv.hpp"
+#include "wristlab/study_analysis.hpp"
 
 namespace wristlab {
 namespace {
@@ -175,7 +176,11 @@ nlohmann::json summary_json(const StudyConfig& c, const StudyResult& r) {
     for (const PointResult& p : r.points) s += p.hypotheses[h].seconds;
     per_hyp[c.hypotheses[h].name] = s;
   }
-  j["run"] = {{"threads", r.threads}, {"wall_seconds", r.wall_seconds}, {"predict_seconds_by_hypothesis", per_hyp}};
+  if (r.analyses && r.analyses->sensitivity) j["sensitivity"] = sensitivity_json(c, *r.analyses->sensitivity);
+  if (r.analyses && r.analyses->estimate) j["estimate"] = estimate_json(c, *r.analyses->estimate);
+  json run = {{"threads", r.threads}, {"wall_seconds", r.wall_seconds}, {"predict_seconds_by_hypothesis", per_hyp}};
+  if (r.analyses && r.analyses->estimate) run["estimate_seconds"] = r.analyses->estimate->seconds;
+  j["run"] = run;
   return j;
 }
 
@@ -206,9 +211,11 @@ std::string report_markdown(const StudyConfig& c, const StudyResult& r) {
      << " SD of the mean phase, only for a sinusoid (R^2 >= " << fixed(o.phase_min_r_squared, 2)
      << ") whose frequency matches.\n\n";
 
-  for (std::size_t p = 0; p < r.points.size(); ++p) {
+  // A sensitivity study's perturbed points differ from the base by 1 %: only the base is shown.
+  const std::size_t shown = c.sensitivity ? 1 : r.points.size();
+  for (std::size_t p = 0; p < shown; ++p) {
     const PointResult& pr = r.points[p];
-    os << "## " << (r.points.size() > 1 ? "Sweep point " + std::to_string(p) + ": " : "Results: ")
+    os << "## " << (shown > 1 ? "Sweep point " + std::to_string(p) + ": " : "Results: ")
        << c.sweep[p].label() << "\n\n";
     os << "| Hypothesis | A [deg] | B [cycles/rev] | C [deg] | D [deg] | RMS [deg] | R^2 | peak abs dPS [deg] "
           "| thesis A / B / C | pointing error mean / max [deg] | failed |\n"
@@ -249,7 +256,10 @@ std::string report_markdown(const StudyConfig& c, const StudyResult& r) {
     }
   }
 
-  if (r.points.size() > 1) {
+  if (r.analyses && r.analyses->sensitivity) os << sensitivity_markdown(c, *r.analyses->sensitivity);
+  if (r.analyses && r.analyses->estimate) os << estimate_markdown(c, *r.analyses->estimate);
+
+  if (shown > 1) {
     os << "## Amplitude against the sweep\n\nPeak |dPS| [deg] (sine amplitude A in parentheses):\n\n| Point |";
     for (const HypothesisRun& h : c.hypotheses) os << " `" << h.name << "` |";
     os << "\n|---|";
@@ -282,8 +292,14 @@ void write_study_outputs(const StudyConfig& c, const StudyResult& r, const std::
   const std::string toml = c.resolved_toml();
   const std::filesystem::path d(dir);
   const std::string* texts[] = {&csv, &json, &md, &toml};
+  // The analyses' tables, when the config asks for them.
+  std::vector<std::pair<std::string, std::string>> extra;
+  if (r.analyses && r.analyses->sensitivity) extra.emplace_back("elasticities.csv", elasticities_csv(*r.analyses->sensitivity));
+  if (r.analyses && r.analyses->estimate) extra.emplace_back("estimate.csv", estimate_csv(c, *r.analyses->estimate));
   for (std::size_t k = 0; k < 4; ++k)
     write_file_atomically((d / kStudyOutputFiles[k]).string(), [&](std::ostream& os) { os << *texts[k]; });
+  for (const auto& [name, text] : extra)
+    write_file_atomically((d / name).string(), [&](std::ostream& os) { os << text; });
 }
 
 }  // namespace wristlab

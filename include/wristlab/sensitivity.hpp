@@ -26,6 +26,15 @@ struct ParameterElasticity {
   std::vector<double> values;  ///< one per output; NaN where the output is zero at the base
 };
 
+/// The central-difference elasticity of one output from its values at p, p (1 + h) and p (1 - h):
+///
+///     e = (y(p (1 + h)) - y(p (1 - h))) / (2 h y(p))
+///
+/// i.e. (dy/dp) (p / y) with dy/dp by central differences; exact for y linear in p, O(h^2)
+/// truncation error otherwise. NaN when y(p) is 0 (an elasticity is undefined there) or any value
+/// is not finite. Shared by elasticities() and the study's [sensitivity] (study_analysis.hpp).
+double central_elasticity(double y_base, double y_up, double y_down, double relative_step);
+
 /// Outputs y(p) (e.g. a hypothesis's sine-fit amplitude, frequency and phase).
 using OutputFunction = std::function<std::vector<double>(const Parameters&)>;
 

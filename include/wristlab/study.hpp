@@ -8,6 +8,7 @@
 #include <cstddef>
 #include <functional>
 #include <map>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -80,6 +81,8 @@ struct PointResult {
   std::vector<HypothesisResult> hypotheses;  ///< in the config's order
 };
 
+struct StudyAnalyses;  // study_analysis.hpp
+
 /// A finished study.
 struct StudyResult {
   std::vector<PointResult> points;  ///< in the config's sweep order
@@ -88,6 +91,9 @@ struct StudyResult {
   std::size_t computed = 0;         ///< items computed by this run
   std::size_t reused = 0;           ///< items taken from StudyRunOptions::finished
   bool complete = false;            ///< every item is computed or reused (fits are meaningful)
+  /// [sensitivity] and [estimate] results (study_analysis.hpp); null when the config has
+  /// neither or the study is not complete.
+  std::shared_ptr<const StudyAnalyses> analyses;
 
   /// The prediction of item i (see study_items()).
   const Prediction& item(std::size_t i) const;

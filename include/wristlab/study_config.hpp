@@ -14,8 +14,11 @@
 ///     [sweep]                            # kind = "grid" | "zip", then KEY = [values...]
 ///     [fit]                              # sine-fit options
 ///     [comparison]                       # experimental fits, thesis reference, verdict tolerances
+///     [sensitivity]                      # local elasticities (not with [sweep]); study_analysis.hpp
+///     [estimate]                         # parameter fit against the experiment; study_analysis.hpp
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <utility>
 #include <variant>
@@ -23,7 +26,9 @@
 
 #include "wristlab/experiment.hpp"
 #include "wristlab/hypothesis.hpp"
+#include "wristlab/parameter_fit.hpp"
 #include "wristlab/parameters.hpp"
+#include "wristlab/sensitivity.hpp"
 #include "wristlab/sine_fit.hpp"
 
 namespace wristlab {
@@ -65,6 +70,60 @@ struct HypothesisRun {
   std::string options_json;  ///< the options table as given ("{}" when absent), for the record
 };
 
+/// A scalar of a hypothesis's curve that sensitivity and estimation work on.
+enum class FitQuantity {
+  kAmplitude,  ///< sine-fit amplitude A [deg]
+  kFrequency,  ///< sine-fit frequency B [cycles/rev]
+  kPhase,      ///< sine-fit phase C [deg], in [0, 360)
+  kPeak,       ///< peak |Delta-PS| [deg] (Section 3.2.3's amplitude)
+};
+/// "amplitude", "frequency", "phase", "peak".
+const char* to_string(FitQuantity q);
+
+/// [sensitivity]: elasticities of every hypothesis's fit quantities at the base parameters.
+/// The study's sweep is then the base point followed, for each parameter k, by the points
+/// p_k (1 + h) and p_k (1 - h) (sweep indices 1 + 2k and 2 + 2k), so the runs use the study's
+/// execution (threads, MPI, journal, shards) unchanged.
+struct SensitivitySpec {
+  std::vector<std::string> parameters;  ///< Table 2-3 names (default: all but g)
+  ElasticityOptions options;            ///< relative step h
+  std::vector<FitQuantity> quantities;  ///< default: amplitude, frequency, phase, peak
+};
+
+/// What an [estimate] fits against (docs/study.md).
+enum class EstimateAgainst {
+  kMeanSubjectFit,  ///< the mean of the subjects' fits (the fits CSV's subject rows)
+  kEachSubject,     ///< each subject's fit, one estimate per subject
+  kMeanCurve,       ///< the thesis's sine fit of the across-subject mean curve (thesis reference)
+};
+/// "mean-subject-fit", "each-subject", "mean-curve".
+const char* to_string(EstimateAgainst a);
+
+/// One data set an estimate is fitted to: a sine fit, and a label for the outputs.
+struct EstimateTarget {
+  std::string label;             ///< "mean-subject-fit", "mean-curve" or the subject's label
+  double amplitude_deg = 0.0;
+  double frequency_cycles_per_rev = 0.0;
+  double phase_deg = 0.0;
+};
+
+/// [estimate]: named parameters that bring one hypothesis closest to the experiment. The misfit
+/// is sum over quantities of ((model - data) / scale)^2 (phase difference wrapped to
+/// [-180, 180) deg); "peak" compares the model's peak |Delta-PS| with the data's amplitude.
+struct EstimateSpec {
+  std::vector<FittedParameter> parameters;
+  std::string hypothesis;           ///< one of hypotheses.run
+  std::size_t hypothesis_index = 0; ///< its index in StudyConfig::hypotheses
+  EstimateAgainst against = EstimateAgainst::kMeanSubjectFit;
+  std::vector<FitQuantity> quantities{FitQuantity::kAmplitude};
+  /// Misfit scales; defaults: the subjects' sample SDs of A, B and C (fits CSV).
+  double amplitude_scale_deg = 1.0;
+  double frequency_scale_cycles_per_rev = 1.0;
+  double phase_scale_deg = 1.0;
+  ParameterFitOptions options;
+  std::vector<EstimateTarget> targets;  ///< one, or one per subject for kEachSubject
+};
+
 /// A fully checked study config, with every default filled in and every input loaded.
 struct StudyConfig {
   std::string source;       ///< config file name, for errors and the record
@@ -84,6 +143,8 @@ struct StudyConfig {
   std::string thesis_path;   ///< thesis reference file, resolved ("" for none)
   std::shared_ptr<const ThesisReference> thesis;  ///< null when thesis_path is ""
   std::string output_dir;    ///< resolved output folder
+  std::optional<SensitivitySpec> sensitivity;  ///< [sensitivity], if given
+  std::optional<EstimateSpec> estimate;        ///< [estimate], if given
 
   /// The config with every default of the study's own keys written out and paths resolved
   /// (hypothesis option tables as given: their defaults are the hypotheses' own).

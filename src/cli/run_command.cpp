@@ -3,7 +3,9 @@
 // stderr. Ctrl-C stops starting new work; what was finished stays in the journal.
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
+#include <cmath>
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
@@ -15,6 +17,7 @@
 #include "wristlab/distributed.hpp"
 #include "wristlab/error.hpp"
 #include "wristlab/study.hpp"
+#include "wristlab/study_analysis.hpp"
 #include "wristlab/study_config.hpp"
 #include "wristlab/study_execution.hpp"
 
@@ -72,8 +75,41 @@ void report(const StudyConfig& config, const StudyResult& result, const char* wh
   msg << ") in " << result.wall_seconds << " s on " << result.threads << " thread"
       << (result.threads == 1 ? "" : "s");
   if (failed) msg << ", " << failed << " failed (see report.md)";
-  std::cerr << msg.str() << "\n" << who << ": results in " << config.output_dir
-            << " (report.md, summary.json, predictions.csv)\n";
+  std::cerr << msg.str() << "\n";
+  const StudyAnalyses* a = result.analyses.get();
+  if (a && a->sensitivity) {
+    // The three largest |elasticities| of the first quantity, per hypothesis.
+    const FitQuantity q = config.sensitivity->quantities.front();
+    for (const HypothesisRun& h : config.hypotheses) {
+      std::vector<const ElasticityRow*> rows;
+      for (const ElasticityRow& r : a->sensitivity->rows)
+        if (r.hypothesis == h.name && r.quantity == q && std::isfinite(r.elasticity)) rows.push_back(&r);
+      std::stable_sort(rows.begin(), rows.end(), [](const ElasticityRow* x, const ElasticityRow* y) {
+        return std::abs(x->elasticity) > std::abs(y->elasticity);
+      });
+      std::ostringstream line;
+      line.precision(3);
+      line << who << ": " << h.name << " " << to_string(q) << " elasticities:";
+      for (std::size_t k = 0; k < std::min<std::size_t>(3, rows.size()); ++k)
+        line << (k ? "," : "") << ' ' << rows[k]->parameter << ' ' << rows[k]->elasticity;
+      std::cerr << line.str() << "\n";
+    }
+  }
+  if (a && a->estimate) {
+    const EstimateSpec& spec = *config.estimate;
+    for (const EstimateOutcome& o : a->estimate->outcomes) {
+      std::ostringstream line;
+      line.precision(4);
+      line << who << ": estimate " << spec.hypothesis << " against " << o.target.label << ":";
+      for (std::size_t i = 0; i < spec.parameters.size(); ++i) line << ' ' << spec.parameters[i].key << " = " << o.fit.best[i];
+      line << ", misfit " << o.fit.misfit << " (from " << o.fit.initial_misfit << "), " << o.fit.evaluations
+           << " evaluations, " << o.fit.message;
+      std::cerr << line.str() << "\n";
+    }
+  }
+  std::cerr << who << ": results in " << config.output_dir << " (report.md, summary.json, predictions.csv"
+            << (a && a->sensitivity ? ", elasticities.csv" : "") << (a && a->estimate ? ", estimate.csv" : "")
+            << ")\n";
 }
 
 void plots(const StudyConfig& config, const Options& o) {
