@@ -8,6 +8,10 @@ Writes, as PNG and SVG:
                        point (like Figure 3-7 of the thesis)
   interaction_subjects the interaction hypotheses over the subjects' sine fits (like Figure 3-9)
   amplitude_sweep      peak |Delta-PS| and sine amplitude against the swept parameter (sweeps only)
+  tornado_<hypothesis> elasticities of each fit quantity to each parameter, ranked by |elasticity|
+                       of the first quantity ([sensitivity] only; the perturbed points are not
+                       drawn in the plots above, which show the base)
+  estimate_profile     the misfit along each fitted parameter around the optimum ([estimate] only)
 """
 import json
 import math
@@ -42,8 +46,13 @@ def style_angle_axis(ax):
     ax.grid(True, lw=0.3, alpha=0.5)
 
 
+def shown_points(s):
+    # A sensitivity study's perturbed points differ from the base by a percent: draw the base.
+    return s["sweep"][:1] if "sensitivity" in s else s["sweep"]
+
+
 def plot_delta_ps(s, out_dir):
-    points = s["sweep"]
+    points = shown_points(s)
     n = len(points)
     cols = 1 if n == 1 else 2
     rows = math.ceil(n / cols)
@@ -73,12 +82,12 @@ def plot_interaction_subjects(s, out_dir):
         y = [a * math.sin(b * math.radians(t) + math.radians(c)) for t in th]
         ax.plot(th, y, color="0.55", lw=0.7, label="subjects' sine fits (Table 3-1)" if j == 0 else None)
     drawn = 0
-    for p in s["sweep"]:
+    for p in shown_points(s):
         for h in p["hypotheses"]:
             if h["name"] not in INTERACTION:
                 continue
             x, y = curve(h)
-            label = h["name"] + ("" if len(s["sweep"]) == 1 else f" ({p['label']})")
+            label = h["name"] + ("" if len(shown_points(s)) == 1 else f" ({p['label']})")
             ax.plot(x, y, lw=2.2, label=label)
             drawn += 1
     style_angle_axis(ax)
@@ -91,7 +100,7 @@ def plot_interaction_subjects(s, out_dir):
 
 
 def plot_amplitude_sweep(s, out_dir):
-    points = s["sweep"]
+    points = shown_points(s)
     if len(points) < 2:
         return
     keys = s.get("sweep_keys", [])
@@ -117,6 +126,64 @@ def plot_amplitude_sweep(s, out_dir):
     save(fig, out_dir, "amplitude_sweep")
 
 
+def plot_tornado(s, out_dir):
+    sens = s.get("sensitivity")
+    if not sens:
+        return
+    quantities = sens["quantities"]
+    units = sens.get("units", {})
+    for h in s["hypotheses"]:
+        name = h["name"]
+        e = {(r["parameter"], r["quantity"]): r["elasticity"] for r in sens["elasticities"]
+             if r["hypothesis"] == name}
+        order = [r["parameter"] for r in sens["ranking"][name][quantities[0]]]
+        n = len(order)
+        fig, axes = plt.subplots(1, len(quantities), figsize=(3.2 * len(quantities) + 1, 0.28 * n + 1.6),
+                                 sharey=True, squeeze=False)
+        for k, q in enumerate(quantities):
+            ax = axes[0][k]
+            vals = [e.get((p, q)) for p in order]
+            vals = [v if v is not None else 0.0 for v in vals]
+            y = list(range(n))[::-1]  # the largest at the top
+            ax.barh(y, vals, color=["tab:red" if v < 0 else "tab:blue" for v in vals])
+            ax.axvline(0.0, color="k", lw=0.6)
+            ax.set_yticks(y)
+            ax.set_yticklabels(order, fontsize=7)
+            ax.set_title(f"{q}" + (f" [{units[q]}]" if q in units else ""), fontsize=9)
+            ax.grid(True, axis="x", lw=0.3, alpha=0.5)
+            ax.set_xlabel("elasticity (% per %)", fontsize=8)
+        fig.suptitle(f"{name}: local sensitivity at the base parameters, h = {sens['relative_step']:g} "
+                     f"(ranked by |{quantities[0]}|)", fontsize=10)
+        fig.tight_layout()
+        save(fig, out_dir, f"tornado_{name}")
+
+
+def plot_estimate_profile(s, out_dir):
+    est = s.get("estimate")
+    if not est or not est["results"]:
+        return
+    keys = [p["key"] for p in est["parameters"]]
+    fig, axes = plt.subplots(1, len(keys), figsize=(5.5 * len(keys), 4.2), squeeze=False)
+    many = len(est["results"]) > 1
+    for k, key in enumerate(keys):
+        ax = axes[0][k]
+        for r in est["results"]:
+            prof = next(p for p in r["profiles"] if p["key"] == key)
+            pts = [(v, m) for v, m in zip(prof["values"], prof["misfit"]) if m is not None]
+            line, = ax.plot([p[0] for p in pts], [p[1] for p in pts], lw=1.0 if many else 1.8,
+                            label=r["target"]["label"])
+            ax.plot([r["best"][key]], [r["misfit"]], "o", color=line.get_color(), ms=4)
+        ax.set_xlabel(key)
+        ax.set_ylabel("misfit")
+        ax.set_yscale("symlog", linthresh=1e-2)
+        ax.grid(True, lw=0.3, alpha=0.5)
+        ax.legend(fontsize=6 if many else 8, ncol=2 if many else 1)
+    fig.suptitle(f"{est['hypothesis']} against {est['against']}: misfit profile "
+                 f"({', '.join(est['quantities'])}; the others at their best)", fontsize=10)
+    fig.tight_layout()
+    save(fig, out_dir, "estimate_profile")
+
+
 def main():
     if len(sys.argv) != 3:
         sys.exit(__doc__)
@@ -126,6 +193,8 @@ def main():
     plot_delta_ps(s, out_dir)
     plot_interaction_subjects(s, out_dir)
     plot_amplitude_sweep(s, out_dir)
+    plot_tornado(s, out_dir)
+    plot_estimate_profile(s, out_dir)
     print(f"plots: written to {out_dir}", file=sys.stderr)
 
 
