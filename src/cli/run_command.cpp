@@ -75,8 +75,11 @@ void report(const StudyConfig& config, const StudyResult& result, const char* wh
   msg << ") in " << result.wall_seconds << " s on " << result.threads << " thread"
       << (result.threads == 1 ? "" : "s");
   if (failed) msg << ", " << failed << " failed (see report.md)";
-  std::cerr << msg.str() << "\n";
   const StudyAnalyses* a = result.analyses.get();
+  if (a && a->estimate)
+    msg << "; the estimate included: " << a->estimate->studies << " one-point studies in " << a->estimate->seconds
+        << " s";
+  std::cerr << msg.str() << "\n";
   if (a && a->sensitivity) {
     // The three largest |elasticities| of the first quantity, per hypothesis.
     const FitQuantity q = config.sensitivity->quantities.front();
