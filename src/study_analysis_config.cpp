@@ -67,16 +67,11 @@ std::string field_names(bool with_g) {
   return s;
 }
 
-// The table a key belongs to, for "cannot be combined" messages.
-std::string table_location(const std::string& source, const toml::table& root, const char* key) {
-  const toml::node* n = root.get(key);
-  return n ? toml_location(source, *n) : source;
-}
-
 void refuse_with_sweep(const std::string& source, const toml::table& root, const char* key) {
-  if (!root.get("sweep")) return;
-  throw InputError(table_location(source, root, key) + ": key '" + key + "' cannot be combined with [sweep] (" +
-                   table_location(source, root, "sweep") + "): " +
+  const toml::node* sweep = root.get("sweep");
+  if (!sweep) return;
+  throw InputError(toml_location(source, *root.get(key)) + ": key '" + key + "' cannot be combined with [sweep] (line " +
+                   std::to_string(sweep->source().begin.line) + "): " +
                    (std::string(key) == "sensitivity"
                         ? "the sensitivity makes its own sweep points around [parameters]"
                         : "the estimate starts from [parameters], a sweep has no single base") +
