@@ -92,8 +92,10 @@ ParameterFitResult fit_parameters(const MisfitFunction& misfit, const Parameters
 
   for (std::size_t i = 0; i < n; ++i) {
     MisfitProfile prof{fitted[i].key, {}, {}};
-    const double a = std::max(lo[i], x[i] * (1 - o.profile_relative_halfwidth));
-    const double b = std::min(hi[i], x[i] * (1 + o.profile_relative_halfwidth));
+    // best * (1 +- halfwidth), ordered (a negative best, e.g. K_bg, flips the two ends).
+    const double half = std::abs(x[i]) * o.profile_relative_halfwidth;
+    const double a = std::max(lo[i], x[i] - half);
+    const double b = std::min(hi[i], x[i] + half);
     for (int k = 0; k < o.profile_points; ++k) {
       std::vector<double> v = x;
       v[i] = a + (b - a) * k / (o.profile_points - 1);

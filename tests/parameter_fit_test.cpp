@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "wristlab/error.hpp"
@@ -41,6 +42,17 @@ TEST(ParameterFit, TwoCoupledParameters) {
       fit_parameters(misfit, mean_parameters(), {{"K_aa_scale", 1, 0.1, 10}, {"B_aa_scale", 1, 0.1, 20}}, o);
   EXPECT_NEAR(r.best[0], 2.0, 1e-3);
   EXPECT_NEAR(r.best[1], 4.0, 4e-3);
+}
+
+TEST(ParameterFit, ProfileOfANegativeParameterStaysWithinItsBounds) {
+  // K_bg is negative in Table 2-3; its profile must run from low to high inside the bounds.
+  const MisfitFunction misfit = [](const Parameters& p) { return (p.K(1, 2) + 0.08) * (p.K(1, 2) + 0.08); };
+  const ParameterFitResult r = fit_parameters(misfit, mean_parameters(), {{"K_bg", -0.05, -0.1, -0.01}});
+  EXPECT_NEAR(r.best[0], -0.08, 1e-4);
+  const auto& v = r.profiles[0].values;
+  EXPECT_TRUE(std::is_sorted(v.begin(), v.end()));
+  EXPECT_GE(v.front(), -0.1);
+  EXPECT_LE(v.back(), -0.01);
 }
 
 TEST(ParameterFit, BadSpecificationsAreRefused) {
