@@ -119,4 +119,13 @@ std::string format_double(double v) {
   return buf;
 }
 
+std::string format_number(double v) { return std::isfinite(v) ? format_double(v) : "nan"; }
+
+std::string csv_field(const std::string& s) {
+  if (s.find_first_of(",\"\n") == std::string::npos) return s;
+  std::string q = "\"";
+  for (char ch : s) q += ch == '"' ? std::string("\"\"") : std::string(1, ch);
+  return q + "\"";
+}
+
 }  // namespace wristlab

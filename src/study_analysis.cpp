@@ -10,6 +10,7 @@
 
 #include "wristlab/csv.hpp"
 #include "wristlab/sensitivity.hpp"
+#include "wristlab/study_report.hpp"
 
 namespace wristlab {
 namespace {
@@ -25,17 +26,6 @@ double wrapped_difference_deg(double x, double reference) {
   if (d < 0) d += 360.0;
   return d - 180.0;
 }
-
-std::string csv_number(double v) { return std::isfinite(v) ? format_double(v) : "nan"; }
-
-std::string csv_cell(const std::string& s) {
-  if (s.find_first_of(",\"\n") == std::string::npos) return s;
-  std::string q = "\"";
-  for (char ch : s) q += ch == '"' ? std::string("\"\"") : std::string(1, ch);
-  return q + "\"";
-}
-
-nlohmann::json number_or_null(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(); }
 
 // Three significant digits, or "-" for a value that is not finite.
 std::string sig(double v, int digits = 3) {
@@ -196,8 +186,8 @@ std::string elasticities_csv(const SensitivityResult& s) {
   std::ostringstream os;
   os << "hypothesis,parameter,quantity,elasticity\n";
   for (const ElasticityRow& r : s.rows)
-    os << csv_cell(r.hypothesis) << ',' << r.parameter << ',' << to_string(r.quantity) << ','
-       << csv_number(r.elasticity) << '\n';
+    os << csv_field(r.hypothesis) << ',' << r.parameter << ',' << to_string(r.quantity) << ','
+       << format_number(r.elasticity) << '\n';
   return os.str();
 }
 
@@ -207,10 +197,10 @@ std::string estimate_csv(const StudyConfig& c, const EstimateResult& e) {
   for (const EstimateOutcome& o : e.outcomes)
     for (std::size_t i = 0; i < c.estimate->parameters.size(); ++i) {
       const FittedParameter& f = c.estimate->parameters[i];
-      os << csv_cell(o.target.label) << ',' << f.key << ',' << csv_number(f.initial) << ',' << csv_number(f.lower)
-         << ',' << csv_number(f.upper) << ',' << csv_number(o.fit.best.at(i)) << ',' << csv_number(o.fit.misfit) << ','
-         << csv_number(o.fit.initial_misfit) << ',' << o.fit.evaluations << ',' << (o.fit.converged ? "true" : "false")
-         << ',' << csv_cell(o.fit.message) << '\n';
+      os << csv_field(o.target.label) << ',' << f.key << ',' << format_number(f.initial) << ',' << format_number(f.lower)
+         << ',' << format_number(f.upper) << ',' << format_number(o.fit.best.at(i)) << ',' << format_number(o.fit.misfit) << ','
+         << format_number(o.fit.initial_misfit) << ',' << o.fit.evaluations << ',' << (o.fit.converged ? "true" : "false")
+         << ',' << csv_field(o.fit.message) << '\n';
     }
   return os.str();
 }
@@ -225,17 +215,17 @@ nlohmann::json sensitivity_json(const StudyConfig& c, const SensitivityResult& s
     rows.push_back({{"hypothesis", r.hypothesis},
                     {"parameter", r.parameter},
                     {"quantity", to_string(r.quantity)},
-                    {"base", number_or_null(r.base)},
-                    {"up", number_or_null(r.up)},
-                    {"down", number_or_null(r.down)},
-                    {"elasticity", number_or_null(r.elasticity)}});
+                    {"base", json_number(r.base)},
+                    {"up", json_number(r.up)},
+                    {"down", json_number(r.down)},
+                    {"elasticity", json_number(r.elasticity)}});
   json rank = json::object();
   for (const HypothesisRun& h : c.hypotheses) {
     json per = json::object();
     for (FitQuantity q : spec.quantities) {
       json list = json::array();
       for (const ElasticityRow* r : ranking(s, h.name, q))
-        list.push_back({{"parameter", r->parameter}, {"elasticity", number_or_null(r->elasticity)}});
+        list.push_back({{"parameter", r->parameter}, {"elasticity", json_number(r->elasticity)}});
       per[to_string(q)] = list;
     }
     rank[h.name] = per;
@@ -266,7 +256,7 @@ nlohmann::json estimate_json(const StudyConfig& c, const EstimateResult& e) {
     json profiles = json::array();
     for (const MisfitProfile& p : o.fit.profiles) {
       json m = json::array();
-      for (double v : p.misfit) m.push_back(number_or_null(v));
+      for (double v : p.misfit) m.push_back(json_number(v));
       profiles.push_back({{"key", p.key}, {"values", p.values}, {"misfit", m}});
     }
     results.push_back({{"target",
@@ -275,16 +265,16 @@ nlohmann::json estimate_json(const StudyConfig& c, const EstimateResult& e) {
                          {"frequency_cycles_per_rev", o.target.frequency_cycles_per_rev},
                          {"phase_deg", o.target.phase_deg}}},
                        {"best", best},
-                       {"misfit", number_or_null(o.fit.misfit)},
-                       {"initial_misfit", number_or_null(o.fit.initial_misfit)},
+                       {"misfit", json_number(o.fit.misfit)},
+                       {"initial_misfit", json_number(o.fit.initial_misfit)},
                        {"evaluations", o.fit.evaluations},
                        {"converged", o.fit.converged},
                        {"message", o.fit.message},
                        {"model_at_best",
-                        {{"amplitude_deg", number_or_null(o.model_at_best.at(0))},
-                         {"frequency_cycles_per_rev", number_or_null(o.model_at_best.at(1))},
-                         {"phase_deg", number_or_null(o.model_at_best.at(2))},
-                         {"peak_abs_delta_ps_deg", number_or_null(o.model_at_best.at(3))}}},
+                        {{"amplitude_deg", json_number(o.model_at_best.at(0))},
+                         {"frequency_cycles_per_rev", json_number(o.model_at_best.at(1))},
+                         {"phase_deg", json_number(o.model_at_best.at(2))},
+                         {"peak_abs_delta_ps_deg", json_number(o.model_at_best.at(3))}}},
                        {"profiles", profiles}});
   }
   return {{"hypothesis", spec.hypothesis},

@@ -10,6 +10,8 @@
 #include "wristlab/study_analysis.hpp"
 
 namespace wristlab {
+nlohmann::json json_number(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(); }
+
 namespace {
 
 constexpr double kRadToDeg = 180.0 / std::numbers::pi;
@@ -22,18 +24,6 @@ std::string fixed(double v, int digits) {
   os << v;
   return os.str();
 }
-
-std::string csv_number(double v) { return std::isfinite(v) ? format_double(v) : "nan"; }
-
-// A CSV cell: hypothesis names are plain identifiers, but quote anything with a comma or quote.
-std::string csv_cell(const std::string& s) {
-  if (s.find_first_of(",\"\n") == std::string::npos) return s;
-  std::string q = "\"";
-  for (char ch : s) q += ch == '"' ? std::string("\"\"") : std::string(1, ch);
-  return q + "\"";
-}
-
-nlohmann::json number_or_null(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(); }
 
 nlohmann::json point_json(const SweepPoint& p) {
   nlohmann::json j = nlohmann::json::object();
@@ -77,10 +67,10 @@ std::string predictions_csv(const StudyConfig& c, const StudyResult& r) {
     for (const HypothesisResult& h : r.points[p].hypotheses) {
       for (const TargetResult& t : h.targets) {
         const Prediction& pr = t.prediction;
-        os << p << ',' << csv_cell(h.name) << ',' << csv_number(t.target.angle_deg) << ','
-           << csv_number(pr.delta_ps * kRadToDeg) << ',' << csv_number(pr.posture[0] * kRadToDeg) << ','
-           << csv_number(pr.posture[1] * kRadToDeg) << ',' << csv_number(pr.posture[2] * kRadToDeg) << ','
-           << csv_number(pr.cost) << ',' << csv_number(pr.pointing_error * kRadToDeg) << ','
+        os << p << ',' << csv_field(h.name) << ',' << format_number(t.target.angle_deg) << ','
+           << format_number(pr.delta_ps * kRadToDeg) << ',' << format_number(pr.posture[0] * kRadToDeg) << ','
+           << format_number(pr.posture[1] * kRadToDeg) << ',' << format_number(pr.posture[2] * kRadToDeg) << ','
+           << format_number(pr.cost) << ',' << format_number(pr.pointing_error * kRadToDeg) << ','
            << to_string(pr.status) << '\n';
       }
     }
@@ -116,7 +106,7 @@ nlohmann::json summary_json(const StudyConfig& c, const StudyResult& r) {
                         {"amplitude_deg", s.amplitude_deg},
                         {"frequency_cycles_per_rev", s.frequency_cycles_per_rev},
                         {"phase_deg", s.phase_deg},
-                        {"residual", number_or_null(s.residual)}});
+                        {"residual", json_number(s.residual)}});
   j["experiment"] = {{"file", c.fits_path},
                      {"subjects", subjects},
                      {"amplitude_deg", stat_json(c.experiment.amplitude_deg)},
@@ -133,16 +123,16 @@ nlohmann::json summary_json(const StudyConfig& c, const StudyResult& r) {
       for (const TargetResult& t : h.targets) {
         const Prediction& pr = t.prediction;
         json diag = json::object();
-        for (const auto& [k, v] : pr.diagnostics) diag[k] = number_or_null(v);
+        for (const auto& [k, v] : pr.diagnostics) diag[k] = json_number(v);
         targets.push_back({{"angle_deg", t.target.angle_deg},
-                           {"delta_ps_deg", number_or_null(pr.delta_ps * kRadToDeg)},
-                           {"pointing_error_deg", number_or_null(pr.pointing_error * kRadToDeg)},
+                           {"delta_ps_deg", json_number(pr.delta_ps * kRadToDeg)},
+                           {"pointing_error_deg", json_number(pr.pointing_error * kRadToDeg)},
                            {"status", to_string(pr.status)},
                            {"reason", pr.reason},
-                           {"alpha_deg", number_or_null(pr.posture[0] * kRadToDeg)},
-                           {"beta_deg", number_or_null(pr.posture[1] * kRadToDeg)},
-                           {"gamma_deg", number_or_null(pr.posture[2] * kRadToDeg)},
-                           {"cost", number_or_null(pr.cost)},
+                           {"alpha_deg", json_number(pr.posture[0] * kRadToDeg)},
+                           {"beta_deg", json_number(pr.posture[1] * kRadToDeg)},
+                           {"gamma_deg", json_number(pr.posture[2] * kRadToDeg)},
+                           {"cost", json_number(pr.cost)},
                            {"diagnostics", diag}});
       }
       const Verdict& v = h.verdict;

@@ -39,5 +39,9 @@ CsvTable read_csv_file(const std::string& path);
 
 /// A double with 17 significant digits (round-trips exactly).
 std::string format_double(double v);
+/// format_double(), or "nan" for a value that is not finite.
+std::string format_number(double v);
+/// A CSV field: as it is, or quoted (with doubled quotes) when it holds a comma, quote or newline.
+std::string csv_field(const std::string& s);
 
 }  // namespace wristlab

@@ -13,6 +13,9 @@
 
 namespace wristlab {
 
+/// A number for JSON: null when it is not finite (JSON has no NaN or infinity).
+nlohmann::json json_number(double v);
+
 /// The columns of predictions.csv, in order.
 inline constexpr const char* kPredictionColumns =
     "sweep_point,hypothesis,target_angle_deg,delta_ps_deg,alpha_deg,beta_deg,gamma_deg,cost,"
