@@ -10,6 +10,7 @@
 #include <sstream>
 #include <nlohmann/json.hpp>
 
+#include "study_fixture.hpp"
 #include "wristlab/csv.hpp"
 #include "wristlab/error.hpp"
 #include "wristlab/hypothesis.hpp"
@@ -43,31 +44,8 @@ class InverseStiffnessHypothesis : public Hypothesis {
 const RegisterHypothesis kInverse("test_inverse_kaa", "amplitude 2 deg N m/rad / K_aa, phase 100 deg B_aa / mean (test)",
                                   [](TomlOptions&) { return std::make_unique<InverseStiffnessHypothesis>(); });
 
-class StudyAnalysisTest : public ::testing::Test {
+class StudyAnalysisTest : public test::StudyConfigTest {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("wristlab_analysis_test_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  std::string write(const std::string& name, const std::string& text) {
-    const std::string path = (dir_ / name).string();
-    std::ofstream(path) << text;
-    return path;
-  }
-  StudyConfig load(const std::string& text) { return load_study_config(write("cfg.toml", text)); }
-  std::string error_of(const std::string& text) {
-    try {
-      load(text);
-    } catch (const InputError& e) {
-      const std::string m = e.what();
-      const std::string prefix = (dir_ / "").string();
-      return m.rfind(prefix, 0) == 0 ? m.substr(prefix.size()) : m;
-    }
-    return "(no error)";
-  }
   // Sine amplitude of `hypothesis` with [parameters] `params` (TOML lines) on `targets` targets.
   HypothesisResult curve(const std::string& hypothesis, const std::string& params, int targets) {
     const StudyConfig c = load("study = \"hand\"\n[targets]\ncount = " + std::to_string(targets) +
@@ -76,7 +54,6 @@ class StudyAnalysisTest : public ::testing::Test {
     o.threads = 2;
     return run_study(c, o).points.at(0).hypotheses.at(0);
   }
-  fs::path dir_;
 };
 
 const ElasticityRow& row(const SensitivityResult& s, const std::string& h, const std::string& p, FitQuantity q) {

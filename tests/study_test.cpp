@@ -13,6 +13,7 @@
 #include <thread>
 #include <nlohmann/json.hpp>
 
+#include "study_fixture.hpp"
 #include "wristlab/csv.hpp"
 #include "wristlab/error.hpp"
 #include "wristlab/hypothesis.hpp"
@@ -84,37 +85,7 @@ class FlakyHypothesis : public Hypothesis {
 const RegisterHypothesis kFlaky("test_flaky", "fails on some targets (test)",
                                 [](TomlOptions&) { return std::make_unique<FlakyHypothesis>(); });
 
-// A scratch folder per test, removed afterwards.
-class StudyTest : public ::testing::Test {
- protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("wristlab_study_test_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
-  std::string write(const std::string& name, const std::string& text) {
-    const std::string path = (dir_ / name).string();
-    std::ofstream(path) << text;
-    return path;
-  }
-  // The InputError message of loading `text` as cfg.toml ("(no error)" if it loads).
-  std::string error_of(const std::string& text) {
-    const std::string path = write("cfg.toml", text);
-    try {
-      load_study_config(path);
-    } catch (const InputError& e) {
-      const std::string m = e.what();
-      // Strip the folder so that expectations read "cfg.toml:line:col: ...".
-      const std::string prefix = (dir_ / "").string();
-      return m.rfind(prefix, 0) == 0 ? m.substr(prefix.size()) : m;
-    }
-    return "(no error)";
-  }
-  fs::path dir_;
-};
+using StudyTest = test::StudyConfigTest;
 
 const std::string kMinimal = R"(study = "t"
 [hypotheses]
