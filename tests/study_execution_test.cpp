@@ -82,7 +82,7 @@ TEST(StudyExecution, MergeRefusesMissingOrForeignShards) {
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("shard 2 of 2 is missing"), std::string::npos) << e.what();
   }
-  // A shard of another config (one more target) in the same folder is refused.
+  // A shard of another config (its text differs) in the same folder is refused.
   StudyConfig other = load(dir, "d.toml", "out", kConfig + "# changed\n");
   o.shard = WorkSlice{1, 2};
   execute_study(other, o);
