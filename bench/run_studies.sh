@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Whole-process timings of studies (wall seconds, median of N runs, --no-plots), and the
-# parallel efficiency of 1 against 2 threads measured in the same session.
+# parallel efficiency of 1 against 2 threads measured in the same run of this script.
 # Usage: bench/run_studies.sh [BUILD_DIR] [N] [--monte-carlo]
 set -euo pipefail
 cd "$(dirname "$0")/.."

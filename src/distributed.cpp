@@ -27,7 +27,7 @@ WorkSlice parse_shard(const std::string& spec) {
   return {i - 1, n};
 }
 
-bool MpiSession::built_with_mpi() {
+bool MpiContext::built_with_mpi() {
 #ifdef WRISTLAB_HAVE_MPI
   return true;
 #else
@@ -35,7 +35,7 @@ bool MpiSession::built_with_mpi() {
 #endif
 }
 
-MpiSession::MpiSession([[maybe_unused]] int* argc, [[maybe_unused]] char*** argv) {
+MpiContext::MpiContext([[maybe_unused]] int* argc, [[maybe_unused]] char*** argv) {
 #ifdef WRISTLAB_HAVE_MPI
   const bool launched = std::getenv("OMPI_COMM_WORLD_SIZE") || std::getenv("PMI_SIZE") ||
                         std::getenv("PMIX_RANK");
@@ -49,13 +49,13 @@ MpiSession::MpiSession([[maybe_unused]] int* argc, [[maybe_unused]] char*** argv
 #endif
 }
 
-MpiSession::~MpiSession() {
+MpiContext::~MpiContext() {
 #ifdef WRISTLAB_HAVE_MPI
   if (active_) MPI_Finalize();
 #endif
 }
 
-std::vector<std::string> MpiSession::gather(const std::string& mine) const {
+std::vector<std::string> MpiContext::gather(const std::string& mine) const {
   if (!active_ || size_ == 1) return {mine};
 #ifdef WRISTLAB_HAVE_MPI
   const int len = static_cast<int>(mine.size());
@@ -83,7 +83,7 @@ std::vector<std::string> MpiSession::gather(const std::string& mine) const {
 #endif
 }
 
-void MpiSession::abort(int code) const {
+void MpiContext::abort(int code) const {
 #ifdef WRISTLAB_HAVE_MPI
   if (active_) MPI_Abort(MPI_COMM_WORLD, code);
 #endif

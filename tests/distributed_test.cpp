@@ -30,7 +30,7 @@ TEST(Distributed, WithoutALauncherItIsOneProcess) {
   // The test binary is not started by mpirun: no MPI initialisation, rank 0 of 1.
   int argc = 0;
   char** argv = nullptr;
-  MpiSession mpi(&argc, &argv);
+  MpiContext mpi(&argc, &argv);
   EXPECT_FALSE(mpi.active());
   EXPECT_EQ(mpi.rank(), 0);
   EXPECT_EQ(mpi.size(), 1);

@@ -152,7 +152,7 @@ TEST(StudyExecution, KilledCliRunResumesToTheSameOutputs) {
 }
 
 TEST(StudyExecution, TwoMpiRanksEqualOneProcess) {
-  if (!MpiSession::built_with_mpi()) GTEST_SKIP() << "built without MPI";
+  if (!MpiContext::built_with_mpi()) GTEST_SKIP() << "built without MPI";
   TempDir dir;
   const std::string cfg = dir.write("m.toml", kConfig);
   const std::string cli = WRISTLAB_CLI_PATH;

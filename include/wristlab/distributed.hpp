@@ -24,12 +24,12 @@ WorkSlice parse_shard(const std::string& spec);
 /// The MPI environment of this process. Initialises MPI only when the build has MPI and the
 /// process was started by an MPI launcher (mpirun sets OMPI_COMM_WORLD_SIZE, PMI_SIZE or
 /// PMIX_RANK); otherwise it is a single process of rank 0. Finalises MPI on destruction.
-class MpiSession {
+class MpiContext {
  public:
-  MpiSession(int* argc, char*** argv);
-  ~MpiSession();
-  MpiSession(const MpiSession&) = delete;
-  MpiSession& operator=(const MpiSession&) = delete;
+  MpiContext(int* argc, char*** argv);
+  ~MpiContext();
+  MpiContext(const MpiContext&) = delete;
+  MpiContext& operator=(const MpiContext&) = delete;
 
   bool active() const { return active_; }  ///< MPI was initialised
   int rank() const { return rank_; }

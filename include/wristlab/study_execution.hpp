@@ -22,7 +22,7 @@ struct StudyExecutionOptions {
   int threads = 0;                 ///< worker threads per process (0: one per hardware thread)
   bool resume = false;             ///< continue from the journal instead of starting afresh
   std::optional<WorkSlice> shard;  ///< compute one slice and write it as a shard file
-  const MpiSession* mpi = nullptr; ///< spread the items over the ranks when active
+  const MpiContext* mpi = nullptr; ///< spread the items over the ranks when active
   std::function<void(const StudyProgress&)> on_progress;
   /// Set (e.g. by a SIGINT handler) to stop starting new items; finished ones stay journaled.
   const std::atomic<bool>* stop = nullptr;

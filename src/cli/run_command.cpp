@@ -124,7 +124,7 @@ void plots(const StudyConfig& config, const Options& o) {
 void run(const Options& o) {
   // Everything that can be wrong with the input is found here, before anything is written.
   if (o.threads < 0) throw InputError("--threads must be >= 0 (0: one per hardware thread)");
-  MpiSession mpi(nullptr, nullptr);
+  MpiContext mpi(nullptr, nullptr);
   StudyConfig config = load_study_config(o.config);
   if (!o.out.empty()) config.output_dir = o.out;
 
