@@ -135,12 +135,14 @@ TEST(StudyExecution, KilledCliRunResumesToTheSameOutputs) {
   // A real kill (SIGKILL, no chance to clean up) in the middle of a CLI run.
   TempDir dir;
   const std::string cfg = dir.write("k.toml", "study = \"k\"\n[targets]\ncount = 72\n[hypotheses]\nrun = "
-                                              "[\"interaction\"]\n[sweep]\nK_aa_scale = [1, 1.5, 2, 2.5, 3, 3.5, 4, 4.5, 5, 6, 7, 8]\n");
+                                              "[\"interaction\"]\n[sweep]\nK_aa_scale = [1, 1.25, 1.5, 1.75, 2, 2.25, 2.5, 2.75, 3, 3.25, 3.5, "
+                                              "3.75, 4, 4.25, 4.5, 4.75, 5, 5.5, 6, 6.5, 7, 7.5, 8, 9]\n");
   const std::string cli = WRISTLAB_CLI_PATH;
   ASSERT_EQ(std::system(("'" + cli + "' run '" + cfg + "' --no-plots --out '" + dir.file("whole") +
                          "' 2>/dev/null").c_str()), 0);
   const std::string out = dir.file("killed");
-  // One thread, killed after 0.3 s: about half of the 864 items (0.6 ms each) are done.
+  // One thread, killed after 0.3 s: about a quarter of the 1728 items (0.6 ms each) are done,
+  // with room for a machine a few times faster or slower.
   std::system(("timeout -s KILL 0.3 '" + cli + "' run '" + cfg + "' --threads 1 --no-plots --out '" + out +
                "' 2>/dev/null").c_str());
   ASSERT_TRUE(fs::exists(out + "/journal.txt")) << "the run finished before it was killed";
