@@ -205,11 +205,10 @@ PointingStudyConfig parse_pointing_study(const std::string& text, const std::str
       if (!t) throw InputError(toml_location(source, (*arr)[i]) + ": '" + key + "' must be a table");
       TomlOptions so(t, source, key);
       PointingSubjectSpec s;
-      if (!so.has("name")) throw InputError(so.where("name") + " is required");
-      s.name = so.string("name", "");
-      if (s.name.empty()) throw InputError(so.where("name") + " must not be empty");
-      for (const PointingSubjectSpec& other : c.subjects)
-        if (other.name == s.name) throw InputError(so.where("name") + ": duplicate subject '" + s.name + "'");
+      s.name = so.unique_name("name", [&c](const std::string& n) {
+        return std::any_of(c.subjects.begin(), c.subjects.end(),
+                           [&n](const PointingSubjectSpec& o) { return o.name == n; });
+      });
       ConfiguredParameters cp = parameters_from_node(so.node("parameters"), source, so.full_key("parameters"), base_dir);
       s.parameters = cp.parameters;
       s.parameters_source = cp.description;

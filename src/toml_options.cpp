@@ -75,6 +75,15 @@ std::string TomlOptions::string(const std::string& key, const std::string& defau
   return s->get();
 }
 
+std::string TomlOptions::unique_name(const std::string& key,
+                                     const std::function<bool(const std::string&)>& taken) {
+  if (!has(key)) throw InputError(where(key) + " is required");
+  const std::string name = string(key, "");
+  if (name.empty()) throw InputError(where(key) + " must not be empty");
+  if (taken(name)) throw InputError(where(key) + ": '" + name + "' is used twice");
+  return name;
+}
+
 const toml::table* TomlOptions::table(const std::string& key) {
   const toml::node* n = get(key);
   if (!n) return nullptr;

@@ -271,11 +271,9 @@ TorqueStudyConfig load_torque_study(const std::string& path) {
     if (!t) throw InputError(toml_location(path, (*arr)[i]) + ": '" + key + "' must be a table");
     TomlOptions so(t, path, key);
     SubjectSpec s;
-    if (!so.has("name")) throw InputError(so.where("name") + " is required");
-    s.name = so.string("name", "");
-    if (s.name.empty()) throw InputError(so.where("name") + " must not be empty");
-    for (const SubjectSpec& other : c.subjects)
-      if (other.name == s.name) throw InputError(so.where("name") + ": duplicate subject '" + s.name + "'");
+    s.name = so.unique_name("name", [&c](const std::string& n) {
+      return std::any_of(c.subjects.begin(), c.subjects.end(), [&n](const SubjectSpec& o) { return o.name == n; });
+    });
     s.sex = so.string("sex", "", {"", "male", "female"});
     const ConfiguredParameters cp =
         parameters_from_node(so.node("parameters"), path, so.full_key("parameters"), base.string());

@@ -4,6 +4,7 @@
 /// and finish() refuses any key that was not read. Errors name file:line:column and the full
 /// dotted key, e.g. "study.toml:12:3: key 'hypotheses.work.starts' must be an integer >= 1".
 
+#include <functional>
 #include <optional>
 #include <set>
 #include <string>
@@ -25,6 +26,8 @@ class TomlOptions {
   /// A string; when `choices` is not empty it must be one of them.
   std::string string(const std::string& key, const std::string& default_value,
                      const std::vector<std::string>& choices = {});
+  /// A required, non-empty string that `taken` does not already hold (e.g. a subject's name).
+  std::string unique_name(const std::string& key, const std::function<bool(const std::string&)>& taken);
   /// A sub-table (null when absent); the key counts as read.
   const toml::table* table(const std::string& key);
   /// The raw node (null when absent); the key counts as read.
