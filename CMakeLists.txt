@@ -38,41 +38,88 @@ if(WRISTLAB_SANITIZE)
   target_link_options(wristlab_warnings INTERFACE -fsanitize=address,undefined)
 endif()
 
-# The library: one source per concept in src/, and every hypothesis in hypotheses/.
-# Hypotheses register themselves, so they are linked as an object library (no file is dropped).
-file(GLOB WRISTLAB_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/*.cpp)
-file(GLOB WRISTLAB_HYPOTHESES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/hypotheses/*.cpp)
-add_library(wristlab_core OBJECT ${WRISTLAB_SOURCES} ${WRISTLAB_HYPOTHESES})
-target_include_directories(wristlab_core PUBLIC ${PROJECT_SOURCE_DIR}/include)
-target_compile_definitions(wristlab_core PUBLIC
+# Settings every module compiles with: warnings, the public headers, the version and the
+# source folder (where the default data and plot scripts are found).
+add_library(wristlab_settings INTERFACE)
+target_include_directories(wristlab_settings INTERFACE ${PROJECT_SOURCE_DIR}/include)
+target_compile_definitions(wristlab_settings INTERFACE
   WRISTLAB_VERSION="${PROJECT_VERSION}"
   WRISTLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(wristlab_settings INTERFACE wristlab_warnings)
+
+# The external libraries each module uses itself (it gets those of the modules it includes
+# through them).
+set(WRISTLAB_EXTERNAL_common Threads::Threads)
+set(WRISTLAB_EXTERNAL_numerics Eigen3::Eigen NLopt::nlopt PkgConfig::IPOPT Boost::headers)
+set(WRISTLAB_EXTERNAL_model Eigen3::Eigen
+  SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared
+  SUNDIALS::sunmatrixdense_shared SUNDIALS::sunlinsoldense_shared)
+set(WRISTLAB_EXTERNAL_io tomlplusplus::tomlplusplus)
+set(WRISTLAB_EXTERNAL_study nlohmann_json::nlohmann_json)
+set(WRISTLAB_EXTERNAL_recordings nlohmann_json::nlohmann_json)
+set(WRISTLAB_EXTERNAL_execution)
+if(MPI_CXX_FOUND)
+  set(WRISTLAB_EXTERNAL_execution MPI::MPI_CXX)
+  message(STATUS "wristlab: MPI execution of studies enabled")
+endif()
+
+# One object library per module of cmake/modules.txt (src/<module>/, hypotheses/ for
+# `hypotheses`), linked to the modules it may include: the build and scripts/check-includes
+# read the same list of directions.
+file(STRINGS ${PROJECT_SOURCE_DIR}/cmake/modules.txt WRISTLAB_MODULE_LINES REGEX "^[a-z]")
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/cmake/modules.txt)
+set(WRISTLAB_LIBRARY_MODULES)
+foreach(line IN LISTS WRISTLAB_MODULE_LINES)
+  string(REGEX REPLACE "#.*" "" line "${line}")
+  separate_arguments(words UNIX_COMMAND "${line}")
+  list(POP_FRONT words module)
+  if(module STREQUAL "cli")
+    continue()  # the command line is the executable below
+  elseif(module STREQUAL "hypotheses")
+    file(GLOB sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/hypotheses/*.cpp)
+  else()
+    file(GLOB sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/${module}/*.cpp)
+    list(APPEND WRISTLAB_LIBRARY_MODULES ${module})
+  endif()
+  add_library(wristlab_${module} OBJECT ${sources})
+  list(TRANSFORM words PREPEND wristlab_)
+  target_link_libraries(wristlab_${module} PUBLIC wristlab_settings ${words} ${WRISTLAB_EXTERNAL_${module}})
+endforeach()
+if(MPI_CXX_FOUND)
+  target_compile_definitions(wristlab_execution PUBLIC WRISTLAB_HAVE_MPI=1)
+endif()
+
+# The library: every module but the hypotheses, as one static library.
+add_library(wristlab_core STATIC)
 # MPI comes first: Ipopt's sequential MUMPS carries a dummy MPI (libmpiseq) whose C symbols
 # would otherwise shadow OpenMPI's (the dynamic linker takes the first library that defines one).
 if(MPI_CXX_FOUND)
   target_link_libraries(wristlab_core PUBLIC MPI::MPI_CXX)
-  target_compile_definitions(wristlab_core PUBLIC WRISTLAB_HAVE_MPI=1)
-  message(STATUS "wristlab: MPI execution of studies enabled")
 endif()
-target_link_libraries(wristlab_core PUBLIC
-  Eigen3::Eigen
-  SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared
-  SUNDIALS::sunmatrixdense_shared SUNDIALS::sunlinsoldense_shared
-  NLopt::nlopt PkgConfig::IPOPT
-  tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json Threads::Threads Boost::headers
-  wristlab_warnings)
+list(TRANSFORM WRISTLAB_LIBRARY_MODULES PREPEND wristlab_ OUTPUT_VARIABLE WRISTLAB_MODULE_TARGETS)
+target_link_libraries(wristlab_core PUBLIC ${WRISTLAB_MODULE_TARGETS})
+
+# A program on the library with every hypothesis of hypotheses/. The hypotheses register
+# themselves when loaded, so their objects are linked whole (an archive would drop them).
+function(wristlab_link_program target)
+  target_link_libraries(${target} PRIVATE wristlab_hypotheses wristlab_core)
+endfunction()
 
 file(GLOB WRISTLAB_CLI_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/cli/*.cpp)
 add_executable(wristlab ${WRISTLAB_CLI_SOURCES})
-target_link_libraries(wristlab PRIVATE wristlab_core CLI11::CLI11)
+wristlab_link_program(wristlab)
+target_link_libraries(wristlab PRIVATE CLI11::CLI11)
 
 if(WRISTLAB_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
   include(GoogleTest)
-  file(GLOB WRISTLAB_TESTS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/*_test.cpp)
+  # tests/<module>/*_test.cpp, and the helpers at the top of tests/.
+  file(GLOB_RECURSE WRISTLAB_TESTS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/*_test.cpp)
   add_executable(wristlab_tests ${WRISTLAB_TESTS} ${PROJECT_SOURCE_DIR}/tests/test_support.cpp)
-  target_link_libraries(wristlab_tests PRIVATE wristlab_core GTest::gtest GTest::gtest_main)
+  wristlab_link_program(wristlab_tests)
+  target_link_libraries(wristlab_tests PRIVATE GTest::gtest GTest::gtest_main)
+  target_include_directories(wristlab_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
   target_compile_definitions(wristlab_tests PRIVATE
     WRISTLAB_CLI_PATH="$<TARGET_FILE:wristlab>")
   add_dependencies(wristlab_tests wristlab)
@@ -81,10 +128,12 @@ endif()
 
 if(WRISTLAB_BUILD_BENCH)
   find_package(benchmark REQUIRED)
-  file(GLOB WRISTLAB_BENCHES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/bench/*_bench.cpp)
+  # bench/<module>/<name>_bench.cpp becomes build/<name>_bench.
+  file(GLOB_RECURSE WRISTLAB_BENCHES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/bench/*_bench.cpp)
   foreach(src ${WRISTLAB_BENCHES})
     get_filename_component(name ${src} NAME_WE)
     add_executable(${name} ${src})
-    target_link_libraries(${name} PRIVATE wristlab_core benchmark::benchmark benchmark::benchmark_main)
+    wristlab_link_program(${name})
+    target_link_libraries(${name} PRIVATE benchmark::benchmark benchmark::benchmark_main)
   endforeach()
 endif()

@@ -5,9 +5,9 @@
 #include <random>
 #include <vector>
 
-#include "wristlab/dynamics.hpp"
-#include "wristlab/simulator.hpp"
-#include "wristlab/trajectory.hpp"
+#include "wristlab/model/dynamics.hpp"
+#include "wristlab/model/simulator.hpp"
+#include "wristlab/model/trajectory.hpp"
 
 namespace {
 

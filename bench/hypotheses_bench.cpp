@@ -4,9 +4,9 @@
 
 #include <benchmark/benchmark.h>
 
-#include "wristlab/hypothesis.hpp"
-#include "wristlab/parameters.hpp"
-#include "wristlab/targets.hpp"
+#include "wristlab/study/hypothesis.hpp"
+#include "wristlab/model/parameters.hpp"
+#include "wristlab/study/targets.hpp"
 
 namespace {
 

@@ -4,7 +4,7 @@
 // Synthesis (hypothesis predictions and recordings) is timed separately, once per run.
 #include <benchmark/benchmark.h>
 
-#include "wristlab/pointing_study.hpp"
+#include "wristlab/recordings/pointing_study.hpp"
 
 namespace {
 

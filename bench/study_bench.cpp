@@ -8,10 +8,10 @@
 #include <fstream>
 #include <numbers>
 
-#include "wristlab/hypothesis.hpp"
-#include "wristlab/study.hpp"
-#include "wristlab/study_config.hpp"
-#include "wristlab/study_report.hpp"
+#include "wristlab/study/hypothesis.hpp"
+#include "wristlab/study/runner.hpp"
+#include "wristlab/study/config.hpp"
+#include "wristlab/study/report.hpp"
 
 namespace {
 

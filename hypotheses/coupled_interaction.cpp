@@ -8,11 +8,11 @@
 #include <memory>
 #include <numbers>
 
-#include "wristlab/dynamics.hpp"
-#include "wristlab/hypothesis.hpp"
-#include "wristlab/interaction.hpp"
-#include "wristlab/kinematics.hpp"
-#include "wristlab/optimize.hpp"
+#include "wristlab/model/dynamics.hpp"
+#include "wristlab/study/hypothesis.hpp"
+#include "wristlab/study/interaction_plan.hpp"
+#include "wristlab/model/kinematics.hpp"
+#include "wristlab/numerics/optimize.hpp"
 
 namespace wristlab {
 namespace {

@@ -5,7 +5,7 @@
 
 #include <memory>
 
-#include "wristlab/movement_cost.hpp"
+#include "wristlab/study/movement_cost.hpp"
 
 namespace wristlab {
 namespace {

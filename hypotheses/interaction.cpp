@@ -7,10 +7,10 @@
 #include <memory>
 #include <numbers>
 
-#include "wristlab/error.hpp"
-#include "wristlab/interaction.hpp"
-#include "wristlab/hypothesis.hpp"
-#include "wristlab/kinematics.hpp"
+#include "wristlab/common/error.hpp"
+#include "wristlab/study/interaction_plan.hpp"
+#include "wristlab/study/hypothesis.hpp"
+#include "wristlab/model/kinematics.hpp"
 
 namespace wristlab {
 namespace {

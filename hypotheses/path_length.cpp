@@ -4,8 +4,8 @@
 
 #include <memory>
 
-#include "wristlab/kinematics.hpp"
-#include "wristlab/static_posture.hpp"
+#include "wristlab/model/kinematics.hpp"
+#include "wristlab/study/static_posture.hpp"
 
 namespace wristlab {
 namespace {

@@ -5,9 +5,9 @@
 
 #include <memory>
 
-#include "wristlab/dynamics.hpp"
-#include "wristlab/kinematics.hpp"
-#include "wristlab/static_posture.hpp"
+#include "wristlab/model/dynamics.hpp"
+#include "wristlab/model/kinematics.hpp"
+#include "wristlab/study/static_posture.hpp"
 
 namespace wristlab {
 namespace {

@@ -4,8 +4,8 @@
 
 #include <memory>
 
-#include "wristlab/dynamics.hpp"
-#include "wristlab/static_posture.hpp"
+#include "wristlab/model/dynamics.hpp"
+#include "wristlab/study/static_posture.hpp"
 
 namespace wristlab {
 namespace {

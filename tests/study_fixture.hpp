@@ -6,8 +6,8 @@
 #include <fstream>
 #include <string>
 
-#include "wristlab/error.hpp"
-#include "wristlab/study_config.hpp"
+#include "wristlab/common/error.hpp"
+#include "wristlab/study/config.hpp"
 
 namespace wristlab::test {
 

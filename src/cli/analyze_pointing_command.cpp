@@ -4,8 +4,8 @@
 
 #include "commands.hpp"
 #include "plots.hpp"
-#include "wristlab/error.hpp"
-#include "wristlab/pointing_study.hpp"
+#include "wristlab/common/error.hpp"
+#include "wristlab/recordings/pointing_study.hpp"
 
 namespace wristlab::cli {
 namespace {

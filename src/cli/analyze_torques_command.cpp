@@ -5,10 +5,10 @@
 
 #include "commands.hpp"
 #include "plots.hpp"
-#include "wristlab/error.hpp"
-#include "wristlab/parameters_toml.hpp"
-#include "wristlab/recording.hpp"
-#include "wristlab/torque_study.hpp"
+#include "wristlab/common/error.hpp"
+#include "wristlab/io/parameter_file.hpp"
+#include "wristlab/recordings/recording.hpp"
+#include "wristlab/recordings/torque_study.hpp"
 
 namespace wristlab::cli {
 namespace {

@@ -3,7 +3,7 @@
 #include <iostream>
 
 #include "commands.hpp"
-#include "wristlab/hypothesis.hpp"
+#include "wristlab/study/hypothesis.hpp"
 
 namespace wristlab::cli {
 

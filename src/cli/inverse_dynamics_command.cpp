@@ -4,11 +4,11 @@
 #include <sstream>
 
 #include "commands.hpp"
-#include "wristlab/atomic_file.hpp"
-#include "wristlab/csv.hpp"
-#include "wristlab/dynamics.hpp"
-#include "wristlab/error.hpp"
-#include "wristlab/parameters_toml.hpp"
+#include "wristlab/io/atomic_file.hpp"
+#include "wristlab/io/csv.hpp"
+#include "wristlab/model/dynamics.hpp"
+#include "wristlab/common/error.hpp"
+#include "wristlab/io/parameter_file.hpp"
 
 namespace wristlab::cli {
 namespace {

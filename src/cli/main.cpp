@@ -3,7 +3,7 @@
 #include <iostream>
 
 #include "commands.hpp"
-#include "wristlab/error.hpp"
+#include "wristlab/common/error.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"wristlab: dynamics and control of wrist and forearm movements (Peaden 2013)"};

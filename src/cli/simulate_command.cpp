@@ -7,13 +7,13 @@
 #include <sstream>
 
 #include "commands.hpp"
-#include "wristlab/atomic_file.hpp"
-#include "wristlab/csv.hpp"
-#include "wristlab/dynamics.hpp"
-#include "wristlab/error.hpp"
-#include "wristlab/parameters_toml.hpp"
-#include "wristlab/simulator.hpp"
-#include "wristlab/trajectory.hpp"
+#include "wristlab/io/atomic_file.hpp"
+#include "wristlab/io/csv.hpp"
+#include "wristlab/model/dynamics.hpp"
+#include "wristlab/common/error.hpp"
+#include "wristlab/io/parameter_file.hpp"
+#include "wristlab/model/simulator.hpp"
+#include "wristlab/model/trajectory.hpp"
 
 namespace wristlab::cli {
 namespace {

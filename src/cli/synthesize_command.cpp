@@ -3,7 +3,7 @@
 #include <iostream>
 
 #include "commands.hpp"
-#include "wristlab/torque_study.hpp"
+#include "wristlab/recordings/torque_study.hpp"
 
 namespace wristlab::cli {
 namespace {

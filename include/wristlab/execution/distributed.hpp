@@ -1,0 +1,48 @@
+#pragma once
+/// \file execution/distributed.hpp
+/// Running one study over several processes: MPI ranks when started with mpirun (and built
+/// with MPI), or slices of the work for a scheduler's job array (--shard I/N). Both split the
+/// study's work items the same way, item i going to part i mod N, so that neighbouring
+/// targets, which cost about the same, are spread over all parts.
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "wristlab/common/work_slice.hpp"
+
+namespace wristlab {
+
+/// "I/N" (1-based I, as schedulers number array tasks) -> WorkSlice{I-1, N}; throws InputError.
+WorkSlice parse_shard(const std::string& spec);
+
+/// The MPI environment of this process. Initialises MPI only when the build has MPI and the
+/// process was started by an MPI launcher (mpirun sets OMPI_COMM_WORLD_SIZE, PMI_SIZE or
+/// PMIX_RANK); otherwise it is a single process of rank 0. Finalises MPI on destruction.
+class MpiContext {
+ public:
+  MpiContext(int* argc, char*** argv);
+  ~MpiContext();
+  MpiContext(const MpiContext&) = delete;
+  MpiContext& operator=(const MpiContext&) = delete;
+
+  bool active() const { return active_; }  ///< MPI was initialised
+  int rank() const { return rank_; }
+  int size() const { return size_; }
+  WorkSlice slice() const { return {static_cast<std::size_t>(rank_), static_cast<std::size_t>(size_)}; }
+
+  /// Every rank's string, in rank order, on rank 0 (other ranks get an empty vector).
+  std::vector<std::string> gather(const std::string& mine) const;
+  /// Stops all ranks after an error on one of them.
+  [[noreturn]] void abort(int code) const;
+
+  /// Whether this build has MPI.
+  static bool built_with_mpi();
+
+ private:
+  bool active_ = false;
+  int rank_ = 0;
+  int size_ = 1;
+};
+
+}  // namespace wristlab

@@ -1,0 +1,47 @@
+#pragma once
+/// \file io/csv.hpp
+/// Strict CSV tables: a header row, then rows of the same width. Numbers are parsed strictly
+/// (no trailing text, no NaN or infinity); every error names the source, the line, the data row
+/// and the column.
+
+#include <cstddef>
+#include <iosfwd>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace wristlab {
+
+/// A CSV file as read: header names and the raw cells of each data row.
+struct CsvTable {
+  std::string source;                           ///< file name (or "<stdin>") for errors
+  std::vector<std::string> header;              ///< column names, trimmed
+  std::vector<std::vector<std::string>> rows;   ///< cells, trimmed
+  std::vector<std::size_t> line_numbers;        ///< 1-based file line of each row
+
+  /// Index of a column; throws InputError naming the missing column and the header.
+  std::size_t column(std::string_view name) const;
+  /// Index of a column, or npos.
+  std::size_t find_column(std::string_view name) const;
+  /// The number in a cell; throws InputError naming line, row and column when it is not a
+  /// finite number.
+  double number(std::size_t row, std::size_t col) const;
+  /// "source:line L (data row R), column 'name'" for error messages.
+  std::string where(std::size_t row, std::size_t col) const;
+};
+
+/// Reads a table. Blank lines and lines starting with '#' are skipped. Throws InputError on an
+/// empty input, an empty or duplicated column name, or a row whose width differs from the
+/// header's.
+CsvTable read_csv(std::istream& in, const std::string& source);
+/// read_csv() on a file; "-" reads standard input.
+CsvTable read_csv_file(const std::string& path);
+
+/// A double with 17 significant digits (round-trips exactly).
+std::string format_double(double v);
+/// format_double(), or "nan" for a value that is not finite.
+std::string format_number(double v);
+/// A CSV field: as it is, or quoted (with doubled quotes) when it holds a comma, quote or newline.
+std::string csv_field(const std::string& s);
+
+}  // namespace wristlab

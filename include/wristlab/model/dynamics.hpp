@@ -1,0 +1,99 @@
+#pragma once
+/// \file model/dynamics.hpp
+/// The 3-DOF wrist and forearm equations of motion, Eq. 2-2 (= Eq. 2-49):
+///
+///     tau = M(q) qddot + c(q, qdot) + B qdot + K q + g(q)
+///
+/// with the mass matrix M = [A B C; B D E; C E F] and the velocity-product vector
+/// c = (G, H, I) of Table 2-1, computed in the compact form
+///
+///     M = J^T I_H J + I_Ay e1 e1^T,    c = J^T (I_H Jdot qdot + w x (I_H w)),   w = J qdot,
+///
+/// J the Eq. 2-29 Jacobian and I_H = diag(I_Hx, I_Hy, I_Hz). Torques are the active torques
+/// about the joint axes [N m]; docs/model.md relates every term to the thesis.
+
+#include <Eigen/Core>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "wristlab/model/parameters.hpp"
+
+namespace wristlab {
+
+/// The model and the simplifications of Section 2.3.3.
+enum class Approximation {
+  kFull,        ///< Eq. 2-2 as derived
+  kNoVelocity,  ///< Approximation 1: G = H = I = 0
+  kLinearized,  ///< Approximation 2, Eq. 2-6: also linearised about neutral
+  kDecoupled,   ///< Approximation 3, Eq. 2-7: also decoupled (diagonal terms only)
+};
+
+/// "full", "no-velocity", "linearized", "decoupled".
+std::string_view to_string(Approximation a);
+/// Inverse of to_string(); throws InputError listing the valid names.
+Approximation approximation_from_string(std::string_view name);
+/// All four, in the order above.
+std::vector<Approximation> all_approximations();
+
+/// Mass matrix [kg m^2] (Table 2-1: A..F; Eq. 2-6 and 2-7 for the approximations).
+Eigen::Matrix3d mass_matrix(const Parameters& p, const Eigen::Vector3d& q,
+                            Approximation a = Approximation::kFull);
+
+/// Velocity-product (Coriolis and centripetal) torques (G, H, I) of Table 2-1 [N m].
+/// Zero under every approximation.
+Eigen::Vector3d velocity_product(const Parameters& p, const Eigen::Vector3d& q,
+                                 const Eigen::Vector3d& qd, Approximation a = Approximation::kFull);
+
+/// Damping torque B qdot [N m]; diagonal of B only when decoupled.
+Eigen::Vector3d damping_torque(const Parameters& p, const Eigen::Vector3d& qd,
+                               Approximation a = Approximation::kFull);
+
+/// Stiffness torque K q [N m]; diagonal of K only when decoupled.
+Eigen::Vector3d stiffness_torque(const Parameters& p, const Eigen::Vector3d& q,
+                                 Approximation a = Approximation::kFull);
+
+/// Torque that holds the hand against gravity, Eq. 2-2's last term [N m]:
+/// g l m (sin a sin g - cos a cos g sin b, -cos b cos g sin a, sin a sin b sin g - cos a cos g);
+/// g l m (-b, -a, -1) linearised (Eq. 2-6) and (0, 0, -1) g l m decoupled (Eq. 2-7).
+/// Equals the gradient of gravitational_potential().
+Eigen::Vector3d gravity_torque(const Parameters& p, const Eigen::Vector3d& q,
+                               Approximation a = Approximation::kFull);
+
+/// Static torque K q + g(q) that holds posture q [N m] (Eq. 3-6).
+Eigen::Vector3d static_torque(const Parameters& p, const Eigen::Vector3d& q,
+                              Approximation a = Approximation::kFull);
+
+/// The torque of inverse dynamics, split by the element that demands it [N m].
+struct TorqueComponents {
+  Eigen::Vector3d acceleration = Eigen::Vector3d::Zero();      ///< M(q) qddot
+  Eigen::Vector3d velocity_product = Eigen::Vector3d::Zero();  ///< (G, H, I)
+  Eigen::Vector3d damping = Eigen::Vector3d::Zero();           ///< B qdot
+  Eigen::Vector3d stiffness = Eigen::Vector3d::Zero();         ///< K q
+  Eigen::Vector3d gravity = Eigen::Vector3d::Zero();           ///< g(q)
+  Eigen::Vector3d total = Eigen::Vector3d::Zero();             ///< sum of the above
+};
+
+/// Inverse dynamics, Eq. 2-2 (or an approximation): the active torque for (q, qdot, qddot).
+TorqueComponents inverse_dynamics(const Parameters& p, const Eigen::Vector3d& q,
+                                  const Eigen::Vector3d& qd, const Eigen::Vector3d& qdd,
+                                  Approximation a = Approximation::kFull);
+
+/// Total inverse-dynamics torque of the full model, without the split (the fast path).
+Eigen::Vector3d inverse_dynamics_total(const Parameters& p, const Eigen::Vector3d& q,
+                                       const Eigen::Vector3d& qd, const Eigen::Vector3d& qdd);
+
+/// Forward dynamics of the full model: qddot = M^-1 (tau - c - B qdot - K q - g) [rad/s^2].
+Eigen::Vector3d forward_acceleration(const Parameters& p, const Eigen::Vector3d& q,
+                                     const Eigen::Vector3d& qd, const Eigen::Vector3d& tau);
+
+/// Kinetic energy, Eq. 2-32 with its erratum fixed: 1/2 qdot^T M qdot [J].
+double kinetic_energy(const Parameters& p, const Eigen::Vector3d& q, const Eigen::Vector3d& qd);
+/// Elastic energy 1/2 q^T K q [J] (Eq. 2-33; Eq. 2-35 lacks the 1/2).
+double elastic_potential(const Parameters& p, const Eigen::Vector3d& q);
+/// Gravitational energy -g m l (cos a sin g + sin a sin b cos g) [J], zero at neutral.
+double gravitational_potential(const Parameters& p, const Eigen::Vector3d& q);
+/// elastic_potential + gravitational_potential [J].
+double potential_energy(const Parameters& p, const Eigen::Vector3d& q);
+
+}  // namespace wristlab

@@ -1,0 +1,62 @@
+#pragma once
+/// \file model/parameters.hpp
+/// Model parameters of the 3-DOF wrist and forearm model (Table 2-3 of the thesis), presets and
+/// validation. Joint order everywhere is (alpha, beta, gamma) = (PS, FE, RUD).
+
+#include <Eigen/Core>
+#include <functional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace wristlab {
+
+/// Every parameter of the model, in SI units. Inertias are about the wrist joint centre
+/// (Eq. 2-45..2-48: I_Hx = I_hx + m l^2, I_Hy = I_hy, I_Hz = I_hz + m l^2) in the hand frame.
+struct Parameters {
+  double m = 0.0;     ///< hand mass [kg]
+  double l = 0.0;     ///< wrist centre to hand centre of mass [m]
+  double I_Hx = 0.0;  ///< hand inertia about the hand x axis through the wrist centre [kg m^2]
+  double I_Hy = 0.0;  ///< hand inertia about the hand y (long) axis [kg m^2]
+  double I_Hz = 0.0;  ///< hand inertia about the hand z axis through the wrist centre [kg m^2]
+  double I_Ay = 0.0;  ///< forearm inertia about its long (PS) axis [kg m^2]
+  Eigen::Matrix3d K = Eigen::Matrix3d::Zero();  ///< joint stiffness, symmetric [N m/rad]
+  Eigen::Matrix3d B = Eigen::Matrix3d::Zero();  ///< joint damping, symmetric [N m s/rad]
+  double g = 9.81;    ///< gravitational acceleration [m/s^2]; not in Table 2-3, standard value
+};
+
+/// Table 2-3, male column.
+Parameters male_parameters();
+/// Table 2-3, female column.
+Parameters female_parameters();
+/// Average of the male and female columns, as Chapter 3 uses ("non gender-specific").
+Parameters mean_parameters();
+/// Preset by name: "male", "female" or "mean". Throws InputError naming the valid names.
+Parameters preset_parameters(std::string_view name);
+/// Names accepted by preset_parameters().
+std::vector<std::string> preset_names();
+
+/// One named scalar parameter (Table 2-3 spelling: m, l, I_Hx, ..., K_aa, K_ab, ..., B_gg, g).
+/// Off-diagonal K and B entries write both symmetric elements. Used for loading, dumping,
+/// sensitivity studies and docs, so that the list of parameters is written once.
+struct ParameterField {
+  std::string name;  ///< key in configs, e.g. "K_aa"
+  std::string unit;  ///< e.g. "N m/rad"
+  std::function<double(const Parameters&)> get;
+  std::function<void(Parameters&, double)> set;
+};
+/// All scalar parameters in Table 2-3 order, then g.
+const std::vector<ParameterField>& parameter_fields();
+/// Field by name, or nullptr.
+const ParameterField* find_parameter_field(std::string_view name);
+
+/// Sets a parameter by config key: a field name ("K_aa": the value) or a field name with
+/// "_scale" ("K_aa_scale": multiplies the current value). Returns false for an unknown key.
+bool apply_parameter_override(Parameters& p, std::string_view key, double value);
+
+/// Checks the physical rules: positive m, l, inertias and g; symmetric K and B; K positive
+/// definite; B positive semi-definite; all values finite. Returns an empty string when valid,
+/// otherwise a message naming the parameter, its value and the rule it broke.
+std::string validate(const Parameters& p);
+
+}  // namespace wristlab

@@ -1,0 +1,96 @@
+#pragma once
+/// \file model/simulator.hpp
+/// Forward simulation of the 3-DOF model (Eq. 2-2) under a torque law, with SUNDIALS CVODE.
+/// The state is (q, qdot); qddot comes from forward_acceleration().
+
+#include <Eigen/Core>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "wristlab/model/parameters.hpp"
+
+namespace wristlab {
+
+/// Active joint torque as a function of time and state [N m].
+using TorqueLaw =
+    std::function<Eigen::Vector3d(double t, const Eigen::Vector3d& q, const Eigen::Vector3d& qd)>;
+
+/// Integration method of CVODE.
+enum class IntegrationMethod {
+  kBdf,    ///< BDF with a dense Newton solver (stiff-safe; the default)
+  kAdams,  ///< Adams-Moulton with a dense Newton solver
+};
+
+/// Stop once the movement has come to rest.
+struct SettlingOptions {
+  bool enabled = false;          ///< stop at rest instead of at t_end
+  double speed_threshold = 1e-4; ///< Eq. 2-1 speed below which the hand is at rest [rad/s]
+  double hold_s = 0.05;          ///< the speed must stay below the threshold this long [s]
+  double not_before_s = 0.0;     ///< rest is not checked before this time (e.g. movement end) [s]
+};
+
+/// Options of simulate(). IsValid-style checking by validate().
+struct SimulatorOptions {
+  double t_start = 0.0;         ///< [s]
+  double t_end = 1.0;           ///< last time integrated to, unless settled earlier [s]
+  double output_dt = 1e-3;      ///< spacing of the recorded samples [s]; > 0
+  double relative_tolerance = 1e-8;   ///< CVODE rtol
+  double absolute_tolerance = 1e-10;  ///< CVODE atol on angles [rad] and speeds [rad/s]
+  double max_step = 0.0;        ///< largest internal step [s]; 0: no limit
+  long max_steps = 100000;      ///< internal steps allowed between two samples
+  IntegrationMethod method = IntegrationMethod::kBdf;
+  /// Times where the torque law changes its form (e.g. the end of a planned movement): the
+  /// integrator stops there and restarts, instead of stepping over a kink.
+  std::vector<double> breakpoints;
+  SettlingOptions settling;
+};
+
+/// "" when valid, else what is wrong (option name, value, rule).
+std::string validate(const SimulatorOptions& o);
+
+/// How a simulation ended.
+enum class SimulationStatus {
+  kReachedEnd,  ///< integrated to t_end
+  kSettled,     ///< stopped at rest (SettlingOptions)
+  kFailed,      ///< the integrator failed; message says what and when
+};
+
+/// The recorded time series and a summary of the integration.
+struct SimulationResult {
+  std::vector<double> t;             ///< sample times [s]
+  std::vector<Eigen::Vector3d> q;    ///< joint angles [rad]
+  std::vector<Eigen::Vector3d> qd;   ///< joint velocities [rad/s]
+  SimulationStatus status = SimulationStatus::kFailed;
+  std::string message;               ///< failure: the CVODE call, its flag and the time
+  long steps = 0;                    ///< internal integrator steps
+  long rhs_evaluations = 0;          ///< right-hand-side evaluations
+  bool ok() const { return status != SimulationStatus::kFailed; }
+};
+
+/// Reusable CVODE workspace (context, vectors, dense solver) for many simulations of the same
+/// size; not thread-safe, use one per thread.
+class Simulator {
+ public:
+  Simulator();
+  ~Simulator();
+  Simulator(const Simulator&) = delete;
+  Simulator& operator=(const Simulator&) = delete;
+
+  /// Integrates from (q0, qd0) at options.t_start. Throws InputError on invalid options;
+  /// integrator failures are reported in the result (status kFailed), not thrown.
+  SimulationResult run(const Parameters& p, const Eigen::Vector3d& q0, const Eigen::Vector3d& qd0,
+                       const TorqueLaw& torque, const SimulatorOptions& options);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+/// One-off simulation with a fresh Simulator.
+SimulationResult simulate(const Parameters& p, const Eigen::Vector3d& q0,
+                          const Eigen::Vector3d& qd0, const TorqueLaw& torque,
+                          const SimulatorOptions& options);
+
+}  // namespace wristlab

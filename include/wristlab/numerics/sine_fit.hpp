@@ -1,0 +1,66 @@
+#pragma once
+/// \file numerics/sine_fit.hpp
+/// Least-squares sine fits of a curve against target angle (Sections 3.2.1 and 3.3):
+///
+///     y(theta) = A sin(B theta + C) (+ D)
+///
+/// theta the target angle [rad], B the frequency [cycles per revolution], A >= 0 in the units
+/// of y, C the phase in [0, 2 pi), D an optional offset. For a fixed B the model is linear in
+/// (a, b, d) of a sin(B theta) + b cos(B theta) + d, with A = hypot(a, b), C = atan2(b, a); the
+/// fit scans B on a grid (the residual has a local minimum about every 1/span cycles/rev, so a
+/// local search alone is not enough) and refines the best grid point by golden-section search.
+
+#include <string>
+#include <vector>
+
+namespace wristlab {
+
+/// Options of fit_sine(). Defaults in code only; docs/study.md points here.
+struct SineFitOptions {
+  bool fit_offset = false;       ///< also fit the offset D (otherwise D = 0)
+  double min_frequency = 0.25;   ///< lowest B scanned [cycles/rev], > 0
+  double max_frequency = 4.0;    ///< highest B scanned [cycles/rev], > min_frequency
+  int scan_points = 376;         ///< grid points over [min, max] (0.01 cycles/rev apart), >= 3
+  double frequency_tolerance = 1e-9;  ///< refinement stops when the bracket is this narrow [cycles/rev]
+
+  /// Empty when valid, otherwise a message naming the option, its value and the rule.
+  std::string validate() const;
+};
+
+/// Whether a fit could be made.
+enum class SineFitStatus {
+  kOk,            ///< fitted
+  kTooFewPoints,  ///< fewer samples than parameters + 1
+  kInvalidInput,  ///< non-finite samples, mismatched sizes or invalid options; see message
+};
+/// "ok", "too_few_points", "invalid_input".
+const char* to_string(SineFitStatus s);
+
+/// A fitted sinusoid and how well it fits.
+struct SineFit {
+  double amplitude = 0.0;   ///< A >= 0 [units of y]
+  double frequency = 0.0;   ///< B [cycles/rev]
+  double phase = 0.0;       ///< C in [0, 2 pi) [rad]
+  double offset = 0.0;      ///< D [units of y]; 0 unless SineFitOptions::fit_offset
+  double rms_residual = 0.0;  ///< sqrt(mean squared residual) [units of y]
+  /// 1 - SS_res / SS_tot with SS_tot about the mean of y; 0 when y is constant. Without an
+  /// offset it can be negative (a sinusoid about 0 explains less than the mean).
+  double r_squared = 0.0;
+  SineFitStatus status = SineFitStatus::kOk;
+  std::string message;      ///< why the status is not ok
+  int evaluations = 0;      ///< linear least-squares solves (grid + refinement)
+
+  bool ok() const { return status == SineFitStatus::kOk; }
+  /// The fitted curve at theta [rad].
+  double operator()(double theta) const;
+};
+
+/// Least-squares fit of y(theta) (theta [rad]); see the file comment. Ties on the grid go to the
+/// lowest frequency.
+SineFit fit_sine(const std::vector<double>& theta, const std::vector<double>& y,
+                 const SineFitOptions& options = {});
+
+/// Peak absolute value max |y| (Section 3.2.3's "amplitude"); 0 for an empty vector.
+double peak_abs(const std::vector<double>& y);
+
+}  // namespace wristlab

@@ -1,0 +1,122 @@
+#pragma once
+/// \file recordings/torque_study.hpp
+/// The Chapter 2 study: subjects, their recordings (files, or the synthetic protocol), the
+/// Section 2.2.1 processing, the per-movement torque analysis and the aggregates of Section
+/// 2.3 (by target category and movement duration, with the two-way mixed ANOVA), written to
+/// results/<study>/ as movements.csv, summary.json, report.md and config.resolved.toml.
+///
+/// Config (TOML), every key optional unless marked:
+///
+///     [study]      name = "chapter2-torques", threads = 0 (0: all cores)
+///     [signal]     filter_order, cutoff_hz, segment_fraction, min_peak_speed_deg_s,
+///                  still_factor, min_duration_s                       (SignalOptions)
+///     [recordings] angle_unit = "radians" | "degrees", max_gap_factor, calibration_s
+///     [protocol]   present: the synthetic protocol (ProtocolOptions keys, profile =
+///                  "fixed-axis" | "joint-space", format = "joint-angles" | "orientations"
+///                  for `wristlab synthesize`)
+///     [[subjects]] name (required), sex = "male" | "female" | "", parameters = a preset name,
+///                  a TOML file, or an inline table (preset + overrides + *_scale),
+///                  recordings = a file, a folder (its *.csv) or a list (required without
+///                  [protocol], refused with it)
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "wristlab/model/parameters.hpp"
+#include "wristlab/recordings/recording.hpp"
+#include "wristlab/recordings/joint_signals.hpp"
+#include "wristlab/recordings/synthetic_protocol.hpp"
+#include "wristlab/recordings/torque_analysis.hpp"
+
+namespace wristlab {
+
+/// One subject: parameters and where the recordings come from.
+struct SubjectSpec {
+  std::string name;
+  std::string sex;                      ///< "male", "female" or "" (unknown)
+  Parameters parameters;
+  std::string parameters_source;        ///< e.g. "preset male, m_scale 1.04" for the record
+  std::vector<std::string> recordings;  ///< file paths (empty for the synthetic protocol)
+};
+
+/// A study as configured.
+struct TorqueStudyConfig {
+  std::string name = "chapter2-torques";
+  std::string source;                   ///< config file, for messages and provenance
+  std::string text;                     ///< the config's text, copied next to the results
+  int threads = 0;                      ///< worker threads over subjects; 0: all cores
+  SignalOptions signal;
+  RecordingOptions recording;
+  bool synthetic = false;               ///< [protocol] present
+  ProtocolOptions protocol;
+  std::string synthetic_format = "joint-angles";  ///< "joint-angles" or "orientations"
+  std::vector<SubjectSpec> subjects;
+};
+
+/// Loads and checks a config; relative paths are relative to the config's folder. Throws
+/// InputError naming file:line:column and the key.
+TorqueStudyConfig load_torque_study(const std::string& path);
+
+/// One recording of one subject, ready for analysis, with the ground truth when synthetic.
+struct SubjectRecording {
+  std::string label;                    ///< file name, or the session's speed
+  JointRecording recording;
+  std::vector<PlannedMovement> plan;    ///< empty for recorded files
+  std::string speed;                    ///< "comfortable" / "fast" when known
+};
+
+/// The synthetic sessions of subject `index` (comfortable, then fast), seeded from the
+/// protocol seed and the index.
+std::vector<SyntheticSession> synthesize_subject(const TorqueStudyConfig& c, std::size_t index);
+
+/// Seed of session `session` (0 comfortable, 1 fast) of subject `index`.
+std::uint64_t session_seed(std::uint64_t seed, std::size_t index, int session);
+
+/// One analysed movement with what is known about it.
+struct MovementRecord {
+  std::string subject, recording, speed, target, category, direction;
+  MovementTorques torques;
+};
+
+/// Processing, detection and analysis of one subject's recordings.
+std::vector<MovementRecord> analyze_subject(const SubjectSpec& subject,
+                                            const std::vector<SubjectRecording>& recordings,
+                                            const SignalOptions& options);
+
+/// The whole study's results.
+struct TorqueStudyResult {
+  std::vector<MovementRecord> movements;  ///< subject by subject, in time order
+  nlohmann::json summary;                 ///< aggregates (see docs/validation-torques.md)
+  double analysis_seconds = 0.0;          ///< wall time of input, processing and analysis
+  double input_seconds = 0.0;             ///< time the workers spent reading or synthesizing
+                                          ///< recordings, summed over workers [s]
+  unsigned threads = 1;                   ///< workers used
+};
+
+/// Runs the study: reads (or synthesizes, in memory) every subject's recordings and analyses
+/// them, subjects in parallel on `threads` workers; then the aggregates.
+TorqueStudyResult run_torque_study(const TorqueStudyConfig& c);
+
+/// The aggregates of Section 2.3 over analysed movements, as summary.json holds them.
+nlohmann::json summarize_movements(const std::vector<MovementRecord>& movements,
+                                   const std::vector<std::string>& subject_names);
+
+/// movements.csv (one row per movement).
+void write_movements_csv(std::ostream& out, const std::vector<MovementRecord>& movements);
+/// report.md: the thesis's numbers beside the study's.
+std::string torque_report_markdown(const TorqueStudyConfig& c, const nlohmann::json& summary);
+
+/// Writes movements.csv, summary.json, report.md and config.resolved.toml into `dir`,
+/// each atomically.
+void write_torque_study(const TorqueStudyConfig& c, const TorqueStudyResult& r,
+                        const std::string& dir);
+
+/// Writes the synthetic recordings of every subject into `dir` (one CSV per subject and
+/// session, in c.synthetic_format) and returns the paths written.
+std::vector<std::string> write_synthetic_recordings(const TorqueStudyConfig& c,
+                                                    const std::string& dir);
+
+}  // namespace wristlab

@@ -1,0 +1,76 @@
+#pragma once
+/// \file study/hypothesis.hpp
+/// The plug-in interface of the redundancy study (Chapter 3) and its registry. Each hypothesis
+/// lives in its own file in hypotheses/ and registers itself by name with a static
+/// RegisterHypothesis object; adding one touches no other file.
+
+#include <Eigen/Core>
+#include <functional>
+#include <limits>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "wristlab/model/parameters.hpp"
+#include "wristlab/study/targets.hpp"
+#include "wristlab/io/toml_options.hpp"
+
+namespace wristlab {
+
+/// Whether a prediction can be used.
+enum class PredictionStatus {
+  kOk,       ///< converged, constraints met
+  kWarning,  ///< usable, but something is off (e.g. solvers disagree); see reason
+  kFailed,   ///< no usable answer; see reason
+};
+/// "ok", "warning", "failed".
+const char* to_string(PredictionStatus s);
+
+/// What a hypothesis predicts for one target.
+struct Prediction {
+  Eigen::Vector3d posture = Eigen::Vector3d::Zero();  ///< final (alpha, beta, gamma) [rad]
+  double delta_ps = 0.0;        ///< change in PS from the neutral start, final alpha [rad]
+  double cost = std::numeric_limits<double>::quiet_NaN();  ///< the hypothesis's cost (NaN if none)
+  double pointing_error = 0.0;  ///< angle between final and target pointing directions [rad]
+  PredictionStatus status = PredictionStatus::kOk;
+  std::string reason;           ///< why the status is not ok
+  /// Solver diagnostics worth keeping per target, e.g. {"solver_spread_deg", 1e-7}.
+  std::map<std::string, double> diagnostics;
+};
+
+/// A hypothesis about how the neuromuscular system resolves the redundancy of pointing.
+/// predict() must be thread-safe (it is called concurrently for different targets).
+class Hypothesis {
+ public:
+  virtual ~Hypothesis() = default;
+  /// The final posture and Delta-PS for a movement from neutral to `target`.
+  virtual Prediction predict(const Parameters& params, const Target& target) const = 0;
+};
+
+/// Builds a hypothesis from its options table (strict: unknown keys are errors via finish()).
+using HypothesisFactory = std::function<std::unique_ptr<Hypothesis>(TomlOptions& options)>;
+
+/// Name, one-line description and factory of a registered hypothesis.
+struct HypothesisInfo {
+  std::string name;
+  std::string description;
+  HypothesisFactory factory;
+};
+
+/// All registered hypotheses, sorted by name.
+std::vector<HypothesisInfo> registered_hypotheses();
+
+/// Builds a hypothesis; throws InputError naming the valid ones for an unknown name.
+/// The options are checked strictly (finish() is called after the factory).
+std::unique_ptr<Hypothesis> make_hypothesis(const std::string& name, TomlOptions& options);
+/// With default options.
+std::unique_ptr<Hypothesis> make_hypothesis(const std::string& name);
+
+/// Registers a hypothesis at static-initialisation time; a duplicate name aborts the program
+/// at start-up with a message (it is a programming error, caught by any test run).
+struct RegisterHypothesis {
+  RegisterHypothesis(std::string name, std::string description, HypothesisFactory factory);
+};
+
+}  // namespace wristlab

@@ -1,0 +1,54 @@
+#pragma once
+/// \file study/interaction_plan.hpp
+/// The two-DOF (mechanical interaction) hypotheses of Section 3.2.2.
+///
+/// Baseline of the PS torque: the PS row of the static torque at neutral,
+/// tau_PS0 = (K 0 + g(0))_alpha = 0, since gravity at neutral asks for -g l m in RUD only.
+/// "Zero input torque in PS" in the thesis means PS held at this baseline.
+///
+/// interaction: a minimum-jerk plan in FE and RUD only (PS held at 0) to the posture
+/// posture_for_screen_point(0, target.screen); FE and RUD torques from rows 2-3 of the 3-DOF
+/// inverse dynamics with alpha = alpha_dot = alpha_ddot = 0 (with or without the gravity term,
+/// PlanModel); the full 3-DOF model simulated forward with those torques and the PS torque at
+/// its baseline, the final torques held after the movement until the hand settles.
+/// Delta-PS is the settled alpha.
+
+#include <Eigen/Core>
+#include <string>
+
+#include "wristlab/model/parameters.hpp"
+#include "wristlab/model/simulator.hpp"
+#include "wristlab/study/targets.hpp"
+
+namespace wristlab {
+
+/// The PS torque that "zero torque in PS" refers to: (K q + g(q))_alpha at q = 0 [N m] (= 0).
+double ps_baseline_torque(const Parameters& p);
+
+/// Which model the 2-DOF plan uses for its FE and RUD torques.
+enum class PlanModel {
+  kWithGravity,     ///< "with-gravity": rows 2-3 of Eq. 2-2, gravity included (default)
+  kWithoutGravity,  ///< "without-gravity": the same without g(q); the hand sags under gravity
+};
+
+/// The planned movement and its torques.
+class InteractionPlan {
+ public:
+  /// duration_s > 0. The planned final posture is (0, beta, gamma) of Eq. 3-7/3-8 at alpha = 0.
+  InteractionPlan(const Parameters& p, const Target& target, double duration_s, PlanModel model);
+  /// Applied torque at time t [N m]: (tau_PS0, planned FE, planned RUD); after the movement the
+  /// final torques are held.
+  Eigen::Vector3d torque(double t) const;
+  /// The torques held after the movement [N m].
+  const Eigen::Vector3d& final_torque() const { return final_torque_; }
+  const Eigen::Vector3d& planned_posture() const { return q_plan_; }
+  double duration() const { return duration_; }
+
+ private:
+  const Parameters* p_;
+  Eigen::Vector3d q_plan_, final_torque_;
+  double duration_, baseline_;
+  PlanModel model_;
+};
+
+}  // namespace wristlab

@@ -1,0 +1,123 @@
+#pragma once
+/// \file study/movement_cost.hpp
+/// Path-dependent costs of the redundancy study (Section 3.2.2): a movement from neutral to a
+/// final posture q_f along a minimum-jerk profile in each joint (q(t) = s(t) q_f, duration T),
+/// the torques by full inverse dynamics (Eq. 2-2), and
+///
+///     work   (Eq. 3-3)  W = integral_0^T tau(t) . qdot(t) dt           (signed) [J]
+///     effort (Eq. 3-4)  E = integral_0^T |tau(t)|_(sin beta) dt         [N m s]
+///
+/// with |.|_(sin beta) the joint_torque_magnitude of Eq. 2-3. Rest to rest, the inertial terms
+/// do no net work, so W = V(q_f) - V(0) + integral qdot^T B qdot dt (the damping dissipation).
+///
+/// Quadrature: the thesis evaluated the torques every 1 ms ("thesis-1ms": composite trapezoid on
+/// that grid). The trapezoid's error is, by the Euler-Maclaurin formula, (h^2 / 12)
+/// (f'(T) - f'(0)) + O(h^4), and at the ends of a rest-to-rest minimum-jerk movement
+/// f' is known in closed form (qdot = qddot = 0, so dtau/dt = M(q) q''' there). The default,
+/// "gauss-legendre-1ms", is Gauss-Legendre on one panel plus that endpoint term: the thesis's
+/// 1 ms rule to O(h^4) at a fraction of the cost. "gauss-legendre" is the exact integral.
+
+#include <Eigen/Core>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "wristlab/study/hypothesis.hpp"
+#include "wristlab/numerics/optimize.hpp"
+#include "wristlab/model/parameters.hpp"
+#include "wristlab/study/targets.hpp"
+#include "wristlab/io/toml_options.hpp"
+
+namespace wristlab {
+
+/// How the time integrals are evaluated.
+enum class MovementQuadrature {
+  kGaussLegendre1ms,  ///< "gauss-legendre-1ms": Gauss-Legendre + trapezoid endpoint term (default)
+  kGaussLegendre,     ///< "gauss-legendre": one panel, `gauss_nodes` nodes, the exact integral
+  kThesis1ms,         ///< "thesis-1ms": composite trapezoid on a `step_s` grid (Section 3.2.2)
+};
+
+/// Options of the movement costs.
+struct MovementCostOptions {
+  double duration_s = 0.5;   ///< movement duration T [s]; Section 3.2.2: 0.5 s
+  MovementQuadrature quadrature = MovementQuadrature::kGaussLegendre1ms;
+  int gauss_nodes = 32;      ///< Gauss-Legendre nodes; 32 integrate effort to ~1e-10 relative
+  /// Step of the thesis rule [s] (also of the endpoint term); Section 3.2.2: 0.001 s. For the
+  /// endpoint term to be exact to O(h^4), duration_s should be a multiple of it.
+  double step_s = 1e-3;
+};
+/// "" when valid, else the option, its value and the rule it broke.
+std::string validate(const MovementCostOptions& o);
+
+/// Nodes and weights of a quadrature on [0, T], built once per option set.
+class MovementQuadratureRule {
+ public:
+  explicit MovementQuadratureRule(const MovementCostOptions& o);
+  const std::vector<double>& times() const { return t_; }    ///< [s]
+  const std::vector<double>& weights() const { return w_; }  ///< [s]
+  double duration() const { return duration_; }
+  /// h^2 / 12 of the trapezoid endpoint term (0 unless kGaussLegendre1ms) [s^2].
+  double endpoint_factor() const { return endpoint_factor_; }
+
+ private:
+  std::vector<double> t_, w_;
+  double duration_, endpoint_factor_ = 0.0;
+};
+
+/// Mechanical work of the minimum-jerk movement from neutral to q_f, Eq. 3-3 [J].
+double movement_work(const Parameters& p, const Eigen::Vector3d& q_final,
+                     const MovementQuadratureRule& rule);
+/// Movement effort, Eq. 3-4 [N m s].
+double movement_effort(const Parameters& p, const Eigen::Vector3d& q_final,
+                       const MovementQuadratureRule& rule);
+/// Damping dissipation integral qdot^T B qdot dt along the same movement [J].
+double movement_dissipation(const Parameters& p, const Eigen::Vector3d& q_final,
+                            const MovementQuadratureRule& rule);
+
+/// Gauss-Legendre nodes and weights on [-1, 1] (Newton on the Legendre polynomial).
+void gauss_legendre(int n, std::vector<double>& nodes, std::vector<double>& weights);
+
+}  // namespace wristlab
+
+// ---------------------------------------------------------------------------------------------
+// Minimising a movement cost over the final posture (work, effort)
+// ---------------------------------------------------------------------------------------------
+
+namespace wristlab {
+
+/// Options of the work and effort hypotheses (TOML keys in brackets).
+struct MovementSolveOptions {
+  MovementCostOptions cost;  ///< [duration_s, quadrature, gauss_nodes, step_s]
+  double pointing_tolerance_deg = 0.057;  ///< [pointing_tolerance_deg] Section 3.2.2
+  double fe_limit_deg = 30.0;   ///< [fe_limit_deg] |beta| bound; Section 3.2.2
+  double rud_limit_deg = 30.0;  ///< [rud_limit_deg] |gamma| bound; Section 3.2.2
+  double ps_limit_deg = 80.0;   ///< [ps_limit_deg] |alpha| bound; Section 3.2.2
+  int seed_scan_points = 33;    ///< [seed_scan_points] coarse scan of the exact pointing curve
+  int starts = 1;               ///< [starts] solver starts: the best scanned local minima first
+  NlpSolver solver = NlpSolver::kSlsqp;  ///< [solver] "slsqp" or "ipopt"
+  bool cross_check = false;     ///< [cross_check] also solve with the other solver
+  /// [agreement_tolerance_deg] largest Delta-PS difference of the two solvers before a warning;
+  /// effort's cost is so flat near its optimum that the solvers' stopping tests leave ~3e-4 deg.
+  double agreement_tolerance_deg = 1e-3;
+  NlpOptions nlp;               ///< solver tolerances (not configurable from TOML)
+};
+
+/// Reads the options above (strict ranges; finish() is the caller's).
+MovementSolveOptions read_movement_solve_options(TomlOptions& t);
+
+/// A cost of the final posture (through a movement to it).
+using FinalPostureCost = std::function<double(const Eigen::Vector3d& q_final)>;
+
+/// The NLP of Section 3.2.2: min cost(q) s.t. angle(pointing(q), target) <= tolerance, written
+/// smoothly as (|p(q) - d|^2 - r^2) / (2 r) <= 0 with r = 2 sin(tolerance / 2), and the bounds.
+NlpProblem movement_nlp(const FinalPostureCost& cost, const Target& target,
+                        const MovementSolveOptions& o);
+
+/// Minimises `cost` (see movement_nlp) with options.solver from options.starts starts; with
+/// cross_check also by the other solver, recording "<solver>_delta_ps_deg" and
+/// "solver_spread_deg" (Delta-PS difference) and "solver_posture_spread_deg" (largest joint
+/// difference) in diagnostics.
+Prediction minimize_movement_cost(const FinalPostureCost& cost, const Target& target,
+                                  const MovementSolveOptions& o);
+
+}  // namespace wristlab

@@ -1,0 +1,45 @@
+#pragma once
+/// \file study/report.hpp
+/// The outputs of a study, all computed in memory first and then written atomically into the
+/// study's folder: predictions.csv (long form), summary.json (every fit, verdict and target,
+/// plus what produced them), report.md (fits and verdicts beside the thesis's numbers) and
+/// config.toml (the resolved config). docs/study.md describes each file.
+
+#include <string>
+#include <nlohmann/json.hpp>
+
+#include "wristlab/study/runner.hpp"
+#include "wristlab/study/config.hpp"
+
+namespace wristlab {
+
+/// A number for JSON: null when it is not finite (JSON has no NaN or infinity).
+nlohmann::json json_number(double v);
+
+/// The columns of predictions.csv, in order.
+inline constexpr const char* kPredictionColumns =
+    "sweep_point,hypothesis,target_angle_deg,delta_ps_deg,alpha_deg,beta_deg,gamma_deg,cost,"
+    "pointing_error_deg,status";
+
+/// predictions.csv: one row per (sweep point, hypothesis, target); sweep_point is the index into
+/// summary.json's "sweep"; angles in degrees with 17 significant digits; a cost that is not
+/// defined is "nan".
+std::string predictions_csv(const StudyConfig& config, const StudyResult& result);
+
+/// summary.json: {"study", "sweep": [{"point", "parameters", "hypotheses": [{"name", "fit",
+/// "peak_abs_delta_ps_deg", "verdict", "targets": [...]}]}], "experiment", "config", "run", ...}.
+/// Everything but the "run" object (threads, timing) is independent of the thread count.
+nlohmann::json summary_json(const StudyConfig& config, const StudyResult& result);
+
+/// report.md: the experiment, the verdict rules, per sweep point the fits beside the thesis's
+/// numbers and a Table 3-2 style table, and for a sweep the amplitudes against the swept keys.
+std::string report_markdown(const StudyConfig& config, const StudyResult& result);
+
+/// The files write_study_outputs() writes, in order.
+inline constexpr const char* kStudyOutputFiles[] = {"predictions.csv", "summary.json", "report.md",
+                                                    "config.toml"};
+
+/// Renders every output, then writes each atomically into `dir` (created if missing).
+void write_study_outputs(const StudyConfig& config, const StudyResult& result, const std::string& dir);
+
+}  // namespace wristlab

@@ -1,0 +1,104 @@
+#pragma once
+/// \file study/runner.hpp
+/// Running a redundancy study (Chapter 3): every work item (sweep point x hypothesis x target)
+/// on a pool of std::threads, results stored by index so that they do not depend on the thread
+/// count; then a sine fit and a verdict per (sweep point, hypothesis). A target whose prediction
+/// fails (or throws) is a status on that target; the study completes.
+
+#include <cstddef>
+#include <functional>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "wristlab/common/work_slice.hpp"
+#include "wristlab/study/experiment.hpp"
+#include "wristlab/study/hypothesis.hpp"
+#include "wristlab/numerics/sine_fit.hpp"
+#include "wristlab/study/config.hpp"
+#include "wristlab/study/targets.hpp"
+
+namespace wristlab {
+
+/// How far a run is, for progress reports.
+struct StudyProgress {
+  std::size_t done = 0;      ///< work items finished
+  std::size_t total = 0;     ///< work items in the study
+  double elapsed_s = 0.0;    ///< wall time since the run began [s]
+};
+
+/// Options of run_study().
+struct StudyRunOptions {
+  int threads = 0;  ///< worker threads; 0 = std::thread::hardware_concurrency() (at least 1)
+  /// Called from the calling thread about every progress_interval_s while predictions run,
+  /// and once at the end; may be empty.
+  std::function<void(const StudyProgress&)> on_progress;
+  double progress_interval_s = 0.25;  ///< [s], > 0
+
+  /// The work items this process computes (an MPI rank's or a --shard's part); items outside
+  /// it, and not in `finished`, are left as failed with reason kNotComputedHere.
+  WorkSlice slice;
+  /// Items finished earlier (a journal, other ranks, other shards): taken as they are.
+  const std::map<std::size_t, Prediction>* finished = nullptr;
+  /// Called from the worker threads as each item is computed (e.g. Journal::record).
+  std::function<void(std::size_t, const Prediction&)> on_item_done;
+  /// Polled before each item starts; once it returns true no new item starts (Ctrl-C).
+  std::function<bool()> stop_requested;
+};
+
+/// Reason of the items a run did not compute (outside its slice, or stopped).
+inline constexpr const char* kNotComputedHere = "not computed in this run";
+
+/// The number of work items of a study: sweep points x hypotheses x targets. Item i is
+/// (point i / (H T), hypothesis (i / T) mod H, target i mod T).
+std::size_t study_items(const StudyConfig& config);
+
+/// One target's prediction.
+struct TargetResult {
+  Target target;
+  Prediction prediction;
+  double seconds = 0.0;  ///< wall time of predict() [s] (not part of the numbers)
+};
+
+/// One hypothesis at one sweep point.
+struct HypothesisResult {
+  std::string name;
+  std::vector<TargetResult> targets;  ///< in target order
+  SineFit fit;                ///< of delta_ps [deg] against target angle [rad], usable targets only
+  double peak_abs_delta_ps_deg = 0.0;  ///< over usable targets (Section 3.2.3's amplitude)
+  Verdict verdict;
+  int usable_targets = 0;     ///< status ok or warning
+  int failed_targets = 0;
+  double pointing_error_mean_deg = 0.0;  ///< over usable targets
+  double pointing_error_max_deg = 0.0;
+  double seconds = 0.0;       ///< sum of the targets' predict() times [s]
+};
+
+/// One sweep point.
+struct PointResult {
+  std::vector<HypothesisResult> hypotheses;  ///< in the config's order
+};
+
+struct StudyAnalyses;  // study_analysis.hpp
+
+/// A finished study.
+struct StudyResult {
+  std::vector<PointResult> points;  ///< in the config's sweep order
+  int threads = 1;                  ///< threads used
+  double wall_seconds = 0.0;        ///< predictions and fits [s]
+  std::size_t computed = 0;         ///< items computed by this run
+  std::size_t reused = 0;           ///< items taken from StudyRunOptions::finished
+  bool complete = false;            ///< every item is computed or reused (fits are meaningful)
+  /// [sensitivity] and [estimate] results (study_analysis.hpp); null when the config has
+  /// neither or the study is not complete.
+  std::shared_ptr<const StudyAnalyses> analyses;
+
+  /// The prediction of item i (see study_items()).
+  const Prediction& item(std::size_t i) const;
+};
+
+/// Runs every work item of `config` and fits and judges each curve.
+StudyResult run_study(const StudyConfig& config, const StudyRunOptions& options = {});
+
+}  // namespace wristlab

@@ -1,0 +1,177 @@
+#include "wristlab/execution/journal.hpp"
+
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <limits>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "wristlab/io/csv.hpp"
+#include "wristlab/common/error.hpp"
+
+namespace wristlab {
+namespace {
+
+constexpr const char* kMagic = "wristlab-journal 1";
+
+// Strings in a record are written with spaces and newlines escaped so a record stays one line.
+std::string escape(const std::string& s) {
+  std::string out;
+  for (char c : s) {
+    if (c == '\\') out += "\\\\";
+    else if (c == ' ') out += "\\s";
+    else if (c == '\n') out += "\\n";
+    else out += c;
+  }
+  return out.empty() ? "\\0" : out;
+}
+
+std::string unescape(const std::string& s) {
+  if (s == "\\0") return {};
+  std::string out;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    if (s[i] != '\\' || i + 1 == s.size()) {
+      out += s[i];
+      continue;
+    }
+    const char n = s[++i];
+    out += n == 's' ? ' ' : n == 'n' ? '\n' : n;
+  }
+  return out;
+}
+
+double parse_number(const std::string& token, const std::string& where) {
+  if (token == "nan") return std::numeric_limits<double>::quiet_NaN();
+  std::size_t used = 0;
+  double v = 0.0;
+  try {
+    v = std::stod(token, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used != token.size() || token.empty())
+    throw InputError(where + ": '" + token + "' is not a number");
+  return v;
+}
+
+}  // namespace
+
+std::string fingerprint(const std::string& text) {
+  std::uint64_t h = 1469598103934665603ull;
+  for (unsigned char c : text) {
+    h ^= c;
+    h *= 1099511628211ull;
+  }
+  char buf[17];
+  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
+  return buf;
+}
+
+std::string serialize_prediction(const Prediction& p) {
+  std::ostringstream os;
+  auto num = [&](double v) { os << ' ' << (std::isnan(v) ? std::string("nan") : format_double(v)); };
+  os << static_cast<int>(p.status);
+  for (int i = 0; i < 3; ++i) num(p.posture[i]);
+  num(p.delta_ps);
+  num(p.cost);
+  num(p.pointing_error);
+  os << ' ' << escape(p.reason) << ' ' << p.diagnostics.size();
+  for (const auto& [k, v] : p.diagnostics) {
+    os << ' ' << escape(k);
+    num(v);
+  }
+  return os.str();
+}
+
+Prediction parse_prediction(const std::string& line, const std::string& where) {
+  std::istringstream is(line);
+  std::string tok;
+  auto next = [&]() {
+    if (!(is >> tok)) throw InputError(where + ": record ends early");
+    return tok;
+  };
+  Prediction p;
+  const double status = parse_number(next(), where);
+  if (status != 0 && status != 1 && status != 2) throw InputError(where + ": bad status");
+  p.status = static_cast<PredictionStatus>(static_cast<int>(status));
+  for (int i = 0; i < 3; ++i) p.posture[i] = parse_number(next(), where);
+  p.delta_ps = parse_number(next(), where);
+  p.cost = parse_number(next(), where);
+  p.pointing_error = parse_number(next(), where);
+  p.reason = unescape(next());
+  const double n = parse_number(next(), where);
+  if (n < 0 || n > 1000 || n != static_cast<int>(n)) throw InputError(where + ": bad diagnostics count");
+  for (int i = 0; i < static_cast<int>(n); ++i) {
+    const std::string key = unescape(next());
+    p.diagnostics[key] = parse_number(next(), where);
+  }
+  if (is >> tok) throw InputError(where + ": trailing text '" + tok + "'");
+  return p;
+}
+
+Journal::Journal(const std::string& path, const std::string& config_fingerprint, bool resume)
+    : path_(path) {
+  const std::string header = std::string(kMagic) + " " + config_fingerprint;
+  if (resume && std::filesystem::exists(path)) {
+    std::ifstream in(path, std::ios::binary);
+    std::stringstream all;
+    all << in.rdbuf();
+    const std::string text = all.str();
+    // Only whole lines count: a last line without its newline was cut short by a kill.
+    const auto last_nl = text.find_last_of('\n');
+    const std::size_t keep = last_nl == std::string::npos ? 0 : last_nl + 1;
+    std::istringstream lines(text.substr(0, keep));
+    std::string line;
+    std::getline(lines, line);
+    if (line.rfind(kMagic, 0) != 0) throw InputError(path + ":1: not a wristlab journal");
+    if (line != header)
+      throw InputError(path + ":1: this journal was written for another config (fingerprint " +
+                       line.substr(std::min(line.size(), std::strlen(kMagic) + 1)) +
+                       ", this config " + config_fingerprint + "); remove it or run without --resume");
+    for (std::size_t line_no = 2; std::getline(lines, line); ++line_no) {
+      const std::string where = path + ":" + std::to_string(line_no);
+      const auto space = line.find(' ');
+      if (space == std::string::npos) throw InputError(where + ": malformed record");
+      const double index = parse_number(line.substr(0, space), where);
+      if (index < 0 || index != static_cast<double>(static_cast<std::size_t>(index)))
+        throw InputError(where + ": bad item index");
+      finished_[static_cast<std::size_t>(index)] = parse_prediction(line.substr(space + 1), where);
+    }
+    std::filesystem::resize_file(path, keep);
+    file_ = std::fopen(path.c_str(), "a");
+  } else {
+    std::filesystem::path p(path);
+    if (p.has_parent_path()) std::filesystem::create_directories(p.parent_path());
+    file_ = std::fopen(path.c_str(), "w");
+    if (file_) {
+      std::fprintf(file_, "%s\n", header.c_str());
+      std::fflush(file_);
+    }
+  }
+  if (!file_) throw InputError(path + ": cannot open journal: " + std::strerror(errno));
+}
+
+Journal::~Journal() {
+  if (file_) std::fclose(file_);
+}
+
+void Journal::record(std::size_t index, const Prediction& p) {
+  const std::string line = std::to_string(index) + " " + serialize_prediction(p) + "\n";
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (!file_) return;
+  std::fwrite(line.data(), 1, line.size(), file_);
+  std::fflush(file_);  // the record survives a kill of this process
+}
+
+void Journal::remove() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (file_) std::fclose(file_);
+  file_ = nullptr;
+  std::error_code ec;
+  std::filesystem::remove(path_, ec);
+}
+
+}  // namespace wristlab

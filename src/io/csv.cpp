@@ -1,0 +1,131 @@
+#include "wristlab/io/csv.hpp"
+
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+#include "wristlab/common/error.hpp"
+
+namespace wristlab {
+namespace {
+
+std::string trim(std::string_view s) {
+  const auto b = s.find_first_not_of(" \t\r");
+  if (b == std::string_view::npos) return {};
+  const auto e = s.find_last_not_of(" \t\r");
+  return std::string(s.substr(b, e - b + 1));
+}
+
+std::vector<std::string> split(const std::string& line) {
+  std::vector<std::string> cells;
+  std::size_t start = 0;
+  while (true) {
+    const std::size_t comma = line.find(',', start);
+    cells.push_back(trim(std::string_view(line).substr(start, comma - start)));
+    if (comma == std::string::npos) break;
+    start = comma + 1;
+  }
+  return cells;
+}
+
+}  // namespace
+
+std::size_t CsvTable::find_column(std::string_view name) const {
+  for (std::size_t i = 0; i < header.size(); ++i)
+    if (header[i] == name) return i;
+  return std::string::npos;
+}
+
+std::size_t CsvTable::column(std::string_view name) const {
+  const std::size_t i = find_column(name);
+  if (i == std::string::npos) {
+    std::string h;
+    for (const std::string& c : header) h += (h.empty() ? "" : ",") + c;
+    throw InputError(source + ": missing column '" + std::string(name) + "' (header: " + h + ")");
+  }
+  return i;
+}
+
+std::string CsvTable::where(std::size_t row, std::size_t col) const {
+  std::ostringstream os;
+  os << source << ":" << line_numbers.at(row) << " (data row " << row + 1 << "), column '"
+     << header.at(col) << "'";
+  return os.str();
+}
+
+double CsvTable::number(std::size_t row, std::size_t col) const {
+  const std::string& cell = rows.at(row).at(col);
+  double v = 0.0;
+  const char* first = cell.data();
+  const char* last = first + cell.size();
+  if (!cell.empty() && *first == '+') ++first;
+  const auto [ptr, ec] = std::from_chars(first, last, v);
+  if (cell.empty() || ec != std::errc() || ptr != last)
+    throw InputError(where(row, col) + ": '" + cell + "' is not a number");
+  if (!std::isfinite(v)) throw InputError(where(row, col) + ": '" + cell + "' is not finite");
+  return v;
+}
+
+CsvTable read_csv(std::istream& in, const std::string& source) {
+  CsvTable t;
+  t.source = source;
+  std::string line;
+  std::size_t line_no = 0;
+  bool have_header = false;
+  while (std::getline(in, line)) {
+    ++line_no;
+    const std::string s = trim(line);
+    if (s.empty() || s[0] == '#') continue;
+    std::vector<std::string> cells = split(s);
+    if (!have_header) {
+      for (std::size_t i = 0; i < cells.size(); ++i) {
+        if (cells[i].empty())
+          throw InputError(source + ":" + std::to_string(line_no) + ": header column " +
+                           std::to_string(i + 1) + " has no name");
+        for (std::size_t j = 0; j < i; ++j)
+          if (cells[j] == cells[i])
+            throw InputError(source + ":" + std::to_string(line_no) + ": column '" + cells[i] +
+                             "' appears twice in the header");
+      }
+      t.header = std::move(cells);
+      have_header = true;
+      continue;
+    }
+    if (cells.size() != t.header.size())
+      throw InputError(source + ":" + std::to_string(line_no) + " (data row " +
+                       std::to_string(t.rows.size() + 1) + "): " + std::to_string(cells.size()) +
+                       " columns, the header has " + std::to_string(t.header.size()));
+    t.rows.push_back(std::move(cells));
+    t.line_numbers.push_back(line_no);
+  }
+  if (in.bad()) throw InputError(source + ": read error");
+  if (!have_header) throw InputError(source + ": empty file (no header row)");
+  return t;
+}
+
+CsvTable read_csv_file(const std::string& path) {
+  if (path == "-") return read_csv(std::cin, "<stdin>");
+  std::ifstream f(path);
+  if (!f) throw InputError(path + ": cannot open file");
+  return read_csv(f, path);
+}
+
+std::string format_double(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.17g", v);
+  return buf;
+}
+
+std::string format_number(double v) { return std::isfinite(v) ? format_double(v) : "nan"; }
+
+std::string csv_field(const std::string& s) {
+  if (s.find_first_of(",\"\n") == std::string::npos) return s;
+  std::string q = "\"";
+  for (char ch : s) q += ch == '"' ? std::string("\"\"") : std::string(1, ch);
+  return q + "\"";
+}
+
+}  // namespace wristlab

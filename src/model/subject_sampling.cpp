@@ -1,0 +1,84 @@
+#include "wristlab/model/subject_sampling.hpp"
+
+#include <cmath>
+#include <random>
+#include <sstream>
+
+#include "wristlab/common/error.hpp"
+
+namespace wristlab {
+namespace {
+
+// SplitMix64: decorrelates the per-sample seeds derived from (seed, k).
+std::uint64_t splitmix(std::uint64_t x) {
+  x += 0x9e3779b97f4a7c15ull;
+  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ull;
+  x = (x ^ (x >> 27)) * 0x94d049bb133111ebull;
+  return x ^ (x >> 31);
+}
+
+// Inverse-CDF-free draws from the engine's raw output keep the sample identical across
+// standard libraries: uniform from 53 random bits, normal by Box-Muller.
+double uniform01(std::mt19937_64& g) { return (static_cast<double>(g() >> 11) + 0.5) * 0x1.0p-53; }
+
+double standard_normal(std::mt19937_64& g) {
+  const double u1 = uniform01(g), u2 = uniform01(g);
+  return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * 3.14159265358979323846 * u2);
+}
+
+double draw(const ParameterDraw& d, std::mt19937_64& g) {
+  switch (d.kind) {
+    case ParameterDraw::Kind::kNormal: return d.a + d.b * standard_normal(g);
+    case ParameterDraw::Kind::kLognormal: return d.a * std::exp(d.b * standard_normal(g));
+    case ParameterDraw::Kind::kUniform: return d.a + (d.b - d.a) * uniform01(g);
+  }
+  return d.a;
+}
+
+}  // namespace
+
+std::string validate(const MonteCarloDesign& d) {
+  std::ostringstream os;
+  if (d.samples < 1 || d.samples > 1000000) os << "samples = " << d.samples << " must be in [1, 1000000]";
+  else if (d.max_redraws < 0) os << "max_redraws must be >= 0";
+  for (const ParameterDraw& p : d.draws) {
+    if (!os.str().empty()) break;
+    Parameters probe = mean_parameters();
+    if (!apply_parameter_override(probe, p.key, 1.0)) os << "unknown parameter '" << p.key << "'";
+    else if (!std::isfinite(p.a) || !std::isfinite(p.b)) os << p.key << ": distribution values must be finite";
+    else if (p.kind == ParameterDraw::Kind::kNormal && !(p.b >= 0)) os << p.key << ": sd must be >= 0";
+    else if (p.kind == ParameterDraw::Kind::kLognormal && !(p.a > 0 && p.b >= 0))
+      os << p.key << ": lognormal needs median > 0 and log-sd >= 0";
+    else if (p.kind == ParameterDraw::Kind::kUniform && !(p.b >= p.a)) os << p.key << ": uniform needs low <= high";
+  }
+  return os.str();
+}
+
+Parameters sample_subject(const Parameters& base, const MonteCarloDesign& d, std::size_t k) {
+  std::mt19937_64 gen(splitmix(d.seed ^ splitmix(static_cast<std::uint64_t>(k) + 1)));
+  const Parameters male = male_parameters(), female = female_parameters();
+  std::string last_problem;
+  for (int attempt = 0; attempt <= d.max_redraws; ++attempt) {
+    Parameters p = base;
+    if (d.between_presets) {
+      const double u = uniform01(gen);
+      for (const ParameterField& f : parameter_fields())
+        if (f.name != "g") f.set(p, f.get(male) + u * (f.get(female) - f.get(male)));
+    }
+    for (const ParameterDraw& draw_spec : d.draws) apply_parameter_override(p, draw_spec.key, draw(draw_spec, gen));
+    last_problem = validate(p);
+    if (last_problem.empty()) return p;
+  }
+  throw InputError("Monte Carlo sample " + std::to_string(k) + ": no valid parameter set in " +
+                   std::to_string(d.max_redraws + 1) + " draws (last: " + last_problem + ")");
+}
+
+std::vector<Parameters> sample_subjects(const Parameters& base, const MonteCarloDesign& d) {
+  if (const std::string e = validate(d); !e.empty()) throw InputError("Monte Carlo design: " + e);
+  std::vector<Parameters> out;
+  out.reserve(d.samples);
+  for (std::size_t k = 0; k < d.samples; ++k) out.push_back(sample_subject(base, d, k));
+  return out;
+}
+
+}  // namespace wristlab

@@ -1,0 +1,33 @@
+#include "wristlab/study/interaction_plan.hpp"
+
+#include "wristlab/model/dynamics.hpp"
+#include "wristlab/common/error.hpp"
+#include "wristlab/model/kinematics.hpp"
+#include "wristlab/model/trajectory.hpp"
+
+namespace wristlab {
+
+double ps_baseline_torque(const Parameters& p) {
+  return static_torque(p, Eigen::Vector3d::Zero())[0];
+}
+
+InteractionPlan::InteractionPlan(const Parameters& p, const Target& target, double duration_s,
+                                 PlanModel model)
+    : p_(&p), duration_(duration_s), baseline_(ps_baseline_torque(p)), model_(model) {
+  if (!(duration_s > 0.0)) throw InputError("interaction plan: duration must be positive");
+  const auto q = posture_for_screen_point(0.0, target.screen);
+  if (!q) throw InputError("interaction plan: the target cannot be reached with PS at 0");
+  q_plan_ = *q;
+  final_torque_ = torque(duration_s);
+}
+
+Eigen::Vector3d InteractionPlan::torque(double t) const {
+  const MinimumJerkProfile s = minimum_jerk_profile(std::min(t, duration_), duration_);
+  const Eigen::Vector3d q = s.s * q_plan_, qd = s.sd * q_plan_, qdd = s.sdd * q_plan_;
+  Eigen::Vector3d tau = inverse_dynamics_total(*p_, q, qd, qdd);
+  if (model_ == PlanModel::kWithoutGravity) tau -= gravity_torque(*p_, q);
+  tau[0] = baseline_;
+  return tau;
+}
+
+}  // namespace wristlab

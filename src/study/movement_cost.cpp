@@ -1,0 +1,299 @@
+#include "wristlab/study/movement_cost.hpp"
+
+#include <cmath>
+#include <numbers>
+#include <sstream>
+
+#include "wristlab/model/dynamics.hpp"
+#include "wristlab/common/error.hpp"
+#include "wristlab/model/kinematics.hpp"
+#include "wristlab/model/trajectory.hpp"
+
+namespace wristlab {
+
+std::string validate(const MovementCostOptions& o) {
+  std::ostringstream os;
+  if (!(o.duration_s > 0.0) || !std::isfinite(o.duration_s))
+    os << "duration_s (" << o.duration_s << ") must be positive";
+  else if (o.gauss_nodes < 2 || o.gauss_nodes > 200)
+    os << "gauss_nodes (" << o.gauss_nodes << ") must be in [2, 200]";
+  else if (!(o.step_s > 0.0) || o.step_s > o.duration_s)
+    os << "step_s (" << o.step_s << ") must be in (0, duration_s]";
+  return os.str();
+}
+
+void gauss_legendre(int n, std::vector<double>& nodes, std::vector<double>& weights) {
+  nodes.assign(static_cast<std::size_t>(n), 0.0);
+  weights.assign(static_cast<std::size_t>(n), 0.0);
+  for (int i = 0; i < n; ++i) {
+    // Chebyshev-like first guess, then Newton on P_n.
+    double x = std::cos(std::numbers::pi * (i + 0.75) / (n + 0.5));
+    double dp = 1.0;
+    for (int it = 0; it < 100; ++it) {
+      double p0 = 1.0, p1 = x;
+      for (int k = 2; k <= n; ++k) {
+        const double p2 = ((2.0 * k - 1.0) * x * p1 - (k - 1.0) * p0) / k;
+        p0 = p1;
+        p1 = p2;
+      }
+      dp = n * (x * p1 - p0) / (x * x - 1.0);
+      const double dx = p1 / dp;
+      x -= dx;
+      if (std::abs(dx) < 1e-16) break;
+    }
+    nodes[static_cast<std::size_t>(i)] = x;
+    weights[static_cast<std::size_t>(i)] = 2.0 / ((1.0 - x * x) * dp * dp);
+  }
+}
+
+MovementQuadratureRule::MovementQuadratureRule(const MovementCostOptions& o)
+    : duration_(o.duration_s) {
+  if (const std::string e = validate(o); !e.empty()) throw InputError("movement cost: " + e);
+  const double T = o.duration_s;
+  if (o.quadrature != MovementQuadrature::kThesis1ms) {
+    if (o.quadrature == MovementQuadrature::kGaussLegendre1ms)
+      endpoint_factor_ = o.step_s * o.step_s / 12.0;
+    std::vector<double> x, w;
+    gauss_legendre(o.gauss_nodes, x, w);
+    for (std::size_t i = 0; i < x.size(); ++i) {
+      t_.push_back(0.5 * T * (x[i] + 1.0));
+      w_.push_back(0.5 * T * w[i]);
+    }
+  } else {
+    // Composite trapezoid on the step grid; the last interval is shortened to end at T.
+    const auto n = static_cast<int>(std::ceil(T / o.step_s - 1e-9));
+    for (int k = 0; k <= n; ++k) {
+      const double t = std::min(k * o.step_s, T);
+      const double left = k == 0 ? 0.0 : t - std::min((k - 1) * o.step_s, T);
+      const double right = k == n ? 0.0 : std::min((k + 1) * o.step_s, T) - t;
+      t_.push_back(t);
+      w_.push_back(0.5 * (left + right));
+    }
+  }
+}
+
+namespace {
+
+// Minimum-jerk sample of q(t) = s(t) q_f (start at neutral).
+JointSample sample(const Eigen::Vector3d& qf, double t, double T) {
+  const MinimumJerkProfile s = minimum_jerk_profile(t, T);
+  return {s.s * qf, s.sd * qf, s.sdd * qf};
+}
+
+}  // namespace
+
+double movement_work(const Parameters& p, const Eigen::Vector3d& qf,
+                     const MovementQuadratureRule& rule) {
+  // The work integrand tau . qdot has f' = tau' . qdot + tau . qddot = 0 at both ends of a
+  // rest-to-rest movement: no trapezoid endpoint term.
+  double sum = 0.0;
+  for (std::size_t i = 0; i < rule.times().size(); ++i) {
+    const JointSample x = sample(qf, rule.times()[i], rule.duration());
+    sum += rule.weights()[i] * inverse_dynamics_total(p, x.q, x.qd, x.qdd).dot(x.qd);
+  }
+  return sum;
+}
+
+namespace {
+
+// d/dt of the effort integrand |tau|_(sin beta) at a movement end (qdot = qddot = 0), where
+// dtau/dt = M(q) q''' and beta' = 0: (tau^T G dtau) / |tau|_(sin beta).
+double effort_rate_at_rest(const Parameters& p, const Eigen::Vector3d& q,
+                           const Eigen::Vector3d& qddd) {
+  const Eigen::Vector3d tau = static_torque(p, q);
+  const Eigen::Vector3d dtau = mass_matrix(p, q) * qddd;
+  const double sb = std::sin(q[1]);
+  const double num = tau.dot(dtau) + sb * (tau[0] * dtau[2] + tau[2] * dtau[0]);
+  const double mag = joint_torque_magnitude(tau, q[1]);
+  return mag > 0.0 ? num / mag : 0.0;
+}
+
+}  // namespace
+
+double movement_effort(const Parameters& p, const Eigen::Vector3d& qf,
+                       const MovementQuadratureRule& rule) {
+  double sum = 0.0;
+  if (rule.endpoint_factor() > 0.0) {
+    // Trapezoid endpoint term (h^2/12)(f'(T) - f'(0)); s''' = 60 / T^3 at both ends.
+    const double T = rule.duration();
+    const Eigen::Vector3d qddd = 60.0 / (T * T * T) * qf;
+    sum += rule.endpoint_factor() * (effort_rate_at_rest(p, qf, qddd) -
+                                     effort_rate_at_rest(p, Eigen::Vector3d::Zero(), qddd));
+  }
+  for (std::size_t i = 0; i < rule.times().size(); ++i) {
+    const JointSample x = sample(qf, rule.times()[i], rule.duration());
+    sum += rule.weights()[i] *
+           joint_torque_magnitude(inverse_dynamics_total(p, x.q, x.qd, x.qdd), x.q[1]);
+  }
+  return sum;
+}
+
+double movement_dissipation(const Parameters& p, const Eigen::Vector3d& qf,
+                            const MovementQuadratureRule& rule) {
+  double sum = 0.0;
+  for (std::size_t i = 0; i < rule.times().size(); ++i) {
+    const JointSample x = sample(qf, rule.times()[i], rule.duration());
+    sum += rule.weights()[i] * x.qd.dot(p.B * x.qd);
+  }
+  return sum;
+}
+
+}  // namespace wristlab
+
+namespace wristlab {
+namespace {
+constexpr double kDegree = std::numbers::pi / 180.0;
+}  // namespace
+
+MovementSolveOptions read_movement_solve_options(TomlOptions& t) {
+  MovementSolveOptions o;
+  o.cost.duration_s = t.number("duration_s", o.cost.duration_s, 1e-3, 100.0);
+  const std::string quad = t.string("quadrature", "gauss-legendre-1ms",
+                                    {"gauss-legendre-1ms", "gauss-legendre", "thesis-1ms"});
+  o.cost.quadrature = quad == "thesis-1ms"       ? MovementQuadrature::kThesis1ms
+                      : quad == "gauss-legendre" ? MovementQuadrature::kGaussLegendre
+                                                 : MovementQuadrature::kGaussLegendre1ms;
+  o.cost.gauss_nodes = static_cast<int>(t.integer("gauss_nodes", o.cost.gauss_nodes, 2, 200));
+  o.cost.step_s = t.number("step_s", o.cost.step_s, 1e-6, 1.0);
+  if (o.cost.step_s > o.cost.duration_s)
+    throw InputError(t.where("step_s") + " must not exceed duration_s");
+  o.pointing_tolerance_deg =
+      t.number("pointing_tolerance_deg", o.pointing_tolerance_deg, 1e-6, 10.0);
+  o.fe_limit_deg = t.number("fe_limit_deg", o.fe_limit_deg, 1.0, 89.0);
+  o.rud_limit_deg = t.number("rud_limit_deg", o.rud_limit_deg, 1.0, 89.0);
+  o.ps_limit_deg = t.number("ps_limit_deg", o.ps_limit_deg, 1.0, 89.0);
+  o.seed_scan_points = static_cast<int>(t.integer("seed_scan_points", o.seed_scan_points, 3, 10000));
+  o.starts = static_cast<int>(t.integer("starts", o.starts, 1, 20));
+  o.solver = t.string("solver", "slsqp", {"slsqp", "ipopt"}) == "ipopt" ? NlpSolver::kIpopt
+                                                                         : NlpSolver::kSlsqp;
+  o.cross_check = t.boolean("cross_check", o.cross_check);
+  o.agreement_tolerance_deg =
+      t.number("agreement_tolerance_deg", o.agreement_tolerance_deg, 0.0, 90.0);
+  return o;
+}
+
+NlpProblem movement_nlp(const FinalPostureCost& cost, const Target& target,
+                        const MovementSolveOptions& o) {
+  NlpProblem p;
+  p.lower = NlpVector(3);
+  p.lower << -o.ps_limit_deg * kDegree, -o.fe_limit_deg * kDegree, -o.rud_limit_deg * kDegree;
+  p.upper = -p.lower;
+  p.objective.value = [cost](const NlpVector& x) { return cost(Eigen::Vector3d(x[0], x[1], x[2])); };
+  const double r = 2.0 * std::sin(0.5 * o.pointing_tolerance_deg * kDegree);
+  NlpFunction c;
+  c.value = [r, d = target.direction](const NlpVector& x) {
+    return ((pointing_direction(Eigen::Vector3d(x[0], x[1], x[2])) - d).squaredNorm() - r * r) /
+           (2.0 * r);
+  };
+  p.inequalities.push_back(std::move(c));
+  return p;
+}
+
+namespace {
+
+// Best of the solver's runs from the given starts.
+NlpResult best_of(NlpSolver solver, const NlpProblem& problem,
+                  const std::vector<NlpVector>& starts, const NlpOptions& o) {
+  NlpResult best;
+  bool have = false;
+  int evaluations = 0, iterations = 0;
+  for (const NlpVector& x0 : starts) {
+    NlpResult r = solve_nlp(solver, problem, x0, o);
+    evaluations += r.summary.evaluations;
+    iterations += r.summary.iterations;
+    const bool better = !have || (r.summary.ok() && !best.summary.ok()) ||
+                        (r.summary.ok() == best.summary.ok() && r.value < best.value);
+    if (better) {
+      best = std::move(r);
+      have = true;
+    }
+  }
+  best.summary.evaluations = evaluations;
+  best.summary.iterations = iterations;
+  return best;
+}
+
+}  // namespace
+
+Prediction minimize_movement_cost(const FinalPostureCost& cost, const Target& target,
+                                  const MovementSolveOptions& o) {
+  Prediction pred;
+  const NlpProblem problem = movement_nlp(cost, target, o);
+  // Seeds: a coarse scan of the exact pointing curve within the bounds.
+  struct Seed {
+    double value;
+    Eigen::Vector3d q;
+    bool local_min;
+  };
+  std::vector<Seed> scan;
+  const int n = o.seed_scan_points;
+  std::vector<double> values(static_cast<std::size_t>(n), std::numeric_limits<double>::infinity());
+  std::vector<Eigen::Vector3d> qs(static_cast<std::size_t>(n), Eigen::Vector3d::Zero());
+  for (int i = 0; i < n; ++i) {
+    const double alpha = (-o.ps_limit_deg + 2.0 * o.ps_limit_deg * i / (n - 1)) * kDegree;
+    const auto q = posture_for_screen_point(alpha, target.screen);
+    if (!q) continue;
+    bool inside = true;
+    for (int k = 0; k < 3; ++k) inside = inside && (*q)[k] >= problem.lower[k] && (*q)[k] <= problem.upper[k];
+    if (!inside) continue;
+    const double v = cost(*q);
+    if (std::isfinite(v)) values[static_cast<std::size_t>(i)] = v;
+    qs[static_cast<std::size_t>(i)] = *q;
+  }
+  for (int i = 0; i < n; ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    if (!std::isfinite(values[k])) continue;
+    const bool lm = (i == 0 || values[k] < values[k - 1]) && (i == n - 1 || values[k] <= values[k + 1]);
+    scan.push_back({values[k], qs[k], lm});
+  }
+  if (scan.empty()) {
+    pred.status = PredictionStatus::kFailed;
+    pred.reason = "no posture on the pointing curve lies within the joint bounds";
+    return pred;
+  }
+  std::stable_sort(scan.begin(), scan.end(), [](const Seed& a, const Seed& b) {
+    return a.local_min != b.local_min ? a.local_min : a.value < b.value;
+  });
+  std::vector<NlpVector> starts;
+  for (std::size_t i = 0; i < scan.size() && starts.size() < static_cast<std::size_t>(o.starts); ++i)
+    starts.push_back(scan[i].q);
+
+  const NlpResult r = best_of(o.solver, problem, starts, o.nlp);
+  pred.posture = Eigen::Vector3d(r.x[0], r.x[1], r.x[2]);
+  pred.delta_ps = r.x[0];
+  pred.cost = r.value;
+  pred.pointing_error = angle_between(pointing_direction(pred.posture), target.direction);
+  const std::string name = to_string(o.solver);
+  pred.diagnostics[name + "_iterations"] = r.summary.iterations;
+  pred.diagnostics[name + "_evaluations"] = r.summary.evaluations;
+  if (!r.summary.ok()) {
+    pred.status = r.summary.status == SolverStatus::kFailed ? PredictionStatus::kFailed
+                                                            : PredictionStatus::kWarning;
+    pred.reason = name + ": " + r.summary.message;
+  }
+  if (!o.cross_check) return pred;
+
+  const NlpSolver other = o.solver == NlpSolver::kSlsqp ? NlpSolver::kIpopt : NlpSolver::kSlsqp;
+  const NlpResult c = best_of(other, problem, starts, o.nlp);
+  const std::string other_name = to_string(other);
+  const double spread = std::abs(c.x[0] - r.x[0]) / kDegree;
+  double posture_spread = 0.0;
+  for (int k = 0; k < 3; ++k) posture_spread = std::max(posture_spread, std::abs(c.x[k] - r.x[k]) / kDegree);
+  pred.diagnostics[name + "_delta_ps_deg"] = r.x[0] / kDegree;
+  pred.diagnostics[other_name + "_delta_ps_deg"] = c.x[0] / kDegree;
+  pred.diagnostics[other_name + "_cost"] = c.value;
+  pred.diagnostics["solver_spread_deg"] = spread;
+  pred.diagnostics["solver_posture_spread_deg"] = posture_spread;
+  if (pred.status == PredictionStatus::kOk && (!c.summary.ok() || spread > o.agreement_tolerance_deg)) {
+    std::ostringstream os;
+    if (!c.summary.ok()) os << other_name << ": " << c.summary.message << "; ";
+    if (spread > o.agreement_tolerance_deg)
+      os << "solvers disagree: Delta-PS " << r.x[0] / kDegree << " (" << name << ") vs "
+         << c.x[0] / kDegree << " (" << other_name << ") deg";
+    pred.status = PredictionStatus::kWarning;
+    pred.reason = os.str();
+  }
+  return pred;
+}
+
+}  // namespace wristlab

@@ -1,0 +1,295 @@
+#include "wristlab/study/report.hpp"
+
+#include <cmath>
+#include <filesystem>
+#include <numbers>
+#include <sstream>
+
+#include "wristlab/io/atomic_file.hpp"
+#include "wristlab/io/csv.hpp"
+#include "wristlab/study/analysis.hpp"
+
+namespace wristlab {
+nlohmann::json json_number(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(); }
+
+namespace {
+
+constexpr double kRadToDeg = 180.0 / std::numbers::pi;
+
+std::string fixed(double v, int digits) {
+  if (!std::isfinite(v)) return "-";
+  std::ostringstream os;
+  os.setf(std::ios::fixed);
+  os.precision(digits);
+  os << v;
+  return os.str();
+}
+
+nlohmann::json point_json(const SweepPoint& p) {
+  nlohmann::json j = nlohmann::json::object();
+  for (const auto& [k, v] : p.overrides) {
+    if (const auto* s = std::get_if<std::string>(&v)) j[k] = *s;
+    else j[k] = std::get<double>(v);
+  }
+  return j;
+}
+
+nlohmann::json parameters_json(const Parameters& p) {
+  nlohmann::json j = nlohmann::json::object();
+  for (const ParameterField& f : parameter_fields()) j[f.name] = f.get(p);
+  return j;
+}
+
+nlohmann::json fit_json(const SineFit& f) {
+  return {{"amplitude_deg", f.amplitude},
+          {"frequency_cycles_per_rev", f.frequency},
+          {"phase_deg", f.phase * kRadToDeg},
+          {"offset_deg", f.offset},
+          {"rms_residual_deg", f.rms_residual},
+          {"r_squared", f.r_squared},
+          {"status", to_string(f.status)},
+          {"message", f.message},
+          {"evaluations", f.evaluations}};
+}
+
+nlohmann::json stat_json(const FitStatistic& s) { return {{"mean", s.mean}, {"sd", s.sd}}; }
+
+std::string thesis_value(const std::optional<double>& v, int digits) {
+  return v ? fixed(*v, digits) : "";
+}
+
+}  // namespace
+
+std::string predictions_csv(const StudyConfig& c, const StudyResult& r) {
+  std::ostringstream os;
+  os << kPredictionColumns << '\n';
+  for (std::size_t p = 0; p < r.points.size(); ++p) {
+    for (const HypothesisResult& h : r.points[p].hypotheses) {
+      for (const TargetResult& t : h.targets) {
+        const Prediction& pr = t.prediction;
+        os << p << ',' << csv_field(h.name) << ',' << format_number(t.target.angle_deg) << ','
+           << format_number(pr.delta_ps * kRadToDeg) << ',' << format_number(pr.posture[0] * kRadToDeg) << ','
+           << format_number(pr.posture[1] * kRadToDeg) << ',' << format_number(pr.posture[2] * kRadToDeg) << ','
+           << format_number(pr.cost) << ',' << format_number(pr.pointing_error * kRadToDeg) << ','
+           << to_string(pr.status) << '\n';
+      }
+    }
+  }
+  (void)c;
+  return os.str();
+}
+
+nlohmann::json summary_json(const StudyConfig& c, const StudyResult& r) {
+  using nlohmann::json;
+  json j;
+  j["study"] = c.name;
+  j["description"] = c.description;
+  j["wristlab_version"] = WRISTLAB_VERSION;
+  j["config"] = {{"file", c.source}, {"text", c.text}, {"parameters", json::parse(c.parameters_json)}};
+  j["targets"] = {{"count", c.targets.count}, {"radius_deg", c.targets.radius_deg}};
+  json hyps = json::array();
+  for (const HypothesisRun& h : c.hypotheses)
+    hyps.push_back({{"name", h.name}, {"description", h.description}, {"options", json::parse(h.options_json)}});
+  j["hypotheses"] = hyps;
+  j["fit_options"] = {{"offset", c.fit.fit_offset},
+                      {"min_frequency_cycles_per_rev", c.fit.min_frequency},
+                      {"max_frequency_cycles_per_rev", c.fit.max_frequency},
+                      {"scan_points", c.fit.scan_points},
+                      {"frequency_tolerance_cycles_per_rev", c.fit.frequency_tolerance}};
+  j["comparison"] = {{"frequency_sd_factor", c.comparison.frequency_sd_factor},
+                     {"amplitude_ratio", c.comparison.amplitude_ratio},
+                     {"phase_sd_factor", c.comparison.phase_sd_factor},
+                     {"phase_min_r_squared", c.comparison.phase_min_r_squared}};
+  json subjects = json::array();
+  for (const SubjectFit& s : c.experiment.subjects)
+    subjects.push_back({{"subject", s.subject},
+                        {"amplitude_deg", s.amplitude_deg},
+                        {"frequency_cycles_per_rev", s.frequency_cycles_per_rev},
+                        {"phase_deg", s.phase_deg},
+                        {"residual", json_number(s.residual)}});
+  j["experiment"] = {{"file", c.fits_path},
+                     {"subjects", subjects},
+                     {"amplitude_deg", stat_json(c.experiment.amplitude_deg)},
+                     {"frequency_cycles_per_rev", stat_json(c.experiment.frequency_cycles_per_rev)},
+                     {"phase_deg", stat_json(c.experiment.phase_deg)}};
+  j["sweep_kind"] = to_string(c.sweep_kind);
+  j["sweep_keys"] = c.sweep_keys;
+
+  json sweep = json::array();
+  for (std::size_t p = 0; p < r.points.size(); ++p) {
+    json hs = json::array();
+    for (const HypothesisResult& h : r.points[p].hypotheses) {
+      json targets = json::array();
+      for (const TargetResult& t : h.targets) {
+        const Prediction& pr = t.prediction;
+        json diag = json::object();
+        for (const auto& [k, v] : pr.diagnostics) diag[k] = json_number(v);
+        targets.push_back({{"angle_deg", t.target.angle_deg},
+                           {"delta_ps_deg", json_number(pr.delta_ps * kRadToDeg)},
+                           {"pointing_error_deg", json_number(pr.pointing_error * kRadToDeg)},
+                           {"status", to_string(pr.status)},
+                           {"reason", pr.reason},
+                           {"alpha_deg", json_number(pr.posture[0] * kRadToDeg)},
+                           {"beta_deg", json_number(pr.posture[1] * kRadToDeg)},
+                           {"gamma_deg", json_number(pr.posture[2] * kRadToDeg)},
+                           {"cost", json_number(pr.cost)},
+                           {"diagnostics", diag}});
+      }
+      const Verdict& v = h.verdict;
+      hs.push_back({{"name", h.name},
+                    {"fit", fit_json(h.fit)},
+                    {"peak_abs_delta_ps_deg", h.peak_abs_delta_ps_deg},
+                    {"verdict",
+                     {{"frequency", v.frequency},
+                      {"amplitude", v.amplitude},
+                      {"phase", v.phase},
+                      {"reasons", {{"frequency", v.frequency_reason},
+                                   {"amplitude", v.amplitude_reason},
+                                   {"phase", v.phase_reason}}}}},
+                    {"usable_targets", h.usable_targets},
+                    {"failed_targets", h.failed_targets},
+                    {"pointing_error_mean_deg", h.pointing_error_mean_deg},
+                    {"pointing_error_max_deg", h.pointing_error_max_deg},
+                    {"targets", targets}});
+    }
+    sweep.push_back({{"point", point_json(c.sweep[p])},
+                     {"label", c.sweep[p].label()},
+                     {"parameters", parameters_json(c.sweep[p].parameters)},
+                     {"hypotheses", hs}});
+  }
+  j["sweep"] = sweep;
+
+  // How it ran: the only part that depends on the machine and the thread count.
+  json per_hyp = json::object();
+  for (std::size_t h = 0; h < c.hypotheses.size(); ++h) {
+    double s = 0.0;
+    for (const PointResult& p : r.points) s += p.hypotheses[h].seconds;
+    per_hyp[c.hypotheses[h].name] = s;
+  }
+  if (r.analyses && r.analyses->sensitivity) j["sensitivity"] = sensitivity_json(c, *r.analyses->sensitivity);
+  if (r.analyses && r.analyses->estimate) j["estimate"] = estimate_json(c, *r.analyses->estimate);
+  json run = {{"threads", r.threads}, {"wall_seconds", r.wall_seconds}, {"predict_seconds_by_hypothesis", per_hyp}};
+  if (r.analyses && r.analyses->estimate) run["estimate_seconds"] = r.analyses->estimate->seconds;
+  j["run"] = run;
+  return j;
+}
+
+std::string report_markdown(const StudyConfig& c, const StudyResult& r) {
+  std::ostringstream os;
+  const ExperimentalFits& e = c.experiment;
+  const ComparisonOptions& o = c.comparison;
+  os << "# Study `" << c.name << "`\n\n";
+  if (!c.description.empty()) os << c.description << "\n\n";
+  os << "- Config: `" << std::filesystem::path(c.source).filename().string() << "` (resolved: `config.toml`)\n"
+     << "- Targets: " << c.targets.count << " at " << fixed(c.targets.radius_deg, 1)
+     << " deg from neutral; hypotheses: ";
+  for (std::size_t h = 0; h < c.hypotheses.size(); ++h) os << (h ? ", " : "") << '`' << c.hypotheses[h].name << '`';
+  os << "\n- Sine fit: dPS = A sin(B theta + C)" << (c.fit.fit_offset ? " + D" : "") << ", B scanned over ["
+     << fixed(c.fit.min_frequency, 2) << ", " << fixed(c.fit.max_frequency, 2)
+     << "] cycles/rev; amplitude for the verdict is the peak |dPS| (Section 3.2.3)\n"
+     << "- wristlab " << WRISTLAB_VERSION << "\n\n";
+
+  os << "## Experiment\n\n"
+     << e.subjects.size() << " subjects (`" << std::filesystem::path(c.fits_path).filename().string()
+     << "`): amplitude " << fixed(e.amplitude_deg.mean, 2) << " +- " << fixed(e.amplitude_deg.sd, 2)
+     << " deg, frequency " << fixed(e.frequency_cycles_per_rev.mean, 3) << " +- "
+     << fixed(e.frequency_cycles_per_rev.sd, 3) << " cycles/rev, phase " << fixed(e.phase_deg.mean, 1)
+     << " +- " << fixed(e.phase_deg.sd, 1) << " deg (mean +- SD).\n\n"
+     << "Verdict rules (docs/study.md): frequency within " << fixed(o.frequency_sd_factor, 2)
+     << " SD of the mean; peak |dPS| within a factor " << fixed(o.amplitude_ratio, 2)
+     << " of the mean amplitude; phase within " << fixed(o.phase_sd_factor, 2)
+     << " SD of the mean phase, only for a sinusoid (R^2 >= " << fixed(o.phase_min_r_squared, 2)
+     << ") whose frequency matches.\n\n";
+
+  // A sensitivity study's perturbed points differ from the base by 1 %: only the base is shown.
+  const std::size_t shown = c.sensitivity ? 1 : r.points.size();
+  for (std::size_t p = 0; p < shown; ++p) {
+    const PointResult& pr = r.points[p];
+    os << "## " << (shown > 1 ? "Sweep point " + std::to_string(p) + ": " : "Results: ")
+       << c.sweep[p].label() << "\n\n";
+    os << "| Hypothesis | A [deg] | B [cycles/rev] | C [deg] | D [deg] | RMS [deg] | R^2 | peak abs dPS [deg] "
+          "| thesis A / B / C | pointing error mean / max [deg] | failed |\n"
+       << "|---|--:|--:|--:|--:|--:|--:|--:|:-:|--:|--:|\n";
+    std::vector<VerdictRow> rows;
+    for (const HypothesisResult& h : pr.hypotheses) {
+      const ThesisHypothesis* t = nullptr;
+      if (c.thesis) {
+        const auto it = c.thesis->hypotheses.find(h.name);
+        if (it != c.thesis->hypotheses.end()) t = &it->second;
+      }
+      const bool fitted = h.fit.ok();
+      os << "| `" << h.name << "` | " << (fitted ? fixed(h.fit.amplitude, 3) : "-") << " | "
+         << (fitted ? fixed(h.fit.frequency, 3) : "-") << " | " << (fitted ? fixed(h.fit.phase * kRadToDeg, 1) : "-")
+         << " | " << (fitted ? fixed(h.fit.offset, 3) : "-") << " | " << (fitted ? fixed(h.fit.rms_residual, 3) : "-")
+         << " | " << (fitted ? fixed(h.fit.r_squared, 4) : "-") << " | " << fixed(h.peak_abs_delta_ps_deg, 3) << " | "
+         << (t ? thesis_value(t->amplitude_deg, 1) + " / " + thesis_value(t->frequency_cycles_per_rev, 0) + " / " +
+                     thesis_value(t->phase_deg, 0)
+               : std::string())
+         << " | " << fixed(h.pointing_error_mean_deg, 3) << " / " << fixed(h.pointing_error_max_deg, 3) << " | "
+         << h.failed_targets << " |\n";
+      rows.push_back({h.name, h.verdict, t});
+    }
+    os << "\nComparison with the experiment (like Table 3-2; X = matches):\n\n" << render_verdict_table(rows) << '\n';
+    os << "Reasons:\n\n";
+    for (const HypothesisResult& h : pr.hypotheses)
+      os << "- `" << h.name << "`: " << h.verdict.frequency_reason << "; " << h.verdict.amplitude_reason << "; "
+         << h.verdict.phase_reason << '\n';
+    os << '\n';
+    for (const HypothesisResult& h : pr.hypotheses) {
+      if (h.failed_targets == 0) continue;
+      for (const TargetResult& t : h.targets)
+        if (t.prediction.status == PredictionStatus::kFailed) {
+          os << "- `" << h.name << "` failed first at target " << fixed(t.target.angle_deg, 1)
+             << " deg: " << t.prediction.reason << " (" << h.failed_targets << " failed in all)\n";
+          break;
+        }
+    }
+  }
+
+  if (r.analyses && r.analyses->sensitivity) os << sensitivity_markdown(c, *r.analyses->sensitivity);
+  if (r.analyses && r.analyses->estimate) os << estimate_markdown(c, *r.analyses->estimate);
+
+  if (shown > 1) {
+    os << "## Amplitude against the sweep\n\nPeak |dPS| [deg] (sine amplitude A in parentheses):\n\n| Point |";
+    for (const HypothesisRun& h : c.hypotheses) os << " `" << h.name << "` |";
+    os << "\n|---|";
+    for (std::size_t h = 0; h < c.hypotheses.size(); ++h) os << "--:|";
+    os << '\n';
+    for (std::size_t p = 0; p < r.points.size(); ++p) {
+      os << "| " << c.sweep[p].label() << " |";
+      for (const HypothesisResult& h : r.points[p].hypotheses)
+        os << ' ' << fixed(h.peak_abs_delta_ps_deg, 3) << " (" << (h.fit.ok() ? fixed(h.fit.amplitude, 3) : "-")
+           << ") |";
+      os << '\n';
+    }
+    os << '\n';
+  }
+
+  if (c.thesis && !c.thesis->numbers.empty()) {
+    os << "## Other numbers the thesis reports\n\n" << "From " << c.thesis->citation << ":\n\n";
+    for (const auto& [k, v] : c.thesis->numbers)
+      os << "- `" << k << "` = " << v << ": " << c.thesis->number_notes.at(k) << '\n';
+    os << '\n';
+  }
+  return os.str();
+}
+
+void write_study_outputs(const StudyConfig& c, const StudyResult& r, const std::string& dir) {
+  // Render everything first, so that an error leaves the folder as it was.
+  const std::string csv = predictions_csv(c, r);
+  const std::string json = summary_json(c, r).dump(1) + "\n";
+  const std::string md = report_markdown(c, r);
+  const std::string toml = c.resolved_toml();
+  const std::filesystem::path d(dir);
+  const std::string* texts[] = {&csv, &json, &md, &toml};
+  // The analyses' tables, when the config asks for them.
+  std::vector<std::pair<std::string, std::string>> extra;
+  if (r.analyses && r.analyses->sensitivity) extra.emplace_back("elasticities.csv", elasticities_csv(*r.analyses->sensitivity));
+  if (r.analyses && r.analyses->estimate) extra.emplace_back("estimate.csv", estimate_csv(c, *r.analyses->estimate));
+  for (std::size_t k = 0; k < 4; ++k)
+    write_file_atomically((d / kStudyOutputFiles[k]).string(), [&](std::ostream& os) { os << *texts[k]; });
+  for (const auto& [name, text] : extra)
+    write_file_atomically((d / name).string(), [&](std::ostream& os) { os << text; });
+}
+
+}  // namespace wristlab

@@ -1,0 +1,151 @@
+#include "wristlab/study/runner.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <condition_variable>
+#include <exception>
+#include <mutex>
+#include <numbers>
+#include <thread>
+
+#include "wristlab/common/parallel_for.hpp"
+#include "wristlab/study/analysis.hpp"
+
+namespace wristlab {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+constexpr double kRadToDeg = 180.0 / std::numbers::pi;
+constexpr double kDegToRad = std::numbers::pi / 180.0;
+
+double seconds_since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+// One prediction, never throwing: an exception or a non-finite answer becomes a failed status.
+Prediction predict_safely(const Hypothesis& h, const Parameters& p, const Target& t) {
+  Prediction pr;
+  try {
+    pr = h.predict(p, t);
+  } catch (const std::exception& e) {
+    pr = Prediction{};
+    pr.status = PredictionStatus::kFailed;
+    pr.reason = std::string("exception: ") + e.what();
+    return pr;
+  } catch (...) {
+    pr = Prediction{};
+    pr.status = PredictionStatus::kFailed;
+    pr.reason = "exception of unknown type";
+    return pr;
+  }
+  if (pr.status != PredictionStatus::kFailed &&
+      (!std::isfinite(pr.delta_ps) || !pr.posture.allFinite() || !std::isfinite(pr.pointing_error))) {
+    pr.status = PredictionStatus::kFailed;
+    pr.reason = "non-finite prediction" + (pr.reason.empty() ? "" : " (" + pr.reason + ")");
+  }
+  return pr;
+}
+
+void summarise(HypothesisResult& h, const StudyConfig& c) {
+  std::vector<double> theta, y;
+  double err_sum = 0.0;
+  for (const TargetResult& t : h.targets) {
+    h.seconds += t.seconds;
+    if (t.prediction.status == PredictionStatus::kFailed) {
+      ++h.failed_targets;
+      continue;
+    }
+    ++h.usable_targets;
+    theta.push_back(t.target.angle_deg * kDegToRad);
+    y.push_back(t.prediction.delta_ps * kRadToDeg);
+    const double e = t.prediction.pointing_error * kRadToDeg;
+    err_sum += e;
+    h.pointing_error_max_deg = std::max(h.pointing_error_max_deg, e);
+  }
+  if (h.usable_targets > 0) h.pointing_error_mean_deg = err_sum / h.usable_targets;
+  h.fit = fit_sine(theta, y, c.fit);
+  h.peak_abs_delta_ps_deg = peak_abs(y);
+  h.verdict = compare_with_experiment(h.fit, h.peak_abs_delta_ps_deg, c.experiment, c.comparison);
+}
+
+}  // namespace
+
+std::size_t study_items(const StudyConfig& c) {
+  return c.sweep.size() * c.hypotheses.size() * static_cast<std::size_t>(c.targets.count);
+}
+
+const Prediction& StudyResult::item(std::size_t i) const {
+  const std::size_t nh = points.at(0).hypotheses.size(), nt = points[0].hypotheses.at(0).targets.size();
+  return points.at(i / (nt * nh)).hypotheses.at((i / nt) % nh).targets.at(i % nt).prediction;
+}
+
+StudyResult run_study(const StudyConfig& c, const StudyRunOptions& o) {
+  const auto t0 = Clock::now();
+  StudyResult r;
+  const unsigned hw = std::thread::hardware_concurrency();
+  r.threads = o.threads > 0 ? o.threads : static_cast<int>(std::max(hw, 1u));
+
+  // Lay out every result slot first; workers only fill their own slot.
+  const std::vector<Target> targets = make_targets(c.targets.count, c.targets.radius_deg);
+  const std::size_t nt = targets.size(), nh = c.hypotheses.size(), np = c.sweep.size();
+  r.points.resize(np);
+  for (PointResult& p : r.points) {
+    p.hypotheses.resize(nh);
+    for (std::size_t h = 0; h < nh; ++h) {
+      p.hypotheses[h].name = c.hypotheses[h].name;
+      p.hypotheses[h].targets.resize(nt);
+    }
+  }
+
+  // Predictions: item i = (point, hypothesis, target) in row-major order. Items finished
+  // earlier are reused; items outside this run's slice stay "not computed".
+  const std::size_t items = np * nh * nt;
+  std::vector<std::size_t> todo;
+  for (std::size_t i = 0; i < items; ++i) {
+    const std::size_t t = i % nt, h = (i / nt) % nh, p = i / (nt * nh);
+    TargetResult& slot = r.points[p].hypotheses[h].targets[t];
+    slot.target = targets[t];
+    if (o.finished) {
+      if (const auto it = o.finished->find(i); it != o.finished->end()) {
+        slot.prediction = it->second;
+        ++r.reused;
+        continue;
+      }
+    }
+    slot.prediction.status = PredictionStatus::kFailed;
+    slot.prediction.reason = kNotComputedHere;
+    if (o.slice.owns(i)) todo.push_back(i);
+  }
+  std::atomic<std::size_t> computed{0};
+  parallel_for(
+      todo.size(), r.threads,
+      [&](std::size_t k) {
+        const std::size_t i = todo[k];
+        const std::size_t t = i % nt, h = (i / nt) % nh, p = i / (nt * nh);
+        TargetResult& slot = r.points[p].hypotheses[h].targets[t];
+        const auto s0 = Clock::now();
+        slot.prediction = predict_safely(*c.hypotheses[h].hypothesis, c.sweep[p].parameters, targets[t]);
+        slot.seconds = seconds_since(s0);
+        ++computed;
+        if (o.on_item_done) o.on_item_done(i, slot.prediction);
+      },
+      [&](std::size_t done) {
+        if (o.on_progress) o.on_progress({done + r.reused, r.reused + todo.size(), seconds_since(t0)});
+      },
+      o.progress_interval_s, o.stop_requested);
+  r.computed = computed.load();
+  r.complete = r.computed + r.reused == items;
+
+  // Fits and verdicts, one item per (point, hypothesis), once every prediction is there.
+  if (r.complete)
+    parallel_for(np * nh, r.threads, [&](std::size_t i) { summarise(r.points[i / nh].hypotheses[i % nh], c); });
+  // Elasticities from the points' fits; parameter estimation (one-point studies of its own).
+  if (r.complete && (c.sensitivity || c.estimate))
+    r.analyses = std::make_shared<const StudyAnalyses>(analyse_study(c, r, r.threads));
+  r.wall_seconds = seconds_since(t0);
+  return r;
+}
+
+}  // namespace wristlab

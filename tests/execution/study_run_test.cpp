@@ -1,0 +1,180 @@
+// Studies at scale: shards, MPI ranks and interrupted runs end with the outputs of one
+// uninterrupted single-process run.
+#include "wristlab/execution/study_run.hpp"
+
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cstdlib>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+
+#include "test_support.hpp"
+#include "wristlab/common/error.hpp"
+#include "wristlab/study/config.hpp"
+#include "wristlab/study/report.hpp"
+
+namespace wristlab {
+namespace {
+
+namespace fs = std::filesystem;
+using test::read_text;
+using test::TempDir;
+
+// Fast real hypotheses, two sweep points, 24 targets: 96 items.
+const std::string kConfig = R"(study = "scale"
+[targets]
+count = 24
+[hypotheses]
+run = ["coupled_interaction", "path_length"]
+[sweep]
+K_aa_scale = [1, 2]
+)";
+
+StudyConfig load(const TempDir& dir, const std::string& name, const std::string& out,
+                 const std::string& text = kConfig) {
+  StudyConfig c = load_study_config(dir.write(name, text));
+  c.output_dir = dir.file(out);
+  return c;
+}
+
+std::string summary_without_run(const std::string& dir) {
+  nlohmann::json j = nlohmann::json::parse(read_text(dir + "/summary.json"));
+  j.erase("run");
+  return j.dump();
+}
+
+void expect_same_outputs(const std::string& a, const std::string& b) {
+  EXPECT_EQ(read_text(a + "/predictions.csv"), read_text(b + "/predictions.csv"));
+  EXPECT_EQ(read_text(a + "/report.md"), read_text(b + "/report.md"));
+  EXPECT_EQ(summary_without_run(a), summary_without_run(b));
+  EXPECT_FALSE(read_text(a + "/predictions.csv").empty());
+}
+
+TEST(StudyExecution, ShardsMergedEqualTheWholeRun) {
+  TempDir dir;
+  const StudyConfig whole = load(dir, "c.toml", "whole");
+  execute_study(whole, {});
+  EXPECT_FALSE(fs::exists(journal_path(whole)));  // removed once the outputs are written
+
+  const StudyConfig sharded = load(dir, "c.toml", "sharded");
+  for (std::size_t part = 0; part < 3; ++part) {
+    StudyExecutionOptions o;
+    o.shard = WorkSlice{part, 3};
+    const auto s = execute_study(sharded, o);
+    EXPECT_EQ(s.outcome, StudyExecutionSummary::Outcome::kShardWritten);
+    EXPECT_EQ(s.result.computed, 32u);  // 96 items, every third
+  }
+  EXPECT_FALSE(fs::exists(sharded.output_dir + "/predictions.csv"));  // shards write no outputs
+  merge_study_shards(sharded, 2);
+  expect_same_outputs(whole.output_dir, sharded.output_dir);
+}
+
+TEST(StudyExecution, MergeRefusesMissingOrForeignShards) {
+  TempDir dir;
+  const StudyConfig c = load(dir, "c.toml", "out");
+  StudyExecutionOptions o;
+  o.shard = WorkSlice{0, 2};
+  execute_study(c, o);
+  try {
+    merge_study_shards(c, 1);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("shard 2 of 2 is missing"), std::string::npos) << e.what();
+  }
+  // A shard of another config (its text differs) in the same folder is refused.
+  StudyConfig other = load(dir, "d.toml", "out", kConfig + "# changed\n");
+  o.shard = WorkSlice{1, 2};
+  execute_study(other, o);
+  EXPECT_THROW(merge_study_shards(c, 1), InputError);
+}
+
+TEST(StudyExecution, InterruptedRunResumesWithoutRecomputing) {
+  TempDir dir;
+  const StudyConfig whole = load(dir, "c.toml", "whole");
+  execute_study(whole, {});
+
+  // Stopped after 40 items, as Ctrl-C would stop it: no new item starts, finished ones are kept.
+  const StudyConfig c = load(dir, "c.toml", "interrupted");
+  StudyExecutionOptions o;
+  o.threads = 2;
+  o.max_new_items = 40;
+  const auto first = execute_study(c, o);
+  ASSERT_EQ(first.outcome, StudyExecutionSummary::Outcome::kInterrupted);
+  ASSERT_LT(first.result.computed, study_items(c));
+  EXPECT_FALSE(fs::exists(c.output_dir + "/predictions.csv"));
+
+  StudyExecutionOptions again;
+  again.resume = true;
+  const auto second = execute_study(c, again);
+  ASSERT_EQ(second.outcome, StudyExecutionSummary::Outcome::kWritten);
+  EXPECT_EQ(second.result.reused, first.result.computed);  // nothing finished is recomputed
+  EXPECT_EQ(second.result.reused + second.result.computed, study_items(c));
+  expect_same_outputs(whole.output_dir, c.output_dir);
+}
+
+TEST(StudyExecution, ResumeRefusesTheJournalOfAnotherConfig) {
+  TempDir dir;
+  const StudyConfig c = load(dir, "c.toml", "out");
+  std::atomic<bool> stop{true};  // stopped before the first item: a journal with a header only
+  StudyExecutionOptions o;
+  o.stop = &stop;
+  EXPECT_EQ(execute_study(c, o).outcome, StudyExecutionSummary::Outcome::kInterrupted);
+  const StudyConfig changed = load(dir, "c.toml", "out", kConfig + "[fit]\noffset = true\n");
+  StudyExecutionOptions resume;
+  resume.resume = true;
+  try {
+    execute_study(changed, resume);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("written for another config"), std::string::npos) << e.what();
+  }
+}
+
+TEST(StudyExecution, KilledCliRunResumesToTheSameOutputs) {
+  // A real kill (SIGKILL, no chance to clean up) in the middle of a CLI run.
+  TempDir dir;
+  const std::string cfg = dir.write("k.toml", "study = \"k\"\n[targets]\ncount = 72\n[hypotheses]\nrun = "
+                                              "[\"interaction\"]\n[sweep]\nK_aa_scale = [1, 1.25, 1.5, 1.75, 2, 2.25, 2.5, 2.75, 3, 3.25, 3.5, "
+                                              "3.75, 4, 4.25, 4.5, 4.75, 5, 5.5, 6, 6.5, 7, 7.5, 8, 9]\n");
+  const std::string cli = WRISTLAB_CLI_PATH;
+  ASSERT_EQ(std::system(("'" + cli + "' run '" + cfg + "' --no-plots --out '" + dir.file("whole") +
+                         "' 2>/dev/null").c_str()), 0);
+  const std::string out = dir.file("killed");
+  // One thread, killed after 0.3 s: about a quarter of the 1728 items (0.6 ms each) are done,
+  // with room for a machine a few times faster or slower.
+  std::system(("timeout -s KILL 0.3 '" + cli + "' run '" + cfg + "' --threads 1 --no-plots --out '" + out +
+               "' 2>/dev/null").c_str());
+  ASSERT_TRUE(fs::exists(out + "/journal.txt")) << "the run finished before it was killed";
+  ASSERT_FALSE(fs::exists(out + "/predictions.csv"));
+  const auto r = test::run_cli("run '" + cfg + "' --resume --no-plots --out '" + out + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("taken from earlier runs"), std::string::npos) << r.err;
+  expect_same_outputs(dir.file("whole"), out);
+}
+
+TEST(StudyExecution, TwoMpiRanksEqualOneProcess) {
+  if (!MpiContext::built_with_mpi()) GTEST_SKIP() << "built without MPI";
+  TempDir dir;
+  const std::string cfg = dir.write("m.toml", kConfig);
+  const std::string cli = WRISTLAB_CLI_PATH;
+  ASSERT_EQ(std::system(("'" + cli + "' run '" + cfg + "' --no-plots --out '" + dir.file("one") +
+                         "' 2>/dev/null").c_str()), 0);
+  const std::string cmd = "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 mpirun --oversubscribe -np 2 '" +
+                          cli + "' run '" + cfg + "' --threads 1 --no-plots --out '" + dir.file("two") +
+                          "' > '" + dir.file("mpi.log") + "' 2>&1";
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << read_text(dir.file("mpi.log"));
+  expect_same_outputs(dir.file("one"), dir.file("two"));
+}
+
+TEST(StudyExecution, ShardOptionIsChecked) {
+  TempDir dir;
+  const std::string cfg = dir.write("c.toml", kConfig);
+  const auto r = test::run_cli("run '" + cfg + "' --shard 3/2 --no-plots --out '" + dir.file("o") + "'");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("need 1 <= I <= N"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir.file("o")));
+}
+
+}  // namespace
+}  // namespace wristlab
