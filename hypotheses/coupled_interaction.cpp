@@ -1,7 +1,7 @@
 /// \file coupled_interaction.cpp
 /// Coupled interaction, Section 3.2.2: the static posture on the exact pointing curve
 /// (Eq. 3-7/3-8) whose PS static torque (K q + g(q))_alpha equals the baseline tau_PS0
-/// (interaction.hpp), found by root finding along alpha; the FE and RUD torques follow.
+/// (study/interaction_plan.hpp), found by root finding along alpha; the FE and RUD torques follow.
 /// Of several roots the one nearest neutral (smallest |alpha|) is taken.
 
 #include <cmath>
@@ -9,10 +9,10 @@
 #include <numbers>
 
 #include "wristlab/model/dynamics.hpp"
-#include "wristlab/study/hypothesis.hpp"
-#include "wristlab/study/interaction_plan.hpp"
 #include "wristlab/model/kinematics.hpp"
 #include "wristlab/numerics/optimize.hpp"
+#include "wristlab/study/hypothesis.hpp"
+#include "wristlab/study/interaction_plan.hpp"
 
 namespace wristlab {
 namespace {

@@ -1,16 +1,16 @@
 /// \file interaction.cpp
 /// Mechanical interaction (2-DOF planning), Section 3.2.2 and Figure 3-3: FE and RUD planned
 /// and driven by a 2-DOF inverse dynamics with PS ignored; PS moves passively under the
-/// interaction torques of the 3-DOF model. See interaction.hpp for the definition.
+/// interaction torques of the 3-DOF model. See study/interaction_plan.hpp for the definition.
 
 #include <cmath>
 #include <memory>
 #include <numbers>
 
 #include "wristlab/common/error.hpp"
-#include "wristlab/study/interaction_plan.hpp"
-#include "wristlab/study/hypothesis.hpp"
 #include "wristlab/model/kinematics.hpp"
+#include "wristlab/study/hypothesis.hpp"
+#include "wristlab/study/interaction_plan.hpp"
 
 namespace wristlab {
 namespace {

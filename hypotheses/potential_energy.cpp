@@ -1,6 +1,6 @@
 /// \file potential_energy.cpp
 /// Change in potential energy, V(q_f) - V(0): elastic 1/2 q^T K q plus gravitational
-/// (dynamics.hpp), minimised over the postures that point at the target (Section 3.2.2).
+/// (model/dynamics.hpp), minimised over the postures that point at the target (Section 3.2.2).
 
 #include <memory>
 

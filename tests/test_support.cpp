@@ -36,18 +36,21 @@ std::string read_text(const std::string& path) {
   return ss.str();
 }
 
-CommandResult run_cli(const std::string& args, const std::string& stdin_text) {
+CommandResult run_command(const std::string& command, const std::string& stdin_text) {
   TempDir dir;
   const std::string in = dir.write("stdin.txt", stdin_text);
   const std::string out = dir.file("stdout.txt"), err = dir.file("stderr.txt");
-  const std::string cmd = std::string("'") + WRISTLAB_CLI_PATH + "' " + args + " < '" + in +
-                          "' > '" + out + "' 2> '" + err + "'";
+  const std::string cmd = command + " < '" + in + "' > '" + out + "' 2> '" + err + "'";
   const int status = std::system(cmd.c_str());
   CommandResult r;
   r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   r.out = read_text(out);
   r.err = read_text(err);
   return r;
+}
+
+CommandResult run_cli(const std::string& args, const std::string& stdin_text) {
+  return run_command(std::string("'") + WRISTLAB_CLI_PATH + "' " + args, stdin_text);
 }
 
 std::vector<std::string> project_hypotheses() {

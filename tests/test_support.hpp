@@ -1,5 +1,5 @@
 #pragma once
-// Shared helpers of the test suite: temporary folders, running the CLI, reading files.
+// Shared helpers of the test suite: temporary folders, running commands, reading files.
 #include <Eigen/Core>
 #include <filesystem>
 #include <string>
@@ -28,6 +28,8 @@ struct CommandResult {
   std::string err;
 };
 
+/// Runs a shell command line with optional standard input.
+CommandResult run_command(const std::string& command, const std::string& stdin_text = "");
 /// Runs the wristlab CLI with `args` (a shell-quoted string), optional standard input.
 CommandResult run_cli(const std::string& args, const std::string& stdin_text = "");
 

@@ -4,11 +4,11 @@
 #include <sstream>
 
 #include "commands.hpp"
+#include "wristlab/common/error.hpp"
 #include "wristlab/io/atomic_file.hpp"
 #include "wristlab/io/csv.hpp"
-#include "wristlab/model/dynamics.hpp"
-#include "wristlab/common/error.hpp"
 #include "wristlab/io/parameter_file.hpp"
+#include "wristlab/model/dynamics.hpp"
 
 namespace wristlab::cli {
 namespace {

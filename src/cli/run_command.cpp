@@ -14,12 +14,12 @@
 
 #include "commands.hpp"
 #include "plots.hpp"
-#include "wristlab/execution/distributed.hpp"
 #include "wristlab/common/error.hpp"
-#include "wristlab/study/runner.hpp"
+#include "wristlab/execution/distributed.hpp"
+#include "wristlab/execution/study_run.hpp"
 #include "wristlab/study/analysis.hpp"
 #include "wristlab/study/config.hpp"
-#include "wristlab/execution/study_run.hpp"
+#include "wristlab/study/runner.hpp"
 
 namespace wristlab::cli {
 namespace {

@@ -9,8 +9,8 @@
 #include <fstream>
 #include <sstream>
 
-#include "wristlab/io/csv.hpp"
 #include "wristlab/common/error.hpp"
+#include "wristlab/io/csv.hpp"
 
 namespace wristlab {
 namespace {

@@ -11,8 +11,8 @@
 #include <cstdlib>
 #include <sstream>
 
-#include "wristlab/model/dynamics.hpp"
 #include "wristlab/common/error.hpp"
+#include "wristlab/model/dynamics.hpp"
 #include "wristlab/model/kinematics.hpp"
 
 namespace wristlab {

@@ -1,4 +1,4 @@
-/// \file pointing_study.cpp
+/// \file recordings/pointing_study.cpp
 /// The pointing-experiment study: config, synthesis or reading, analysis, outputs.
 
 #include "wristlab/recordings/pointing_study.hpp"
@@ -19,13 +19,13 @@
 
 #include <toml++/toml.h>
 
-#include "wristlab/io/atomic_file.hpp"
 #include "wristlab/common/error.hpp"
-#include "wristlab/io/parameter_file.hpp"
-#include "wristlab/model/subject_sampling.hpp"
 #include "wristlab/common/parallel_for.hpp"
-#include "wristlab/recordings/synthetic_protocol.hpp"
+#include "wristlab/io/atomic_file.hpp"
+#include "wristlab/io/parameter_file.hpp"
 #include "wristlab/io/toml_options.hpp"
+#include "wristlab/model/subject_sampling.hpp"
+#include "wristlab/recordings/synthetic_protocol.hpp"
 
 namespace wristlab {
 namespace fs = std::filesystem;

@@ -4,8 +4,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "wristlab/model/dynamics.hpp"
 #include "wristlab/common/error.hpp"
+#include "wristlab/model/dynamics.hpp"
 #include "wristlab/model/kinematics.hpp"
 
 namespace wristlab {

@@ -14,11 +14,11 @@
 #include <sstream>
 #include <thread>
 
-#include "wristlab/io/atomic_file.hpp"
 #include "wristlab/common/error.hpp"
+#include "wristlab/io/atomic_file.hpp"
 #include "wristlab/io/parameter_file.hpp"
-#include "wristlab/numerics/statistics.hpp"
 #include "wristlab/io/toml_options.hpp"
+#include "wristlab/numerics/statistics.hpp"
 
 namespace wristlab {
 namespace fs = std::filesystem;

@@ -9,8 +9,8 @@
 #include <sstream>
 
 #include "wristlab/io/csv.hpp"
-#include "wristlab/study/sensitivity.hpp"
 #include "wristlab/study/report.hpp"
+#include "wristlab/study/sensitivity.hpp"
 
 namespace wristlab {
 namespace {

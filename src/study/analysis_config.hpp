@@ -1,11 +1,11 @@
 #pragma once
 // Internal to the study config reader: the [sensitivity] and [estimate] tables
-// (src/study_analysis_config.cpp), read after [comparison] so that the experiment is loaded.
+// (src/study/analysis_config.cpp), read after [comparison] so that the experiment is loaded.
 #include <string>
 #include <toml++/toml.h>
 
-#include "wristlab/study/config.hpp"
 #include "wristlab/io/toml_options.hpp"
+#include "wristlab/study/config.hpp"
 
 namespace wristlab::detail {
 

@@ -7,11 +7,11 @@
 #include <toml++/toml.h>
 
 #include "analysis_config.hpp"
-#include "wristlab/io/csv.hpp"
 #include "wristlab/common/error.hpp"
+#include "wristlab/io/csv.hpp"
 #include "wristlab/io/parameter_file.hpp"
-#include "wristlab/model/subject_sampling.hpp"
 #include "wristlab/io/toml_options.hpp"
+#include "wristlab/model/subject_sampling.hpp"
 
 namespace wristlab {
 namespace {
@@ -389,7 +389,7 @@ StudyConfig parse_study_config(const std::string& text, const std::string& sourc
     }
   }
 
-  // Local sensitivity and parameter estimation (src/study_analysis_config.cpp).
+  // Local sensitivity and parameter estimation (src/study/analysis_config.cpp).
   detail::read_study_analyses(top, root, c);
 
   top.finish();

@@ -10,8 +10,8 @@
 #include <sstream>
 #include <toml++/toml.h>
 
-#include "wristlab/io/csv.hpp"
 #include "wristlab/common/error.hpp"
+#include "wristlab/io/csv.hpp"
 #include "wristlab/io/toml.hpp"
 #include "wristlab/io/toml_options.hpp"
 

@@ -1,7 +1,7 @@
 #include "wristlab/study/interaction_plan.hpp"
 
-#include "wristlab/model/dynamics.hpp"
 #include "wristlab/common/error.hpp"
+#include "wristlab/model/dynamics.hpp"
 #include "wristlab/model/kinematics.hpp"
 #include "wristlab/model/trajectory.hpp"
 

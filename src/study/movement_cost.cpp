@@ -4,8 +4,8 @@
 #include <numbers>
 #include <sstream>
 
-#include "wristlab/model/dynamics.hpp"
 #include "wristlab/common/error.hpp"
+#include "wristlab/model/dynamics.hpp"
 #include "wristlab/model/kinematics.hpp"
 #include "wristlab/model/trajectory.hpp"
 

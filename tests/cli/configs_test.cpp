@@ -5,8 +5,8 @@
 #include <string>
 
 #include "wristlab/recordings/pointing_study.hpp"
-#include "wristlab/study/config.hpp"
 #include "wristlab/recordings/torque_study.hpp"
+#include "wristlab/study/config.hpp"
 
 namespace wristlab {
 namespace {

@@ -12,13 +12,13 @@
 #include <thread>
 #include <toml++/toml.h>
 
-#include "wristlab/model/dynamics.hpp"
 #include "wristlab/common/error.hpp"
+#include "wristlab/model/dynamics.hpp"
+#include "wristlab/model/kinematics.hpp"
+#include "wristlab/model/parameters.hpp"
 #include "wristlab/study/hypothesis.hpp"
 #include "wristlab/study/interaction_plan.hpp"
-#include "wristlab/model/kinematics.hpp"
 #include "wristlab/study/movement_cost.hpp"
-#include "wristlab/model/parameters.hpp"
 #include "wristlab/study/static_posture.hpp"
 #include "wristlab/study/targets.hpp"
 

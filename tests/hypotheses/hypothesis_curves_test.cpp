@@ -9,8 +9,8 @@
 #include <cstdio>
 #include <numbers>
 
-#include "wristlab/study/hypothesis.hpp"
 #include "wristlab/model/parameters.hpp"
+#include "wristlab/study/hypothesis.hpp"
 #include "wristlab/study/targets.hpp"
 
 namespace wristlab {

@@ -5,8 +5,8 @@
 #include <sstream>
 
 #include "test_support.hpp"
-#include "wristlab/io/atomic_file.hpp"
 #include "wristlab/common/error.hpp"
+#include "wristlab/io/atomic_file.hpp"
 
 namespace wristlab {
 namespace {

@@ -4,8 +4,8 @@
 
 #include <Eigen/Eigenvalues>
 
-#include "wristlab/io/csv.hpp"
 #include "wristlab/common/error.hpp"
+#include "wristlab/io/csv.hpp"
 
 namespace wristlab {
 namespace {

@@ -5,8 +5,8 @@
 #include <cmath>
 #include <numbers>
 
-#include "wristlab/model/dynamics.hpp"
 #include "wristlab/common/error.hpp"
+#include "wristlab/model/dynamics.hpp"
 #include "wristlab/model/trajectory.hpp"
 
 namespace wristlab {

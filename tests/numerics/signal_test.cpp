@@ -64,6 +64,23 @@ TEST(Filtfilt, ConstantsAndStraightLinesPassUnchangedUpToTheEdges) {
   for (std::size_t i = 0; i < x.size(); ++i) EXPECT_NEAR(y[i], x[i], 1e-6) << i;
 }
 
+// Interleaving the channels' recursions reorders no operation within a channel, so the
+// result must be bit-for-bit that of each channel filtered alone.
+TEST(Filtfilt, ThreeChannelsInPlaceEqualEachChannelAloneExactly) {
+  const SosFilter f = butterworth_lowpass(4, kFc, kFs);
+  std::array<std::vector<double>, 3> x;
+  for (std::size_t i = 0; i < 300; ++i) {
+    const double t = static_cast<double>(i) / kFs;
+    x[0].push_back(std::sin(2 * kPi * 3.0 * t));
+    x[1].push_back(0.3 - 0.5 * t + 0.1 * std::sin(2 * kPi * 40.0 * t));
+    x[2].push_back(t * t);
+  }
+  const std::size_t pad = default_pad_length(f);
+  std::array<std::vector<double>, 3> y = x;
+  filtfilt_in_place<3>(f, {&y[0], &y[1], &y[2]}, pad);
+  for (std::size_t c = 0; c < 3; ++c) EXPECT_EQ(y[c], filtfilt(f, x[c], pad)) << "channel " << c;
+}
+
 TEST(Differentiate, ExactForQuadraticsOnNonUniformTimesIncludingEnds) {
   std::vector<double> t, x;
   for (int i = 0; i < 20; ++i) {

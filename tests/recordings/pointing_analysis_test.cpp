@@ -9,12 +9,12 @@
 
 #include "test_support.hpp"
 #include "wristlab/common/error.hpp"
-#include "wristlab/study/experiment.hpp"
 #include "wristlab/model/kinematics.hpp"
-#include "wristlab/recordings/pointing_analysis.hpp"
-#include "wristlab/study/runner.hpp"
-#include "wristlab/study/config.hpp"
 #include "wristlab/model/trajectory.hpp"
+#include "wristlab/recordings/pointing_analysis.hpp"
+#include "wristlab/study/config.hpp"
+#include "wristlab/study/experiment.hpp"
+#include "wristlab/study/runner.hpp"
 
 namespace wristlab {
 namespace {

@@ -8,9 +8,9 @@
 
 #include "test_support.hpp"
 #include "wristlab/common/error.hpp"
-#include "wristlab/study/experiment.hpp"
 #include "wristlab/model/kinematics.hpp"
 #include "wristlab/recordings/pointing_study.hpp"
+#include "wristlab/study/experiment.hpp"
 
 namespace wristlab {
 namespace {

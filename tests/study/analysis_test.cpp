@@ -11,14 +11,14 @@
 #include <nlohmann/json.hpp>
 
 #include "study_fixture.hpp"
-#include "wristlab/io/csv.hpp"
 #include "wristlab/common/error.hpp"
-#include "wristlab/study/hypothesis.hpp"
-#include "wristlab/study/sensitivity.hpp"
-#include "wristlab/study/runner.hpp"
+#include "wristlab/io/csv.hpp"
 #include "wristlab/study/analysis.hpp"
 #include "wristlab/study/config.hpp"
+#include "wristlab/study/hypothesis.hpp"
 #include "wristlab/study/report.hpp"
+#include "wristlab/study/runner.hpp"
+#include "wristlab/study/sensitivity.hpp"
 
 namespace wristlab {
 namespace {
@@ -106,7 +106,7 @@ TEST_F(StudyAnalysisTest, ElasticityOfAnInverseLawIsItsExactCentralDifference) {
 
 TEST_F(StudyAnalysisTest, WholePipelineElasticitiesMatchHandMadeFiniteDifferences) {
   // The interaction hypothesis end to end, against studies run by hand at p (1 +- h) through
-  // [parameters] *_scale, and against sensitivity.hpp's elasticities() on a study per call.
+  // [parameters] *_scale, and against study/sensitivity.hpp's elasticities() on a study per call.
   const double h = 0.01;
   const int targets = 24;
   const StudyConfig c = load(sensitivity_config("interaction", "\"K_aa\", \"m\", \"K_ag\"", h, targets));
@@ -125,7 +125,7 @@ TEST_F(StudyAnalysisTest, WholePipelineElasticitiesMatchHandMadeFiniteDifference
       EXPECT_NEAR(row(s, "interaction", p, q).elasticity, by_hand, kSameRunTol) << p << " " << to_string(q);
     }
   }
-  // elasticities() of sensitivity.hpp, with a one-point study per evaluation.
+  // elasticities() of study/sensitivity.hpp, with a one-point study per evaluation.
   const OutputFunction f = [&](const Parameters& p) {
     StudyConfig one = load("study = \"one\"\n[targets]\ncount = " + std::to_string(targets) +
                            "\n[hypotheses]\nrun = [\"interaction\"]\n");

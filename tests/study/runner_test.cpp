@@ -14,13 +14,13 @@
 #include <nlohmann/json.hpp>
 
 #include "study_fixture.hpp"
-#include "wristlab/io/csv.hpp"
 #include "wristlab/common/error.hpp"
-#include "wristlab/study/hypothesis.hpp"
+#include "wristlab/io/csv.hpp"
 #include "wristlab/model/subject_sampling.hpp"
-#include "wristlab/study/runner.hpp"
 #include "wristlab/study/config.hpp"
+#include "wristlab/study/hypothesis.hpp"
 #include "wristlab/study/report.hpp"
+#include "wristlab/study/runner.hpp"
 
 namespace wristlab {
 namespace {

@@ -5,8 +5,8 @@
 #include <Eigen/Dense>
 #include <cmath>
 
-#include "wristlab/model/dynamics.hpp"
 #include "wristlab/common/error.hpp"
+#include "wristlab/model/dynamics.hpp"
 
 namespace wristlab {
 namespace {

@@ -12,8 +12,8 @@
 #include <string>
 
 #include "wristlab/execution/distributed.hpp"
-#include "wristlab/study/runner.hpp"
 #include "wristlab/study/config.hpp"
+#include "wristlab/study/runner.hpp"
 
 namespace wristlab {
 

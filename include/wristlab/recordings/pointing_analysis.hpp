@@ -17,7 +17,7 @@
 /// Figure 3-2 (Ry(theta_1)^T turns screen angle phi into phi + theta_1, clockwise positive).
 ///
 /// Session inputs:
-///   - a recording in a format of recording.hpp (joint angles or two-sensor orientations);
+///   - a recording in a format of recordings/recording.hpp (joint angles or two-sensor orientations);
 ///   - a target list CSV with columns `target,angle_deg,radius_deg` (label, Figure 3-4 angle,
 ///     rotation from neutral);
 ///   - optionally a trial list CSV with columns `target,start_s,end_s`: the outbound movement to
@@ -31,11 +31,11 @@
 #include <vector>
 
 #include "wristlab/io/csv.hpp"
-#include "wristlab/study/experiment.hpp"
-#include "wristlab/recordings/recording.hpp"
-#include "wristlab/recordings/joint_signals.hpp"
 #include "wristlab/numerics/sine_fit.hpp"
 #include "wristlab/numerics/statistics.hpp"
+#include "wristlab/recordings/joint_signals.hpp"
+#include "wristlab/recordings/recording.hpp"
+#include "wristlab/study/experiment.hpp"
 #include "wristlab/study/targets.hpp"
 
 namespace wristlab {
@@ -102,7 +102,7 @@ struct PointingOptions {
   /// Bins over the target angle for the across-subject mean curve (Figure 3-5), [4, 360];
   /// 16: one per target of Figure 3-1, centred on the targets' angles.
   int mean_curve_bins = 16;
-  SineFitOptions fit;                 ///< the study's sine fit (sine_fit.hpp)
+  SineFitOptions fit;                 ///< the study's sine fit (numerics/sine_fit.hpp)
   double significance = 0.05;         ///< level of the radius and speed tests, (0, 0.5]
   /// Empty when valid, otherwise names the option, its value and the rule.
   std::string validate() const;
@@ -138,7 +138,7 @@ struct SessionExtraction {
   std::size_t trials_without_movement = 0;  ///< labelled trials in which nothing was detected
 };
 
-/// Filtering, detection (signal.hpp), outbound test, assignment and Figure 3-2 per movement.
+/// Filtering, detection (recordings/joint_signals.hpp), outbound test, assignment and Figure 3-2 per movement.
 /// Joint angles at a movement's start and end are the filtered angles at its segment's first
 /// and last samples (5 % of peak speed). Throws InputError for invalid options, a session
 /// without targets, or too short a recording.
@@ -193,7 +193,7 @@ std::vector<ConditionFit> condition_fits(const std::vector<PointingMovement>& mo
                                          const PointingOptions& options);
 
 /// Whether the amplitude depends on a factor (radius or speed): the amplitudes of the
-/// condition fits, tested by the two-way mixed ANOVA of statistics.hpp with the factor fixed,
+/// condition fits, tested by the two-way mixed ANOVA of numerics/statistics.hpp with the factor fixed,
 /// subject random and the levels of the other factor as replicates (the factor is tested
 /// against factor x subject, a repeated-measures test).
 struct AmplitudeDependence {
@@ -209,7 +209,7 @@ AmplitudeDependence amplitude_dependence(const std::vector<ConditionFit>& condit
                                          const std::string& factor,
                                          const PointingOptions& options);
 
-/// Writes fits in the columns experiment.hpp reads (subject, amplitude_deg,
+/// Writes fits in the columns study/experiment.hpp reads (subject, amplitude_deg,
 /// frequency_cycles_per_rev, phase_deg, residual), 17 significant digits, followed by "mean"
 /// and "sd" rows over the subjects as Table 3-1 lists them (when there are two or more).
 void write_subject_fits_csv(std::ostream& out, const std::vector<SubjectFit>& fits,

@@ -10,7 +10,7 @@
 /// each per sample as a unit quaternion (`forearm_qw,forearm_qx,forearm_qy,forearm_qz,
 /// hand_qw,...`) or a rotation matrix (`forearm_r11,forearm_r12,...,forearm_r33,hand_r11,...`,
 /// row-major), both mapping sensor components into the tracker's frame. Joint angles follow by
-/// inverse kinematics in the Euler sequence alpha, beta, gamma (Ry Rz Rx, kinematics.hpp)
+/// inverse kinematics in the Euler sequence alpha, beta, gamma (Ry Rz Rx, model/kinematics.hpp)
 /// relative to a calibration pose held at neutral:
 ///
 ///     R_joint(t) = C^T R_f(0) R_f(t)^T R_h(t) R_h(0)^T C,

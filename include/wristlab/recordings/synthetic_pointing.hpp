@@ -4,7 +4,7 @@
 /// the project): the 16-target center-out task of Figure 3-1 at 15 and 22.5 deg, each at a
 /// comfortable and a fast speed, with 15 and 10 repetitions per target, sampled at 300 Hz.
 ///
-/// Each subject follows a hypothesis (hypothesis.hpp) in its own frame: a movement that starts
+/// Each subject follows a hypothesis (study/hypothesis.hpp) in its own frame: a movement that starts
 /// at the centre with the forearm drifted to PS angle alpha_0 and goes to the screen target at
 /// angle phi is the hypothesis's movement to the intrinsic target angle theta = phi + alpha_0
 /// (Figure 3-2), i.e. final alpha = alpha_0 + Delta-PS_hyp(theta) + e, e ~ N(0,
@@ -14,7 +14,7 @@
 /// A recording starts at neutral (the calibration pose), then turns PS to the initial drift.
 /// The inbound movement returns the cursor to the centre with PS at the drift of the next
 /// onset, alpha_0(t) = d0 + (d1 - d0) t / T + w sin(2 pi t / P + psi): a slow drift, seeded per
-/// recording. Paths are minimum jerk in joint space (trajectory.hpp) between these postures;
+/// recording. Paths are minimum jerk in joint space (model/trajectory.hpp) between these postures;
 /// sensor noise is white Gaussian on each angle (or on each sensor axis for orientations).
 /// Delta-PS_hyp is predicted on prediction_points target angles per radius and interpolated
 /// linearly (periodic) in between.
@@ -25,10 +25,10 @@
 #include <string>
 #include <vector>
 
-#include "wristlab/study/hypothesis.hpp"
 #include "wristlab/model/parameters.hpp"
-#include "wristlab/recordings/pointing_analysis.hpp"
 #include "wristlab/numerics/sine_fit.hpp"
+#include "wristlab/recordings/pointing_analysis.hpp"
+#include "wristlab/study/hypothesis.hpp"
 
 namespace wristlab {
 

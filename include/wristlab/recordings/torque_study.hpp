@@ -26,8 +26,8 @@
 #include <nlohmann/json.hpp>
 
 #include "wristlab/model/parameters.hpp"
-#include "wristlab/recordings/recording.hpp"
 #include "wristlab/recordings/joint_signals.hpp"
+#include "wristlab/recordings/recording.hpp"
 #include "wristlab/recordings/synthetic_protocol.hpp"
 #include "wristlab/recordings/torque_analysis.hpp"
 

@@ -8,14 +8,14 @@
 ///     study = "thesis-chapter3"          # required: letters, digits, '.', '_', '-'
 ///     description = "..."                # optional
 ///     output = "../results/x"            # optional, relative to this file; default results/<study>
-///     [parameters]                       # preset + overrides (parameters_toml.hpp)
+///     [parameters]                       # preset + overrides (io/parameter_file.hpp)
 ///     [targets]                          # count, radius_deg
 ///     [hypotheses]                       # run = [...], and [hypotheses.<name>] option tables
 ///     [sweep]                            # kind = "grid" | "zip", then KEY = [values...]
 ///     [fit]                              # sine-fit options
 ///     [comparison]                       # experimental fits, thesis reference, verdict tolerances
-///     [sensitivity]                      # local elasticities (not with [sweep]); study_analysis.hpp
-///     [estimate]                         # parameter fit against the experiment; study_analysis.hpp
+///     [sensitivity]                      # local elasticities (not with [sweep]); study/analysis.hpp
+///     [estimate]                         # parameter fit against the experiment; study/analysis.hpp
 
 #include <memory>
 #include <optional>
@@ -24,12 +24,12 @@
 #include <variant>
 #include <vector>
 
+#include "wristlab/model/parameters.hpp"
+#include "wristlab/numerics/sine_fit.hpp"
 #include "wristlab/study/experiment.hpp"
 #include "wristlab/study/hypothesis.hpp"
 #include "wristlab/study/parameter_fit.hpp"
-#include "wristlab/model/parameters.hpp"
 #include "wristlab/study/sensitivity.hpp"
-#include "wristlab/numerics/sine_fit.hpp"
 
 namespace wristlab {
 
@@ -57,7 +57,7 @@ struct SweepPoint {
 enum class SweepKind {
   kGrid,        ///< Cartesian product of the keys' values (first key in the file varies slowest)
   kZip,         ///< the k-th values of all keys together (all lists of the same length)
-  kMonteCarlo,  ///< `samples` subjects drawn from distributions (sampling.hpp), seeded
+  kMonteCarlo,  ///< `samples` subjects drawn from distributions (model/subject_sampling.hpp), seeded
   kFiles,       ///< one point per parameter file (per-subject parameters)
 };
 /// "grid", "zip", "monte-carlo", "files".

@@ -12,9 +12,9 @@
 #include <string>
 #include <vector>
 
+#include "wristlab/io/toml_options.hpp"
 #include "wristlab/model/parameters.hpp"
 #include "wristlab/study/targets.hpp"
-#include "wristlab/io/toml_options.hpp"
 
 namespace wristlab {
 

@@ -22,11 +22,11 @@
 #include <string>
 #include <vector>
 
-#include "wristlab/study/hypothesis.hpp"
-#include "wristlab/numerics/optimize.hpp"
-#include "wristlab/model/parameters.hpp"
-#include "wristlab/study/targets.hpp"
 #include "wristlab/io/toml_options.hpp"
+#include "wristlab/model/parameters.hpp"
+#include "wristlab/numerics/optimize.hpp"
+#include "wristlab/study/hypothesis.hpp"
+#include "wristlab/study/targets.hpp"
 
 namespace wristlab {
 

@@ -8,8 +8,8 @@
 #include <string>
 #include <nlohmann/json.hpp>
 
-#include "wristlab/study/runner.hpp"
 #include "wristlab/study/config.hpp"
+#include "wristlab/study/runner.hpp"
 
 namespace wristlab {
 

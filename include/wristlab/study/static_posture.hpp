@@ -18,10 +18,10 @@
 #include <functional>
 #include <optional>
 
-#include "wristlab/study/hypothesis.hpp"
-#include "wristlab/numerics/optimize.hpp"
-#include "wristlab/study/targets.hpp"
 #include "wristlab/io/toml_options.hpp"
+#include "wristlab/numerics/optimize.hpp"
+#include "wristlab/study/hypothesis.hpp"
+#include "wristlab/study/targets.hpp"
 
 namespace wristlab {
 

@@ -8,10 +8,10 @@
 #include <fstream>
 #include <numbers>
 
-#include "wristlab/study/hypothesis.hpp"
-#include "wristlab/study/runner.hpp"
 #include "wristlab/study/config.hpp"
+#include "wristlab/study/hypothesis.hpp"
 #include "wristlab/study/report.hpp"
+#include "wristlab/study/runner.hpp"
 
 namespace {
 
@@ -57,7 +57,7 @@ BENCHMARK(BM_RunTrivialStudy)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->Us
 void BM_WriteOutputs(benchmark::State& state) {
   const StudyConfig c = config(kSeven);
   const StudyResult r = run_study(c, {});
-  const auto dir = std::filesystem::temp_directory_path() / "wristlab_study_bench";
+  const auto dir = std::filesystem::temp_directory_path() / "wristlab_runner_bench";
   for (auto _ : state) write_study_outputs(c, r, dir.string());
   std::filesystem::remove_all(dir);
 }

@@ -4,8 +4,8 @@
 
 #include <benchmark/benchmark.h>
 
-#include "wristlab/study/hypothesis.hpp"
 #include "wristlab/model/parameters.hpp"
+#include "wristlab/study/hypothesis.hpp"
 #include "wristlab/study/targets.hpp"
 
 namespace {
