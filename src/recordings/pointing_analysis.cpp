@@ -1,5 +1,5 @@
 /// \file recordings/pointing_analysis.cpp
-/// Section 3.2.1's data processing and analysis; see recordings/pointing_analysis.hpp.
+/// Section 3.2.1's data processing and analysis; see pointing_analysis.hpp.
 
 #include "wristlab/recordings/pointing_analysis.hpp"
 

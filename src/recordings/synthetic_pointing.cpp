@@ -1,5 +1,5 @@
 /// \file recordings/synthetic_pointing.cpp
-/// The synthetic pointing experiment; see recordings/synthetic_pointing.hpp.
+/// The synthetic pointing experiment; see synthetic_pointing.hpp.
 
 #include "wristlab/recordings/synthetic_pointing.hpp"
 
@@ -161,7 +161,7 @@ std::vector<SyntheticPointingSession> synthesize_pointing_subject(
       };
 
       // Plan: per repetition the targets in a random order; still, outbound, still, inbound.
-      // The recording starts with the calibration pose held at neutral (recordings/recording.hpp), then
+      // The recording starts with the calibration pose held at neutral (recording.hpp), then
       // PS turns to the session's initial drift at the centre.
       std::vector<Piece> pieces;
       double t = o.still_s;

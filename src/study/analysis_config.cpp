@@ -108,7 +108,7 @@ void read_sensitivity(TomlOptions& top, const toml::table& root, StudyConfig& c)
   t.finish();
 
   // The sweep: the base, then each parameter at p (1 + h) and p (1 - h), applied as a *_scale
-  // factor on the base value (the arithmetic of elasticities() in study/sensitivity.hpp).
+  // factor on the base value (the arithmetic of elasticities() in sensitivity.hpp).
   const Parameters base = c.sweep.at(0).parameters;
   const double h = spec.options.relative_step;
   std::vector<SweepPoint> points{c.sweep.at(0)};

@@ -17,7 +17,7 @@
 /// Figure 3-2 (Ry(theta_1)^T turns screen angle phi into phi + theta_1, clockwise positive).
 ///
 /// Session inputs:
-///   - a recording in a format of recordings/recording.hpp (joint angles or two-sensor orientations);
+///   - a recording in a format of recording.hpp (joint angles or two-sensor orientations);
 ///   - a target list CSV with columns `target,angle_deg,radius_deg` (label, Figure 3-4 angle,
 ///     rotation from neutral);
 ///   - optionally a trial list CSV with columns `target,start_s,end_s`: the outbound movement to
@@ -138,7 +138,7 @@ struct SessionExtraction {
   std::size_t trials_without_movement = 0;  ///< labelled trials in which nothing was detected
 };
 
-/// Filtering, detection (recordings/joint_signals.hpp), outbound test, assignment and Figure 3-2 per movement.
+/// Filtering, detection (joint_signals.hpp), outbound test, assignment and Figure 3-2 per movement.
 /// Joint angles at a movement's start and end are the filtered angles at its segment's first
 /// and last samples (5 % of peak speed). Throws InputError for invalid options, a session
 /// without targets, or too short a recording.

@@ -1,7 +1,7 @@
 #pragma once
 /// \file recordings/pointing_study.hpp
 /// The pointing-experiment study (Section 3.2.1 / 3.3.1): subjects' sessions (recorded files or
-/// the synthetic experiment of recordings/synthetic_pointing.hpp), the analysis of recordings/pointing_analysis.hpp,
+/// the synthetic experiment of synthetic_pointing.hpp), the analysis of pointing_analysis.hpp,
 /// and its outputs in results/<study>/: movements.csv, subject_fits.csv (the columns of
 /// table-3-1-experimental-fits.csv, so `wristlab run` can compare predictions with it),
 /// subject_fits_uncorrected.csv, mean_curve.csv, summary.json, report.md,

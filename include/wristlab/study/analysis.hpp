@@ -24,7 +24,7 @@ namespace wristlab {
 double fit_quantity(const HypothesisResult& h, FitQuantity q);
 
 /// One elasticity: (dq / q) / (dp / p) of quantity q of a hypothesis's curve, by
-/// central_elasticity() from the curves at p (1 + h) and p (1 - h) (study/sensitivity.hpp). The phase
+/// central_elasticity() from the curves at p (1 + h) and p (1 - h) (sensitivity.hpp). The phase
 /// at the perturbed points is unwrapped to within 180 deg of the base phase first.
 struct ElasticityRow {
   std::string hypothesis;

@@ -14,8 +14,8 @@
 ///     [sweep]                            # kind = "grid" | "zip", then KEY = [values...]
 ///     [fit]                              # sine-fit options
 ///     [comparison]                       # experimental fits, thesis reference, verdict tolerances
-///     [sensitivity]                      # local elasticities (not with [sweep]); study/analysis.hpp
-///     [estimate]                         # parameter fit against the experiment; study/analysis.hpp
+///     [sensitivity]                      # local elasticities (not with [sweep]); analysis.hpp
+///     [estimate]                         # parameter fit against the experiment; analysis.hpp
 
 #include <memory>
 #include <optional>

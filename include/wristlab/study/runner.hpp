@@ -80,7 +80,7 @@ struct PointResult {
   std::vector<HypothesisResult> hypotheses;  ///< in the config's order
 };
 
-struct StudyAnalyses;  // study/analysis.hpp
+struct StudyAnalyses;  // analysis.hpp
 
 /// A finished study.
 struct StudyResult {
@@ -90,7 +90,7 @@ struct StudyResult {
   std::size_t computed = 0;         ///< items computed by this run
   std::size_t reused = 0;           ///< items taken from StudyRunOptions::finished
   bool complete = false;            ///< every item is computed or reused (fits are meaningful)
-  /// [sensitivity] and [estimate] results (study/analysis.hpp); null when the config has
+  /// [sensitivity] and [estimate] results (analysis.hpp); null when the config has
   /// neither or the study is not complete.
   std::shared_ptr<const StudyAnalyses> analyses;
 

@@ -32,7 +32,7 @@ struct ParameterElasticity {
 ///
 /// i.e. (dy/dp) (p / y) with dy/dp by central differences; exact for y linear in p, O(h^2)
 /// truncation error otherwise. NaN when y(p) is 0 (an elasticity is undefined there) or any value
-/// is not finite. Shared by elasticities() and the study's [sensitivity] (study/analysis.hpp).
+/// is not finite. Shared by elasticities() and the study's [sensitivity] (analysis.hpp).
 double central_elasticity(double y_base, double y_up, double y_down, double relative_step);
 
 /// Outputs y(p) (e.g. a hypothesis's sine-fit amplitude, frequency and phase).
