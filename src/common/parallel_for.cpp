@@ -10,8 +10,6 @@
 
 namespace wristlab {
 
-using Clock = std::chrono::steady_clock;
-
 void parallel_for(std::size_t n, int threads, const std::function<void(std::size_t)>& fn,
                   const std::function<void(std::size_t)>& on_tick, double tick_s,
                   const std::function<bool()>& stop) {
@@ -36,6 +34,7 @@ void parallel_for(std::size_t n, int threads, const std::function<void(std::size
   {
     // The calling thread reports progress until every worker has finished.
     std::unique_lock<std::mutex> lock(m);
+    using Clock = std::chrono::steady_clock;
     const auto tick = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(tick_s));
     while (running.load() > 0) {
       cv.wait_for(lock, tick, [&] { return running.load() == 0; });

@@ -74,9 +74,6 @@ double movement_effort(const Parameters& p, const Eigen::Vector3d& q_final,
 double movement_dissipation(const Parameters& p, const Eigen::Vector3d& q_final,
                             const MovementQuadratureRule& rule);
 
-/// Gauss-Legendre nodes and weights on [-1, 1] (Newton on the Legendre polynomial).
-void gauss_legendre(int n, std::vector<double>& nodes, std::vector<double>& weights);
-
 }  // namespace wristlab
 
 // ---------------------------------------------------------------------------------------------
