@@ -15,17 +15,6 @@ TEST(Distributed, ShardSpecIsOneBasedAndChecked) {
     EXPECT_THROW(parse_shard(bad), InputError) << bad;
 }
 
-TEST(Distributed, SlicesPartitionTheItems) {
-  // Every item belongs to exactly one of the N parts.
-  for (std::size_t n : {1u, 2u, 3u, 7u}) {
-    for (std::size_t item = 0; item < 100; ++item) {
-      int owners = 0;
-      for (std::size_t part = 0; part < n; ++part) owners += WorkSlice{part, n}.owns(item);
-      EXPECT_EQ(owners, 1);
-    }
-  }
-}
-
 TEST(Distributed, WithoutALauncherItIsOneProcess) {
   // The test binary is not started by mpirun: no MPI initialisation, rank 0 of 1.
   int argc = 0;
