@@ -2,8 +2,7 @@
 /// \file execution/distributed.hpp
 /// Running one study over several processes: MPI ranks when started with mpirun (and built
 /// with MPI), or slices of the work for a scheduler's job array (--shard I/N). Both split the
-/// study's work items the same way, item i going to part i mod N, so that neighbouring
-/// targets, which cost about the same, are spread over all parts.
+/// study's work items as WorkSlice does (common/work_slice.hpp).
 
 #include <cstddef>
 #include <string>
