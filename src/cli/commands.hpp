@@ -14,5 +14,8 @@ void add_run_command(CLI::App& app);
 void add_hypotheses_command(CLI::App& app);
 void add_merge_command(CLI::App& app);
 void add_analyze_pointing_command(CLI::App& app);
+void add_modes_command(CLI::App& app);
+void add_frequency_response_command(CLI::App& app);
+void add_tremor_command(CLI::App& app);
 
 }  // namespace wristlab::cli

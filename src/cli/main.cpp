@@ -17,6 +17,9 @@ int main(int argc, char** argv) {
   wristlab::cli::add_hypotheses_command(app);
   wristlab::cli::add_merge_command(app);
   wristlab::cli::add_analyze_pointing_command(app);
+  wristlab::cli::add_modes_command(app);
+  wristlab::cli::add_frequency_response_command(app);
+  wristlab::cli::add_tremor_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

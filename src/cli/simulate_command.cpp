@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "commands.hpp"
+#include "posture_option.hpp"
 #include "wristlab/common/error.hpp"
 #include "wristlab/io/atomic_file.hpp"
 #include "wristlab/io/csv.hpp"
@@ -17,8 +18,6 @@
 
 namespace wristlab::cli {
 namespace {
-
-constexpr double kDeg = std::numbers::pi / 180.0;
 
 struct Options {
   std::string params = "mean";
@@ -62,14 +61,9 @@ TorqueTable read_torques(const std::string& path) {
   return tt;
 }
 
-Eigen::Vector3d degrees(const std::vector<double>& v, const char* option) {
-  if (v.size() != 3) throw InputError(std::string(option) + " takes three angles: alpha,beta,gamma");
-  return Eigen::Vector3d(v[0], v[1], v[2]) * kDeg;
-}
-
 void run(const Options& o) {
   const Parameters p = resolve_parameters(o.params);
-  const Eigen::Vector3d q0 = degrees(o.start_deg, "--start-deg");
+  const Eigen::Vector3d q0 = posture_from_degrees(o.start_deg, "--start-deg");
   if (o.torque_file.empty() == o.end_deg.empty())
     throw InputError("simulate: give either --end-deg (a planned movement) or --torque-file");
   if (!(o.settle >= 0.0)) throw InputError("--settle must be >= 0");
@@ -82,7 +76,7 @@ void run(const Options& o) {
   std::optional<MinimumJerkMovement> plan;
   TorqueTable table;
   if (!o.end_deg.empty()) {
-    plan.emplace(q0, degrees(o.end_deg, "--end-deg"), o.duration);
+    plan.emplace(q0, posture_from_degrees(o.end_deg, "--end-deg"), o.duration);
     law = [&p, &plan](double t, const Eigen::Vector3d&, const Eigen::Vector3d&) {
       const JointSample s = plan->sample(t);
       return inverse_dynamics_total(p, s.q, s.qd, s.qdd);

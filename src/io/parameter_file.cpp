@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <vector>
 
 #include "wristlab/common/error.hpp"
 
@@ -18,7 +19,15 @@ std::string join_key(const std::string& path, std::string_view key) {
 std::string valid_keys() {
   std::string s = "preset";
   for (const ParameterField& f : parameter_fields()) s += ", " + f.name + ", " + f.name + "_scale";
-  return s;
+  return s + ", [tool], [orthosis]";
+}
+
+std::string valid_attachment_keys(std::string_view table) {
+  std::string s = table == "tool" ? "mass_kg, com_m, inertia_kg_m2" : "K, B";
+  const std::string prefix = std::string(table) + ".";
+  for (const ParameterField& f : attachment_fields())
+    if (f.name.starts_with(prefix) && f.name != "tool.mass_kg") s += ", " + f.name.substr(prefix.size());
+  return s + " (each also with _scale)";
 }
 
 double number_of(const toml::node& node, const std::string& source, const std::string& key) {
@@ -42,6 +51,78 @@ std::string key_location(const std::string& source, const toml::key& k, const to
   return toml_location(source, value);
 }
 
+// A 3-vector or a 3x3 matrix of numbers from a TOML array (of arrays).
+Eigen::Vector3d vector_of(const toml::node& node, const std::string& source, const std::string& key) {
+  const toml::array* a = node.as_array();
+  if (!a || a->size() != 3)
+    throw InputError(toml_location(source, node) + ": key '" + key + "' must be an array of 3 numbers");
+  Eigen::Vector3d v;
+  for (std::size_t i = 0; i < 3; ++i) v[static_cast<Eigen::Index>(i)] = number_of(*a->get(i), source, key);
+  return v;
+}
+
+Eigen::Matrix3d matrix_of(const toml::node& node, const std::string& source, const std::string& key) {
+  const toml::array* a = node.as_array();
+  if (!a || a->size() != 3)
+    throw InputError(toml_location(source, node) + ": key '" + key +
+                     "' must be a 3 x 3 array of numbers ([[..], [..], [..]])");
+  Eigen::Matrix3d m;
+  for (std::size_t i = 0; i < 3; ++i) {
+    const Eigen::Vector3d row = vector_of(*a->get(i), source, key);
+    m.row(static_cast<Eigen::Index>(i)) = row.transpose();
+  }
+  const double asym = (m - m.transpose()).cwiseAbs().maxCoeff();
+  if (asym > 1e-12 * (1.0 + m.cwiseAbs().maxCoeff()))
+    throw InputError(toml_location(source, node) + ": key '" + key + "' must be symmetric");
+  return m;
+}
+
+// One parameter of a table: the field it sets (with "_scale", a factor), or a vector or matrix
+// key of [tool] or [orthosis].
+struct Entry {
+  const toml::key* key;
+  const toml::node* node;
+  std::string full_key;   // as written, for errors ("parameters.tool.mass_kg")
+  std::string field;      // "tool.mass_kg", or the composite key "tool.com_m"
+  bool composite = false;
+  bool scale = false;
+};
+
+void collect(const toml::table& table, const std::string& source, const std::string& key_path,
+             std::string_view attachment, std::vector<Entry>& out) {
+  for (const auto& [k, node] : table) {
+    const std::string_view name = k.str();
+    if (attachment.empty() && name == "preset") continue;
+    const std::string key = join_key(key_path, name);
+    if (attachment.empty() && (name == "tool" || name == "orthosis")) {
+      if (!node.is_table())
+        throw InputError(key_location(source, k, node) + ": key '" + key + "' must be a table (valid keys: " +
+                         valid_attachment_keys(name) + ")");
+      collect(*node.as_table(), source, key, name, out);
+      continue;
+    }
+    const std::string prefix = attachment.empty() ? "" : std::string(attachment) + ".";
+    Entry e{&k, &node, key, prefix + std::string(name)};
+    e.composite = (attachment == "tool" && (name == "com_m" || name == "inertia_kg_m2")) ||
+                  (attachment == "orthosis" && (name == "K" || name == "B"));
+    if (!e.composite) {
+      e.scale = name.size() > 6 && name.ends_with("_scale");
+      if (e.scale) e.field.resize(e.field.size() - 6);
+      if (!find_parameter_field(e.field))
+        throw InputError(key_location(source, k, node) + ": unknown key '" + key + "' (valid: " +
+                         (attachment.empty() ? valid_keys() : valid_attachment_keys(attachment)) + ")");
+    }
+    out.push_back(std::move(e));
+  }
+}
+
+void apply_composite(Parameters& p, const Entry& e, const std::string& source) {
+  if (e.field == "tool.com_m") p.tool.com_m = vector_of(*e.node, source, e.full_key);
+  else if (e.field == "tool.inertia_kg_m2") p.tool.inertia_kg_m2 = matrix_of(*e.node, source, e.full_key);
+  else if (e.field == "orthosis.K") p.orthosis.K = matrix_of(*e.node, source, e.full_key);
+  else if (e.field == "orthosis.B") p.orthosis.B = matrix_of(*e.node, source, e.full_key);
+}
+
 }  // namespace
 
 Parameters parameters_from_toml(const toml::table& table, const std::string& source,
@@ -57,33 +138,32 @@ Parameters parameters_from_toml(const toml::table& table, const std::string& sou
       throw InputError(toml_location(source, *preset) + ": key '" + key + "': " + e.what());
     }
   }
-  // Explicit values first, then scale factors, whatever their order in the file.
-  for (int pass = 0; pass < 2; ++pass) {
-    for (const auto& [k, node] : table) {
-      const std::string_view name = k.str();
-      if (name == "preset") continue;
-      const std::string key = join_key(key_path, name);
-      const bool is_scale = name.size() > 6 && name.ends_with("_scale");
-      const ParameterField* field =
-          find_parameter_field(is_scale ? name.substr(0, name.size() - 6) : name);
-      if (!field)
-        throw InputError(key_location(source, k, node) + ": unknown key '" + key +
-                         "' (valid: " + valid_keys() + ")");
-      if (is_scale != (pass == 1)) continue;
-      const double v = number_of(node, source, key);
-      if (is_scale) {
-        if (!(v > 0.0))
-          throw InputError(toml_location(source, node) + ": key '" + key +
-                           "' must be a positive factor");
-        field->set(p, field->get(p) * v);
-      } else {
-        field->set(p, v);
-      }
-    }
+  std::vector<Entry> entries;
+  collect(table, source, key_path, "", entries);
+  // Vectors and matrices first, then explicit values (which may overwrite one of their
+  // entries), then scale factors, whatever their order in the file.
+  for (const Entry& e : entries)
+    if (e.composite) apply_composite(p, e, source);
+  for (const Entry& e : entries)
+    if (!e.composite && !e.scale) find_parameter_field(e.field)->set(p, number_of(*e.node, source, e.full_key));
+  for (const Entry& e : entries) {
+    if (!e.scale) continue;
+    const double v = number_of(*e.node, source, e.full_key);
+    if (!(v > 0.0))
+      throw InputError(toml_location(source, *e.node) + ": key '" + e.full_key + "' must be a positive factor");
+    const ParameterField& field = *find_parameter_field(e.field);
+    field.set(p, field.get(p) * v);
   }
-  if (const std::string problem = validate(p); !problem.empty())
+  if (const std::string problem = validate(p); !problem.empty()) {
+    // A broken tool or orthosis rule is reported at its own table.
+    for (const char* part : {"tool", "orthosis"}) {
+      const toml::node* sub = table.get(part);
+      if (sub && problem.find(part) != std::string::npos)
+        throw InputError(toml_location(source, *sub) + ": key '" + join_key(key_path, part) + "': " + problem);
+    }
     throw InputError(toml_location(source, table) + ": parameters" +
                      (key_path.empty() ? "" : " '" + key_path + "'") + ": " + problem);
+  }
   return p;
 }
 

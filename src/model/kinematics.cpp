@@ -58,6 +58,17 @@ Eigen::Vector3d pointing_direction(const Eigen::Vector3d& q) {
   return {-sa * sg + ca * sb * cg, -cb * cg, -ca * sg - sa * sb * cg};  // Eq. 3-12
 }
 
+Eigen::Matrix3d pointing_jacobian(const Eigen::Vector3d& q) {
+  const double ca = std::cos(q[0]), sa = std::sin(q[0]);
+  const double sb = std::sin(q[1]), cb = std::cos(q[1]);
+  const double cg = std::cos(q[2]), sg = std::sin(q[2]);
+  Eigen::Matrix3d D;  // derivatives of Eq. 3-12 term by term
+  D << -ca * sg - sa * sb * cg, ca * cb * cg, -sa * cg - ca * sb * sg,  //
+      0.0, sb * cg, cb * sg,                                            //
+      sa * sg - ca * sb * cg, -sa * cb * cg, -ca * cg + sa * sb * sg;
+  return D;
+}
+
 Eigen::Vector2d screen_coordinates(const Eigen::Vector3d& q) {
   const Eigen::Vector3d p = pointing_direction(q);
   return {-p[0], p[2]};  // Eq. 3-1, 3-2 (C = 1)

@@ -38,13 +38,28 @@ ParameterField scalar(const char* name, const char* unit, double Parameters::*me
           [member](Parameters& p, double v) { p.*member = v; }};
 }
 
-ParameterField matrix_entry(const char* name, const char* unit, Eigen::Matrix3d Parameters::*member,
-                            int i, int j) {
-  return {name, unit, [member, i, j](const Parameters& p) { return (p.*member)(i, j); },
-          [member, i, j](Parameters& p, double v) {
-            (p.*member)(i, j) = v;
-            (p.*member)(j, i) = v;
+// A symmetric matrix entry (i, j): setting it writes (j, i) too. `of` returns the matrix of a
+// Parameters, const or not (a generic lambda).
+template <class MatrixOf>
+ParameterField symmetric_entry(std::string name, const char* unit, MatrixOf of, int i, int j) {
+  return {std::move(name), unit, [of, i, j](const Parameters& p) { return of(p)(i, j); },
+          [of, i, j](Parameters& p, double v) {
+            of(p)(i, j) = v;
+            of(p)(j, i) = v;
           }};
+}
+
+// K_aa, K_ab, ..., B_gg of a pair of stiffness and damping matrices, with a name prefix.
+template <class StiffnessOf, class DampingOf>
+void add_impedance_fields(std::vector<ParameterField>& f, const std::string& prefix,
+                          StiffnessOf stiffness, DampingOf damping) {
+  const char* suffix[3][3] = {{"aa", "ab", "ag"}, {"ab", "bb", "bg"}, {"ag", "bg", "gg"}};
+  for (int i = 0; i < 3; ++i)
+    for (int j = i; j < 3; ++j)
+      f.push_back(symmetric_entry(prefix + "K_" + suffix[i][j], "N m/rad", stiffness, i, j));
+  for (int i = 0; i < 3; ++i)
+    for (int j = i; j < 3; ++j)
+      f.push_back(symmetric_entry(prefix + "B_" + suffix[i][j], "N m s/rad", damping, i, j));
 }
 
 std::vector<ParameterField> make_fields() {
@@ -55,17 +70,40 @@ std::vector<ParameterField> make_fields() {
   f.push_back(scalar("I_Hy", "kg m^2", &Parameters::I_Hy));
   f.push_back(scalar("I_Hz", "kg m^2", &Parameters::I_Hz));
   f.push_back(scalar("I_Ay", "kg m^2", &Parameters::I_Ay));
-  const char* suffix[3][3] = {{"aa", "ab", "ag"}, {"ab", "bb", "bg"}, {"ag", "bg", "gg"}};
-  for (int i = 0; i < 3; ++i)
-    for (int j = i; j < 3; ++j)
-      f.push_back(matrix_entry(("K_" + std::string(suffix[i][j])).c_str(), "N m/rad",
-                               &Parameters::K, i, j));
-  for (int i = 0; i < 3; ++i)
-    for (int j = i; j < 3; ++j)
-      f.push_back(matrix_entry(("B_" + std::string(suffix[i][j])).c_str(), "N m s/rad",
-                               &Parameters::B, i, j));
+  add_impedance_fields(f, "", [](auto& p) -> auto& { return p.K; },
+                       [](auto& p) -> auto& { return p.B; });
   f.push_back(scalar("g", "m/s^2", &Parameters::g));
   return f;
+}
+
+std::vector<ParameterField> make_attachment_fields() {
+  std::vector<ParameterField> f;
+  f.push_back({"tool.mass_kg", "kg", [](const Parameters& p) { return p.tool.mass_kg; },
+               [](Parameters& p, double v) { p.tool.mass_kg = v; }});
+  const char* axis = "xyz";
+  for (int i = 0; i < 3; ++i)
+    f.push_back({std::string("tool.com_") + axis[i] + "_m", "m",
+                 [i](const Parameters& p) { return p.tool.com_m[i]; },
+                 [i](Parameters& p, double v) { p.tool.com_m[i] = v; }});
+  const int pairs[6][2] = {{0, 0}, {1, 1}, {2, 2}, {0, 1}, {0, 2}, {1, 2}};
+  for (const auto& [i, j] : pairs)
+    f.push_back(symmetric_entry(std::string("tool.I_") + axis[i] + axis[j], "kg m^2",
+                                [](auto& p) -> auto& { return p.tool.inertia_kg_m2; }, i, j));
+  add_impedance_fields(f, "orthosis.", [](auto& p) -> auto& { return p.orthosis.K; },
+                       [](auto& p) -> auto& { return p.orthosis.B; });
+  return f;
+}
+
+std::string matrix_problem(const Eigen::Matrix3d& m, const std::string& label) {
+  const double asym = (m - m.transpose()).cwiseAbs().maxCoeff();
+  if (asym > 1e-12 * (1.0 + m.cwiseAbs().maxCoeff())) {
+    std::ostringstream os;
+    os.precision(6);
+    os << label << " must be symmetric (largest |" << label << "_ij - " << label
+       << "_ji| = " << asym << ")";
+    return os.str();
+  }
+  return {};
 }
 
 }  // namespace
@@ -75,11 +113,24 @@ const std::vector<ParameterField>& parameter_fields() {
   return fields;
 }
 
+const std::vector<ParameterField>& attachment_fields() {
+  static const std::vector<ParameterField> fields = make_attachment_fields();
+  return fields;
+}
+
 const ParameterField* find_parameter_field(std::string_view name) {
-  for (const ParameterField& f : parameter_fields())
-    if (f.name == name) return &f;
+  for (const auto* list : {&parameter_fields(), &attachment_fields()})
+    for (const ParameterField& f : *list)
+      if (f.name == name) return &f;
   return nullptr;
 }
+
+bool has_tool(const Parameters& p) {
+  return p.tool.mass_kg != 0.0 || !p.tool.inertia_kg_m2.isZero(0.0);
+}
+
+Eigen::Matrix3d joint_stiffness(const Parameters& p) { return p.K + p.orthosis.K; }
+Eigen::Matrix3d joint_damping(const Parameters& p) { return p.B + p.orthosis.B; }
 
 bool apply_parameter_override(Parameters& p, std::string_view key, double value) {
   const bool is_scale = key.size() > 6 && key.ends_with("_scale");
@@ -126,14 +177,8 @@ std::string validate(const Parameters& p) {
       return os.str();
     }
   }
-  for (auto [mat, label] : {std::pair{&p.K, "K"}, std::pair{&p.B, "B"}}) {
-    const double asym = (*mat - mat->transpose()).cwiseAbs().maxCoeff();
-    if (asym > 1e-12 * (1.0 + mat->cwiseAbs().maxCoeff())) {
-      os << label << " must be symmetric (largest |" << label << "_ij - " << label
-         << "_ji| = " << asym << ")";
-      return os.str();
-    }
-  }
+  for (auto [mat, label] : {std::pair{&p.K, "K"}, std::pair{&p.B, "B"}})
+    if (std::string problem = matrix_problem(*mat, label); !problem.empty()) return problem;
   // Eigenvalues of the symmetric part; the thresholds are relative to the matrix's size so that
   // rounding in a semi-definite B (e.g. all zeros) is not refused.
   const Eigen::Vector3d kev = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(p.K).eigenvalues();
@@ -146,6 +191,59 @@ std::string validate(const Parameters& p) {
   if (bev.minCoeff() < -1e-12 * (1.0 + p.B.cwiseAbs().maxCoeff())) {
     os << "B must be positive semi-definite (smallest eigenvalue " << bev.minCoeff()
        << " N m s/rad); check B_aa, B_ab, B_ag, B_bb, B_bg, B_gg";
+    return os.str();
+  }
+  if (std::string problem = validate(p.tool); !problem.empty()) return problem;
+  for (const ParameterField& f : attachment_fields())
+    if (!std::isfinite(f.get(p))) {
+      os << f.name << " = " << f.get(p) << " is not a finite number";
+      return os.str();
+    }
+  for (auto [mat, label] : {std::pair{&p.orthosis.K, "orthosis.K"}, std::pair{&p.orthosis.B, "orthosis.B"}})
+    if (std::string problem = matrix_problem(*mat, label); !problem.empty()) return problem;
+  if (!p.orthosis.K.isZero(0.0)) {
+    const double low = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(joint_stiffness(p)).eigenvalues().minCoeff();
+    if (!(low > 0.0)) {
+      os << "K + orthosis.K must be positive definite (smallest eigenvalue " << low
+         << " N m/rad); check orthosis.K_aa, ..., orthosis.K_gg";
+      return os.str();
+    }
+  }
+  if (!p.orthosis.B.isZero(0.0)) {
+    const Eigen::Matrix3d Bt = joint_damping(p);
+    const double low = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(Bt).eigenvalues().minCoeff();
+    if (low < -1e-12 * (1.0 + Bt.cwiseAbs().maxCoeff())) {
+      os << "B + orthosis.B must be positive semi-definite (smallest eigenvalue " << low
+         << " N m s/rad); check orthosis.B_aa, ..., orthosis.B_gg";
+      return os.str();
+    }
+  }
+  return {};
+}
+
+std::string validate(const Tool& t) {
+  std::ostringstream os;
+  os.precision(6);
+  if (!std::isfinite(t.mass_kg) || !t.com_m.allFinite() || !t.inertia_kg_m2.allFinite())
+    return "tool: mass_kg, com_m and inertia_kg_m2 must be finite numbers";
+  if (t.mass_kg < 0.0) {
+    os << "tool.mass_kg = " << t.mass_kg << " must not be negative";
+    return os.str();
+  }
+  if (std::string problem = matrix_problem(t.inertia_kg_m2, "tool.inertia_kg_m2"); !problem.empty())
+    return problem;
+  // Principal moments; the tolerance is rounding in the eigen-solution of a tensor of this size.
+  const Eigen::Vector3d I =
+      Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(t.inertia_kg_m2).eigenvalues();  // ascending
+  const double tol = 1e-12 * (1.0 + t.inertia_kg_m2.cwiseAbs().maxCoeff());
+  if (I[0] < -tol) {
+    os << "tool.inertia_kg_m2 must be positive semi-definite (smallest principal moment " << I[0]
+       << " kg m^2)";
+    return os.str();
+  }
+  if (I[0] + I[1] < I[2] - tol) {
+    os << "tool.inertia_kg_m2 violates the triangle inequality of principal moments (" << I[0]
+       << " + " << I[1] << " < " << I[2] << " kg m^2): no mass distribution has it";
     return os.str();
   }
   return {};

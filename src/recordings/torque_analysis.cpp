@@ -41,41 +41,11 @@ const char* approximation_name(int i) {
 
 SampleTorques sample_torques(const Parameters& p, const Eigen::Vector3d& q,
                              const Eigen::Vector3d& qd, const Eigen::Vector3d& qdd) {
-  // The trigonometry once (inverse_dynamics() evaluates it in the Jacobian, its derivative and
-  // the gravity torque, per model).
-  const double sa = std::sin(q[0]), ca = std::cos(q[0]);
-  const double sb = std::sin(q[1]), cb = std::cos(q[1]);
-  const double sg = std::sin(q[2]), cg = std::cos(q[2]);
-  // Eq. 2-29 Jacobian and its time derivative, as angular_velocity_jacobian(_dot)().
-  Eigen::Matrix3d J, Jd;
-  J << sb, 0, 1,  //
-      cb * cg, sg, 0,  //
-      -cb * sg, cg, 0;
-  Jd << cb * qd[1], 0, 0,  //
-      -sb * cg * qd[1] - cb * sg * qd[2], cg * qd[2], 0,  //
-      sb * sg * qd[1] - cb * cg * qd[2], -sg * qd[2], 0;
-  const Eigen::Vector3d I(p.I_Hx, p.I_Hy, p.I_Hz);
-
-  // Full model, term by term as mass_matrix(), velocity_product() and gravity_torque() do.
   SampleTorques out;
-  out.sin_beta = sb;
-  Eigen::Matrix3d M;
-  M.noalias() = J.transpose() * I.asDiagonal() * J;
-  M(0, 0) += p.I_Ay;
-  M(1, 0) = M(0, 1);
-  M(2, 0) = M(0, 2);
-  M(2, 1) = M(1, 2);
-  const Eigen::Vector3d w = J * qd;
-  const Eigen::Vector3d Iw = I.cwiseProduct(w);
-  const Eigen::Vector3d body = I.cwiseProduct(Jd * qd) + w.cross(Iw);
-  const double glm = p.g * p.l * p.m;
-  TorqueComponents& f = out.full;
-  f.acceleration = M * qdd;
-  f.velocity_product = J.transpose() * body;
-  f.damping = p.B * qd;
-  f.stiffness = p.K * q;
-  f.gravity = glm * Eigen::Vector3d(sa * sg - ca * cg * sb, -cb * cg * sa, sa * sb * sg - ca * cg);
-  f.total = f.acceleration + f.velocity_product + f.damping + f.stiffness + f.gravity;
+  out.sin_beta = std::sin(q[1]);
+  const StateDynamics d = full_dynamics(p, q, qd, qdd);
+  const Eigen::Matrix3d& M = d.mass_matrix;
+  const TorqueComponents& f = out.full = d.torques;
   out.main_inertia = diagonal_times(M, qdd);
 
   // Approximation 1 differs from the full model by c alone (same M, B, K, g).
@@ -85,8 +55,9 @@ SampleTorques sample_torques(const Parameters& p, const Eigen::Vector3d& q,
                                f.stiffness + gravity_torque(p, q, Approximation::kLinearized);
   // Approximation 3 (Eq. 2-7): diagonal M, B, K and constant g.
   out.approximation_total[2] =
-      diagonal_times(mass_matrix(p, q, Approximation::kDecoupled), qdd) + diagonal_times(p.B, qd) +
-      diagonal_times(p.K, q) + gravity_torque(p, q, Approximation::kDecoupled);
+      diagonal_times(mass_matrix(p, q, Approximation::kDecoupled), qdd) +
+      diagonal_times(joint_damping(p), qd) + diagonal_times(joint_stiffness(p), q) +
+      gravity_torque(p, q, Approximation::kDecoupled);
   return out;
 }
 
@@ -131,8 +102,8 @@ MovementTorques analyze_movement(const Parameters& p, const ProcessedSignals& s,
 
     // Main (diagonal) and interaction (off-diagonal, plus c) torques, Eq. 2-4 and 2-5.
     const Eigen::Vector3d& main_i = st.main_inertia;
-    const Eigen::Vector3d main_d = diagonal_times(p.B, qd);
-    const Eigen::Vector3d main_k = diagonal_times(p.K, q);
+    const Eigen::Vector3d main_d = diagonal_times(joint_damping(p), qd);
+    const Eigen::Vector3d main_k = diagonal_times(joint_stiffness(p), q);
     const Eigen::Vector3d inter_i = inertia - main_i;
     const Eigen::Vector3d inter_d = full.damping - main_d;
     const Eigen::Vector3d inter_k = full.stiffness - main_k;

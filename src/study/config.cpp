@@ -39,7 +39,7 @@ bool sweepable(std::string_view key) {
 std::string sweepable_keys() {
   std::string s = "preset";
   for (const ParameterField& f : parameter_fields()) s += ", " + f.name + ", " + f.name + "_scale";
-  return s;
+  return s + ", tool.<key>, orthosis.<key> (docs/model.md#tool-and-orthosis)";
 }
 
 bool before_in_file(const toml::node& a, const toml::node& b) {
@@ -55,8 +55,16 @@ struct SweepAxis {
 
 std::vector<SweepAxis> read_sweep_axes(const toml::table& sweep, const std::string& source) {
   std::vector<std::pair<std::string, const toml::node*>> keys;
-  for (const auto& [k, node] : sweep)
-    if (k.str() != "kind") keys.emplace_back(std::string(k.str()), &node);
+  for (const auto& [k, node] : sweep) {
+    if (k.str() == "kind") continue;
+    // tool.mass_kg = [...] is a [sweep.tool] table in TOML: its keys are "tool.<key>".
+    if ((k.str() == "tool" || k.str() == "orthosis") && node.is_table()) {
+      for (const auto& [sub, value] : *node.as_table())
+        keys.emplace_back(std::string(k.str()) + "." + std::string(sub.str()), &value);
+      continue;
+    }
+    keys.emplace_back(std::string(k.str()), &node);
+  }
   std::sort(keys.begin(), keys.end(),
             [](const auto& a, const auto& b) { return before_in_file(*a.second, *b.second); });
   std::vector<SweepAxis> axes;
@@ -80,6 +88,19 @@ std::vector<SweepAxis> read_sweep_axes(const toml::table& sweep, const std::stri
     axes.push_back(std::move(axis));
   }
   return axes;
+}
+
+// Sets a parameter of a parameter table by its field name; "tool.mass_kg" goes into the
+// table's [tool] sub-table, as a parameter file writes it.
+void insert_parameter(toml::table& params, const std::string& key, const toml::node& v) {
+  const std::size_t dot = key.find('.');
+  if (dot == std::string::npos) {
+    params.insert_or_assign(key, v);
+    return;
+  }
+  const std::string table = key.substr(0, dot);
+  if (!params.contains(table) || !params.get(table)->is_table()) params.insert_or_assign(table, toml::table{});
+  params.get(table)->as_table()->insert_or_assign(key.substr(dot + 1), v);
 }
 
 SweepValue value_of(const toml::node& n) {
@@ -332,7 +353,7 @@ StudyConfig parse_study_config(const std::string& text, const std::string& sourc
       for (std::size_t a = 0; a < axes.size(); ++a) {
         const toml::node& v = *axes[a].values[idx[a]];
         p.overrides.emplace_back(axes[a].key, value_of(v));
-        merged.insert_or_assign(axes[a].key, v);
+        insert_parameter(merged, axes[a].key, v);
       }
       try {
         p.parameters = parameters_from_toml(merged, source, "parameters");

@@ -107,10 +107,11 @@ double movement_effort(const Parameters& p, const Eigen::Vector3d& qf,
 
 double movement_dissipation(const Parameters& p, const Eigen::Vector3d& qf,
                             const MovementQuadratureRule& rule) {
+  const Eigen::Matrix3d B = joint_damping(p);
   double sum = 0.0;
   for (std::size_t i = 0; i < rule.times().size(); ++i) {
     const JointSample x = sample(qf, rule.times()[i], rule.duration());
-    sum += rule.weights()[i] * x.qd.dot(p.B * x.qd);
+    sum += rule.weights()[i] * x.qd.dot(B * x.qd);
   }
   return sum;
 }

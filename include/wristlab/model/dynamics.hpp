@@ -11,6 +11,10 @@
 ///
 /// J the Eq. 2-29 Jacobian and I_H = diag(I_Hx, I_Hy, I_Hz). Torques are the active torques
 /// about the joint axes [N m]; docs/model.md relates every term to the thesis.
+///
+/// A hand-held tool (Parameters::tool) makes I_H the full inertia tensor of hand plus tool
+/// about the wrist centre and adds the tool's weight to g(q) (model/distal_body.hpp); an
+/// orthosis adds its K_o and B_o to K and B. The approximations use lumped_hand().
 
 #include <Eigen/Core>
 #include <string>
@@ -60,6 +64,10 @@ Eigen::Vector3d stiffness_torque(const Parameters& p, const Eigen::Vector3d& q,
 Eigen::Vector3d gravity_torque(const Parameters& p, const Eigen::Vector3d& q,
                                Approximation a = Approximation::kFull);
 
+/// Jacobian of the full gravity torque, dg/dq = the Hessian of gravitational_potential()
+/// [N m/rad]: the gravitational part of the stiffness felt at rest at q.
+Eigen::Matrix3d gravity_stiffness(const Parameters& p, const Eigen::Vector3d& q);
+
 /// Static torque K q + g(q) that holds posture q [N m] (Eq. 3-6).
 Eigen::Vector3d static_torque(const Parameters& p, const Eigen::Vector3d& q,
                               Approximation a = Approximation::kFull);
@@ -78,6 +86,15 @@ struct TorqueComponents {
 TorqueComponents inverse_dynamics(const Parameters& p, const Eigen::Vector3d& q,
                                   const Eigen::Vector3d& qd, const Eigen::Vector3d& qdd,
                                   Approximation a = Approximation::kFull);
+
+/// The full model at one state with its trigonometry computed once: the mass matrix and the
+/// torque components (the kernel of inverse_dynamics() and of the torque analysis).
+struct StateDynamics {
+  Eigen::Matrix3d mass_matrix = Eigen::Matrix3d::Zero();  ///< M(q) [kg m^2]
+  TorqueComponents torques;                               ///< Eq. 2-2 split by element [N m]
+};
+StateDynamics full_dynamics(const Parameters& p, const Eigen::Vector3d& q,
+                            const Eigen::Vector3d& qd, const Eigen::Vector3d& qdd);
 
 /// Total inverse-dynamics torque of the full model, without the split (the fast path).
 Eigen::Vector3d inverse_dynamics_total(const Parameters& p, const Eigen::Vector3d& q,

@@ -32,6 +32,9 @@ Eigen::Vector3d joint_angles(const Eigen::Matrix3d& R);
 /// Unit pointing direction of the hand in the world, Eq. 3-12: R (0, -1, 0).
 Eigen::Vector3d pointing_direction(const Eigen::Vector3d& q);
 
+/// Jacobian of pointing_direction() with respect to q: column k is dp/dq_k [1/rad].
+Eigen::Matrix3d pointing_jacobian(const Eigen::Vector3d& q);
+
 /// Screen coordinates of the pointing direction, Eq. 3-1/3-2 with C = 1:
 /// x_s = -p_x, y_s = p_z. Linearised, x_s ~ -beta and y_s ~ -gamma.
 Eigen::Vector2d screen_coordinates(const Eigen::Vector3d& q);

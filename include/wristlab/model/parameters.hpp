@@ -11,6 +11,23 @@
 
 namespace wristlab {
 
+/// A rigid body held fixed in the hand (a tool, a handle, a weight), in hand axes (x normal to
+/// the palm, y along the hand, which points along -y; z towards the thumb) with the origin at
+/// the wrist centre. A tool held 10 cm out along the fingers has com_m = (0, -0.10, 0).
+/// mass_kg = 0 with zero inertia is no tool (the default).
+struct Tool {
+  double mass_kg = 0.0;                               ///< [kg]
+  Eigen::Vector3d com_m = Eigen::Vector3d::Zero();    ///< centre of mass, hand axes [m]
+  Eigen::Matrix3d inertia_kg_m2 = Eigen::Matrix3d::Zero();  ///< about its own centre of mass [kg m^2]
+};
+
+/// An orthosis (brace, splint, exoskeleton) as a passive impedance added to the joint's:
+/// K + K_o and B + B_o act wherever K and B do. Zero by default.
+struct Orthosis {
+  Eigen::Matrix3d K = Eigen::Matrix3d::Zero();  ///< stiffness, symmetric [N m/rad]
+  Eigen::Matrix3d B = Eigen::Matrix3d::Zero();  ///< damping, symmetric [N m s/rad]
+};
+
 /// Every parameter of the model, in SI units. Inertias are about the wrist joint centre
 /// (Eq. 2-45..2-48: I_Hx = I_hx + m l^2, I_Hy = I_hy, I_Hz = I_hz + m l^2) in the hand frame.
 struct Parameters {
@@ -23,7 +40,17 @@ struct Parameters {
   Eigen::Matrix3d K = Eigen::Matrix3d::Zero();  ///< joint stiffness, symmetric [N m/rad]
   Eigen::Matrix3d B = Eigen::Matrix3d::Zero();  ///< joint damping, symmetric [N m s/rad]
   double g = 9.81;    ///< gravitational acceleration [m/s^2]; not in Table 2-3, standard value
+  Tool tool;          ///< a hand-held tool (none by default)
+  Orthosis orthosis;  ///< an orthosis (none by default)
 };
+
+/// True when the hand holds a tool (non-zero mass or inertia).
+bool has_tool(const Parameters& p);
+
+/// The joint stiffness the motion meets, K + K_o [N m/rad].
+Eigen::Matrix3d joint_stiffness(const Parameters& p);
+/// The joint damping the motion meets, B + B_o [N m s/rad].
+Eigen::Matrix3d joint_damping(const Parameters& p);
 
 /// Table 2-3, male column.
 Parameters male_parameters();
@@ -47,7 +74,12 @@ struct ParameterField {
 };
 /// All scalar parameters in Table 2-3 order, then g.
 const std::vector<ParameterField>& parameter_fields();
-/// Field by name, or nullptr.
+/// The tool's and the orthosis's scalars: tool.mass_kg, tool.com_x_m, tool.com_y_m,
+/// tool.com_z_m, tool.I_xx, tool.I_yy, tool.I_zz, tool.I_xy, tool.I_xz, tool.I_yz (about the
+/// tool's centre of mass), orthosis.K_aa, ..., orthosis.B_gg. Apart from parameter_fields()
+/// because they are zero by default (no elasticity, no Table 2-3 row).
+const std::vector<ParameterField>& attachment_fields();
+/// Field by name in either list, or nullptr.
 const ParameterField* find_parameter_field(std::string_view name);
 
 /// Sets a parameter by config key: a field name ("K_aa": the value) or a field name with
@@ -55,8 +87,13 @@ const ParameterField* find_parameter_field(std::string_view name);
 bool apply_parameter_override(Parameters& p, std::string_view key, double value);
 
 /// Checks the physical rules: positive m, l, inertias and g; symmetric K and B; K positive
-/// definite; B positive semi-definite; all values finite. Returns an empty string when valid,
-/// otherwise a message naming the parameter, its value and the rule it broke.
+/// definite; B positive semi-definite; all values finite; the tool (validate(Tool)) and the
+/// orthosis (symmetric, K + K_o positive definite, B + B_o positive semi-definite). Returns an
+/// empty string when valid, otherwise a message naming the parameter, its value and the rule.
 std::string validate(const Parameters& p);
+
+/// The tool alone: finite values, mass >= 0, inertia symmetric and positive semi-definite with
+/// principal moments obeying the triangle inequality (I1 + I2 >= I3, a real mass distribution).
+std::string validate(const Tool& t);
 
 }  // namespace wristlab

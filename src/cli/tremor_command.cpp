@@ -1,0 +1,138 @@
+// wristlab tremor: the full nonlinear model held at a rest posture and driven by a sinusoidal
+// or band-limited torque; the steady-state excursion of each joint and of the pointing
+// direction, beside the linear prediction for a sinusoid (docs/tremor.md).
+#include <cmath>
+#include <complex>
+#include <cstdio>
+#include <iostream>
+#include <numbers>
+#include <sstream>
+
+#include "commands.hpp"
+#include "posture_option.hpp"
+#include "wristlab/io/atomic_file.hpp"
+#include "wristlab/io/csv.hpp"
+#include "wristlab/io/parameter_file.hpp"
+#include "wristlab/model/dynamics.hpp"
+#include "wristlab/model/frequency_response.hpp"
+#include "wristlab/model/tremor.hpp"
+
+namespace wristlab::cli {
+namespace {
+
+constexpr double kRadToDeg = 180.0 / std::numbers::pi;
+
+struct Options {
+  std::string params = "mean";
+  std::vector<double> posture_deg{0.0, 0.0, 0.0};
+  std::vector<double> amplitude_nm{0.0, 0.01, 0.01};
+  double frequency_hz = 6.0;
+  std::vector<double> band_hz;
+  int components = 64;
+  unsigned long long seed = 1;
+  double duration = 5.0;
+  double transient = 3.0;
+  double dt = 0.0;
+  std::string output;
+};
+
+void run(const Options& o) {
+  const Parameters p = resolve_parameters(o.params);
+  const Eigen::Vector3d q0 = posture_from_degrees(o.posture_deg, "--posture-deg");
+  if (const std::string problem = validate_rest_posture(q0); !problem.empty())
+    throw InputError("--posture-deg: " + problem);
+  TremorInput in;
+  if (o.amplitude_nm.size() != 3) throw InputError("--amplitude-nm takes three torques: alpha,beta,gamma [N m]");
+  in.amplitude_nm = Eigen::Vector3d(o.amplitude_nm[0], o.amplitude_nm[1], o.amplitude_nm[2]);
+  in.frequency_hz = o.frequency_hz;
+  if (!o.band_hz.empty()) {
+    if (o.band_hz.size() != 2) throw InputError("--band-hz takes two frequencies: low,high [Hz]");
+    in.band_low_hz = o.band_hz[0];
+    in.band_high_hz = o.band_hz[1];
+    if (!(in.band_high_hz > in.band_low_hz))
+      throw InputError("--band-hz: the band " + format_double(in.band_low_hz) + "," +
+                       format_double(in.band_high_hz) + " Hz is empty (need low < high)");
+  }
+  in.components = o.components;
+  in.seed = o.seed;
+  if (const std::string problem = validate(in); !problem.empty())
+    throw InputError("--amplitude-nm, --frequency-hz, --band-hz, --components: " + problem);
+  if (!(o.duration > 0.0)) throw InputError("--duration must be positive [s]");
+  if (!(o.transient >= 0.0)) throw InputError("--transient must not be negative [s]");
+  if (!(o.dt >= 0.0)) throw InputError("--dt must not be negative [s] (0: a fiftieth of the shortest period)");
+
+  const TremorSimulation s = simulate_tremor(p, q0, in, o.duration, o.transient, o.dt);
+  const SimulationResult& r = s.simulation;
+  if (!o.output.empty()) {
+    const TremorTorque tremor(in);
+    const Eigen::Vector3d hold = static_torque(p, q0);
+    std::ostringstream csv;
+    csv << "time,alpha,beta,gamma,alpha_dot,beta_dot,gamma_dot,tau_alpha,tau_beta,tau_gamma\n";
+    for (std::size_t k = 0; k < r.t.size(); ++k) {
+      const Eigen::Vector3d tau = hold + tremor(r.t[k]);
+      csv << format_double(r.t[k]);
+      for (const Eigen::Vector3d* v : {&r.q[k], &r.qd[k], &tau})
+        for (int j = 0; j < 3; ++j) csv << ',' << format_double((*v)[j]);
+      csv << '\n';
+    }
+    write_file_atomically(o.output, [&](std::ostream& f) { f << csv.str(); });
+  }
+
+  std::printf("tremor at rest at (%.1f, %.1f, %.1f) deg, parameters %s, torque (%g, %g, %g) N m ",
+              o.posture_deg[0], o.posture_deg[1], o.posture_deg[2], o.params.c_str(), in.amplitude_nm[0],
+              in.amplitude_nm[1], in.amplitude_nm[2]);
+  if (in.band()) std::printf("band %g-%g Hz (%d components, seed %llu)\n", in.band_low_hz, in.band_high_hz, in.components, in.seed);
+  else std::printf("at %g Hz\n", in.frequency_hz);
+  std::printf("steady state over %g s after a %g s transient:\n", o.duration, o.transient);
+  std::printf("  %-9s %12s %12s", "", "peak [deg]", "rms [deg]");
+  Eigen::Vector3d linear_joint = Eigen::Vector3d::Zero();
+  double linear_pointing = 0.0;
+  if (!in.band()) {
+    // To first order the joints move as H u, the pointing direction on the ellipse dp/dq H u.
+    const LinearizedModel lin = linearize_at_rest(p, q0);
+    const Eigen::Vector3cd x = joint_receptance(lin, in.frequency_hz) * in.amplitude_nm.cast<std::complex<double>>();
+    linear_joint = x.cwiseAbs();
+    linear_pointing = peak_excursion(lin.pointing.cast<std::complex<double>>() * x);
+    std::printf(" %14s", "linear [deg]");
+  }
+  std::printf("\n");
+  const char* names[3] = {"alpha", "beta", "gamma"};
+  for (int j = 0; j < 3; ++j) {
+    std::printf("  %-9s %12.5f %12.5f", names[j], s.steady.joint_peak[j] * kRadToDeg, s.steady.joint_rms[j] * kRadToDeg);
+    if (!in.band()) std::printf(" %14.5f", linear_joint[j] * kRadToDeg);
+    std::printf("\n");
+  }
+  std::printf("  %-9s %12.5f %12.5f", "pointing", s.steady.pointing_peak * kRadToDeg, s.steady.pointing_rms * kRadToDeg);
+  if (!in.band()) std::printf(" %14.5f", linear_pointing * kRadToDeg);
+  std::printf("\n");
+}
+
+}  // namespace
+
+void add_tremor_command(CLI::App& app) {
+  auto o = std::make_shared<Options>();
+  CLI::App* sub = app.add_subcommand(
+      "tremor",
+      "Tremor in the time domain: the full model at rest at a posture, driven by a sinusoidal or "
+      "band-limited torque; the steady-state excursion of each joint and of the pointing direction");
+  sub->add_option("--params", o->params, "male | female | mean | FILE.toml (with [tool], [orthosis])")
+      ->capture_default_str();
+  sub->add_option("--posture-deg", o->posture_deg, "rest posture alpha,beta,gamma [deg]")
+      ->delimiter(',')->expected(3)->capture_default_str();
+  sub->add_option("--amplitude-nm", o->amplitude_nm,
+                  "torque amplitude at alpha,beta,gamma [N m] (for a band: of the sinusoid with its RMS)")
+      ->delimiter(',')->expected(3)->capture_default_str();
+  sub->add_option("--frequency-hz", o->frequency_hz, "frequency of a sinusoidal torque [Hz]")->capture_default_str();
+  sub->add_option("--band-hz", o->band_hz, "low,high: a band-limited torque instead of a sinusoid [Hz]")
+      ->delimiter(',')->expected(2);
+  sub->add_option("--components", o->components, "sinusoids summed in a band, random phases")->capture_default_str();
+  sub->add_option("--seed", o->seed, "seed of the band's phases")->capture_default_str();
+  sub->add_option("--duration", o->duration, "time measured after the transient [s]")->capture_default_str();
+  sub->add_option("--transient", o->transient, "time simulated before measuring [s]")->capture_default_str();
+  sub->add_option("--dt", o->dt, "output sample spacing [s]; 0: a fiftieth of the shortest period")
+      ->capture_default_str();
+  sub->add_option("--output", o->output, "CSV time series: time, angles, velocities, torques (rad, SI)");
+  sub->callback([o] { run(*o); });
+}
+
+}  // namespace wristlab::cli

@@ -1,0 +1,85 @@
+#include "wristlab/model/tremor.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "wristlab/common/error.hpp"
+#include "wristlab/model/frequency_response.hpp"
+#include "wristlab/model/kinematics.hpp"
+
+namespace wristlab {
+namespace {
+
+using Vec = Eigen::Vector3d;
+constexpr double kDeg = std::numbers::pi / 180.0;
+
+TEST(Tremor, SmallSinusoidAgreesWithTheLinearPrediction) {
+  // 2e-3 N m at 6 Hz in FE and RUD together: the nonlinear steady state (after 3 s, the
+  // transient decays to e^{-15}) and |H u| agree to the second-order terms, ~0.2 % at this
+  // deflection; the test allows 1 %.
+  const Parameters p = male_parameters();
+  const Vec q0 = Vec(10, 20, -10) * kDeg;
+  TremorInput in;
+  in.amplitude_nm = Vec(0.0, 2e-3, 2e-3);
+  in.frequency_hz = 6.0;
+  const TremorSimulation s = simulate_tremor(p, q0, in, 2.0, 3.0, 1.0 / 600.0);
+  const LinearizedModel lin = linearize_at_rest(p, q0);
+  const Eigen::Vector3cd x = joint_receptance(lin, 6.0) * in.amplitude_nm.cast<std::complex<double>>();
+  for (int j = 0; j < 3; ++j)
+    EXPECT_NEAR(s.steady.joint_peak[j], std::abs(x[j]), 0.01 * std::abs(x[j])) << "joint " << j;
+  const double pointing = peak_excursion(lin.pointing.cast<std::complex<double>>() * x);
+  EXPECT_NEAR(s.steady.pointing_peak, pointing, 0.01 * pointing);
+  // A sinusoid's RMS is its peak over sqrt 2 (sampled at 100 points a period: ~1e-4 off).
+  for (int j = 0; j < 3; ++j) EXPECT_NEAR(s.steady.joint_rms[j], s.steady.joint_peak[j] / std::sqrt(2.0), 2e-3 * s.steady.joint_peak[j]);
+}
+
+TEST(Tremor, BandLimitedTorqueIsSeededAndHasTheSinusoidsRms) {
+  TremorInput in;
+  in.amplitude_nm = Vec(0.01, 0.0, 0.02);
+  in.band_low_hz = 4.0;
+  in.band_high_hz = 12.0;
+  const TremorTorque a(in), b(in);
+  in.seed = 2;
+  const TremorTorque c(in);
+  double sq0 = 0.0, sq2 = 0.0, diff = 0.0;
+  const int n = 40000;  // 400 s at 100 Hz (no band frequency is a multiple of the 50 Hz Nyquist)
+  for (int k = 0; k < n; ++k) {
+    const double t = k * 1e-2;
+    const Vec u = a(t);
+    EXPECT_EQ(u, b(t));
+    diff = std::max(diff, (u - c(t)).norm());
+    EXPECT_EQ(u[1], 0.0);
+    sq0 += u[0] * u[0];
+    sq2 += u[2] * u[2];
+  }
+  EXPECT_GT(diff, 1e-3);  // another seed, other phases
+  // Mean square = sum of a_k^2 / 2 = A^2 / 2; the cross terms average out as 1 / (dw T) ~ 3e-3.
+  EXPECT_NEAR(std::sqrt(sq0 / n), 0.01 / std::sqrt(2.0), 0.02 * 0.01 / std::sqrt(2.0));
+  EXPECT_NEAR(std::sqrt(sq2 / n), 0.02 / std::sqrt(2.0), 0.02 * 0.02 / std::sqrt(2.0));
+}
+
+TEST(Tremor, BadInputIsRefused) {
+  const Parameters p = mean_parameters();
+  TremorInput in;
+  EXPECT_NE(validate(in), "");  // no amplitude anywhere
+  in.amplitude_nm = Vec(0.01, 0, 0);
+  EXPECT_EQ(validate(in), "");
+  TremorInput negative = in;
+  negative.amplitude_nm[1] = -0.01;
+  EXPECT_NE(validate(negative), "");
+  TremorInput empty = in;
+  empty.band_low_hz = 12;
+  empty.band_high_hz = 4;
+  EXPECT_NE(validate(empty).find("empty"), std::string::npos);
+  TremorInput zero_f = in;
+  zero_f.frequency_hz = 0;
+  EXPECT_NE(validate(zero_f), "");
+  EXPECT_THROW(simulate_tremor(p, Vec(0, 100 * kDeg, 0), in, 1, 1), InputError);
+  EXPECT_THROW(simulate_tremor(p, Vec::Zero(), in, 0, 1), InputError);
+  EXPECT_THROW(simulate_tremor(p, Vec::Zero(), in, 1, -1), InputError);
+}
+
+}  // namespace
+}  // namespace wristlab
