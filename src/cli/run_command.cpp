@@ -7,7 +7,6 @@
 #include <atomic>
 #include <cmath>
 #include <csignal>
-#include <cstdio>
 #include <filesystem>
 #include <iostream>
 #include <sstream>
@@ -19,6 +18,7 @@
 #include "wristlab/execution/study_run.hpp"
 #include "wristlab/study/analysis.hpp"
 #include "wristlab/study/config.hpp"
+#include "wristlab/study/progress.hpp"
 #include "wristlab/study/runner.hpp"
 
 namespace wristlab::cli {
@@ -36,30 +36,6 @@ struct Options {
 // Set by SIGINT; the only state a signal handler may touch.
 std::atomic<bool> g_interrupted{false};
 extern "C" void on_sigint(int) { g_interrupted.store(true); }
-
-class ProgressPrinter {
- public:
-  explicit ProgressPrinter(bool terminal) : terminal_(terminal) {}
-  void operator()(const StudyProgress& p) {
-    // Quiet for short runs; then a live line on a terminal, a plain line every 5 s otherwise.
-    if (p.elapsed_s < 1.0 || p.total == 0) return;
-    const double rate = p.done / p.elapsed_s;
-    const double left = rate > 0 ? (p.total - p.done) / rate : 0.0;
-    char line[160];
-    std::snprintf(line, sizeof line, "run: %zu/%zu predictions (%.0f %%), %.1f/s, %.0f s elapsed, ~%.0f s left",
-                  p.done, p.total, 100.0 * p.done / p.total, rate, p.elapsed_s, left);
-    if (terminal_) {
-      std::cerr << '\r' << line << "\033[K" << (p.done == p.total ? "\n" : "") << std::flush;
-    } else if (p.done == p.total || p.elapsed_s >= next_plain_) {
-      std::cerr << line << '\n';
-      next_plain_ = p.elapsed_s + 5.0;
-    }
-  }
-
- private:
-  bool terminal_;
-  double next_plain_ = 0.0;
-};
 
 void report(const StudyConfig& config, const StudyResult& result, const char* who) {
   int failed = 0;
@@ -136,7 +112,9 @@ void run(const Options& o) {
     eo.shard = parse_shard(o.shard);
   }
   eo.mpi = &mpi;
-  if (mpi.rank() == 0) eo.on_progress = ProgressPrinter(isatty(STDERR_FILENO) == 1);
+  if (mpi.rank() == 0)
+    eo.on_progress = ProgressPrinter("run", isatty(STDERR_FILENO) == 1,
+                                     [](std::string_view text) { std::cerr << text << std::flush; });
   eo.stop = &g_interrupted;
   std::signal(SIGINT, on_sigint);
   std::signal(SIGTERM, on_sigint);

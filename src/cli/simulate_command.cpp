@@ -1,7 +1,5 @@
 // wristlab simulate: forward simulation of a planned minimum-jerk movement's inverse-dynamics
 // torques, or of a torque file, written as a CSV time series.
-#include <algorithm>
-#include <cmath>
 #include <iostream>
 #include <numbers>
 #include <sstream>
@@ -11,9 +9,7 @@
 #include "wristlab/io/atomic_file.hpp"
 #include "wristlab/io/csv.hpp"
 #include "wristlab/io/parameter_file.hpp"
-#include "wristlab/model/dynamics.hpp"
-#include "wristlab/model/simulator.hpp"
-#include "wristlab/model/trajectory.hpp"
+#include "wristlab/model/movement_simulation.hpp"
 
 namespace wristlab::cli {
 namespace {
@@ -33,25 +29,13 @@ struct Options {
   std::string output = "-";
 };
 
-// Piecewise-linear torque from a CSV with time,tau_alpha,tau_beta,tau_gamma; held after the end.
-struct TorqueTable {
-  std::vector<double> t;
-  std::vector<Eigen::Vector3d> tau;
-  Eigen::Vector3d at(double time) const {
-    if (time <= t.front()) return tau.front();
-    if (time >= t.back()) return tau.back();
-    const auto k = static_cast<std::size_t>(std::upper_bound(t.begin(), t.end(), time) - t.begin());
-    const double w = (time - t[k - 1]) / (t[k] - t[k - 1]);
-    return (1.0 - w) * tau[k - 1] + w * tau[k];
-  }
-};
-
-TorqueTable read_torques(const std::string& path) {
+// The torque series of a CSV with time,tau_alpha,tau_beta,tau_gamma.
+TorqueSeries read_torques(const std::string& path) {
   const CsvTable c = read_csv_file(path);
   const std::size_t ct = c.column("time"), ca = c.column("tau_alpha"), cb = c.column("tau_beta"),
                     cg = c.column("tau_gamma");
   if (c.rows.size() < 2) throw InputError(c.source + ": a torque file needs at least two rows");
-  TorqueTable tt;
+  TorqueSeries tt;
   for (std::size_t r = 0; r < c.rows.size(); ++r) {
     const double t = c.number(r, ct);
     if (!tt.t.empty() && !(t > tt.t.back()))
@@ -74,54 +58,39 @@ void run(const Options& o) {
     throw InputError("simulate: give either --end-deg (a planned movement) or --torque-file");
   if (!(o.settle >= 0.0)) throw InputError("--settle must be >= 0");
 
-  SimulatorOptions so;
+  MovementSimulationOptions so;
+  so.settle_s = o.settle;
   so.output_dt = o.dt;
   so.relative_tolerance = o.rtol;
   so.absolute_tolerance = o.atol;
-  TorqueLaw law;
-  std::optional<MinimumJerkMovement> plan;
-  TorqueTable table;
-  if (!o.end_deg.empty()) {
-    plan.emplace(q0, degrees(o.end_deg, "--end-deg"), o.duration);
-    law = [&p, &plan](double t, const Eigen::Vector3d&, const Eigen::Vector3d&) {
-      const JointSample s = plan->sample(t);
-      return inverse_dynamics_total(p, s.q, s.qd, s.qdd);
-    };
-    so.t_end = o.duration + o.settle;
-    so.breakpoints = {o.duration};
-  } else {
-    table = read_torques(o.torque_file);
-    law = [&table](double t, const Eigen::Vector3d&, const Eigen::Vector3d&) { return table.at(t); };
-    so.t_start = table.t.front();
-    so.t_end = table.t.back() + o.settle;
-    so.breakpoints = table.t;
+  // The simulation starts at rest in q0, held there by the torque at the start (for a planned
+  // movement: the static torque of q0).
+  SimulatedMovement m;
+  try {
+    m = o.end_deg.empty() ? simulate_torque_series(p, q0, read_torques(o.torque_file), so)
+                          : simulate_planned_movement(p, q0, degrees(o.end_deg, "--end-deg"), o.duration, so);
+  } catch (const NumericalError& e) {
+    throw NumericalError(std::string("simulate: ") + e.what());
   }
-  // The simulation starts at rest in q0, held there by the torque the law gives at the start
-  // (for a planned movement: the static torque of q0).
-  const SimulationResult r = simulate(p, q0, Eigen::Vector3d::Zero(), law, so);
-  if (!r.ok()) throw NumericalError("simulate: " + r.message);
 
   std::ostringstream out;
   out << "time,alpha,beta,gamma,alpha_dot,beta_dot,gamma_dot,alpha_ddot,beta_ddot,gamma_ddot,"
          "tau_alpha,tau_beta,tau_gamma";
-  if (plan) out << ",alpha_planned,beta_planned,gamma_planned";
+  const bool planned = !m.planned.empty();
+  if (planned) out << ",alpha_planned,beta_planned,gamma_planned";
   out << '\n';
-  for (std::size_t k = 0; k < r.t.size(); ++k) {
-    const Eigen::Vector3d tau = law(r.t[k], r.q[k], r.qd[k]);
-    const Eigen::Vector3d qdd = forward_acceleration(p, r.q[k], r.qd[k], tau);
-    out << format_double(r.t[k]);
-    for (const Eigen::Vector3d* v : {&r.q[k], &r.qd[k], &qdd, &tau})
+  for (std::size_t k = 0; k < m.t.size(); ++k) {
+    out << format_double(m.t[k]);
+    for (const Eigen::Vector3d* v : {&m.q[k], &m.qd[k], &m.qdd[k], &m.tau[k]})
       for (int j = 0; j < 3; ++j) out << ',' << format_double((*v)[j]);
-    if (plan) {
-      const Eigen::Vector3d qp = plan->sample(r.t[k]).q;
-      for (int j = 0; j < 3; ++j) out << ',' << format_double(qp[j]);
-    }
+    if (planned)
+      for (int j = 0; j < 3; ++j) out << ',' << format_double(m.planned[k][j]);
     out << '\n';
   }
   if (o.output == "-") std::cout << out.str() << std::flush;
   else write_file_atomically(o.output, [&](std::ostream& f) { f << out.str(); });
-  std::cerr << "simulate: " << r.t.size() << " samples, " << r.steps << " integrator steps, "
-            << r.rhs_evaluations << " right-hand-side evaluations\n";
+  std::cerr << "simulate: " << m.t.size() << " samples, " << m.steps << " integrator steps, "
+            << m.rhs_evaluations << " right-hand-side evaluations\n";
 }
 
 }  // namespace

@@ -3,15 +3,41 @@
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
+#include <mutex>
 
 #include "wristlab/common/error.hpp"
 
 namespace wristlab {
 namespace {
 
-std::vector<HypothesisInfo>& registry() {
-  static std::vector<HypothesisInfo> r;  // filled during static initialisation only
+// A registered hypothesis, and whether it was registered while the program ran.
+struct Entry {
+  HypothesisInfo info;
+  bool at_runtime = false;
+};
+
+// Filled during static initialisation (RegisterHypothesis) and by register_hypothesis();
+// every access after start-up holds registry_mutex().
+std::vector<Entry>& registry() {
+  static std::vector<Entry> r;
   return r;
+}
+std::mutex& registry_mutex() {
+  static std::mutex m;
+  return m;
+}
+
+Entry* find_entry(const std::string& name) {
+  for (Entry& e : registry())
+    if (e.info.name == name) return &e;
+  return nullptr;
+}
+
+std::vector<HypothesisInfo> sorted_infos() {
+  std::vector<HypothesisInfo> out;
+  for (const Entry& e : registry()) out.push_back(e.info);
+  std::sort(out.begin(), out.end(), [](const auto& a, const auto& b) { return a.name < b.name; });
+  return out;
 }
 
 }  // namespace
@@ -27,31 +53,49 @@ const char* to_string(PredictionStatus s) {
 
 RegisterHypothesis::RegisterHypothesis(std::string name, std::string description,
                                        HypothesisFactory factory) {
-  for (const HypothesisInfo& h : registry()) {
-    if (h.name == name) {
-      std::fprintf(stderr, "wristlab: hypothesis '%s' is registered twice\n", name.c_str());
-      std::abort();
-    }
+  std::lock_guard<std::mutex> lock(registry_mutex());
+  if (find_entry(name)) {
+    std::fprintf(stderr, "wristlab: hypothesis '%s' is registered twice\n", name.c_str());
+    std::abort();
   }
-  registry().push_back({std::move(name), std::move(description), std::move(factory)});
+  registry().push_back({{std::move(name), std::move(description), std::move(factory)}, false});
+}
+
+void register_hypothesis(HypothesisInfo info, bool replace) {
+  if (info.name.empty()) throw InputError("a hypothesis needs a name");
+  if (!info.factory) throw InputError("hypothesis '" + info.name + "' needs a factory");
+  std::lock_guard<std::mutex> lock(registry_mutex());
+  Entry* e = find_entry(info.name);
+  if (!e) {
+    registry().push_back({std::move(info), true});
+    return;
+  }
+  if (!replace || !e->at_runtime)
+    throw InputError("hypothesis '" + info.name + "' is already registered" +
+                     (e->at_runtime ? " (pass replace to register it again)" : " (a built-in one)"));
+  e->info = std::move(info);
 }
 
 std::vector<HypothesisInfo> registered_hypotheses() {
-  std::vector<HypothesisInfo> out = registry();
-  std::sort(out.begin(), out.end(), [](const auto& a, const auto& b) { return a.name < b.name; });
-  return out;
+  std::lock_guard<std::mutex> lock(registry_mutex());
+  return sorted_infos();
 }
 
 std::unique_ptr<Hypothesis> make_hypothesis(const std::string& name, TomlOptions& options) {
-  for (const HypothesisInfo& h : registry()) {
-    if (h.name != name) continue;
-    std::unique_ptr<Hypothesis> made = h.factory(options);
-    options.finish();
-    return made;
-  }
+  HypothesisFactory factory;
   std::string valid;
-  for (const HypothesisInfo& h : registered_hypotheses()) valid += (valid.empty() ? "" : ", ") + h.name;
-  throw InputError("unknown hypothesis '" + name + "' (registered: " + valid + ")");
+  {
+    std::lock_guard<std::mutex> lock(registry_mutex());
+    if (const Entry* e = find_entry(name)) {
+      factory = e->info.factory;
+    } else {
+      for (const HypothesisInfo& h : sorted_infos()) valid += (valid.empty() ? "" : ", ") + h.name;
+    }
+  }
+  if (!factory) throw InputError("unknown hypothesis '" + name + "' (registered: " + valid + ")");
+  std::unique_ptr<Hypothesis> made = factory(options);
+  options.finish();
+  return made;
 }
 
 std::unique_ptr<Hypothesis> make_hypothesis(const std::string& name) {

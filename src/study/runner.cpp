@@ -22,30 +22,6 @@ double seconds_since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
 }
 
-// One prediction, never throwing: an exception or a non-finite answer becomes a failed status.
-Prediction predict_safely(const Hypothesis& h, const Parameters& p, const Target& t) {
-  Prediction pr;
-  try {
-    pr = h.predict(p, t);
-  } catch (const std::exception& e) {
-    pr = Prediction{};
-    pr.status = PredictionStatus::kFailed;
-    pr.reason = std::string("exception: ") + e.what();
-    return pr;
-  } catch (...) {
-    pr = Prediction{};
-    pr.status = PredictionStatus::kFailed;
-    pr.reason = "exception of unknown type";
-    return pr;
-  }
-  if (pr.status != PredictionStatus::kFailed &&
-      (!std::isfinite(pr.delta_ps) || !pr.posture.allFinite() || !std::isfinite(pr.pointing_error))) {
-    pr.status = PredictionStatus::kFailed;
-    pr.reason = "non-finite prediction" + (pr.reason.empty() ? "" : " (" + pr.reason + ")");
-  }
-  return pr;
-}
-
 void summarise(HypothesisResult& h, const StudyConfig& c) {
   std::vector<double> theta, y;
   double err_sum = 0.0;
@@ -69,6 +45,29 @@ void summarise(HypothesisResult& h, const StudyConfig& c) {
 }
 
 }  // namespace
+
+Prediction predict_target(const Hypothesis& h, const Parameters& p, const Target& t) {
+  Prediction pr;
+  try {
+    pr = h.predict(p, t);
+  } catch (const std::exception& e) {
+    pr = Prediction{};
+    pr.status = PredictionStatus::kFailed;
+    pr.reason = std::string("exception: ") + e.what();
+    return pr;
+  } catch (...) {
+    pr = Prediction{};
+    pr.status = PredictionStatus::kFailed;
+    pr.reason = "exception of unknown type";
+    return pr;
+  }
+  if (pr.status != PredictionStatus::kFailed &&
+      (!std::isfinite(pr.delta_ps) || !pr.posture.allFinite() || !std::isfinite(pr.pointing_error))) {
+    pr.status = PredictionStatus::kFailed;
+    pr.reason = "non-finite prediction" + (pr.reason.empty() ? "" : " (" + pr.reason + ")");
+  }
+  return pr;
+}
 
 std::size_t study_items(const StudyConfig& c) {
   return c.sweep.size() * c.hypotheses.size() * static_cast<std::size_t>(c.targets.count);
@@ -124,7 +123,7 @@ StudyResult run_study(const StudyConfig& c, const StudyRunOptions& o) {
         const std::size_t t = i % nt, h = (i / nt) % nh, p = i / (nt * nh);
         TargetResult& slot = r.points[p].hypotheses[h].targets[t];
         const auto s0 = Clock::now();
-        slot.prediction = predict_safely(*c.hypotheses[h].hypothesis, c.sweep[p].parameters, targets[t]);
+        slot.prediction = predict_target(*c.hypotheses[h].hypothesis, c.sweep[p].parameters, targets[t]);
         slot.seconds = seconds_since(s0);
         ++computed;
         if (o.on_item_done) o.on_item_done(i, slot.prediction);

@@ -62,10 +62,17 @@ struct HypothesisInfo {
 std::vector<HypothesisInfo> registered_hypotheses();
 
 /// Builds a hypothesis; throws InputError naming the valid ones for an unknown name.
-/// The options are checked strictly (finish() is called after the factory).
+/// The options are checked strictly (finish() is called after the factory). The factory runs
+/// outside the registry's lock, so it may itself call into the registry.
 std::unique_ptr<Hypothesis> make_hypothesis(const std::string& name, TomlOptions& options);
 /// With default options.
 std::unique_ptr<Hypothesis> make_hypothesis(const std::string& name);
+
+/// Registers a hypothesis while the program runs (e.g. one written in Python): afterwards it
+/// can be named in any study config like a built-in one. Throws InputError for an empty name
+/// or one already registered, unless `replace` is set and the earlier registration was also
+/// made by this function (hypotheses registered at start-up are never replaced). Thread-safe.
+void register_hypothesis(HypothesisInfo info, bool replace = false);
 
 /// Registers a hypothesis at static-initialisation time; a duplicate name aborts the program
 /// at start-up with a message (it is a programming error, caught by any test run).

@@ -54,6 +54,10 @@ inline constexpr const char* kNotComputedHere = "not computed in this run";
 /// (point i / (H T), hypothesis (i / T) mod H, target i mod T).
 std::size_t study_items(const StudyConfig& config);
 
+/// One target's prediction as a study records it: never throws; an exception (its message
+/// after "exception: ") or a non-finite answer becomes a failed status with the reason.
+Prediction predict_target(const Hypothesis& hypothesis, const Parameters& params, const Target& target);
+
 /// One target's prediction.
 struct TargetResult {
   Target target;
