@@ -14,6 +14,7 @@ option(WRISTLAB_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanit
 option(WRISTLAB_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(WRISTLAB_BUILD_BENCH "Build the Google Benchmark programs" ON)
 option(WRISTLAB_MPI "Build MPI execution of studies when MPI is found" ON)
+option(WRISTLAB_PYTHON "Build the Python package (python/) when pybind11 is found" ON)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(SUNDIALS REQUIRED)
@@ -27,6 +28,12 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
 if(WRISTLAB_MPI)
   find_package(MPI COMPONENTS CXX)
+endif()
+
+# The Python package links the library into an extension module, so everything is compiled
+# position-independent when it is built.
+if(WRISTLAB_PYTHON)
+  include(python/python.cmake)
 endif()
 
 add_library(wristlab_warnings INTERFACE)
@@ -112,6 +119,12 @@ target_link_libraries(wristlab PRIVATE CLI11::CLI11)
 
 if(WRISTLAB_BUILD_TESTS)
   enable_testing()
+endif()
+if(WRISTLAB_PYTHON)
+  add_subdirectory(python)
+endif()
+
+if(WRISTLAB_BUILD_TESTS)
   find_package(GTest REQUIRED)
   include(GoogleTest)
   # tests/<module>/*_test.cpp, and the helpers at the top of tests/.

@@ -6,8 +6,6 @@
 #include "commands.hpp"
 #include "plots.hpp"
 #include "wristlab/common/error.hpp"
-#include "wristlab/io/parameter_file.hpp"
-#include "wristlab/recordings/recording.hpp"
 #include "wristlab/recordings/torque_study.hpp"
 
 namespace wristlab::cli {
@@ -30,17 +28,7 @@ void run(const Options& o) {
   } else {
     if (o.recording.empty()) throw InputError("analyze-torques needs CONFIG or --recording FILE");
     if (o.out.empty()) throw InputError("--recording needs --out DIR");
-    c.name = std::filesystem::path(o.recording).stem().string();
-    c.source = o.recording;
-    c.text = "# wristlab analyze-torques --recording " + o.recording + " --params " + o.params +
-             (o.degrees ? " --degrees" : "") + "\n";
-    c.recording.angle_unit = o.degrees ? AngleUnit::kDegrees : AngleUnit::kRadians;
-    SubjectSpec s;
-    s.name = "subject";
-    s.parameters = resolve_parameters(o.params);
-    s.parameters_source = o.params;
-    s.recordings = {o.recording};
-    c.subjects.push_back(s);
+    c = torque_study_of_recording(o.recording, o.params, o.degrees);
   }
   const std::string dir = o.out.empty() ? (std::filesystem::path("results") / c.name).string() : o.out;
   const TorqueStudyResult r = run_torque_study(c);

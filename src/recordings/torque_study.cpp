@@ -205,11 +205,33 @@ std::uint64_t session_seed(std::uint64_t seed, std::size_t index, int session) {
 }
 
 TorqueStudyConfig load_torque_study(const std::string& path) {
+  return parse_torque_study(read_text(path), path, fs::path(path).parent_path().string());
+}
+
+TorqueStudyConfig torque_study_of_recording(const std::string& recording, const std::string& params,
+                                            bool degrees) {
+  TorqueStudyConfig c;
+  c.name = fs::path(recording).stem().string();
+  c.source = recording;
+  c.text = "# wristlab analyze-torques --recording " + recording + " --params " + params +
+           (degrees ? " --degrees" : "") + "\n";
+  c.recording.angle_unit = degrees ? AngleUnit::kDegrees : AngleUnit::kRadians;
+  SubjectSpec s;
+  s.name = "subject";
+  s.parameters = resolve_parameters(params);
+  s.parameters_source = params;
+  s.recordings = {recording};
+  c.subjects.push_back(s);
+  return c;
+}
+
+TorqueStudyConfig parse_torque_study(const std::string& text, const std::string& path,
+                                     const std::string& base_dir) {
   TorqueStudyConfig c;
   c.source = path;
-  c.text = read_text(path);
+  c.text = text;
   const toml::table root = parse_toml(c.text, path);
-  const fs::path base = fs::path(path).parent_path();
+  const fs::path base(base_dir);
   TomlOptions top(&root, path, "");
 
   TomlOptions study = sub_options(top, "study");

@@ -56,9 +56,17 @@ struct TorqueStudyConfig {
   std::vector<SubjectSpec> subjects;
 };
 
-/// Loads and checks a config; relative paths are relative to the config's folder. Throws
-/// InputError naming file:line:column and the key.
+/// Reads and checks a config from text; relative paths are relative to `base_dir`, the default
+/// study name is the stem of `source`. Throws InputError naming source:line:column and the key.
+TorqueStudyConfig parse_torque_study(const std::string& text, const std::string& source,
+                                     const std::string& base_dir);
+/// parse_torque_study() of a file (relative paths relative to its folder).
 TorqueStudyConfig load_torque_study(const std::string& path);
+/// The study of one recording file of one subject ("subject") with parameters `params` (a
+/// preset name or a parameter file), angle columns without unit in degrees when `degrees`:
+/// the study `wristlab analyze-torques --recording` runs, named after the file's stem.
+TorqueStudyConfig torque_study_of_recording(const std::string& recording, const std::string& params,
+                                            bool degrees);
 
 /// One recording of one subject, ready for analysis, with the ground truth when synthetic.
 struct SubjectRecording {

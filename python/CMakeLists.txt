@@ -1,0 +1,44 @@
+# The Python package `wristlab`: the extension module wristlab._wristlab (src/) on the library
+# and the Python part (wristlab/), laid out in <build>/python/wristlab so that
+# PYTHONPATH=<build>/python imports it; `cmake --install` copies the package into the
+# interpreter's site-packages. The bindings are a consumer of the library, like src/cli/.
+file(GLOB WRISTLAB_PYTHON_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+file(GLOB WRISTLAB_PYTHON_FILES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/wristlab/*.py)
+set(WRISTLAB_PYTHON_PACKAGE_DIR ${PROJECT_BINARY_DIR}/python/wristlab)
+
+pybind11_add_module(wristlab_python ${WRISTLAB_PYTHON_SOURCES})
+set_target_properties(wristlab_python PROPERTIES OUTPUT_NAME _wristlab
+  LIBRARY_OUTPUT_DIRECTORY ${WRISTLAB_PYTHON_PACKAGE_DIR})
+wristlab_link_program(wristlab_python)
+foreach(file IN LISTS WRISTLAB_PYTHON_FILES)
+  get_filename_component(name ${file} NAME)
+  configure_file(${file} ${WRISTLAB_PYTHON_PACKAGE_DIR}/${name} COPYONLY)
+endforeach()
+
+set(WRISTLAB_PYTHON_INSTALL_DIR ${Python_SITEARCH} CACHE PATH
+  "Where `cmake --install` puts the wristlab package (default: the interpreter's site-packages)")
+install(TARGETS wristlab_python LIBRARY DESTINATION ${WRISTLAB_PYTHON_INSTALL_DIR}/wristlab COMPONENT python)
+install(FILES ${WRISTLAB_PYTHON_FILES} DESTINATION ${WRISTLAB_PYTHON_INSTALL_DIR}/wristlab COMPONENT python)
+
+# tests/python/test_*.py, one ctest test per file (so that ctest -j runs them side by side),
+# and every example of examples/python/ (plots drawn off-screen into the build folder).
+if(WRISTLAB_BUILD_TESTS)
+  set(env "PYTHONPATH=${PROJECT_BINARY_DIR}/python" "PYTHONDONTWRITEBYTECODE=1" "MPLBACKEND=Agg"
+    "WRISTLAB_CLI=$<TARGET_FILE:wristlab>")
+  file(GLOB tests CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/python/test_*.py)
+  foreach(test IN LISTS tests)
+    get_filename_component(name ${test} NAME_WE)
+    add_test(NAME python.${name}
+      COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${test}
+      WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+    set_tests_properties(python.${name} PROPERTIES ENVIRONMENT "${env}")
+  endforeach()
+  file(GLOB examples CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/examples/python/*.py)
+  foreach(example IN LISTS examples)
+    get_filename_component(name ${example} NAME_WE)
+    add_test(NAME python.example.${name}
+      COMMAND ${Python_EXECUTABLE} ${example} --out ${PROJECT_BINARY_DIR}/python-examples/${name}
+      WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+    set_tests_properties(python.example.${name} PROPERTIES ENVIRONMENT "${env}")
+  endforeach()
+endif()

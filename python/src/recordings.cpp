@@ -1,0 +1,73 @@
+// The analyses of recorded (or synthetic) movements from Python: the Chapter 2 torque analysis
+// and the Section 3.2.1 pointing analysis, run without the GIL, their tables returned in memory.
+#include <filesystem>
+#include <optional>
+#include <sstream>
+
+#include "bindings.hpp"
+#include "wristlab/common/error.hpp"
+#include "wristlab/recordings/pointing_study.hpp"
+#include "wristlab/recordings/torque_study.hpp"
+
+namespace wristlab::python {
+namespace {
+
+std::string path_of(const py::handle& p) {
+  return py::str(py::module_::import("os").attr("fspath")(p)).cast<std::string>();
+}
+
+py::dict analyze_torques(const py::handle& config, const std::string& params, bool degrees,
+                         const std::optional<std::string>& out) {
+  TorqueStudyConfig c;
+  if (py::isinstance<py::dict>(config)) {
+    c = parse_torque_study(toml_text(toml_table_from_dict(config, "")), "<dict>",
+                           std::filesystem::current_path().string());
+  } else {
+    const std::string path = path_of(config);
+    c = path.ends_with(".toml") ? load_torque_study(path) : torque_study_of_recording(path, params, degrees);
+  }
+  TorqueStudyResult r;
+  {
+    py::gil_scoped_release nogil;
+    r = run_torque_study(c);
+    if (out) write_torque_study(c, r, *out);
+  }
+  std::ostringstream movements;
+  write_movements_csv(movements, r.movements);
+  py::dict d;
+  d["summary"] = from_json(r.summary);
+  d["movements_csv"] = movements.str();
+  return d;
+}
+
+py::dict analyze_pointing(const py::handle& config, const std::optional<std::string>& out) {
+  PointingStudyConfig c = py::isinstance<py::dict>(config)
+                              ? parse_pointing_study(toml_text(toml_table_from_dict(config, "")), "<dict>",
+                                                     std::filesystem::current_path().string())
+                              : load_pointing_study(path_of(config));
+  if (out) c.output_dir = *out;
+  PointingStudyResult r;
+  {
+    py::gil_scoped_release nogil;
+    r = run_pointing_study(c);
+    if (out) write_pointing_study(c, r, *out);
+  }
+  std::ostringstream movements;
+  write_pointing_movements_csv(movements, r.analysis.movements);
+  py::dict d;
+  d["summary"] = from_json(r.summary);
+  d["movements_csv"] = movements.str();
+  return d;
+}
+
+}  // namespace
+
+void bind_recordings(py::module_& m) {
+  m.def("_analyze_torques", &analyze_torques, py::arg("config"), py::arg("params") = "mean",
+        py::arg("degrees") = false, py::arg("out") = py::none(),
+        "summary and movements.csv text of the torque analysis; wristlab.analyze_torques wraps it.");
+  m.def("_analyze_pointing", &analyze_pointing, py::arg("config"), py::arg("out") = py::none(),
+        "summary and movements.csv text of the pointing analysis; wristlab.analyze_pointing wraps it.");
+}
+
+}  // namespace wristlab::python
