@@ -80,8 +80,8 @@ foreach(line IN LISTS WRISTLAB_MODULE_LINES)
   string(REGEX REPLACE "#.*" "" line "${line}")
   separate_arguments(words UNIX_COMMAND "${line}")
   list(POP_FRONT words module)
-  if(module STREQUAL "cli")
-    continue()  # the command line is the executable below
+  if(module STREQUAL "cli" OR module STREQUAL "python")
+    continue()  # the command line is the executable below, the bindings are python/
   elseif(module STREQUAL "hypotheses")
     file(GLOB sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/hypotheses/*.cpp)
   else()

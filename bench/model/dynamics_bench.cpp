@@ -46,6 +46,32 @@ void BM_InverseDynamicsComponents(benchmark::State& state) {
 }
 BENCHMARK(BM_InverseDynamicsComponents);
 
+// The per-component inverse dynamics of N states read from and written to flat arrays, as the
+// Python package's inverse_dynamics does (the C++ loop its benchmark compares with).
+void BM_InverseDynamicsArrays(benchmark::State& state) {
+  const Parameters p = wristlab::mean_parameters();
+  const auto n = static_cast<std::size_t>(state.range(0));
+  std::mt19937 gen(42);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  std::vector<double> q(3 * n), qd(3 * n), qdd(3 * n);
+  for (std::size_t i = 0; i < 3 * n; ++i) q[i] = u(gen), qd[i] = 3 * u(gen), qdd[i] = 30 * u(gen);
+  std::vector<std::vector<double>> out(6, std::vector<double>(3 * n));
+  for (auto _ : state) {
+    for (std::size_t i = 0; i < n; ++i) {
+      const std::size_t k = 3 * i;
+      const wristlab::TorqueComponents t = wristlab::inverse_dynamics(
+          p, Vec(q[k], q[k + 1], q[k + 2]), Vec(qd[k], qd[k + 1], qd[k + 2]), Vec(qdd[k], qdd[k + 1], qdd[k + 2]));
+      const Vec* parts[6] = {&t.acceleration, &t.velocity_product, &t.damping, &t.stiffness, &t.gravity, &t.total};
+      for (int c = 0; c < 6; ++c)
+        for (int j = 0; j < 3; ++j) out[c][k + j] = (*parts[c])[j];
+    }
+    benchmark::DoNotOptimize(out.data());
+    benchmark::ClobberMemory();
+  }
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * n));
+}
+BENCHMARK(BM_InverseDynamicsArrays)->Arg(1000000)->Unit(benchmark::kMillisecond);
+
 void BM_InverseDynamicsTotal(benchmark::State& state) {
   const Parameters p = wristlab::mean_parameters();
   const States& s = states();

@@ -1,0 +1,61 @@
+"""A hypothesis of one's own in Python, compared with the built-in ones: the final posture is
+the one that points at the target with the least rotation of the hand from neutral (Eq. 3-9),
+found on the curve of postures that point at the target (Eq. 3-7/3-8).
+
+Usage: python3 examples/python/custom_hypothesis.py [--out DIR]   (writes DIR/custom_hypothesis.png)
+"""
+import argparse
+import math
+import pathlib
+
+import matplotlib
+import matplotlib.pyplot as plt
+import numpy as np
+
+import wristlab
+
+parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+parser.add_argument("--out", default="results/python-examples/custom_hypothesis")
+out = pathlib.Path(parser.parse_args().out)
+out.mkdir(parents=True, exist_ok=True)
+
+
+def rotation_from_neutral(q):
+    """The hand's rotation angle from neutral [rad] (Eq. 3-9), from its pointing and PS."""
+    a, b, g = q
+    # trace of R = Ry(a) Rz(b) Rx(g)
+    trace = (math.cos(a) * math.cos(b) + math.cos(b) * math.cos(g)
+             + math.cos(a) * math.cos(g) + math.sin(a) * math.sin(b) * math.sin(g))
+    return math.acos(max(-1.0, min(1.0, (trace - 1) / 2)))
+
+
+def least_rotation(params, target):
+    alphas = np.radians(np.linspace(-60, 60, 241))
+    postures = [wristlab.posture_for(target, a) for a in alphas]
+    costs = [rotation_from_neutral(q) for q in postures]
+    best = int(np.argmin(costs))
+    return {"posture": postures[best], "cost": costs[best]}
+
+
+wristlab.register_hypothesis("least_rotation", "least rotation of the hand from neutral (example)", least_rotation)
+
+study = wristlab.run_study({
+    "study": "custom-hypothesis",
+    "hypotheses": {"run": ["least_rotation", "potential_energy", "path_length", "interaction"]},
+})
+fits = study.to_pandas("fits")
+print(fits[["hypothesis", "amplitude_deg", "frequency_cycles_per_rev", "phase_deg",
+            "verdict_frequency", "verdict_amplitude", "verdict_phase"]].to_string(index=False))
+
+predictions = study.to_pandas()
+fig, ax = plt.subplots(figsize=(7, 4))
+for name, rows in predictions.groupby("hypothesis", sort=False):
+    ax.plot(rows.target_angle_deg, rows.delta_ps_deg, label=name)
+ax.set_xlabel("target angle [deg]")
+ax.set_ylabel("Delta-PS [deg]")
+ax.legend()
+fig.tight_layout()
+fig.savefig(out / "custom_hypothesis.png", dpi=100)
+if matplotlib.get_backend().lower() != "agg":
+    plt.show()
+print(f"custom_hypothesis: {out / 'custom_hypothesis.png'}")

@@ -1,0 +1,87 @@
+"""The analyses of movements from Python against the command line's outputs, on small
+synthetic studies (one or two subjects, few repetitions) so that they run in seconds."""
+
+import json
+import tomllib
+
+import numpy as np
+import pytest
+
+import wristlab
+from conftest import cli_error, read_columns, run_cli
+
+TORQUES = """[study]
+name = "small-torques"
+[protocol]
+repetitions = 1
+seed = 5
+[[subjects]]
+name = "M1"
+sex = "male"
+parameters = { preset = "male", K_aa_scale = 1.1 }
+"""
+
+POINTING = """study = "small-pointing"
+[synthetic]
+hypothesis = "interaction"
+radii_deg = [15.0]
+repetitions = [4]
+seed = 3
+[spread]
+count = 2
+seed = 7
+"""
+
+
+def same_columns(got, expected):
+    assert set(got) == set(expected)
+    for name, column in expected.items():
+        assert np.array_equal(np.asarray(got[name], dtype=column.dtype), column,
+                              equal_nan=column.dtype != object), name
+
+
+def test_analyze_torques_of_a_dict_is_the_command_line_of_the_file(tmp_path):
+    config = tmp_path / "small-torques.toml"
+    config.write_text(TORQUES)
+    run_cli("analyze-torques", config, "--out", tmp_path / "cli", "--no-plots")
+    r = wristlab.analyze_torques(tomllib.loads(TORQUES), out=str(tmp_path / "py"))
+    same_columns(r.movements, read_columns(tmp_path / "cli" / "movements.csv"))
+    assert (tmp_path / "py" / "movements.csv").read_text() == (tmp_path / "cli" / "movements.csv").read_text()
+    assert r.summary == json.loads((tmp_path / "cli" / "summary.json").read_text())
+    assert len(r.to_pandas()) == len(r.movements["subject"]) > 0
+
+
+def test_analyze_torques_of_one_recording_is_the_command_lines(tmp_path):
+    config = tmp_path / "small-torques.toml"
+    config.write_text(TORQUES)
+    run_cli("synthesize", config, "--out", tmp_path / "rec")
+    recording = sorted((tmp_path / "rec").glob("*.csv"))[0]
+    run_cli("analyze-torques", "--recording", recording, "--params", "male", "--out", tmp_path / "cli", "--no-plots")
+    r = wristlab.analyze_torques(str(recording), params="male")
+    same_columns(r.movements, read_columns(tmp_path / "cli" / "movements.csv"))
+
+
+def test_analyze_torques_errors_are_the_command_lines(tmp_path):
+    bad = tmp_path / "bad.toml"
+    bad.write_text(TORQUES.replace("repetitions = 1", "repetitions = 0"))
+    expected = cli_error("analyze-torques", bad, "--no-plots")
+    with pytest.raises(ValueError) as e:
+        wristlab.analyze_torques(str(bad))
+    assert str(e.value) == expected
+    missing = tmp_path / "none.csv"
+    with pytest.raises(ValueError, match="none.csv"):
+        wristlab.analyze_torques(str(missing))
+
+
+def test_analyze_pointing_of_a_dict_is_the_command_line_of_the_file(tmp_path):
+    config = tmp_path / "small-pointing.toml"
+    config.write_text(POINTING)
+    run_cli("analyze-pointing", config, "--out", tmp_path / "cli", "--no-plots")
+    r = wristlab.analyze_pointing(tomllib.loads(POINTING))
+    same_columns(r.movements, read_columns(tmp_path / "cli" / "movements.csv"))
+    expected = json.loads((tmp_path / "cli" / "summary.json").read_text())
+    for s in (expected, r.summary):
+        s.pop("run", None)
+        s.pop("config", None)  # the file's name and text, which a dict does not have
+    assert r.summary.keys() == expected.keys()
+    assert r.summary["mean_of_subject_fits"] == expected["mean_of_subject_fits"]
