@@ -1,11 +1,10 @@
 """A hypothesis of one's own in Python, compared with the built-in ones: the final posture is
-the one that points at the target with the least rotation of the hand from neutral (Eq. 3-9),
+the one that points at the target with the least joint excursion, alpha^2 + beta^2 + gamma^2,
 found on the curve of postures that point at the target (Eq. 3-7/3-8).
 
 Usage: python3 examples/python/custom_hypothesis.py [--out DIR]   (writes DIR/custom_hypothesis.png)
 """
 import argparse
-import math
 import pathlib
 
 import matplotlib
@@ -20,28 +19,20 @@ out = pathlib.Path(parser.parse_args().out)
 out.mkdir(parents=True, exist_ok=True)
 
 
-def rotation_from_neutral(q):
-    """The hand's rotation angle from neutral [rad] (Eq. 3-9), from its pointing and PS."""
-    a, b, g = q
-    # trace of R = Ry(a) Rz(b) Rx(g)
-    trace = (math.cos(a) * math.cos(b) + math.cos(b) * math.cos(g)
-             + math.cos(a) * math.cos(g) + math.sin(a) * math.sin(b) * math.sin(g))
-    return math.acos(max(-1.0, min(1.0, (trace - 1) / 2)))
-
-
-def least_rotation(params, target):
+def least_excursion(params, target):
+    """Scans PS alpha over +-60 deg in 0.5 deg steps; the posture of least |q|^2 [rad^2]."""
     alphas = np.radians(np.linspace(-60, 60, 241))
-    postures = [wristlab.posture_for(target, a) for a in alphas]
-    costs = [rotation_from_neutral(q) for q in postures]
+    postures = np.array([wristlab.posture_for(target, a) for a in alphas])
+    costs = np.sum(postures**2, axis=1)
     best = int(np.argmin(costs))
-    return {"posture": postures[best], "cost": costs[best]}
+    return {"posture": postures[best], "cost": float(costs[best])}
 
 
-wristlab.register_hypothesis("least_rotation", "least rotation of the hand from neutral (example)", least_rotation)
+wristlab.register_hypothesis("least_excursion", "least joint excursion |q|^2 (example)", least_excursion)
 
 study = wristlab.run_study({
     "study": "custom-hypothesis",
-    "hypotheses": {"run": ["least_rotation", "potential_energy", "path_length", "interaction"]},
+    "hypotheses": {"run": ["least_excursion", "potential_energy", "path_length", "interaction"]},
 })
 fits = study.to_pandas("fits")
 print(fits[["hypothesis", "amplitude_deg", "frequency_cycles_per_rev", "phase_deg",
