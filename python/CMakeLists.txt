@@ -6,7 +6,8 @@ file(GLOB WRISTLAB_PYTHON_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/
 file(GLOB WRISTLAB_PYTHON_FILES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/wristlab/*.py)
 set(WRISTLAB_PYTHON_PACKAGE_DIR ${PROJECT_BINARY_DIR}/python/wristlab)
 
-pybind11_add_module(wristlab_python ${WRISTLAB_PYTHON_SOURCES})
+# NO_EXTRAS: no link-time optimisation (the loops call the library, which is not LTO-compiled).
+pybind11_add_module(wristlab_python NO_EXTRAS ${WRISTLAB_PYTHON_SOURCES})
 set_target_properties(wristlab_python PROPERTIES OUTPUT_NAME _wristlab
   LIBRARY_OUTPUT_DIRECTORY ${WRISTLAB_PYTHON_PACKAGE_DIR})
 wristlab_link_program(wristlab_python)

@@ -58,10 +58,8 @@ radius_deg (rotation of the pointing direction from neutral, in (0, 90)).)")
       .def_readonly("direction", &Target::direction, "Unit pointing direction in the world, shape (3,)")
       .def_readonly("screen", &Target::screen, "Screen coordinates (x_s, y_s), Eq. 3-1/3-2 with C = 1, shape (2,)")
       .def("__repr__", [](const Target& t) {
-        std::ostringstream os;
-        os.precision(17);
-        os << "Target(angle_deg=" << t.angle_deg << ", radius_deg=" << t.radius_deg << ")";
-        return os.str();
+        return "Target(angle_deg=" + py::repr(py::float_(t.angle_deg)).cast<std::string>() +
+               ", radius_deg=" + py::repr(py::float_(t.radius_deg)).cast<std::string>() + ")";
       })
       .def(py::pickle([](const Target& t) { return py::make_tuple(t.angle_deg, t.radius_deg); },
                       [](const py::tuple& s) { return make_target(s[0].cast<double>(), s[1].cast<double>()); }));

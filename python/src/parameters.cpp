@@ -1,7 +1,5 @@
 // wristlab.Parameters: the model's parameters (Table 2-3) from presets, TOML files and dicts,
 // read by the library's parameter-file reader so that every check and message is the same.
-#include <sstream>
-
 #include "bindings.hpp"
 #include "wristlab/common/error.hpp"
 #include "wristlab/io/parameter_file.hpp"
@@ -60,15 +58,11 @@ after the explicit values), checked as a parameter file is.)");
     return true;
   });
   c.def("__repr__", [](const Parameters& p) {
-    std::ostringstream os;
-    os.precision(17);
-    os << "Parameters(";
-    bool first = true;
-    for (const ParameterField& f : parameter_fields()) {
-      os << (first ? "" : ", ") << f.name << "=" << f.get(p);
-      first = false;
-    }
-    return os.str() + ")";
+    // Python's shortest round-trip spelling of each value.
+    std::string s = "Parameters(";
+    for (const ParameterField& f : parameter_fields())
+      s += (s.size() > 11 ? ", " : "") + f.name + "=" + py::repr(py::float_(f.get(p))).cast<std::string>();
+    return s + ")";
   });
   c.def(py::pickle([](const Parameters& p) { return to_dict(p); },
                    [](const py::dict& d) { return from_dict(d, "<pickle>"); }));

@@ -218,8 +218,9 @@ def test_pointing_direction_and_screen_coordinates():
     xy = wristlab.screen_coordinates(q)
     assert xy.shape == (50, 2)
     assert np.array_equal(xy, np.column_stack([-p[:, 0], p[:, 2]]))  # Eq. 3-1/3-2 with C = 1
-    # Pure FE: x_s = sin(beta) (the hand turns about the vertical axis), pure RUD: y_s = -sin(gamma).
-    assert wristlab.screen_coordinates([0.0, 0.3, 0.0]) == pytest.approx([math.sin(0.3), 0.0], abs=1e-16)
+    # Pure FE: x_s = -sin(beta) (flexion turns the hand about the vertical axis, to the left on
+    # the screen), pure RUD: y_s = -sin(gamma) (ulnar deviation points down); Figure 3-4.
+    assert wristlab.screen_coordinates([0.0, 0.3, 0.0]) == pytest.approx([-math.sin(0.3), 0.0], abs=1e-16)
     assert wristlab.screen_coordinates([0.0, 0.0, 0.2]) == pytest.approx([0.0, -math.sin(0.2)], abs=1e-16)
 
 

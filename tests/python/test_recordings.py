@@ -47,7 +47,14 @@ def test_analyze_torques_of_a_dict_is_the_command_line_of_the_file(tmp_path):
     r = wristlab.analyze_torques(tomllib.loads(TORQUES), out=str(tmp_path / "py"))
     same_columns(r.movements, read_columns(tmp_path / "cli" / "movements.csv"))
     assert (tmp_path / "py" / "movements.csv").read_text() == (tmp_path / "cli" / "movements.csv").read_text()
-    assert r.summary == json.loads((tmp_path / "cli" / "summary.json").read_text())
+    expected = json.loads((tmp_path / "cli" / "summary.json").read_text())
+    # What differs is where the config came from: its file name, and the subject's inline
+    # parameter table, which a dict's TOML writes as a table of its own.
+    for s in (expected, r.summary):
+        s.pop("config")
+        for subject in s["subjects"]:
+            subject.pop("parameters_source")
+    assert r.summary == expected
     assert len(r.to_pandas()) == len(r.movements["subject"]) > 0
 
 
