@@ -1,6 +1,7 @@
 """A hypothesis of one's own in Python, compared with the built-in ones: the final posture is
-the one that points at the target with the least joint excursion, alpha^2 + beta^2 + gamma^2,
-found on the curve of postures that point at the target (Eq. 3-7/3-8).
+the one that points at the target with the least elastic energy 1/2 q^T K q (the potential
+energy hypothesis without gravity), found on the curve of postures that point at the target
+(Eq. 3-7/3-8).
 
 Usage: python3 examples/python/custom_hypothesis.py [--out DIR]   (writes DIR/custom_hypothesis.png)
 """
@@ -19,20 +20,21 @@ out = pathlib.Path(parser.parse_args().out)
 out.mkdir(parents=True, exist_ok=True)
 
 
-def least_excursion(params, target):
-    """Scans PS alpha over +-60 deg in 0.5 deg steps; the posture of least |q|^2 [rad^2]."""
+def least_elastic_energy(params, target):
+    """Scans PS alpha over +-60 deg in 0.5 deg steps; the posture of least 1/2 q^T K q [J]."""
     alphas = np.radians(np.linspace(-60, 60, 241))
     postures = np.array([wristlab.posture_for(target, a) for a in alphas])
-    costs = np.sum(postures**2, axis=1)
+    costs = 0.5 * np.einsum("ni,ij,nj->n", postures, params.K, postures)
     best = int(np.argmin(costs))
     return {"posture": postures[best], "cost": float(costs[best])}
 
 
-wristlab.register_hypothesis("least_excursion", "least joint excursion |q|^2 (example)", least_excursion)
+wristlab.register_hypothesis("elastic_energy", "least elastic energy 1/2 q^T K q, no gravity (example)",
+                             least_elastic_energy)
 
 study = wristlab.run_study({
     "study": "custom-hypothesis",
-    "hypotheses": {"run": ["least_excursion", "potential_energy", "path_length", "interaction"]},
+    "hypotheses": {"run": ["elastic_energy", "potential_energy", "path_length", "interaction"]},
 })
 fits = study.to_pandas("fits")
 print(fits[["hypothesis", "amplitude_deg", "frequency_cycles_per_rev", "phase_deg",

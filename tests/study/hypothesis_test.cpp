@@ -63,7 +63,9 @@ TEST(HypothesisRegistry, RuntimeRegistrationIsListedAndBuilt) {
   EXPECT_EQ(predicted_delta_ps("test_runtime_a"), 0.25);
 }
 
-TEST_F(test::StudyConfigTest, RuntimeHypothesisRunsInAStudyConfig) {
+using RegistryStudyTest = test::StudyConfigTest;
+
+TEST_F(RegistryStudyTest, RuntimeHypothesisRunsInAStudyConfig) {
   register_hypothesis(constant("test_runtime_study", 0.125));
   const StudyConfig c = load("study = \"r\"\n[targets]\ncount = 4\n[hypotheses]\nrun = [\"test_runtime_study\"]\n");
   EXPECT_EQ(c.hypotheses[0].description, "constant 0.125000 (test)");
