@@ -83,6 +83,21 @@ void BM_InverseDynamicsTotal(benchmark::State& state) {
 }
 BENCHMARK(BM_InverseDynamicsTotal);
 
+// The same with a tool off the pointing axis with products of inertia (the full-tensor path).
+void BM_InverseDynamicsTotalWithTool(benchmark::State& state) {
+  Parameters p = wristlab::mean_parameters();
+  p.tool.mass_kg = 0.25;
+  p.tool.com_m = Vec(0.012, -0.085, 0.02);
+  p.tool.inertia_kg_m2 << 4e-4, 3e-5, -2e-5, 3e-5, 1e-4, 4e-5, -2e-5, 4e-5, 3.6e-4;
+  const States& s = states();
+  std::size_t i = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(wristlab::inverse_dynamics_total(p, s.q[i], s.qd[i], s.qdd[i]));
+    i = (i + 1) & 1023;
+  }
+}
+BENCHMARK(BM_InverseDynamicsTotalWithTool);
+
 void BM_ForwardAcceleration(benchmark::State& state) {
   const Parameters p = wristlab::mean_parameters();
   const States& s = states();

@@ -9,7 +9,7 @@ namespace {
 
 py::dict to_dict(const Parameters& p) {
   py::dict d;
-  for (const ParameterField& f : parameter_fields()) d[py::str(f.name)] = f.get(p);
+  for (const ParameterField* f : fields_in_use(p)) d[py::str(f->name)] = f->get(p);
   return d;
 }
 
@@ -36,7 +36,9 @@ factor (K_aa_scale = 3), at the root or under [parameters]. ValueError names fil
                R"(Parameters from a dict with the keys of a parameter file: "preset" (default "mean"),
 parameter names (explicit values) and NAME_scale factors (applied after the explicit values).
 Unknown keys, non-numbers and parameter sets that are not physical raise ValueError.)");
-  c.def("to_dict", &to_dict, "Every parameter by name (Table 2-3 order, then g), SI units.");
+  c.def("to_dict", &to_dict,
+        "Every parameter by name (Table 2-3 order, then g), then a tool's and an orthosis's entries "
+        "(\"tool.mass_kg\", ..., \"orthosis.K_aa\", ...) when there is one; SI units.");
   c.def(
       "with_values",
       [](const Parameters& p, const py::kwargs& kw) {
@@ -53,15 +55,16 @@ after the explicit values), checked as a parameter file is.)");
   c.def_property_readonly("K", [](const Parameters& p) { return Eigen::Matrix3d(p.K); }, "Joint stiffness [N m/rad], 3x3");
   c.def_property_readonly("B", [](const Parameters& p) { return Eigen::Matrix3d(p.B); }, "Joint damping [N m s/rad], 3x3");
   c.def("__eq__", [](const Parameters& a, const Parameters& b) {
-    for (const ParameterField& f : parameter_fields())
-      if (f.get(a) != f.get(b)) return false;
+    for (const auto* list : {&parameter_fields(), &attachment_fields()})
+      for (const ParameterField& f : *list)
+        if (f.get(a) != f.get(b)) return false;
     return true;
   });
   c.def("__repr__", [](const Parameters& p) {
     // Python's shortest round-trip spelling of each value.
     std::string s = "Parameters(";
-    for (const ParameterField& f : parameter_fields())
-      s += (s.size() > 11 ? ", " : "") + f.name + "=" + py::repr(py::float_(f.get(p))).cast<std::string>();
+    for (const ParameterField* f : fields_in_use(p))
+      s += (s.size() > 11 ? ", " : "") + f->name + "=" + py::repr(py::float_(f->get(p))).cast<std::string>();
     return s + ")";
   });
   c.def(py::pickle([](const Parameters& p) { return to_dict(p); },

@@ -19,16 +19,19 @@ from ._wristlab import (  # noqa: F401  (the public API)
     Target,
     __version__,
     forward_acceleration,
+    frequency_response,
     hypotheses,
     inverse_dynamics,
     mass_matrix,
     minimum_jerk,
+    modes,
     pointing_direction,
     posture_for,
     predict,
     register_hypothesis,
     screen_coordinates,
     simulate,
+    simulate_tremor,
     targets,
 )
 from . import _wristlab
@@ -37,7 +40,7 @@ __all__ = [
     "Parameters", "Target", "StudyResult", "AnalysisResult", "forward_acceleration", "hypotheses",
     "inverse_dynamics", "mass_matrix", "minimum_jerk", "pointing_direction", "posture_for", "predict",
     "register_hypothesis", "screen_coordinates", "simulate", "targets", "run_study", "analyze_torques",
-    "analyze_pointing",
+    "analyze_pointing", "modes", "frequency_response", "simulate_tremor",
 ]
 
 

@@ -129,6 +129,16 @@ bool has_tool(const Parameters& p) {
   return p.tool.mass_kg != 0.0 || !p.tool.inertia_kg_m2.isZero(0.0);
 }
 
+bool has_orthosis(const Parameters& p) { return !p.orthosis.K.isZero(0.0) || !p.orthosis.B.isZero(0.0); }
+
+std::vector<const ParameterField*> fields_in_use(const Parameters& p) {
+  std::vector<const ParameterField*> out;
+  for (const ParameterField& f : parameter_fields()) out.push_back(&f);
+  for (const ParameterField& f : attachment_fields())
+    if (f.name.starts_with("tool.") ? has_tool(p) : has_orthosis(p)) out.push_back(&f);
+  return out;
+}
+
 Eigen::Matrix3d joint_stiffness(const Parameters& p) { return p.K + p.orthosis.K; }
 Eigen::Matrix3d joint_damping(const Parameters& p) { return p.B + p.orthosis.B; }
 

@@ -36,7 +36,7 @@ nlohmann::json point_json(const SweepPoint& p) {
 
 nlohmann::json parameters_json(const Parameters& p) {
   nlohmann::json j = nlohmann::json::object();
-  for (const ParameterField& f : parameter_fields()) j[f.name] = f.get(p);
+  for (const ParameterField* f : fields_in_use(p)) j[f->name] = f->get(p);
   return j;
 }
 

@@ -62,3 +62,53 @@ TEST(ParametersToml, ResolveAcceptsPresetsAndFiles) {
 
 }  // namespace
 }  // namespace wristlab
+
+namespace wristlab {
+namespace {
+
+TEST(ParametersToml, ToolAndOrthosisTables) {
+  TempDir dir;
+  const std::string file = dir.write("tool.toml", R"(
+preset = "male"
+[tool]
+mass_kg = 0.2
+com_m = [0.01, -0.1, 0.0]
+inertia_kg_m2 = [[2e-4, 1e-5, 0.0], [1e-5, 5e-5, 0.0], [0.0, 0.0, 1.8e-4]]
+com_y_m = -0.12          # an entry overrides the vector's, whatever the order
+[orthosis]
+K = [[0.5, 0.0, 0.0], [0.0, 0.5, 0.0], [0.0, 0.0, 0.5]]
+K_ab = 0.05
+B_gg = 0.01
+K_aa_scale = 2
+)");
+  const Parameters p = load_parameters_file(file);
+  EXPECT_EQ(p.m, male_parameters().m);
+  EXPECT_EQ(p.tool.mass_kg, 0.2);
+  EXPECT_EQ(p.tool.com_m, Eigen::Vector3d(0.01, -0.12, 0.0));
+  EXPECT_EQ(p.tool.inertia_kg_m2(0, 1), 1e-5);
+  EXPECT_EQ(p.tool.inertia_kg_m2(1, 0), 1e-5);
+  EXPECT_EQ(p.orthosis.K(0, 0), 1.0);
+  EXPECT_EQ(p.orthosis.K(1, 0), 0.05);
+  EXPECT_EQ(p.orthosis.B(2, 2), 0.01);
+  EXPECT_EQ(p.K, male_parameters().K);  // the orthosis is apart from the joint's own K
+}
+
+TEST(ParametersToml, BadToolsAndOrthosesNameFileLineAndKey) {
+  expect_error("[tool]\nmass_kg = -0.1\n", ":1:1: key 'tool': tool.mass_kg = -0.1 must not be negative");
+  expect_error("[tool]\nmass_kg = 0.1\ninertia_kg_m2 = [[1e-4, 2e-5, 0], [0, 1e-4, 0], [0, 0, 1e-4]]\n",
+               ":3:17: key 'tool.inertia_kg_m2' must be symmetric");
+  expect_error("[tool]\nmass_kg = 0.1\ninertia_kg_m2 = [[1e-4, 0, 0], [0, 1e-4, 0], [0, 0, 3e-4]]\n",
+               "key 'tool': tool.inertia_kg_m2 violates the triangle inequality");
+  expect_error("[tool]\nmass_kg = 0.1\ninertia_kg_m2 = [[-1e-4, 0, 0], [0, 1e-4, 0], [0, 0, 1e-4]]\n",
+               "must be positive semi-definite");
+  expect_error("[tool]\ncom_m = [0, 0.1]\n", ":2:9: key 'tool.com_m' must be an array of 3 numbers");
+  expect_error("[tool]\nlength = 1\n", ":2:1: unknown key 'tool.length' (valid: mass_kg, com_m");
+  expect_error("tool = 3\n", ":1:1: key 'tool' must be a table");
+  expect_error("[parameters]\n[parameters.orthosis]\nK_aa = -2.0\n",
+               "key 'parameters.orthosis': K + orthosis.K must be positive definite");
+  expect_error("[orthosis]\nK = [[1, 0, 0], [0, 1, 0], [0, 0]]\n", "key 'orthosis.K' must be an array of 3 numbers");
+  expect_error("[orthosis]\nK_aa = \"stiff\"\n", ":2:8: key 'orthosis.K_aa' must be a number");
+}
+
+}  // namespace
+}  // namespace wristlab

@@ -191,6 +191,32 @@ TEST_F(StudyTest, GridSweepVariesTheFirstKeySlowestAndZipPairs) {
   EXPECT_DOUBLE_EQ(r.sweep[0].parameters.K(2, 2), 2.0);
 }
 
+TEST_F(StudyTest, ToolAndOrthosisAreSweptLikeAnyParameter) {
+  // tool.mass_kg = [...] is a [sweep.tool] table in TOML; each point gets the base tool with
+  // the swept entry replaced.
+  const StudyConfig c = load_study_config(write("cfg.toml", kMinimal + R"(
+[parameters.tool]
+mass_kg = 0.1
+com_m = [0, -0.1, 0]
+[sweep]
+tool.mass_kg = [0, 0.25]
+orthosis.K_aa = [0, 0.5]
+)"));
+  ASSERT_EQ(c.sweep.size(), 4u);
+  EXPECT_EQ(c.sweep_keys, (std::vector<std::string>{"tool.mass_kg", "orthosis.K_aa"}));
+  EXPECT_EQ(c.sweep[3].label(), "tool.mass_kg = 0.25, orthosis.K_aa = 0.5");
+  EXPECT_EQ(c.sweep[0].parameters.tool.mass_kg, 0.0);
+  EXPECT_EQ(c.sweep[3].parameters.tool.mass_kg, 0.25);
+  EXPECT_EQ(c.sweep[3].parameters.tool.com_m, Eigen::Vector3d(0, -0.1, 0));
+  EXPECT_EQ(c.sweep[3].parameters.orthosis.K(0, 0), 0.5);
+  EXPECT_EQ(c.sweep[2].parameters.orthosis.K(0, 0), 0.0);
+  EXPECT_EQ(error_of(kMinimal + "[sweep]\ntool.weight = [1]\n").substr(0, 51),
+            "cfg.toml:5:15: unknown key 'sweep.tool.weight' (val");
+  // A point that breaks a rule names the point.
+  EXPECT_NE(error_of(kMinimal + "[sweep]\ntool.mass_kg = [0.1, -1]\n").find("sweep point {tool.mass_kg = -1}"),
+            std::string::npos);
+}
+
 TEST_F(StudyTest, ResolvedConfigReadsBackToTheSameStudy) {
   const StudyConfig a = load_study_config(write(
       "cfg.toml", kMinimal + "[hypotheses.test_sine]\nphase_deg = 10\n[targets]\ncount = 12\n[sweep]\nK_aa_scale = [1, 2]\n"));

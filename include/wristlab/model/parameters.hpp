@@ -46,6 +46,8 @@ struct Parameters {
 
 /// True when the hand holds a tool (non-zero mass or inertia).
 bool has_tool(const Parameters& p);
+/// True when an orthosis is worn (non-zero K_o or B_o).
+bool has_orthosis(const Parameters& p);
 
 /// The joint stiffness the motion meets, K + K_o [N m/rad].
 Eigen::Matrix3d joint_stiffness(const Parameters& p);
@@ -79,6 +81,9 @@ const std::vector<ParameterField>& parameter_fields();
 /// tool's centre of mass), orthosis.K_aa, ..., orthosis.B_gg. Apart from parameter_fields()
 /// because they are zero by default (no elasticity, no Table 2-3 row).
 const std::vector<ParameterField>& attachment_fields();
+/// The fields that describe p: parameter_fields(), then the tool's attachment fields when it
+/// holds a tool and the orthosis's when it has one (what outputs list).
+std::vector<const ParameterField*> fields_in_use(const Parameters& p);
 /// Field by name in either list, or nullptr.
 const ParameterField* find_parameter_field(std::string_view name);
 
