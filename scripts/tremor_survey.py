@@ -81,7 +81,7 @@ def main():
     print("\n## Linear prediction and nonlinear simulation (mean, neutral, torque at FE and RUD, 6 Hz)\n")
     print("| amplitude [N m] | FE peak, simulated [deg] | FE peak, linear [deg] | pointing, simulated [deg] | pointing, linear [deg] | pointing ratio |")
     print("|---|---|---|---|---|---|")
-    for a in (0.001, 0.01, 0.03, 0.1, 0.2, 0.4):
+    for a in (0.001, 0.01, 0.1, 0.4, 0.8, 1.2):
         text = run("tremor", "--params", "mean", "--posture-deg", "0,0,0", "--amplitude-nm", f"0,{a},{a}",
                    "--frequency-hz", 6, "--duration", 2, "--transient", 3)
         lines = {l.split()[0]: l.split() for l in text.splitlines() if l.startswith("  ")}

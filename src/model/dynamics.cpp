@@ -44,24 +44,24 @@ Eigen::Matrix3d jacobian_dot(const Trig& t, const Eigen::Vector3d& qd) {
   return Jd;
 }
 
-// The third row of hand_orientation() (world z of the hand axes) and its partial derivatives:
-// the gravitational potential of a first moment h (hand axes) is g (row . h).
-Eigen::Matrix3d vertical_row_gradient(const Trig& t) {
-  Eigen::Matrix3d d;  // row k: d(row)/dq_k
-  d << -t.cb * t.ca, t.sb * t.ca * t.cg - t.sg * t.sa, -t.cg * t.sa - t.sb * t.sg * t.ca,  //
-      t.sb * t.sa, t.cb * t.sa * t.cg, -t.cb * t.sg * t.sa,                                //
-      0.0, -t.sb * t.sa * t.sg + t.cg * t.ca, -t.sg * t.ca - t.sb * t.cg * t.sa;
-  return d;
+// The Table 2-3 hand's gravity torque, Eq. 2-2 (centre of mass at (0, -l, 0)).
+Eigen::Vector3d hand_gravity_torque(const Parameters& p, const Trig& t) {
+  const double glm = p.g * p.l * p.m;
+  return glm * Eigen::Vector3d(t.sa * t.sg - t.ca * t.cg * t.sb, -t.cb * t.cg * t.sa,
+                               t.sa * t.sb * t.sg - t.ca * t.cg);
 }
 
-// The hand's own gravity torque (Table 2-3 hand, centre of mass at (0, -l, 0)) plus a tool's.
-Eigen::Vector3d full_gravity_torque(const Parameters& p, const Trig& t) {
-  const double glm = p.g * p.l * p.m;
-  Eigen::Vector3d tau =
-      glm * Eigen::Vector3d(t.sa * t.sg - t.ca * t.cg * t.sb, -t.cb * t.cg * t.sa,
-                            t.sa * t.sb * t.sg - t.ca * t.cg);
-  if (has_tool(p)) tau += p.g * vertical_row_gradient(t) * (p.tool.mass_kg * p.tool.com_m);
-  return tau;
+// With a tool: the gradient of V = g z . h for the first moment h of hand plus tool and z the
+// world's vertical in hand axes (the third row of hand_orientation()). z changes as -w x z, so
+// dV/dt = g (h x z) . w and dV/dq = g J^T (h x z).
+Eigen::Vector3d body_gravity_torque(const Parameters& p, const Trig& t, const Eigen::Matrix3d& J) {
+  const Eigen::Vector3d h = Eigen::Vector3d(0.0, -p.m * p.l, 0.0) + p.tool.mass_kg * p.tool.com_m;
+  const Eigen::Vector3d z(-t.cb * t.sa, t.sb * t.sa * t.cg + t.sg * t.ca, t.cg * t.ca - t.sb * t.sg * t.sa);
+  return p.g * (J.transpose() * h.cross(z));
+}
+
+Eigen::Vector3d full_gravity_torque(const Parameters& p, const Trig& t, const Eigen::Matrix3d& J, bool tool) {
+  return tool ? body_gravity_torque(p, t, J) : hand_gravity_torque(p, t);
 }
 
 // Hand (+ tool) inertia about the wrist centre times a body-frame vector: the diagonal
@@ -69,8 +69,17 @@ Eigen::Vector3d full_gravity_torque(const Parameters& p, const Trig& t) {
 class BodyInertia {
  public:
   explicit BodyInertia(const Parameters& p) : diagonal_(hand_inertia(p)), tool_(has_tool(p)) {
-    if (tool_) full_ = distal_body(p).inertia;
+    if (!tool_) return;
+    // distal_body(p).inertia, written out: I_H + I_t + m_t (|c|^2 1 - c c^T).
+    const Eigen::Vector3d& c = p.tool.com_m;
+    const double m = p.tool.mass_kg, cc = c.squaredNorm();
+    full_ = p.tool.inertia_kg_m2;
+    for (int i = 0; i < 3; ++i) {
+      full_(i, i) += diagonal_[i] + m * cc;
+      for (int j = 0; j < 3; ++j) full_(i, j) -= m * c[i] * c[j];
+    }
   }
+  bool tool() const { return tool_; }
   Eigen::Vector3d operator*(const Eigen::Vector3d& w) const {
     return tool_ ? Eigen::Vector3d(full_ * w) : Eigen::Vector3d(diagonal_.cwiseProduct(w));
   }
@@ -166,7 +175,10 @@ Eigen::Vector3d gravity_torque(const Parameters& p, const Eigen::Vector3d& q, Ap
   const double glm = p.g * p.l * p.m;
   switch (a) {
     case Approximation::kFull:
-    case Approximation::kNoVelocity: return full_gravity_torque(p, Trig(q));
+    case Approximation::kNoVelocity: {
+      const Trig t(q);
+      return has_tool(p) ? body_gravity_torque(p, t, jacobian(t)) : hand_gravity_torque(p, t);
+    }
     case Approximation::kLinearized: return glm * Eigen::Vector3d(-q[1], -q[0], -1.0);
     case Approximation::kDecoupled: return Eigen::Vector3d(0.0, 0.0, -glm);
   }
@@ -211,7 +223,7 @@ StateDynamics full_dynamics(const Parameters& p, const Eigen::Vector3d& q,
   f.velocity_product = J.transpose() * body;
   f.damping = joint_damping(p) * qd;
   f.stiffness = joint_stiffness(p) * q;
-  f.gravity = full_gravity_torque(p, t);
+  f.gravity = full_gravity_torque(p, t, J, I.tool());
   f.total = f.acceleration + f.velocity_product + f.damping + f.stiffness + f.gravity;
   return d;
 }
@@ -241,7 +253,7 @@ Eigen::Vector3d inverse_dynamics_total(const Parameters& p, const Eigen::Vector3
   Eigen::Vector3d tau = J.transpose() * (I * wdot + w.cross(I * w));
   tau[0] += p.I_Ay * qdd[0];
   tau.noalias() += joint_damping(p) * qd + joint_stiffness(p) * q;
-  return tau + full_gravity_torque(p, t);
+  return tau + full_gravity_torque(p, t, J, I.tool());
 }
 
 Eigen::Vector3d forward_acceleration(const Parameters& p, const Eigen::Vector3d& q,
