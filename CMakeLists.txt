@@ -38,13 +38,15 @@ if(WRISTLAB_SANITIZE)
   target_link_options(wristlab_warnings INTERFACE -fsanitize=address,undefined)
 endif()
 
-# Settings every module compiles with: warnings, the public headers, the version and the
-# source folder (where the default data and plot scripts are found).
+# Settings every module compiles with: warnings, the public headers, the version, and the source
+# and build folders (a program run from the build folder finds the configs, data and plot
+# scripts in the source tree; an installed one never does: io/share_dir.hpp).
 add_library(wristlab_settings INTERFACE)
 target_include_directories(wristlab_settings INTERFACE ${PROJECT_SOURCE_DIR}/include)
 target_compile_definitions(wristlab_settings INTERFACE
   WRISTLAB_VERSION="${PROJECT_VERSION}"
-  WRISTLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  WRISTLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  WRISTLAB_BINARY_DIR="${PROJECT_BINARY_DIR}")
 target_link_libraries(wristlab_settings INTERFACE wristlab_warnings)
 
 # The external libraries each module uses itself (it gets those of the modules it includes
@@ -137,3 +139,6 @@ if(WRISTLAB_BUILD_BENCH)
     target_link_libraries(${name} PRIVATE benchmark::benchmark benchmark::benchmark_main)
   endforeach()
 endif()
+
+# cmake --install, find_package(wristlab), cpack -G DEB; the tests of the installation.
+include(${PROJECT_SOURCE_DIR}/cmake/install.cmake)

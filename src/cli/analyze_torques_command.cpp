@@ -18,6 +18,7 @@ struct Options {
   std::string recording;
   std::string params = "mean";
   bool degrees = false;
+  bool opensim_coordinates = false;
   std::string out;
   bool plots = true;
 };
@@ -33,8 +34,9 @@ void run(const Options& o) {
     c.name = std::filesystem::path(o.recording).stem().string();
     c.source = o.recording;
     c.text = "# wristlab analyze-torques --recording " + o.recording + " --params " + o.params +
-             (o.degrees ? " --degrees" : "") + "\n";
+             (o.degrees ? " --degrees" : "") + (o.opensim_coordinates ? " --opensim-coordinates" : "") + "\n";
     c.recording.angle_unit = o.degrees ? AngleUnit::kDegrees : AngleUnit::kRadians;
+    c.recording.opensim_coordinates = o.opensim_coordinates;
     SubjectSpec s;
     s.name = "subject";
     s.parameters = resolve_parameters(o.params);
@@ -62,10 +64,13 @@ void add_analyze_torques_command(CLI::App& app) {
       "2-5) and approximation errors of recorded or synthetic movements");
   sub->add_option("CONFIG", o->config, "study config (TOML), e.g. configs/chapter2-torques.toml");
   sub->add_option("--recording", o->recording,
-                  "one recording CSV (time,alpha,beta,gamma or two-sensor orientations) instead of a config");
+                  "one recording (CSV: time,alpha,beta,gamma or two-sensor orientations; or OpenSim "
+                  ".sto/.mot) instead of a config");
   sub->add_option("--params", o->params, "with --recording: male | female | mean | FILE.toml")
       ->capture_default_str();
-  sub->add_flag("--degrees", o->degrees, "with --recording: angle columns without unit are degrees");
+  sub->add_flag("--degrees", o->degrees, "with --recording: angle columns without unit are degrees (CSV)");
+  sub->add_flag("--opensim-coordinates", o->opensim_coordinates,
+                "with a .sto/.mot --recording: read pro_sup, flexion, deviation as alpha, beta, gamma");
   sub->add_option("--out", o->out, "output folder (default results/<study>)");
   sub->add_flag("!--no-plots", o->plots, "do not run scripts/plot_torques.py");
   sub->callback([o] { run(*o); });

@@ -3,6 +3,7 @@
 // InputError for bad input, which main() turns into one line on stderr and exit code 2.
 
 #include <CLI/CLI.hpp>
+#include <string>
 
 namespace wristlab::cli {
 
@@ -14,5 +15,8 @@ void add_run_command(CLI::App& app);
 void add_hypotheses_command(CLI::App& app);
 void add_merge_command(CLI::App& app);
 void add_analyze_pointing_command(CLI::App& app);
+
+/// `wristlab --version`: the version, then the version of each library the results depend on.
+std::string version_text();
 
 }  // namespace wristlab::cli

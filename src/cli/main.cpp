@@ -7,7 +7,7 @@
 
 int main(int argc, char** argv) {
   CLI::App app{"wristlab: dynamics and control of wrist and forearm movements (Peaden 2013)"};
-  app.set_version_flag("--version", std::string("wristlab ") + WRISTLAB_VERSION);
+  app.set_version_flag("--version", wristlab::cli::version_text());
   app.require_subcommand(1);
   wristlab::cli::add_inverse_dynamics_command(app);
   wristlab::cli::add_simulate_command(app);

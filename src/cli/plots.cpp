@@ -8,6 +8,9 @@
 #include <filesystem>
 #include <iostream>
 
+#include "wristlab/common/error.hpp"
+#include "wristlab/io/share_dir.hpp"
+
 extern char** environ;
 
 namespace wristlab::cli {
@@ -43,7 +46,13 @@ std::string find_matplotlib_python() {
 }  // namespace
 
 bool draw_plots(const std::string& script, const std::vector<std::string>& args, const std::string& who) {
-  const std::string path = (std::filesystem::path(WRISTLAB_SOURCE_DIR) / "scripts" / script).string();
+  std::string path;
+  try {
+    path = (std::filesystem::path(share_dir()) / "scripts" / script).string();
+  } catch (const InputError& e) {
+    std::cerr << who << ": no plots: " << e.what() << "\n";
+    return false;
+  }
   if (!std::filesystem::exists(path)) {
     std::cerr << who << ": no plots: " << path << " not found\n";
     return false;

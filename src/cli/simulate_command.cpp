@@ -1,16 +1,14 @@
 // wristlab simulate: forward simulation of a planned minimum-jerk movement's inverse-dynamics
-// torques, or of a torque file, written as a CSV time series.
+// torques, or of a torque file, written as a time series (CSV or OpenSim Storage).
 #include <algorithm>
 #include <cmath>
 #include <iostream>
 #include <numbers>
-#include <sstream>
 
 #include "commands.hpp"
 #include "wristlab/common/error.hpp"
-#include "wristlab/io/atomic_file.hpp"
-#include "wristlab/io/csv.hpp"
 #include "wristlab/io/parameter_file.hpp"
+#include "wristlab/io/table_file.hpp"
 #include "wristlab/model/dynamics.hpp"
 #include "wristlab/model/simulator.hpp"
 #include "wristlab/model/trajectory.hpp"
@@ -47,7 +45,7 @@ struct TorqueTable {
 };
 
 TorqueTable read_torques(const std::string& path) {
-  const CsvTable c = read_csv_file(path);
+  const CsvTable c = read_table_file(path);
   const std::size_t ct = c.column("time"), ca = c.column("tau_alpha"), cb = c.column("tau_beta"),
                     cg = c.column("tau_gamma");
   if (c.rows.size() < 2) throw InputError(c.source + ": a torque file needs at least two rows");
@@ -101,25 +99,23 @@ void run(const Options& o) {
   const SimulationResult r = simulate(p, q0, Eigen::Vector3d::Zero(), law, so);
   if (!r.ok()) throw NumericalError("simulate: " + r.message);
 
-  std::ostringstream out;
-  out << "time,alpha,beta,gamma,alpha_dot,beta_dot,gamma_dot,alpha_ddot,beta_ddot,gamma_ddot,"
-         "tau_alpha,tau_beta,tau_gamma";
-  if (plan) out << ",alpha_planned,beta_planned,gamma_planned";
-  out << '\n';
+  CsvTable out;
+  out.header = {"time",      "alpha",      "beta",       "gamma",     "alpha_dot", "beta_dot", "gamma_dot",
+                "alpha_ddot", "beta_ddot", "gamma_ddot", "tau_alpha", "tau_beta",  "tau_gamma"};
+  if (plan) out.header.insert(out.header.end(), {"alpha_planned", "beta_planned", "gamma_planned"});
   for (std::size_t k = 0; k < r.t.size(); ++k) {
     const Eigen::Vector3d tau = law(r.t[k], r.q[k], r.qd[k]);
     const Eigen::Vector3d qdd = forward_acceleration(p, r.q[k], r.qd[k], tau);
-    out << format_double(r.t[k]);
+    std::vector<std::string> row{format_double(r.t[k])};
     for (const Eigen::Vector3d* v : {&r.q[k], &r.qd[k], &qdd, &tau})
-      for (int j = 0; j < 3; ++j) out << ',' << format_double((*v)[j]);
+      for (int j = 0; j < 3; ++j) row.push_back(format_double((*v)[j]));
     if (plan) {
       const Eigen::Vector3d qp = plan->sample(r.t[k]).q;
-      for (int j = 0; j < 3; ++j) out << ',' << format_double(qp[j]);
+      for (int j = 0; j < 3; ++j) row.push_back(format_double(qp[j]));
     }
-    out << '\n';
+    out.rows.push_back(std::move(row));
   }
-  if (o.output == "-") std::cout << out.str() << std::flush;
-  else write_file_atomically(o.output, [&](std::ostream& f) { f << out.str(); });
+  write_table_file(o.output, out, "wristlab simulate");
   std::cerr << "simulate: " << r.t.size() << " samples, " << r.steps << " integrator steps, "
             << r.rhs_evaluations << " right-hand-side evaluations\n";
 }
@@ -140,11 +136,13 @@ void add_simulate_command(CLI::App& app) {
   sub->add_option("--duration", o->duration, "planned movement duration [s]")->capture_default_str();
   sub->add_option("--settle", o->settle, "time simulated after the movement or torque file [s]")
       ->capture_default_str();
-  sub->add_option("--torque-file", o->torque_file, "CSV of torques to apply (held after its end)");
+  sub->add_option("--torque-file", o->torque_file, "CSV or .sto/.mot of torques to apply (held after its end)");
   sub->add_option("--dt", o->dt, "output sample spacing [s]")->capture_default_str();
   sub->add_option("--rtol", o->rtol, "integrator relative tolerance")->capture_default_str();
   sub->add_option("--atol", o->atol, "integrator absolute tolerance")->capture_default_str();
-  sub->add_option("--output", o->output, "output CSV; - for standard output")->capture_default_str();
+  sub->add_option("--output", o->output,
+                  "output CSV, or .sto (radians) / .mot (degrees); - for standard output (CSV)")
+      ->capture_default_str();
   sub->callback([o] { run(*o); });
 }
 

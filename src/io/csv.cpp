@@ -19,14 +19,14 @@ std::string trim(std::string_view s) {
   return std::string(s.substr(b, e - b + 1));
 }
 
-std::vector<std::string> split(const std::string& line) {
+std::vector<std::string> split(const std::string& line, char delimiter) {
   std::vector<std::string> cells;
   std::size_t start = 0;
   while (true) {
-    const std::size_t comma = line.find(',', start);
-    cells.push_back(trim(std::string_view(line).substr(start, comma - start)));
-    if (comma == std::string::npos) break;
-    start = comma + 1;
+    const std::size_t end = line.find(delimiter, start);
+    cells.push_back(trim(std::string_view(line).substr(start, end - start)));
+    if (end == std::string::npos) break;
+    start = end + 1;
   }
   return cells;
 }
@@ -56,30 +56,57 @@ std::string CsvTable::where(std::size_t row, std::size_t col) const {
   return os.str();
 }
 
-double CsvTable::number(std::size_t row, std::size_t col) const {
-  const std::string& cell = rows.at(row).at(col);
-  double v = 0.0;
+namespace {
+
+// The cell as a number: a parse failure or a non-finite value (from_chars reads "nan", "inf").
+enum class Parsed { kNumber, kNotNumber, kNotFinite };
+Parsed parse_cell(std::string_view cell, double& v) {
   const char* first = cell.data();
   const char* last = first + cell.size();
   if (!cell.empty() && *first == '+') ++first;
   const auto [ptr, ec] = std::from_chars(first, last, v);
-  if (cell.empty() || ec != std::errc() || ptr != last)
-    throw InputError(where(row, col) + ": '" + cell + "' is not a number");
-  if (!std::isfinite(v)) throw InputError(where(row, col) + ": '" + cell + "' is not finite");
+  if (cell.empty() || ec != std::errc() || ptr != last) return Parsed::kNotNumber;
+  return std::isfinite(v) ? Parsed::kNumber : Parsed::kNotFinite;
+}
+
+}  // namespace
+
+bool parse_number(std::string_view cell, double& value) {
+  double v = 0.0;
+  if (parse_cell(cell, v) != Parsed::kNumber) return false;
+  value = v;
+  return true;
+}
+
+double CsvTable::number(std::size_t row, std::size_t col) const {
+  const std::string& cell = rows.at(row).at(col);
+  double v = 0.0;
+  switch (parse_cell(cell, v)) {
+    case Parsed::kNotNumber: throw InputError(where(row, col) + ": '" + cell + "' is not a number");
+    case Parsed::kNotFinite: throw InputError(where(row, col) + ": '" + cell + "' is not finite");
+    case Parsed::kNumber: break;
+  }
   return v;
 }
 
 CsvTable read_csv(std::istream& in, const std::string& source) {
+  CsvTable t = read_delimited(in, source, ',', 0);
+  if (t.header.empty()) throw InputError(source + ": empty file (no header row)");
+  return t;
+}
+
+CsvTable read_delimited(std::istream& in, const std::string& source, char delimiter,
+                        std::size_t lines_before) {
   CsvTable t;
   t.source = source;
   std::string line;
-  std::size_t line_no = 0;
+  std::size_t line_no = lines_before;
   bool have_header = false;
   while (std::getline(in, line)) {
     ++line_no;
     const std::string s = trim(line);
     if (s.empty() || s[0] == '#') continue;
-    std::vector<std::string> cells = split(s);
+    std::vector<std::string> cells = split(s, delimiter);
     if (!have_header) {
       for (std::size_t i = 0; i < cells.size(); ++i) {
         if (cells[i].empty())
@@ -91,6 +118,7 @@ CsvTable read_csv(std::istream& in, const std::string& source) {
                              "' appears twice in the header");
       }
       t.header = std::move(cells);
+      t.header_line = line_no;
       have_header = true;
       continue;
     }
@@ -102,7 +130,6 @@ CsvTable read_csv(std::istream& in, const std::string& source) {
     t.line_numbers.push_back(line_no);
   }
   if (in.bad()) throw InputError(source + ": read error");
-  if (!have_header) throw InputError(source + ": empty file (no header row)");
   return t;
 }
 
@@ -120,6 +147,15 @@ std::string format_double(double v) {
 }
 
 std::string format_number(double v) { return std::isfinite(v) ? format_double(v) : "nan"; }
+
+void write_csv(std::ostream& out, const CsvTable& table) {
+  const auto line = [&out](const std::vector<std::string>& cells) {
+    for (std::size_t c = 0; c < cells.size(); ++c) out << (c ? "," : "") << csv_field(cells[c]);
+    out << '\n';
+  };
+  line(table.header);
+  for (const auto& row : table.rows) line(row);
+}
 
 std::string csv_field(const std::string& s) {
   if (s.find_first_of(",\"\n") == std::string::npos) return s;

@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "wristlab/common/error.hpp"
+#include "wristlab/io/table_file.hpp"
 #include "wristlab/model/kinematics.hpp"
 
 namespace wristlab {
@@ -202,7 +203,27 @@ JointRecording recording_from_table(const CsvTable& t, const RecordingOptions& o
 }
 
 JointRecording read_recording(const std::string& path, const RecordingOptions& o) {
-  return recording_from_table(read_csv_file(path), o);
+  if (path == "-" || table_format(path) == TableFormat::kCsv) return recording_from_table(read_csv_file(path), o);
+  if (o.angle_unit != AngleUnit::kRadians)
+    throw InputError(path + ": a Storage file's inDegrees key gives the unit of its angles; the angle unit "
+                     "option (--degrees, angle_unit) applies to CSV recordings only");
+  StorageReadOptions so;
+  so.opensim_coordinates = o.opensim_coordinates;
+  const CsvTable t = read_table_file(path, so);
+  // The joint angles in radians; other coordinates of an OpenSim model stay out.
+  CsvTable joint;
+  joint.source = t.source;
+  joint.header = {"time", "alpha", "beta", "gamma"};
+  joint.line_numbers = t.line_numbers;
+  joint.header_line = t.header_line;
+  std::vector<std::size_t> cols;
+  for (const std::string& name : joint.header) cols.push_back(t.column(name));
+  for (const auto& row : t.rows) {
+    std::vector<std::string> cells;
+    for (std::size_t c : cols) cells.push_back(row[c]);
+    joint.rows.push_back(std::move(cells));
+  }
+  return recording_from_table(joint, o);
 }
 
 void write_joint_recording(std::ostream& out, const JointRecording& r, AngleUnit unit) {

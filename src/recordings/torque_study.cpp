@@ -36,6 +36,12 @@ std::string read_text(const std::string& path) {
 }
 
 
+// The files of a folder that are recordings: CSV and OpenSim Storage files.
+bool is_recording_file(const fs::path& p) {
+  const std::string ext = p.extension().string();
+  return ext == ".csv" || ext == ".sto" || ext == ".mot";
+}
+
 std::vector<std::string> recordings_from_node(const toml::node& n, const std::string& where,
                                               const fs::path& base) {
   std::vector<std::string> items;
@@ -56,10 +62,10 @@ std::vector<std::string> recordings_from_node(const toml::node& n, const std::st
     if (fs::is_directory(path)) {
       std::vector<std::string> found;
       for (const auto& entry : fs::directory_iterator(path))
-        if (entry.is_regular_file() && entry.path().extension() == ".csv")
+        if (entry.is_regular_file() && is_recording_file(entry.path()))
           found.push_back(entry.path().string());
       std::sort(found.begin(), found.end());
-      if (found.empty()) throw InputError(where + ": folder '" + item + "' holds no .csv file");
+      if (found.empty()) throw InputError(where + ": folder '" + item + "' holds no .csv, .sto or .mot file");
       out.insert(out.end(), found.begin(), found.end());
     } else if (fs::exists(path)) {
       out.push_back(path);
@@ -236,6 +242,7 @@ TorqueStudyConfig load_torque_study(const std::string& path) {
                                : AngleUnit::kRadians;
   c.recording.max_gap_factor = rec.number("max_gap_factor", c.recording.max_gap_factor, 1.000001, 1e6);
   c.recording.calibration_s = rec.number("calibration_s", c.recording.calibration_s, 0.0, 1e6);
+  c.recording.opensim_coordinates = rec.boolean("opensim_coordinates", c.recording.opensim_coordinates);
   rec.finish();
 
   c.synthetic = top.has("protocol");

@@ -10,6 +10,7 @@
 #include "wristlab/common/error.hpp"
 #include "wristlab/io/csv.hpp"
 #include "wristlab/io/parameter_file.hpp"
+#include "wristlab/io/share_dir.hpp"
 #include "wristlab/io/toml_options.hpp"
 #include "wristlab/model/subject_sampling.hpp"
 
@@ -366,14 +367,15 @@ StudyConfig parse_study_config(const std::string& text, const std::string& sourc
   {
     TomlOptions m(top.table("comparison"), source, "comparison");
     const ComparisonOptions d;
-    const std::string data_dir = std::string(WRISTLAB_SOURCE_DIR) + "/data/";
+    // Files the config does not name are the reference data of the share folder.
+    const auto reference = [](const std::string& name) { return share_dir() + "/data/" + name; };
     c.fits_path = m.has("fits") ? resolve_config_path(m.string("fits", ""), base_dir)
-                                : data_dir + "table-3-1-experimental-fits.csv";
+                                : reference("table-3-1-experimental-fits.csv");
     if (m.has("thesis")) {
       const std::string t = m.string("thesis", "");
       c.thesis_path = t.empty() ? "" : resolve_config_path(t, base_dir);
     } else {
-      c.thesis_path = data_dir + "thesis-chapter3.toml";
+      c.thesis_path = reference("thesis-chapter3.toml");
     }
     c.comparison.frequency_sd_factor = m.number("frequency_sd_factor", d.frequency_sd_factor, 1e-3, 10.0);
     c.comparison.amplitude_ratio = m.number("amplitude_ratio", d.amplitude_ratio, 1.0, 100.0);

@@ -18,6 +18,7 @@ struct CsvTable {
   std::vector<std::string> header;              ///< column names, trimmed
   std::vector<std::vector<std::string>> rows;   ///< cells, trimmed
   std::vector<std::size_t> line_numbers;        ///< 1-based file line of each row
+  std::size_t header_line = 0;                  ///< 1-based file line of the header row
 
   /// Index of a column; throws InputError naming the missing column and the header.
   std::size_t column(std::string_view name) const;
@@ -36,6 +37,17 @@ struct CsvTable {
 CsvTable read_csv(std::istream& in, const std::string& source);
 /// read_csv() on a file; "-" reads standard input.
 CsvTable read_csv_file(const std::string& path);
+/// As read_csv() with `delimiter` between cells, for a stream of which `lines_before` lines are
+/// already read (errors count lines from the start of the file). An input without a header row
+/// gives a table without columns instead of an error, for the caller to name what is missing.
+CsvTable read_delimited(std::istream& in, const std::string& source, char delimiter,
+                        std::size_t lines_before);
+/// Writes a table as CSV: the header row, then each row, fields quoted where needed.
+void write_csv(std::ostream& out, const CsvTable& table);
+
+/// A whole cell as a finite number (strict: no trailing text, no NaN or infinity; a leading '+'
+/// is allowed), or false.
+bool parse_number(std::string_view cell, double& value);
 
 /// A double with 17 significant digits (round-trips exactly).
 std::string format_double(double v);

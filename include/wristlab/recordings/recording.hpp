@@ -1,6 +1,7 @@
 #pragma once
 /// \file recordings/recording.hpp
-/// Recordings of wrist and forearm movements (Section 2.2.1) and their CSV formats.
+/// Recordings of wrist and forearm movements (Section 2.2.1) and their formats (CSV, OpenSim
+/// Storage).
 ///
 /// Joint-angle recordings: header `time,alpha,beta,gamma` (time in s; angles in the unit of
 /// RecordingOptions::angle_unit), or `time,alpha_deg,beta_deg,gamma_deg` /
@@ -46,6 +47,9 @@ struct RecordingOptions {
   /// Orientation recordings: the stationary frame's axes in tracker components at calibration
   /// (columns x, y, z); must be a rotation.
   Eigen::Matrix3d stationary_in_tracker = Eigen::Matrix3d::Identity();
+  /// OpenSim Storage recordings: read the wrist coordinates pro_sup, flexion, deviation as
+  /// alpha, beta, gamma (StorageReadOptions::opensim_coordinates).
+  bool opensim_coordinates = false;
 };
 
 /// Joint angles over time, the input of the analysis.
@@ -68,6 +72,9 @@ struct OrientationRecording {
 /// joint angles [rad]. Refused with an InputError naming file, line, row and column: wrong
 /// column count or unknown header, non-numeric or non-finite cells, non-increasing or
 /// duplicated time, gaps, too few samples, non-unit quaternions, non-rotation matrices.
+/// An OpenSim Storage file (.sto, .mot; io/storage.hpp) is a joint-angle recording whose unit
+/// its inDegrees key gives (angle_unit must be left at radians); columns other than time,
+/// alpha, beta, gamma (the other coordinates of an OpenSim model) are left out.
 JointRecording read_recording(const std::string& path, const RecordingOptions& options = {});
 /// As read_recording(), from a table already read.
 JointRecording recording_from_table(const CsvTable& table, const RecordingOptions& options = {});
