@@ -70,6 +70,16 @@ TEST(Storage, ReadsAFileLaidOutAsOpenSimWritesItWithAnglesInRadians) {
   EXPECT_EQ(t.number(1, 4), -0.25);
 }
 
+TEST(Storage, ReadsTheSimmLinesOfOlderOpenSimMotionFiles) {
+  // OpenSim's forward-dynamics states files carry the old SIMM header as free text.
+  const CsvTable t = parse(
+      "arm_states\nversion=1\nnRows=1\nnColumns=3\ninDegrees=yes\n\n# SIMM Motion File Header:\n"
+      "name arm_states\ndatacolumns 3\ndatarows 1\notherdata 1\nrange 0.000000 1.000000\nendheader\n"
+      "time\tr_elbow_flex\tTRIlong.activation\n0\t90\t0.05\n");
+  EXPECT_EQ(t.header, (std::vector<std::string>{"time", "r_elbow_flex", "TRIlong.activation"}));
+  EXPECT_EQ(t.rows[0][1], "90");  // not an angle of this model: as written
+}
+
 TEST(Storage, RadiansAreReadAsTheyAre) {
   const CsvTable t = parse("version=1\ninDegrees=no\nendheader\ntime\tbeta_dot\n0\t0.1\n");
   EXPECT_EQ(t.rows[0][1], "0.1");
