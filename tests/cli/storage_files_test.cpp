@@ -39,8 +39,11 @@ std::string states_csv() {
   std::string s = "time,alpha,beta,gamma,alpha_dot,beta_dot,gamma_dot,alpha_ddot,beta_ddot,gamma_ddot\n";
   for (int r = 0; r < 3; ++r) {
     s += format_double(0.01 * r);
-    for (double d : deg[r]) s += "," + format_double(d / 180.0 * std::numbers::pi);
-    s += "\n";
+    for (double d : deg[r]) {
+      s += ',';
+      s += format_double(d / 180.0 * std::numbers::pi);
+    }
+    s += '\n';
   }
   return s;
 }

@@ -32,18 +32,19 @@ void read_options(const toml::table& table, const std::string& path) {
     }
     if (const toml::table* sub = node.as_table()) read_options(*sub, path.empty() ? k : path + "." + k);
   }
-  o.finish();  // every key was read: must not throw
+  o.finish();  // every key was read (a getter that refuses a value still counts it read)
 }
 
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace wristlab;
+  toml::table root;
   try {
-    const toml::table root = parse_toml(fuzz::text(data, size), "fuzz.toml");
-    read_options(root, "");
+    root = parse_toml(fuzz::text(data, size), "fuzz.toml");
   } catch (const InputError&) {
-    // A syntax error in the text is refused before any option is read; finish() must not be.
+    return 0;  // a syntax error, refused with its location
   }
+  read_options(root, "");  // an InputError escaping here (from finish()) is a finding
   return 0;
 }

@@ -10,13 +10,14 @@
 ///     [study]      name = "chapter2-torques", threads = 0 (0: all cores)
 ///     [signal]     filter_order, cutoff_hz, segment_fraction, min_peak_speed_deg_s,
 ///                  still_factor, min_duration_s                       (SignalOptions)
-///     [recordings] angle_unit = "radians" | "degrees", max_gap_factor, calibration_s
+///     [recordings] angle_unit = "radians" | "degrees" (CSV), max_gap_factor, calibration_s,
+///                  opensim_coordinates = false (RecordingOptions)
 ///     [protocol]   present: the synthetic protocol (ProtocolOptions keys, profile =
 ///                  "fixed-axis" | "joint-space", format = "joint-angles" | "orientations"
 ///                  for `wristlab synthesize`)
 ///     [[subjects]] name (required), sex = "male" | "female" | "", parameters = a preset name,
 ///                  a TOML file, or an inline table (preset + overrides + *_scale),
-///                  recordings = a file, a folder (its *.csv) or a list (required without
+///                  recordings = a file, a folder (its *.csv, *.sto, *.mot) or a list (required without
 ///                  [protocol], refused with it)
 
 #include <cstdint>
