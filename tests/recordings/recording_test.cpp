@@ -7,6 +7,7 @@
 #include <numbers>
 #include <sstream>
 
+#include "test_support.hpp"
 #include "wristlab/common/error.hpp"
 #include "wristlab/model/kinematics.hpp"
 
@@ -79,6 +80,34 @@ TEST(JointAngles, DegreesFromHeaderOrOption) {
               std::numbers::pi / 2, 1e-12);
   EXPECT_NEAR(read("time,alpha,beta,gamma\n" + rows, AngleUnit::kDegrees).q[2][3], -std::numbers::pi / 4, 1e-12);
   EXPECT_NEAR(read("time,alpha,beta,gamma\n" + rows, AngleUnit::kRadians).q[0][3], 90.0, 1e-12);
+}
+
+TEST(JointAngles, OpenSimMotionFileOfAWholeArmModel) {
+  // An OpenSim inverse-kinematics result in degrees with other coordinates of the arm and
+  // OpenSim's wrist names: the joint angles in radians, the rest left out.
+  test::TempDir dir;
+  std::string mot = "ik\nversion=1\nnRows=20\nnColumns=5\ninDegrees=yes\nendheader\n"
+                    "time\telbow_flexion\tpro_sup\tdeviation\tflexion\n";
+  for (int i = 0; i < 20; ++i) mot += format_double(i * 0.01) + "\t90\t" + std::to_string(i) + "\t-45\t30\n";
+  const std::string file = dir.write("ik.mot", mot);
+  RecordingOptions o;
+  EXPECT_THROW(read_recording(file, o), InputError);  // OpenSim's names only when asked
+  o.opensim_coordinates = true;
+  const JointRecording r = read_recording(file, o);
+  ASSERT_EQ(r.size(), 20u);
+  // Degrees to radians: one or two roundings, 1e-15 rad.
+  EXPECT_NEAR(r.q[0][7], 7 * std::numbers::pi / 180, 1e-15);
+  EXPECT_NEAR(r.q[1][7], std::numbers::pi / 6, 1e-15);
+  EXPECT_NEAR(r.q[2][7], -std::numbers::pi / 4, 1e-15);
+  EXPECT_EQ(r.time[19], 0.19);
+  // The unit is the file's: an angle-unit option would apply it twice.
+  o.angle_unit = AngleUnit::kDegrees;
+  try {
+    read_recording(file, o);
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("ik.mot: a Storage file's inDegrees key gives the unit"), std::string::npos) << e.what();
+  }
 }
 
 // Bad files are refused with file, line (row) and column.
