@@ -18,20 +18,25 @@ foreach(module IN LISTS WRISTLAB_LIBRARY_MODULES ITEMS hypotheses)
   list(APPEND WRISTLAB_ARCHIVE_OBJECTS $<TARGET_OBJECTS:wristlab_${module}>)
   list(APPEND WRISTLAB_ARCHIVE_EXTERNALS ${WRISTLAB_EXTERNAL_${module}})
 endforeach()
+# MPI first, as for wristlab_core (CMakeLists.txt): Ipopt's dummy MPI must not shadow OpenMPI.
+if(MPI_CXX_FOUND)
+  list(PREPEND WRISTLAB_ARCHIVE_EXTERNALS MPI::MPI_CXX)
+endif()
 list(REMOVE_DUPLICATES WRISTLAB_ARCHIVE_EXTERNALS)
 add_library(wristlab_archive STATIC ${WRISTLAB_ARCHIVE_OBJECTS})
 set_target_properties(wristlab_archive PROPERTIES OUTPUT_NAME wristlab EXPORT_NAME archive)
-target_include_directories(wristlab_archive INTERFACE $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_compile_features(wristlab_archive INTERFACE cxx_std_20)
-# MPI first, as for wristlab_core (CMakeLists.txt): Ipopt's dummy MPI must not shadow OpenMPI.
-if(MPI_CXX_FOUND)
-  target_link_libraries(wristlab_archive INTERFACE MPI::MPI_CXX)
-endif()
-target_link_libraries(wristlab_archive INTERFACE ${WRISTLAB_ARCHIVE_EXTERNALS})
 
+# wristlab::wristlab: the archive whole, then the libraries it needs, the headers and C++20.
+# (install(EXPORT) does not rename targets inside $<LINK_LIBRARY>, hence the two spellings.)
 add_library(wristlab_package INTERFACE)
 set_target_properties(wristlab_package PROPERTIES EXPORT_NAME wristlab)
-target_link_libraries(wristlab_package INTERFACE "$<LINK_LIBRARY:WHOLE_ARCHIVE,wristlab_archive>")
+target_link_libraries(wristlab_package INTERFACE
+  "$<BUILD_INTERFACE:$<LINK_LIBRARY:WHOLE_ARCHIVE,wristlab_archive>>"
+  "$<INSTALL_INTERFACE:$<LINK_LIBRARY:WHOLE_ARCHIVE,wristlab::archive>>"
+  ${WRISTLAB_ARCHIVE_EXTERNALS})
+target_include_directories(wristlab_package INTERFACE
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_compile_features(wristlab_package INTERFACE cxx_std_20)
 
 install(TARGETS wristlab RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(TARGETS wristlab_archive wristlab_package EXPORT wristlabTargets

@@ -2,7 +2,8 @@
 # An installation stands on its own: installs this build into a temporary prefix (nothing else is
 # copied) and runs the default study with P/bin/wristlab and P/share/wristlab/configs from an
 # unrelated folder while the source and build folders are out of reach (empty folders mounted
-# over them in a private mount namespace). Its predictions.csv must equal the build tree's.
+# over them in a private mount namespace). Its predictions.csv must equal the build tree's, and
+# a config that names no reference data must find them in P/share/wristlab.
 # Exit code 77 (a skip for ctest) when this system gives no private mount namespace.
 # Usage: tests/install/relocated.sh BUILD_DIR SOURCE_DIR
 set -euo pipefail
@@ -22,13 +23,18 @@ if ! unshare "${unshare_flags[@]}" true 2> /dev/null; then
   echo "relocated: no private mount namespace here (unshare ${unshare_flags[*]}): not run"
   exit 77
 fi
+# A config that names no reference data: the installed binary takes them from P/share/wristlab.
+printf 'study = "share-folder"\n[targets]\ncount = 4\nradius_deg = 15.0\n[hypotheses]\nrun = ["potential_energy"]\n' \
+  > "$work/elsewhere/default-data.toml"
 # The build folder first: it may lie inside the source folder.
 env -u WRISTLAB_DATA_DIR unshare "${unshare_flags[@]}" sh -ec '
   mount -t tmpfs none "$1"
   mount -t tmpfs none "$2"
   test -z "$(ls -A "$2")"
   cd "$3"
+  "$4/bin/wristlab" --version
   "$4/bin/wristlab" run "$4/share/wristlab/'"$config"'" --out "$3/out" --no-plots
+  "$4/bin/wristlab" run default-data.toml --out "$3/default-data" --no-plots
 ' relocated "$build" "$source" "$work/elsewhere" "$work/prefix" > "$work/run.log" 2>&1 ||
   { cat "$work/run.log"; echo "relocated: the installed wristlab failed"; exit 1; }
 
