@@ -3,6 +3,7 @@
 // InputError for bad input, which main() turns into one line on stderr and exit code 2.
 
 #include <CLI/CLI.hpp>
+#include <string>
 
 namespace wristlab::cli {
 
@@ -17,5 +18,8 @@ void add_analyze_pointing_command(CLI::App& app);
 void add_modes_command(CLI::App& app);
 void add_frequency_response_command(CLI::App& app);
 void add_tremor_command(CLI::App& app);
+
+/// `wristlab --version`: the version, then the version of each library the results depend on.
+std::string version_text();
 
 }  // namespace wristlab::cli

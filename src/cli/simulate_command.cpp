@@ -1,14 +1,14 @@
 // wristlab simulate: forward simulation of a planned minimum-jerk movement's inverse-dynamics
-// torques, or of a torque file, written as a CSV time series.
+// torques, or of a torque file, written as a time series (CSV or OpenSim Storage).
 #include <iostream>
-#include <sstream>
+#include <string>
+#include <vector>
 
 #include "commands.hpp"
 #include "posture_option.hpp"
 #include "wristlab/common/error.hpp"
-#include "wristlab/io/atomic_file.hpp"
-#include "wristlab/io/csv.hpp"
 #include "wristlab/io/parameter_file.hpp"
+#include "wristlab/io/table_file.hpp"
 #include "wristlab/model/movement_simulation.hpp"
 
 namespace wristlab::cli {
@@ -27,9 +27,9 @@ struct Options {
   std::string output = "-";
 };
 
-// The torque series of a CSV with time,tau_alpha,tau_beta,tau_gamma.
+// The torque series of a table (CSV, .sto, .mot) with time,tau_alpha,tau_beta,tau_gamma.
 TorqueSeries read_torques(const std::string& path) {
-  const CsvTable c = read_csv_file(path);
+  const CsvTable c = read_table_file(path);
   const std::size_t ct = c.column("time"), ca = c.column("tau_alpha"), cb = c.column("tau_beta"),
                     cg = c.column("tau_gamma");
   if (c.rows.size() < 2) throw InputError(c.source + ": a torque file needs at least two rows");
@@ -66,22 +66,20 @@ void run(const Options& o) {
     throw NumericalError(std::string("simulate: ") + e.what());
   }
 
-  std::ostringstream out;
-  out << "time,alpha,beta,gamma,alpha_dot,beta_dot,gamma_dot,alpha_ddot,beta_ddot,gamma_ddot,"
-         "tau_alpha,tau_beta,tau_gamma";
+  CsvTable out;
+  out.header = {"time",      "alpha",      "beta",       "gamma",     "alpha_dot", "beta_dot", "gamma_dot",
+                "alpha_ddot", "beta_ddot", "gamma_ddot", "tau_alpha", "tau_beta",  "tau_gamma"};
   const bool planned = !m.planned.empty();
-  if (planned) out << ",alpha_planned,beta_planned,gamma_planned";
-  out << '\n';
+  if (planned) out.header.insert(out.header.end(), {"alpha_planned", "beta_planned", "gamma_planned"});
   for (std::size_t k = 0; k < m.t.size(); ++k) {
-    out << format_double(m.t[k]);
+    std::vector<std::string> row{format_double(m.t[k])};
     for (const Eigen::Vector3d* v : {&m.q[k], &m.qd[k], &m.qdd[k], &m.tau[k]})
-      for (int j = 0; j < 3; ++j) out << ',' << format_double((*v)[j]);
+      for (int j = 0; j < 3; ++j) row.push_back(format_double((*v)[j]));
     if (planned)
-      for (int j = 0; j < 3; ++j) out << ',' << format_double(m.planned[k][j]);
-    out << '\n';
+      for (int j = 0; j < 3; ++j) row.push_back(format_double(m.planned[k][j]));
+    out.rows.push_back(std::move(row));
   }
-  if (o.output == "-") std::cout << out.str() << std::flush;
-  else write_file_atomically(o.output, [&](std::ostream& f) { f << out.str(); });
+  write_table_file(o.output, out, "wristlab simulate");
   std::cerr << "simulate: " << m.t.size() << " samples, " << m.steps << " integrator steps, "
             << m.rhs_evaluations << " right-hand-side evaluations\n";
 }
@@ -102,11 +100,13 @@ void add_simulate_command(CLI::App& app) {
   sub->add_option("--duration", o->duration, "planned movement duration [s]")->capture_default_str();
   sub->add_option("--settle", o->settle, "time simulated after the movement or torque file [s]")
       ->capture_default_str();
-  sub->add_option("--torque-file", o->torque_file, "CSV of torques to apply (held after its end)");
+  sub->add_option("--torque-file", o->torque_file, "CSV or .sto/.mot of torques to apply (held after its end)");
   sub->add_option("--dt", o->dt, "output sample spacing [s]")->capture_default_str();
   sub->add_option("--rtol", o->rtol, "integrator relative tolerance")->capture_default_str();
   sub->add_option("--atol", o->atol, "integrator absolute tolerance")->capture_default_str();
-  sub->add_option("--output", o->output, "output CSV; - for standard output")->capture_default_str();
+  sub->add_option("--output", o->output,
+                  "output CSV, or .sto (radians) / .mot (degrees); - for standard output (CSV)")
+      ->capture_default_str();
   sub->callback([o] { run(*o); });
 }
 

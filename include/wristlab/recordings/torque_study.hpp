@@ -10,13 +10,14 @@
 ///     [study]      name = "chapter2-torques", threads = 0 (0: all cores)
 ///     [signal]     filter_order, cutoff_hz, segment_fraction, min_peak_speed_deg_s,
 ///                  still_factor, min_duration_s                       (SignalOptions)
-///     [recordings] angle_unit = "radians" | "degrees", max_gap_factor, calibration_s
+///     [recordings] angle_unit = "radians" | "degrees" (CSV), max_gap_factor, calibration_s,
+///                  opensim_coordinates = false (RecordingOptions)
 ///     [protocol]   present: the synthetic protocol (ProtocolOptions keys, profile =
 ///                  "fixed-axis" | "joint-space", format = "joint-angles" | "orientations"
 ///                  for `wristlab synthesize`)
 ///     [[subjects]] name (required), sex = "male" | "female" | "", parameters = a preset name,
 ///                  a TOML file, or an inline table (preset + overrides + *_scale),
-///                  recordings = a file, a folder (its *.csv) or a list (required without
+///                  recordings = a file, a folder (its *.csv, *.sto, *.mot) or a list (required without
 ///                  [protocol], refused with it)
 
 #include <cstdint>
@@ -63,10 +64,11 @@ TorqueStudyConfig parse_torque_study(const std::string& text, const std::string&
 /// parse_torque_study() of a file (relative paths relative to its folder).
 TorqueStudyConfig load_torque_study(const std::string& path);
 /// The study of one recording file of one subject ("subject") with parameters `params` (a
-/// preset name or a parameter file), angle columns without unit in degrees when `degrees`:
+/// preset name or a parameter file), angle columns without unit in degrees when `degrees`,
+/// OpenSim's wrist coordinate names read as alpha, beta, gamma when `opensim_coordinates`:
 /// the study `wristlab analyze-torques --recording` runs, named after the file's stem.
 TorqueStudyConfig torque_study_of_recording(const std::string& recording, const std::string& params,
-                                            bool degrees);
+                                            bool degrees, bool opensim_coordinates = false);
 
 /// One recording of one subject, ready for analysis, with the ground truth when synthetic.
 struct SubjectRecording {
