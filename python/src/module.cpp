@@ -3,11 +3,14 @@
 #include "bindings.hpp"
 
 #include "wristlab/common/error.hpp"
+#include "wristlab/io/share_dir.hpp"
 
 PYBIND11_MODULE(_wristlab, m) {
   m.doc() = "wristlab: dynamics and control of wrist and forearm movements (Peaden 2013), the C++ core";
   m.attr("__version__") = WRISTLAB_VERSION;
-  m.attr("_source_dir") = WRISTLAB_SOURCE_DIR;
+  // The configs, data and plot scripts (io/share_dir: WRISTLAB_DATA_DIR, the source tree from the
+  // build folder, or the installation's share folder).
+  m.def("_share_dir", &wristlab::share_dir);
   // Bad input: ValueError with the command line's message; a failed numerical method: RuntimeError.
   py::register_exception_translator([](std::exception_ptr p) {
     try {

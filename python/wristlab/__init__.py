@@ -74,7 +74,7 @@ def _to_pandas(columns):
 
 def _draw_plots(script, args):
     """Runs the project's plot script under this interpreter (as the command line does)."""
-    path = os.path.join(_wristlab._source_dir, "scripts", script)
+    path = os.path.join(_wristlab._share_dir(), "scripts", script)
     if not os.path.exists(path):
         print(f"run: no plots: {path} not found", file=sys.stderr)
         return False
