@@ -62,8 +62,8 @@ set(WRISTLAB_SHARE_DIR ${CMAKE_INSTALL_DATADIR}/wristlab)
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/configs ${PROJECT_SOURCE_DIR}/data DESTINATION ${WRISTLAB_SHARE_DIR})
 file(GLOB WRISTLAB_PLOT_SCRIPTS ${PROJECT_SOURCE_DIR}/scripts/plot_*.py)
 install(PROGRAMS ${WRISTLAB_PLOT_SCRIPTS} DESTINATION ${WRISTLAB_SHARE_DIR}/scripts)
-# The Python package, when it is built, goes here too: install its module target with
-# install(TARGETS <module> LIBRARY DESTINATION <site-packages>/wristlab) inside if(TARGET <module>).
+# The Python package, when it is built, installs itself beside these (python/CMakeLists.txt:
+# P/lib/python3/dist-packages/wristlab, which finds P/share/wristlab from its own folder).
 
 # Debian package: `cpack -G DEB` in the build folder. Its Depends are computed from the installed
 # binary's shared libraries (dpkg-shlibdeps), so they are Debian's runtime packages; building

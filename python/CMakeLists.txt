@@ -16,8 +16,10 @@ foreach(file IN LISTS WRISTLAB_PYTHON_FILES)
   configure_file(${file} ${WRISTLAB_PYTHON_PACKAGE_DIR}/${name} COPYONLY)
 endforeach()
 
-set(WRISTLAB_PYTHON_INSTALL_DIR ${Python_SITEARCH} CACHE PATH
-  "Where `cmake --install` puts the wristlab package (default: the interpreter's site-packages)")
+# Relative to the install prefix, as Debian lays its packages out: with the prefix /usr it is
+# where Debian's python3 looks; with another prefix P, PYTHONPATH=P/lib/python3/dist-packages.
+set(WRISTLAB_PYTHON_INSTALL_DIR lib/python3/dist-packages CACHE PATH
+  "Where `cmake --install` puts the wristlab package, relative to the install prefix")
 install(TARGETS wristlab_python LIBRARY DESTINATION ${WRISTLAB_PYTHON_INSTALL_DIR}/wristlab COMPONENT python)
 install(FILES ${WRISTLAB_PYTHON_FILES} DESTINATION ${WRISTLAB_PYTHON_INSTALL_DIR}/wristlab COMPONENT python)
 

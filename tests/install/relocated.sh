@@ -35,11 +35,23 @@ env -u WRISTLAB_DATA_DIR unshare "${unshare_flags[@]}" sh -ec '
   "$4/bin/wristlab" --version
   "$4/bin/wristlab" run "$4/share/wristlab/'"$config"'" --out "$3/out" --no-plots
   "$4/bin/wristlab" run default-data.toml --out "$3/default-data" --no-plots
+  # The installed Python package, when there is one, finds the same share folder.
+  if [ -d "$4/lib/python3/dist-packages/wristlab" ]; then
+    PYTHONPATH="$4/lib/python3/dist-packages" /usr/bin/python3 -c "import sys, wristlab
+wristlab.run_study(sys.argv[1], out=sys.argv[2])
+wristlab.run_study(\"default-data.toml\", out=sys.argv[3])" \
+      "$4/share/wristlab/'"$config"'" "$3/python-out" "$3/python-default-data"
+  fi
 ' relocated "$build" "$source" "$work/elsewhere" "$work/prefix" > "$work/run.log" 2>&1 ||
   { cat "$work/run.log"; echo "relocated: the installed wristlab failed"; exit 1; }
 
 if ! cmp "$work/build-tree/predictions.csv" "$work/elsewhere/out/predictions.csv"; then
   echo "relocated: predictions.csv differs from the build tree's"
+  exit 1
+fi
+if [ -d "$work/prefix/lib/python3/dist-packages/wristlab" ] &&
+  ! cmp "$work/build-tree/predictions.csv" "$work/elsewhere/python-out/predictions.csv"; then
+  echo "relocated: the installed Python package's predictions.csv differs from the build tree's"
   exit 1
 fi
 echo "relocated: predictions.csv of the installed wristlab equals the build tree's ($(wc -l < "$work/elsewhere/out/predictions.csv") lines)"
