@@ -150,34 +150,42 @@ std::vector<SweepPoint> monte_carlo_sweep(TomlOptions& s, const Parameters& base
   d.seed = static_cast<std::uint64_t>(s.integer("seed", static_cast<long>(d.seed), 0, 1L << 62));
   d.between_presets = s.boolean("between_presets", d.between_presets);
   d.max_redraws = static_cast<int>(s.integer("max_redraws", d.max_redraws, 0, 100000));
+  auto add_draw = [&](const std::string& key, const toml::node& node) {
+    TomlOptions t(node.as_table(), s.source(), "sweep.draws." + key);
+    if (!node.is_table() || !sweepable(key) || key == "preset")
+      throw InputError(toml_location(s.source(), node) + ": key 'sweep.draws." + key +
+                       "' must be a parameter (or *_scale) with a table {distribution = ...}");
+    ParameterDraw pd;
+    pd.key = key;
+    const std::string dist = t.string("distribution", "", {"normal", "lognormal", "uniform"});
+    if (dist == "normal") {
+      pd.kind = ParameterDraw::Kind::kNormal;
+      pd.a = t.number("mean", 0.0, -1e9, 1e9);
+      pd.b = t.number("sd", 0.0, 0.0, 1e9);
+    } else if (dist == "lognormal") {
+      pd.kind = ParameterDraw::Kind::kLognormal;
+      pd.a = t.number("median", 1.0, 1e-12, 1e9);
+      pd.b = t.number("log_sd", 0.0, 0.0, 10.0);
+    } else if (dist == "uniform") {
+      pd.kind = ParameterDraw::Kind::kUniform;
+      pd.a = t.number("low", 0.0, -1e9, 1e9);
+      pd.b = t.number("high", 0.0, -1e9, 1e9);
+      if (pd.b < pd.a) throw InputError(t.where("high") + " must be >= low");
+    } else {
+      throw InputError(t.where("distribution") + " is missing (normal, lognormal or uniform)");
+    }
+    t.finish();
+    d.draws.push_back(pd);
+  };
   if (const toml::table* draws = s.table("draws")) {
     for (const auto& [k, node] : *draws) {
       const std::string key(k.str());
-      TomlOptions t(node.as_table(), s.source(), "sweep.draws." + key);
-      if (!node.is_table() || !sweepable(key) || key == "preset")
-        throw InputError(toml_location(s.source(), node) + ": key 'sweep.draws." + key +
-                         "' must be a parameter (or *_scale) with a table {distribution = ...}");
-      ParameterDraw pd;
-      pd.key = key;
-      const std::string dist = t.string("distribution", "", {"normal", "lognormal", "uniform"});
-      if (dist == "normal") {
-        pd.kind = ParameterDraw::Kind::kNormal;
-        pd.a = t.number("mean", 0.0, -1e9, 1e9);
-        pd.b = t.number("sd", 0.0, 0.0, 1e9);
-      } else if (dist == "lognormal") {
-        pd.kind = ParameterDraw::Kind::kLognormal;
-        pd.a = t.number("median", 1.0, 1e-12, 1e9);
-        pd.b = t.number("log_sd", 0.0, 0.0, 10.0);
-      } else if (dist == "uniform") {
-        pd.kind = ParameterDraw::Kind::kUniform;
-        pd.a = t.number("low", 0.0, -1e9, 1e9);
-        pd.b = t.number("high", 0.0, -1e9, 1e9);
-        if (pd.b < pd.a) throw InputError(t.where("high") + " must be >= low");
-      } else {
-        throw InputError(t.where("distribution") + " is missing (normal, lognormal or uniform)");
+      // tool.mass_kg = {...} is a [sweep.draws.tool] table in TOML: its keys are "tool.<key>".
+      if ((key == "tool" || key == "orthosis") && node.is_table() && !node.as_table()->contains("distribution")) {
+        for (const auto& [sub, value] : *node.as_table()) add_draw(key + "." + std::string(sub.str()), value);
+        continue;
       }
-      t.finish();
-      d.draws.push_back(pd);
+      add_draw(key, node);
     }
   }
   if (const std::string e = validate(d); !e.empty()) throw InputError(s.where("kind") + ": " + e);

@@ -453,6 +453,37 @@ K_aa_scale = { distribution = "lognormal", median = 2.0, log_sd = 0.1 }
             "cfg.toml:6:11: key 'sweep.samples' must be an integer in [1, 1000000]");
 }
 
+TEST_F(StudyTest, MonteCarloDrawsToolAndOrthosisEntries) {
+  // tool.mass_kg = {...} in [sweep.draws] is a [sweep.draws.tool] table; each subject draws it
+  // as sample_subject() does with the flat key.
+  const StudyConfig a = load_study_config(write("mc.toml", kMinimal + R"([parameters.tool]
+com_m = [0, -0.1, 0]
+[sweep]
+kind = "monte-carlo"
+samples = 4
+seed = 3
+[sweep.draws]
+tool.mass_kg = { distribution = "uniform", low = 0.0, high = 0.3 }
+orthosis.K_bb = { distribution = "uniform", low = 0.0, high = 1.0 }
+)"));
+  ASSERT_EQ(a.sweep.size(), 4u);
+  MonteCarloDesign d;
+  d.samples = 4;
+  d.seed = 3;
+  d.draws = {{"tool.mass_kg", ParameterDraw::Kind::kUniform, 0.0, 0.3},
+             {"orthosis.K_bb", ParameterDraw::Kind::kUniform, 0.0, 1.0}};
+  Parameters base = mean_parameters();
+  base.tool.com_m = Eigen::Vector3d(0, -0.1, 0);
+  for (std::size_t k = 0; k < 4; ++k) {
+    const Parameters expected = sample_subject(base, d, k);
+    EXPECT_EQ(a.sweep[k].parameters.tool.mass_kg, expected.tool.mass_kg);
+    EXPECT_EQ(a.sweep[k].parameters.orthosis.K(1, 1), expected.orthosis.K(1, 1));
+    EXPECT_GT(a.sweep[k].parameters.tool.mass_kg, 0.0);
+    EXPECT_LT(a.sweep[k].parameters.tool.mass_kg, 0.3);
+  }
+  EXPECT_NE(a.sweep[0].parameters.tool.mass_kg, a.sweep[1].parameters.tool.mass_kg);
+}
+
 TEST_F(StudyTest, FileSweepLoadsOneParameterFilePerPoint) {
   write("s1.toml", "preset = \"male\"\n");
   write("s2.toml", "preset = \"female\"\nK_aa_scale = 2\n");
