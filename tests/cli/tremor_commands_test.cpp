@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 #include <numbers>
 #include <sstream>
 
@@ -89,6 +90,19 @@ TEST(CliFrequencyResponse, RowsPerFrequencyInputAndOutputWithTheLibrarysNumbers)
       EXPECT_GT(t.number(i, 4), -180.0);
       EXPECT_LE(t.number(i, 4), 180.0);
     }
+}
+
+TEST(CliFrequencyResponse, PlotAloneLeavesThePngAndNoTable) {
+  if (test::run_command("/usr/bin/python3 -c 'import matplotlib' 2>/dev/null").exit_code != 0)
+    GTEST_SKIP() << "no matplotlib";
+  TempDir dir;
+  const std::string png = dir.file("bode.png");
+  const auto r = run_cli("frequency-response --points 20 --plot '" + png + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(r.out.empty()) << r.out;  // the table went to the plot, not to standard output
+  ASSERT_TRUE(std::filesystem::exists(png));
+  EXPECT_EQ(test::read_text(png).substr(1, 3), "PNG");
+  EXPECT_FALSE(std::filesystem::exists(png + ".csv"));
 }
 
 TEST(CliFrequencyResponse, EmptyOrNonPositiveRangesAreRefused) {
