@@ -470,8 +470,9 @@ orthosis.K_bb = { distribution = "uniform", low = 0.0, high = 1.0 }
   MonteCarloDesign d;
   d.samples = 4;
   d.seed = 3;
-  d.draws = {{"tool.mass_kg", ParameterDraw::Kind::kUniform, 0.0, 0.3},
-             {"orthosis.K_bb", ParameterDraw::Kind::kUniform, 0.0, 1.0}};
+  // Draws are taken in the order of the keys, as TOML tables keep them (sorted).
+  d.draws = {{"orthosis.K_bb", ParameterDraw::Kind::kUniform, 0.0, 1.0},
+             {"tool.mass_kg", ParameterDraw::Kind::kUniform, 0.0, 0.3}};
   Parameters base = mean_parameters();
   base.tool.com_m = Eigen::Vector3d(0, -0.1, 0);
   for (std::size_t k = 0; k < 4; ++k) {
