@@ -7,7 +7,7 @@
 
 #include "commands.hpp"
 #include "plots.hpp"
-#include "posture_option.hpp"
+#include "rest_options.hpp"
 #include "wristlab/io/atomic_file.hpp"
 #include "wristlab/io/csv.hpp"
 #include "wristlab/io/parameter_file.hpp"
@@ -19,8 +19,7 @@ namespace {
 constexpr double kRadToDeg = 180.0 / std::numbers::pi;
 
 struct Options {
-  std::string params = "mean";
-  std::vector<double> posture_deg{0.0, 0.0, 0.0};
+  RestOptions rest;
   double from_hz = 0.5;
   double to_hz = 20.0;
   int points = 200;
@@ -35,10 +34,8 @@ double phase_deg(std::complex<double> h) {
 }
 
 void run(const Options& o) {
-  const Parameters p = resolve_parameters(o.params);
-  const Eigen::Vector3d q0 = posture_from_degrees(o.posture_deg, "--posture-deg");
-  if (const std::string problem = validate_rest_posture(q0); !problem.empty())
-    throw InputError("--posture-deg: " + problem);
+  const Parameters p = resolve_parameters(o.rest.params);
+  const Eigen::Vector3d q0 = o.rest.posture();
   std::vector<double> f;
   try {
     f = log_spaced_frequencies(o.from_hz, o.to_hz, o.points);
@@ -67,8 +64,8 @@ void run(const Options& o) {
   else write_file_atomically(csv_path, [&](std::ostream& s) { s << csv.str(); });
 
   // The peaks of the pointing direction's response per input, for the reader.
-  std::cerr << "frequency response at (" << o.posture_deg[0] << ", " << o.posture_deg[1] << ", "
-            << o.posture_deg[2] << ") deg, " << f.size() << " frequencies from " << o.from_hz << " to "
+  std::cerr << "frequency response at (" << o.rest.posture_deg[0] << ", " << o.rest.posture_deg[1] << ", "
+            << o.rest.posture_deg[2] << ") deg, " << f.size() << " frequencies from " << o.from_hz << " to "
             << o.to_hz << " Hz\n";
   for (int in = 0; in < 3; ++in) {
     std::size_t best = 0;
@@ -92,10 +89,7 @@ void add_frequency_response_command(CLI::App& app) {
       "frequency-response",
       "Frequency response of the model linearised at rest, H = (Kt - w^2 M + i w B)^-1, from a "
       "sinusoidal torque at each joint to each joint's angle and to the pointing direction");
-  sub->add_option("--params", o->params, "male | female | mean | FILE.toml (with [tool], [orthosis])")
-      ->capture_default_str();
-  sub->add_option("--posture-deg", o->posture_deg, "rest posture alpha,beta,gamma [deg]")
-      ->delimiter(',')->expected(3)->capture_default_str();
+  o->rest.add_to(sub);
   sub->add_option("--from-hz", o->from_hz, "lowest frequency [Hz]")->capture_default_str();
   sub->add_option("--to-hz", o->to_hz, "highest frequency [Hz]")->capture_default_str();
   sub->add_option("--points", o->points, "frequencies, log-spaced")->capture_default_str();

@@ -4,7 +4,7 @@
 #include <sstream>
 
 #include "commands.hpp"
-#include "posture_option.hpp"
+#include "rest_options.hpp"
 #include "wristlab/io/atomic_file.hpp"
 #include "wristlab/io/csv.hpp"
 #include "wristlab/io/parameter_file.hpp"
@@ -14,16 +14,13 @@ namespace wristlab::cli {
 namespace {
 
 struct Options {
-  std::string params = "mean";
-  std::vector<double> posture_deg{0.0, 0.0, 0.0};
+  RestOptions rest;
   std::string output;
 };
 
 void run(const Options& o) {
-  const Parameters p = resolve_parameters(o.params);
-  const Eigen::Vector3d q0 = posture_from_degrees(o.posture_deg, "--posture-deg");
-  if (const std::string problem = validate_rest_posture(q0); !problem.empty())
-    throw InputError("--posture-deg: " + problem);
+  const Parameters p = resolve_parameters(o.rest.params);
+  const Eigen::Vector3d q0 = o.rest.posture();
   const ModalAnalysis a = modal_analysis(linearize_at_rest(p, q0));
 
   std::ostringstream csv;
@@ -38,8 +35,8 @@ void run(const Options& o) {
   }
   if (!o.output.empty()) write_file_atomically(o.output, [&](std::ostream& f) { f << csv.str(); });
 
-  std::printf("modes of the wrist at rest at (%.1f, %.1f, %.1f) deg, parameters %s\n", o.posture_deg[0],
-              o.posture_deg[1], o.posture_deg[2], o.params.c_str());
+  std::printf("modes of the wrist at rest at (%.1f, %.1f, %.1f) deg, parameters %s\n", o.rest.posture_deg[0],
+              o.rest.posture_deg[1], o.rest.posture_deg[2], o.rest.params.c_str());
   std::printf("%-4s %-12s %10s %8s %10s %10s   %s\n", "mode", "kind", "f_n [Hz]", "zeta", "f_d [Hz]",
               "f_u [Hz]", "shape (alpha, beta, gamma), M-normalised [1/sqrt(kg m^2)]");
   for (std::size_t i = 0; i < a.modes.size(); ++i) {
@@ -59,10 +56,7 @@ void add_modes_command(CLI::App& app) {
       "modes",
       "Modes of the model linearised at a rest posture: natural and damped frequencies, damping "
       "ratios, undamped mode shapes (M x'' + B x' + (K + dg/dq) x = u)");
-  sub->add_option("--params", o->params, "male | female | mean | FILE.toml (with [tool], [orthosis])")
-      ->capture_default_str();
-  sub->add_option("--posture-deg", o->posture_deg, "rest posture alpha,beta,gamma [deg]")
-      ->delimiter(',')->expected(3)->capture_default_str();
+  o->rest.add_to(sub);
   sub->add_option("--output", o->output, "CSV of the modes (columns in docs/tremor.md)");
   sub->callback([o] { run(*o); });
 }

@@ -6,12 +6,10 @@
 #include <cstdio>
 #include <iostream>
 #include <numbers>
-#include <sstream>
 
 #include "commands.hpp"
-#include "posture_option.hpp"
-#include "wristlab/io/atomic_file.hpp"
-#include "wristlab/io/csv.hpp"
+#include "rest_options.hpp"
+#include "wristlab/io/table_file.hpp"
 #include "wristlab/io/parameter_file.hpp"
 #include "wristlab/model/dynamics.hpp"
 #include "wristlab/model/frequency_response.hpp"
@@ -23,8 +21,7 @@ namespace {
 constexpr double kRadToDeg = 180.0 / std::numbers::pi;
 
 struct Options {
-  std::string params = "mean";
-  std::vector<double> posture_deg{0.0, 0.0, 0.0};
+  RestOptions rest;
   std::vector<double> amplitude_nm{0.0, 0.01, 0.01};
   double frequency_hz = 6.0;
   std::vector<double> band_hz;
@@ -37,10 +34,8 @@ struct Options {
 };
 
 void run(const Options& o) {
-  const Parameters p = resolve_parameters(o.params);
-  const Eigen::Vector3d q0 = posture_from_degrees(o.posture_deg, "--posture-deg");
-  if (const std::string problem = validate_rest_posture(q0); !problem.empty())
-    throw InputError("--posture-deg: " + problem);
+  const Parameters p = resolve_parameters(o.rest.params);
+  const Eigen::Vector3d q0 = o.rest.posture();
   TremorInput in;
   if (o.amplitude_nm.size() != 3) throw InputError("--amplitude-nm takes three torques: alpha,beta,gamma [N m]");
   in.amplitude_nm = Eigen::Vector3d(o.amplitude_nm[0], o.amplitude_nm[1], o.amplitude_nm[2]);
@@ -66,20 +61,21 @@ void run(const Options& o) {
   if (!o.output.empty()) {
     const TremorTorque tremor(in);
     const Eigen::Vector3d hold = static_torque(p, q0);
-    std::ostringstream csv;
-    csv << "time,alpha,beta,gamma,alpha_dot,beta_dot,gamma_dot,tau_alpha,tau_beta,tau_gamma\n";
+    CsvTable table;
+    table.header = {"time",     "alpha",     "beta",      "gamma",    "alpha_dot",
+                    "beta_dot", "gamma_dot", "tau_alpha", "tau_beta", "tau_gamma"};
     for (std::size_t k = 0; k < r.t.size(); ++k) {
       const Eigen::Vector3d tau = hold + tremor(r.t[k]);
-      csv << format_double(r.t[k]);
+      std::vector<std::string> row{format_double(r.t[k])};
       for (const Eigen::Vector3d* v : {&r.q[k], &r.qd[k], &tau})
-        for (int j = 0; j < 3; ++j) csv << ',' << format_double((*v)[j]);
-      csv << '\n';
+        for (int j = 0; j < 3; ++j) row.push_back(format_double((*v)[j]));
+      table.rows.push_back(std::move(row));
     }
-    write_file_atomically(o.output, [&](std::ostream& f) { f << csv.str(); });
+    write_table_file(o.output, table, "wristlab tremor");
   }
 
   std::printf("tremor at rest at (%.1f, %.1f, %.1f) deg, parameters %s, torque (%g, %g, %g) N m ",
-              o.posture_deg[0], o.posture_deg[1], o.posture_deg[2], o.params.c_str(), in.amplitude_nm[0],
+              o.rest.posture_deg[0], o.rest.posture_deg[1], o.rest.posture_deg[2], o.rest.params.c_str(), in.amplitude_nm[0],
               in.amplitude_nm[1], in.amplitude_nm[2]);
   if (in.band()) std::printf("band %g-%g Hz (%d components, seed %llu)\n", in.band_low_hz, in.band_high_hz, in.components, in.seed);
   else std::printf("at %g Hz\n", in.frequency_hz);
@@ -115,10 +111,7 @@ void add_tremor_command(CLI::App& app) {
       "tremor",
       "Tremor in the time domain: the full model at rest at a posture, driven by a sinusoidal or "
       "band-limited torque; the steady-state excursion of each joint and of the pointing direction");
-  sub->add_option("--params", o->params, "male | female | mean | FILE.toml (with [tool], [orthosis])")
-      ->capture_default_str();
-  sub->add_option("--posture-deg", o->posture_deg, "rest posture alpha,beta,gamma [deg]")
-      ->delimiter(',')->expected(3)->capture_default_str();
+  o->rest.add_to(sub);
   sub->add_option("--amplitude-nm", o->amplitude_nm,
                   "torque amplitude at alpha,beta,gamma [N m] (for a band: of the sinusoid with its RMS)")
       ->delimiter(',')->expected(3)->capture_default_str();
@@ -131,7 +124,8 @@ void add_tremor_command(CLI::App& app) {
   sub->add_option("--transient", o->transient, "time simulated before measuring [s]")->capture_default_str();
   sub->add_option("--dt", o->dt, "output sample spacing [s]; 0: a fiftieth of the shortest period")
       ->capture_default_str();
-  sub->add_option("--output", o->output, "CSV time series: time, angles, velocities, torques (rad, SI)");
+  sub->add_option("--output", o->output,
+                  "time series: time, angles, velocities, torques; CSV or .sto (radians) / .mot (degrees)");
   sub->callback([o] { run(*o); });
 }
 
