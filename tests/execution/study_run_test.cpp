@@ -141,10 +141,14 @@ TEST(StudyExecution, KilledCliRunResumesToTheSameOutputs) {
   ASSERT_EQ(std::system(("'" + cli + "' run '" + cfg + "' --no-plots --out '" + dir.file("whole") +
                          "' 2>/dev/null").c_str()), 0);
   const std::string out = dir.file("killed");
-  // One thread, killed after 0.3 s: about a quarter of the 1728 items (0.6 ms each) are done,
-  // with room for a machine a few times faster or slower.
-  std::system(("timeout -s KILL 0.3 '" + cli + "' run '" + cfg + "' --threads 1 --no-plots --out '" + out +
-               "' 2>/dev/null").c_str());
+  // One thread, killed once the journal holds 50 of the 1728 items (0.6 ms each, several times
+  // that under the sanitizers): the kill waits for the run's own progress, not for a time that
+  // a slow or loaded machine may not reach (polled every 10 ms, for at most 60 s).
+  const std::string journal = out + "/journal.txt";
+  std::system(("'" + cli + "' run '" + cfg + "' --threads 1 --no-plots --out '" + out + "' 2>/dev/null & pid=$!; " +
+               "for i in $(seq 6000); do [ -f '" + journal + "' ] && [ $(wc -l < '" + journal +
+               "') -ge 51 ] && break; sleep 0.01; done; kill -KILL $pid; wait $pid")
+                  .c_str());
   ASSERT_TRUE(fs::exists(out + "/journal.txt")) << "the run finished before it was killed";
   ASSERT_FALSE(fs::exists(out + "/predictions.csv"));
   const auto r = test::run_cli("run '" + cfg + "' --resume --no-plots --out '" + out + "'");
