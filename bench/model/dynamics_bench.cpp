@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "wristlab/model/dynamics.hpp"
+#include "wristlab/model/dynamics_kernel.hpp"
 #include "wristlab/model/simulator.hpp"
 #include "wristlab/model/trajectory.hpp"
 
@@ -33,6 +34,15 @@ struct States {
 const States& states() {
   static const States s(1024);
   return s;
+}
+
+// A 0.25 kg tool off the pointing axis with products of inertia (the full-tensor path).
+wristlab::Tool tool_off_axis() {
+  wristlab::Tool t;
+  t.mass_kg = 0.25;
+  t.com_m = Vec(0.012, -0.085, 0.02);
+  t.inertia_kg_m2 << 4e-4, 3e-5, -2e-5, 3e-5, 1e-4, 4e-5, -2e-5, 4e-5, 3.6e-4;
+  return t;
 }
 
 void BM_InverseDynamicsComponents(benchmark::State& state) {
@@ -86,9 +96,7 @@ BENCHMARK(BM_InverseDynamicsTotal);
 // The same with a tool off the pointing axis with products of inertia (the full-tensor path).
 void BM_InverseDynamicsTotalWithTool(benchmark::State& state) {
   Parameters p = wristlab::mean_parameters();
-  p.tool.mass_kg = 0.25;
-  p.tool.com_m = Vec(0.012, -0.085, 0.02);
-  p.tool.inertia_kg_m2 << 4e-4, 3e-5, -2e-5, 3e-5, 1e-4, 4e-5, -2e-5, 4e-5, 3.6e-4;
+  p.tool = tool_off_axis();
   const States& s = states();
   std::size_t i = 0;
   for (auto _ : state) {
@@ -97,6 +105,21 @@ void BM_InverseDynamicsTotalWithTool(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_InverseDynamicsTotalWithTool);
+
+// The kernel on a DynamicsModel built once per parameter set (as the movement costs call it),
+// Table 2-3's hand alone (Arg 0) and with the tool above (Arg 1): the cost a tool adds per state.
+void BM_InverseDynamicsKernel(benchmark::State& state) {
+  Parameters p = wristlab::mean_parameters();
+  if (state.range(0) == 1) p.tool = tool_off_axis();
+  const wristlab::DynamicsModel model(p);
+  const States& s = states();
+  std::size_t i = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(wristlab::inverse_dynamics_total(model, s.q[i], s.qd[i], s.qdd[i]));
+    i = (i + 1) & 1023;
+  }
+}
+BENCHMARK(BM_InverseDynamicsKernel)->ArgName("tool")->Arg(0)->Arg(1);
 
 void BM_ForwardAcceleration(benchmark::State& state) {
   const Parameters p = wristlab::mean_parameters();

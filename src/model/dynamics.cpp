@@ -6,12 +6,11 @@
 
 #include "wristlab/common/error.hpp"
 #include "wristlab/model/distal_body.hpp"
+#include "wristlab/model/dynamics_kernel.hpp"
 #include "wristlab/model/kinematics.hpp"
 
 namespace wristlab {
 namespace {
-
-Eigen::Vector3d hand_inertia(const Parameters& p) { return {p.I_Hx, p.I_Hy, p.I_Hz}; }
 
 // Approximations 1 and 2 keep the couplings of K and B; Approximation 3 keeps the diagonal.
 Eigen::Matrix3d maybe_diagonal(const Eigen::Matrix3d& m, Approximation a) {
@@ -19,88 +18,46 @@ Eigen::Matrix3d maybe_diagonal(const Eigen::Matrix3d& m, Approximation a) {
   return m;
 }
 
-// The sines and cosines of a posture, computed once per state.
-struct Trig {
-  double sa, ca, sb, cb, sg, cg;
-  explicit Trig(const Eigen::Vector3d& q)
-      : sa(std::sin(q[0])), ca(std::cos(q[0])), sb(std::sin(q[1])), cb(std::cos(q[1])),
-        sg(std::sin(q[2])), cg(std::cos(q[2])) {}
-};
+using dynamics_kernel::jacobian;
+using dynamics_kernel::jacobian_dot;
+using Trig = dynamics_kernel::Trig<double>;
 
-// Eq. 2-29, as angular_velocity_jacobian() and its time derivative.
-Eigen::Matrix3d jacobian(const Trig& t) {
-  Eigen::Matrix3d J;
-  J << t.sb, 0, 1,  //
-      t.cb * t.cg, t.sg, 0,  //
-      -t.cb * t.sg, t.cg, 0;
-  return J;
+Eigen::Vector3d full_gravity_torque(const DynamicsModel& m, const Trig& t) {
+  return m.tool ? dynamics_kernel::body_gravity_torque(m, t)
+                : dynamics_kernel::hand_gravity_torque(m.hand_weight_moment, t);
 }
 
-Eigen::Matrix3d jacobian_dot(const Trig& t, const Eigen::Vector3d& qd) {
-  Eigen::Matrix3d Jd;
-  Jd << t.cb * qd[1], 0, 0,  //
-      -t.sb * t.cg * qd[1] - t.cb * t.sg * qd[2], t.cg * qd[2], 0,  //
-      t.sb * t.sg * qd[1] - t.cb * t.cg * qd[2], -t.sg * qd[2], 0;
-  return Jd;
+// Hand (+ tool) inertia about the wrist centre times a body-frame vector.
+Eigen::Vector3d inertia_times(const DynamicsModel& m, const Eigen::Vector3d& w) {
+  return m.tool ? dynamics_kernel::body_inertia_times(m.body_inertia, w)
+                : Eigen::Vector3d(m.hand_inertia.cwiseProduct(w));
 }
 
-// The Table 2-3 hand's gravity torque, Eq. 2-2 (centre of mass at (0, -l, 0)).
-Eigen::Vector3d hand_gravity_torque(const Parameters& p, const Trig& t) {
-  const double glm = p.g * p.l * p.m;
-  return glm * Eigen::Vector3d(t.sa * t.sg - t.ca * t.cg * t.sb, -t.cb * t.cg * t.sa,
-                               t.sa * t.sb * t.sg - t.ca * t.cg);
+// Euler's equations about the fixed wrist centre in body axes: I wdot_v + w x I w, wdot_v the
+// velocity part Jdot qdot of the angular acceleration.
+Eigen::Vector3d body_velocity_torque(const DynamicsModel& m, const Trig& t, const Eigen::Matrix3d& J,
+                                     const Eigen::Vector3d& qd) {
+  const Eigen::Vector3d w = J * qd;
+  return inertia_times(m, jacobian_dot(t, qd) * qd) + w.cross(inertia_times(m, w));
 }
-
-// With a tool: the gradient of V = g z . h for the first moment h of hand plus tool and z the
-// world's vertical in hand axes (the third row of hand_orientation()). z changes as -w x z, so
-// dV/dt = g (h x z) . w and dV/dq = g J^T (h x z).
-Eigen::Vector3d body_gravity_torque(const Parameters& p, const Trig& t, const Eigen::Matrix3d& J) {
-  const Eigen::Vector3d h = Eigen::Vector3d(0.0, -p.m * p.l, 0.0) + p.tool.mass_kg * p.tool.com_m;
-  const Eigen::Vector3d z(-t.cb * t.sa, t.sb * t.sa * t.cg + t.sg * t.ca, t.cg * t.ca - t.sb * t.sg * t.sa);
-  return p.g * (J.transpose() * h.cross(z));
-}
-
-Eigen::Vector3d full_gravity_torque(const Parameters& p, const Trig& t, const Eigen::Matrix3d& J, bool tool) {
-  return tool ? body_gravity_torque(p, t, J) : hand_gravity_torque(p, t);
-}
-
-// Hand (+ tool) inertia about the wrist centre times a body-frame vector: the diagonal
-// Table 2-3 hand alone, the full tensor with a tool.
-class BodyInertia {
- public:
-  explicit BodyInertia(const Parameters& p) : diagonal_(hand_inertia(p)), tool_(has_tool(p)) {
-    if (!tool_) return;
-    // distal_body(p).inertia, written out: I_H + I_t + m_t (|c|^2 1 - c c^T).
-    const Eigen::Vector3d& c = p.tool.com_m;
-    const double m = p.tool.mass_kg, cc = c.squaredNorm();
-    full_ = p.tool.inertia_kg_m2;
-    for (int i = 0; i < 3; ++i) {
-      full_(i, i) += diagonal_[i] + m * cc;
-      for (int j = 0; j < 3; ++j) full_(i, j) -= m * c[i] * c[j];
-    }
-  }
-  bool tool() const { return tool_; }
-  Eigen::Vector3d operator*(const Eigen::Vector3d& w) const {
-    return tool_ ? Eigen::Vector3d(full_ * w) : Eigen::Vector3d(diagonal_.cwiseProduct(w));
-  }
-  // J^T I J, exactly symmetric (the product can differ in the last bit across the diagonal).
-  Eigen::Matrix3d congruence(const Eigen::Matrix3d& J) const {
-    Eigen::Matrix3d M;
-    if (tool_) M.noalias() = J.transpose() * full_ * J;
-    else M.noalias() = J.transpose() * diagonal_.asDiagonal() * J;
-    M(1, 0) = M(0, 1);
-    M(2, 0) = M(0, 2);
-    M(2, 1) = M(1, 2);
-    return M;
-  }
-
- private:
-  Eigen::Vector3d diagonal_;
-  bool tool_;
-  Eigen::Matrix3d full_;
-};
 
 }  // namespace
+
+DynamicsModel::DynamicsModel(const Parameters& p)
+    : tool(has_tool(p)),
+      hand_inertia(p.I_Hx, p.I_Hy, p.I_Hz),
+      forearm_inertia(p.I_Ay),
+      gravity(p.g),
+      hand_weight_moment(p.g * p.l * p.m),
+      stiffness(joint_stiffness(p)),
+      damping(joint_damping(p)) {
+  // Table 2-3's hand needs neither (its terms are written out); spare the per-state callers
+  // of the Parameters overloads the parallel-axis sum.
+  if (!tool) return;
+  const DistalBody body = distal_body(p);
+  body_inertia = body.inertia;
+  first_moment = body.first_moment;
+}
 
 std::string_view to_string(Approximation a) {
   switch (a) {
@@ -131,9 +88,7 @@ Eigen::Matrix3d mass_matrix(const Parameters& p, const Eigen::Vector3d& q, Appro
   switch (a) {
     case Approximation::kFull:
     case Approximation::kNoVelocity: {
-      M = BodyInertia(p).congruence(angular_velocity_jacobian(q));
-      M(0, 0) += p.I_Ay;
-      return M;
+      return mass_matrix(DynamicsModel(p), q);
     }
     case Approximation::kLinearized: {  // Eq. 2-6
       const double b = q[1] * p.I_Hx, c = q[2] * (p.I_Hy - p.I_Hz);
@@ -155,10 +110,7 @@ Eigen::Vector3d velocity_product(const Parameters& p, const Eigen::Vector3d& q,
   // Euler's equations about the fixed wrist centre, mapped to the joint axes by J^T.
   const Trig t(q);
   const Eigen::Matrix3d J = jacobian(t);
-  const BodyInertia I(p);
-  const Eigen::Vector3d w = J * qd;
-  const Eigen::Vector3d body = I * (jacobian_dot(t, qd) * qd) + w.cross(I * w);
-  return J.transpose() * body;
+  return J.transpose() * body_velocity_torque(DynamicsModel(p), t, J, qd);
 }
 
 Eigen::Vector3d damping_torque(const Parameters& p, const Eigen::Vector3d& qd, Approximation a) {
@@ -177,7 +129,7 @@ Eigen::Vector3d gravity_torque(const Parameters& p, const Eigen::Vector3d& q, Ap
     case Approximation::kFull:
     case Approximation::kNoVelocity: {
       const Trig t(q);
-      return has_tool(p) ? body_gravity_torque(p, t, jacobian(t)) : hand_gravity_torque(p, t);
+      return full_gravity_torque(DynamicsModel(p), t);
     }
     case Approximation::kLinearized: return glm * Eigen::Vector3d(-q[1], -q[0], -1.0);
     case Approximation::kDecoupled: return Eigen::Vector3d(0.0, 0.0, -glm);
@@ -210,20 +162,17 @@ Eigen::Vector3d static_torque(const Parameters& p, const Eigen::Vector3d& q, App
 
 StateDynamics full_dynamics(const Parameters& p, const Eigen::Vector3d& q,
                             const Eigen::Vector3d& qd, const Eigen::Vector3d& qdd) {
+  const DynamicsModel m(p);
   const Trig t(q);
   const Eigen::Matrix3d J = jacobian(t);
-  const BodyInertia I(p);
   StateDynamics d;
-  d.mass_matrix = I.congruence(J);
-  d.mass_matrix(0, 0) += p.I_Ay;
-  const Eigen::Vector3d w = J * qd;
-  const Eigen::Vector3d body = I * (jacobian_dot(t, qd) * qd) + w.cross(I * w);
+  d.mass_matrix = dynamics_kernel::mass_matrix(m, J);
   TorqueComponents& f = d.torques;
   f.acceleration = d.mass_matrix * qdd;
-  f.velocity_product = J.transpose() * body;
-  f.damping = joint_damping(p) * qd;
-  f.stiffness = joint_stiffness(p) * q;
-  f.gravity = full_gravity_torque(p, t, J, I.tool());
+  f.velocity_product = J.transpose() * body_velocity_torque(m, t, J, qd);
+  f.damping = m.damping * qd;
+  f.stiffness = m.stiffness * q;
+  f.gravity = full_gravity_torque(m, t);
   f.total = f.acceleration + f.velocity_product + f.damping + f.stiffness + f.gravity;
   return d;
 }
@@ -244,16 +193,7 @@ TorqueComponents inverse_dynamics(const Parameters& p, const Eigen::Vector3d& q,
 
 Eigen::Vector3d inverse_dynamics_total(const Parameters& p, const Eigen::Vector3d& q,
                                        const Eigen::Vector3d& qd, const Eigen::Vector3d& qdd) {
-  // Body-frame Newton-Euler: J^T (I_H (J qdd + Jdot qd) + w x I_H w) + I_Ay qdd_a + ...
-  const Trig t(q);
-  const Eigen::Matrix3d J = jacobian(t);
-  const BodyInertia I(p);
-  const Eigen::Vector3d w = J * qd;
-  const Eigen::Vector3d wdot = J * qdd + jacobian_dot(t, qd) * qd;
-  Eigen::Vector3d tau = J.transpose() * (I * wdot + w.cross(I * w));
-  tau[0] += p.I_Ay * qdd[0];
-  tau.noalias() += joint_damping(p) * qd + joint_stiffness(p) * q;
-  return tau + full_gravity_torque(p, t, J, I.tool());
+  return inverse_dynamics_total(DynamicsModel(p), q, qd, qdd);
 }
 
 Eigen::Vector3d forward_acceleration(const Parameters& p, const Eigen::Vector3d& q,
@@ -264,7 +204,7 @@ Eigen::Vector3d forward_acceleration(const Parameters& p, const Eigen::Vector3d&
 
 double kinetic_energy(const Parameters& p, const Eigen::Vector3d& q, const Eigen::Vector3d& qd) {
   const Eigen::Vector3d w = angular_velocity_jacobian(q) * qd;
-  return 0.5 * (w.dot(BodyInertia(p) * w) + p.I_Ay * qd[0] * qd[0]);
+  return 0.5 * (w.dot(inertia_times(DynamicsModel(p), w)) + p.I_Ay * qd[0] * qd[0]);
 }
 
 double elastic_potential(const Parameters& p, const Eigen::Vector3d& q) {

@@ -1,0 +1,121 @@
+#include "wristlab/model/dynamics_kernel.hpp"
+
+#include <gtest/gtest.h>
+
+#include <unsupported/Eigen/AutoDiff>
+
+#include "test_support.hpp"
+#include "wristlab/model/dynamics.hpp"
+
+namespace wristlab {
+namespace {
+
+using test::random_posture;
+using test::random_velocity;
+using Vec = Eigen::Vector3d;
+using Dual = Eigen::AutoDiffScalar<Eigen::Matrix<double, 9, 1>>;
+using DualVec = Eigen::Matrix<Dual, 3, 1>;
+
+Parameters with_tool() {
+  Parameters p = mean_parameters();
+  p.tool.mass_kg = 0.25;
+  p.tool.com_m = Vec(0.012, -0.085, 0.02);
+  p.tool.inertia_kg_m2 << 4e-4, 3e-5, -2e-5, 3e-5, 1e-4, 4e-5, -2e-5, 4e-5, 3.6e-4;
+  return p;
+}
+
+// tau and its 3x9 Jacobian with respect to (q, qd, qdd) by forward-mode differentiation.
+struct Linearised {
+  Vec tau;
+  Eigen::Matrix<double, 3, 9> jacobian;
+};
+Linearised differentiate(const DynamicsModel& m, const Vec& q, const Vec& qd, const Vec& qdd) {
+  DualVec x[3];
+  const Vec* v[3] = {&q, &qd, &qdd};
+  for (int k = 0; k < 3; ++k)
+    for (int i = 0; i < 3; ++i) x[k][i] = Dual((*v[k])[i], 9, 3 * k + i);
+  const DualVec tau = inverse_dynamics_total(m, x[0], x[1], x[2]);
+  Linearised out;
+  for (int i = 0; i < 3; ++i) {
+    out.tau[i] = tau[i].value();
+    out.jacobian.row(i) = tau[i].derivatives().transpose();
+  }
+  return out;
+}
+
+class DynamicsKernel : public ::testing::TestWithParam<bool> {
+ protected:
+  Parameters params() const { return GetParam() ? with_tool() : mean_parameters(); }
+};
+
+// The kernel on a model built once is the Parameters overload, bit for bit. Dual numbers carry
+// the same arithmetic through Eigen's unvectorised products, which may sum in another order:
+// equal to a few ulps of the ~1 N m terms.
+TEST_P(DynamicsKernel, ValuesEqualTheParametersOverloadAndTheDualNumbersValues) {
+  const Parameters p = params();
+  const DynamicsModel m(p);
+  for (unsigned s = 0; s < 50; ++s) {
+    const Vec q = random_posture(s), qd = random_velocity(s + 100), qdd = 10 * random_velocity(s + 200);
+    const Vec tau = inverse_dynamics_total(m, q, qd, qdd);
+    EXPECT_EQ(tau, inverse_dynamics_total(p, q, qd, qdd));
+    EXPECT_LT((tau - differentiate(m, q, qd, qdd).tau).cwiseAbs().maxCoeff(), 1e-14);
+  }
+}
+
+// The Newton-Euler kernel against the mass-matrix form M qdd + c + B qd + K q + g of
+// full_dynamics(), a second summation of the same terms: equal to roundoff (torques ~1 N m,
+// 1e-13 is a few hundred ulps of the largest term).
+TEST_P(DynamicsKernel, EqualsTheMassMatrixForm) {
+  const Parameters p = params();
+  const DynamicsModel m(p);
+  for (unsigned s = 0; s < 50; ++s) {
+    const Vec q = random_posture(s), qd = random_velocity(s + 100), qdd = 10 * random_velocity(s + 200);
+    EXPECT_LT((inverse_dynamics_total(m, q, qd, qdd) - full_dynamics(p, q, qd, qdd).torques.total)
+                  .cwiseAbs()
+                  .maxCoeff(),
+              1e-13);
+  }
+}
+
+// Exact derivatives against closed forms: dtau/dqdd = M(q); at rest dtau/dqd = B + B_o (the
+// velocity products are quadratic in qd) and dtau/dq = K + K_o + dg/dq (gravity_stiffness(),
+// derived by hand). Same quantities by different arithmetic: 1e-13.
+TEST_P(DynamicsKernel, DerivativesEqualTheClosedForms) {
+  const Parameters p = params();
+  const DynamicsModel m(p);
+  for (unsigned s = 0; s < 20; ++s) {
+    const Vec q = random_posture(s), qd = random_velocity(s + 100), qdd = 10 * random_velocity(s + 200);
+    const Linearised moving = differentiate(m, q, qd, qdd);
+    EXPECT_LT((moving.jacobian.rightCols<3>() - mass_matrix(p, q)).cwiseAbs().maxCoeff(), 1e-13);
+    const Linearised rest = differentiate(m, q, Vec::Zero(), Vec::Zero());
+    EXPECT_LT((rest.jacobian.middleCols<3>(3) - joint_damping(p)).cwiseAbs().maxCoeff(), 1e-13);
+    const Eigen::Matrix3d stiffness = joint_stiffness(p) + gravity_stiffness(p, q);
+    EXPECT_LT((rest.jacobian.leftCols<3>() - stiffness).cwiseAbs().maxCoeff(), 1e-13);
+  }
+}
+
+// And against central differences at moving states: step 1e-6 gives truncation ~h^2 |tau'''|
+// ~ 1e-10 and roundoff eps |tau| / h ~ 1e-10 for |tau| ~ 1 N m (accelerations ~30 rad/s^2).
+TEST_P(DynamicsKernel, DerivativesEqualCentralDifferences) {
+  const Parameters p = params();
+  const DynamicsModel m(p);
+  constexpr double h = 1e-6;
+  for (unsigned s = 0; s < 20; ++s) {
+    Vec x[3] = {random_posture(s), random_velocity(s + 100), 10 * random_velocity(s + 200)};
+    const Linearised exact = differentiate(m, x[0], x[1], x[2]);
+    for (int j = 0; j < 9; ++j) {
+      Vec up[3] = {x[0], x[1], x[2]}, down[3] = {x[0], x[1], x[2]};
+      up[j / 3][j % 3] += h;
+      down[j / 3][j % 3] -= h;
+      const Vec fd = (inverse_dynamics_total(m, up[0], up[1], up[2]) -
+                      inverse_dynamics_total(m, down[0], down[1], down[2])) / (2 * h);
+      EXPECT_LT((exact.jacobian.col(j) - fd).cwiseAbs().maxCoeff(), 1e-8) << "column " << j;
+    }
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(HandAndTool, DynamicsKernel, ::testing::Values(false, true),
+                         [](const auto& info) { return info.param ? "WithTool" : "HandAlone"; });
+
+}  // namespace
+}  // namespace wristlab
