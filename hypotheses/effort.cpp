@@ -14,7 +14,13 @@ class Effort final : public Hypothesis {
  public:
   explicit Effort(const MovementSolveOptions& o) : options_(o), rule_(o.cost) {}
   Prediction predict(const Parameters& p, const Target& target) const override {
-    const auto cost = [&](const Eigen::Vector3d& q) { return movement_effort(p, q, rule_); };
+    const DynamicsModel model(p);
+    FinalPostureCost cost;
+    cost.value = [&](const Eigen::Vector3d& q) { return movement_effort(model, q, rule_); };
+    if (options_.exact_gradient)
+      cost.value_and_gradient = [&](const Eigen::Vector3d& q) {
+        return movement_effort_and_gradient(model, q, rule_);
+      };
     return minimize_movement_cost(cost, target, options_);
   }
 

@@ -14,7 +14,13 @@ class Work final : public Hypothesis {
  public:
   explicit Work(const MovementSolveOptions& o) : options_(o), rule_(o.cost) {}
   Prediction predict(const Parameters& p, const Target& target) const override {
-    const auto cost = [&](const Eigen::Vector3d& q) { return movement_work(p, q, rule_); };
+    const DynamicsModel model(p);
+    FinalPostureCost cost;
+    cost.value = [&](const Eigen::Vector3d& q) { return movement_work(model, q, rule_); };
+    if (options_.exact_gradient)
+      cost.value_and_gradient = [&](const Eigen::Vector3d& q) {
+        return movement_work_and_gradient(model, q, rule_);
+      };
     return minimize_movement_cost(cost, target, options_);
   }
 

@@ -46,12 +46,13 @@ Eigen::Vector3d body_velocity_torque(const DynamicsModel& m, const Trig& t, cons
 DynamicsModel::DynamicsModel(const Parameters& p)
     : tool(has_tool(p)),
       hand_inertia(p.I_Hx, p.I_Hy, p.I_Hz),
+      first_moment(0.0, -p.m * p.l, 0.0),
       forearm_inertia(p.I_Ay),
       gravity(p.g),
       hand_weight_moment(p.g * p.l * p.m),
       stiffness(joint_stiffness(p)),
       damping(joint_damping(p)) {
-  // Table 2-3's hand needs neither (its terms are written out); spare the per-state callers
+  // Table 2-3's hand needs no tensor (its terms are written out); spare the per-state callers
   // of the Parameters overloads the parallel-axis sum.
   if (!tool) return;
   const DistalBody body = distal_body(p);

@@ -139,9 +139,5 @@ double rotation_angle_from_neutral(const Eigen::Vector3d& q) {
   return Eigen::AngleAxisd(hand_orientation(q)).angle();
 }
 
-double joint_torque_magnitude(const Eigen::Vector3d& M, double beta) {
-  const double s = M.squaredNorm() + 2.0 * M[0] * M[2] * std::sin(beta);
-  return std::sqrt(std::max(0.0, s));
-}
 
 }  // namespace wristlab

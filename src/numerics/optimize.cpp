@@ -350,6 +350,11 @@ void nlp_gradient(const NlpFunction& f, const NlpVector& x, double h, NlpVector&
     f.gradient(x, grad);
     return;
   }
+  if (f.value_and_gradient) {
+    f.value_and_gradient(x, grad);
+    if (evaluations) ++*evaluations;
+    return;
+  }
   NlpVector xp = x;
   for (Eigen::Index i = 0; i < x.size(); ++i) {
     const double hi = h * std::max(1.0, std::abs(x[i]));
@@ -427,6 +432,14 @@ struct NloptCallback {
 double nlopt_trampoline(unsigned n, const double* x, double* grad, void* data) {
   auto* cb = static_cast<NloptCallback*>(data);
   const NlpVector xv = Eigen::Map<const Eigen::VectorXd>(x, n);
+  if (grad && !cb->f->gradient && cb->f->value_and_gradient) {
+    NlpVector g(n);
+    const double v = cb->f->value_and_gradient(xv, g);
+    ++*cb->evaluations;
+    for (unsigned i = 0; i < n; ++i) grad[i] = g[i];
+    if (cb->gradient_calls) ++*cb->gradient_calls;
+    return v;
+  }
   const double v = cb->f->value(xv);
   ++*cb->evaluations;
   if (grad) {

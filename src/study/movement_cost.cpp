@@ -3,6 +3,7 @@
 #include <cmath>
 #include <numbers>
 #include <sstream>
+#include <unsupported/Eigen/AutoDiff>
 
 #include "wristlab/common/error.hpp"
 #include "wristlab/model/dynamics.hpp"
@@ -24,7 +25,7 @@ std::string validate(const MovementCostOptions& o) {
 }
 
 MovementQuadratureRule::MovementQuadratureRule(const MovementCostOptions& o)
-    : duration_(o.duration_s) {
+    : duration_(o.duration_s), quadrature_(o.quadrature) {
   if (const std::string e = validate(o); !e.empty()) throw InputError("movement cost: " + e);
   const double T = o.duration_s;
   if (o.quadrature != MovementQuadrature::kThesis1ms) {
@@ -51,69 +52,114 @@ MovementQuadratureRule::MovementQuadratureRule(const MovementCostOptions& o)
 
 namespace {
 
-// Minimum-jerk sample of q(t) = s(t) q_f (start at neutral).
-JointSample sample(const Eigen::Vector3d& qf, double t, double T) {
-  const MinimumJerkProfile s = minimum_jerk_profile(t, T);
-  return {s.s * qf, s.sd * qf, s.sdd * qf};
+template <class S>
+using Vector3 = Eigen::Matrix<S, 3, 1>;
+// Dual numbers carrying d/dq_final.
+using Dual = Eigen::AutoDiffScalar<Eigen::Vector3d>;
+
+Vector3<Dual> seeded(const Eigen::Vector3d& qf) {
+  Vector3<Dual> x;
+  for (int i = 0; i < 3; ++i) x[i] = Dual(qf[i], 3, i);
+  return x;
+}
+
+CostAndGradient split(const Dual& d) { return {d.value(), d.derivatives()}; }
+
+// sum plus the quadrature of f(q, qd, qdd) along the minimum-jerk path q(t) = s(t) q_f from
+// neutral.
+template <class S, class Integrand>
+S integrate_minimum_jerk(S sum, const Vector3<S>& qf, const MovementQuadratureRule& rule,
+                         Integrand f) {
+  for (std::size_t i = 0; i < rule.times().size(); ++i) {
+    const MinimumJerkProfile s = minimum_jerk_profile(rule.times()[i], rule.duration());
+    const Vector3<S> q = s.s * qf, qd = s.sd * qf, qdd = s.sdd * qf;
+    sum += rule.weights()[i] * f(q, qd, qdd);
+  }
+  return sum;
+}
+
+template <class S>
+S work(const DynamicsModel& m, const Vector3<S>& qf, const MovementQuadratureRule& rule) {
+  if (rule.quadrature() == MovementQuadrature::kGaussLegendre1ms) {
+    // The work integrand tau . qdot has f' = tau' . qdot + tau . qddot = 0 at both ends of a
+    // rest-to-rest movement: no trapezoid endpoint term, so this rule is the exact integral,
+    // which the work-energy theorem gives in closed form: the inertial terms do no net work,
+    // the potential changes by V(q_f) - V(0), and the damping dissipates
+    // q_f^T B q_f integral s'(t)^2 dt = 10 / (7 T) q_f^T B q_f along s(t) q_f.
+    const Vector3<S> neutral = Vector3<S>::Zero();
+    const S dissipation = S(qf.dot(m.damping.cast<S>() * qf)) * (10.0 / (7.0 * rule.duration()));
+    return potential_energy(m, qf) - potential_energy(m, neutral) + dissipation;
+  }
+  return integrate_minimum_jerk(S(0.0), qf, rule, [&m](const Vector3<S>& q, const Vector3<S>& qd,
+                                               const Vector3<S>& qdd) {
+    return S(inverse_dynamics_total(m, q, qd, qdd).dot(qd));
+  });
+}
+
+// d/dt of the effort integrand |tau|_(sin beta) at a movement end (qdot = qddot = 0), where
+// dtau/dt = M(q) q''' and beta' = 0: (tau^T G dtau) / |tau|_(sin beta).
+template <class S>
+S effort_rate_at_rest(const DynamicsModel& m, const Vector3<S>& q, const Vector3<S>& qddd) {
+  using std::sin;
+  const Vector3<S> tau = static_torque(m, q);
+  const Vector3<S> dtau = mass_matrix(m, q) * qddd;
+  const S sb = sin(q[1]);
+  const S num = tau.dot(dtau) + sb * (tau[0] * dtau[2] + tau[2] * dtau[0]);
+  const S mag = joint_torque_magnitude(tau, q[1]);
+  return mag > 0.0 ? S(num / mag) : S(0.0);
+}
+
+template <class S>
+S effort(const DynamicsModel& m, const Vector3<S>& qf, const MovementQuadratureRule& rule) {
+  S sum(0.0);
+  if (rule.endpoint_factor() > 0.0) {
+    // Trapezoid endpoint term (h^2/12)(f'(T) - f'(0)); s''' = 60 / T^3 at both ends.
+    const double T = rule.duration();
+    const Vector3<S> qddd = 60.0 / (T * T * T) * qf;
+    const Vector3<S> neutral = Vector3<S>::Zero();
+    sum += rule.endpoint_factor() *
+           (effort_rate_at_rest(m, qf, qddd) - effort_rate_at_rest(m, neutral, qddd));
+  }
+  return integrate_minimum_jerk(sum, qf, rule, [&m](const Vector3<S>& q, const Vector3<S>& qd,
+                                                    const Vector3<S>& qdd) {
+    return joint_torque_magnitude(inverse_dynamics_total(m, q, qd, qdd), q[1]);
+  });
 }
 
 }  // namespace
 
 double movement_work(const Parameters& p, const Eigen::Vector3d& qf,
                      const MovementQuadratureRule& rule) {
-  // The work integrand tau . qdot has f' = tau' . qdot + tau . qddot = 0 at both ends of a
-  // rest-to-rest movement: no trapezoid endpoint term.
-  double sum = 0.0;
-  for (std::size_t i = 0; i < rule.times().size(); ++i) {
-    const JointSample x = sample(qf, rule.times()[i], rule.duration());
-    sum += rule.weights()[i] * inverse_dynamics_total(p, x.q, x.qd, x.qdd).dot(x.qd);
-  }
-  return sum;
+  return work(DynamicsModel(p), qf, rule);
 }
-
-namespace {
-
-// d/dt of the effort integrand |tau|_(sin beta) at a movement end (qdot = qddot = 0), where
-// dtau/dt = M(q) q''' and beta' = 0: (tau^T G dtau) / |tau|_(sin beta).
-double effort_rate_at_rest(const Parameters& p, const Eigen::Vector3d& q,
-                           const Eigen::Vector3d& qddd) {
-  const Eigen::Vector3d tau = static_torque(p, q);
-  const Eigen::Vector3d dtau = mass_matrix(p, q) * qddd;
-  const double sb = std::sin(q[1]);
-  const double num = tau.dot(dtau) + sb * (tau[0] * dtau[2] + tau[2] * dtau[0]);
-  const double mag = joint_torque_magnitude(tau, q[1]);
-  return mag > 0.0 ? num / mag : 0.0;
+double movement_work(const DynamicsModel& m, const Eigen::Vector3d& qf,
+                     const MovementQuadratureRule& rule) {
+  return work(m, qf, rule);
 }
-
-}  // namespace
+CostAndGradient movement_work_and_gradient(const DynamicsModel& m, const Eigen::Vector3d& qf,
+                                           const MovementQuadratureRule& rule) {
+  return split(work(m, seeded(qf), rule));
+}
 
 double movement_effort(const Parameters& p, const Eigen::Vector3d& qf,
                        const MovementQuadratureRule& rule) {
-  double sum = 0.0;
-  if (rule.endpoint_factor() > 0.0) {
-    // Trapezoid endpoint term (h^2/12)(f'(T) - f'(0)); s''' = 60 / T^3 at both ends.
-    const double T = rule.duration();
-    const Eigen::Vector3d qddd = 60.0 / (T * T * T) * qf;
-    sum += rule.endpoint_factor() * (effort_rate_at_rest(p, qf, qddd) -
-                                     effort_rate_at_rest(p, Eigen::Vector3d::Zero(), qddd));
-  }
-  for (std::size_t i = 0; i < rule.times().size(); ++i) {
-    const JointSample x = sample(qf, rule.times()[i], rule.duration());
-    sum += rule.weights()[i] *
-           joint_torque_magnitude(inverse_dynamics_total(p, x.q, x.qd, x.qdd), x.q[1]);
-  }
-  return sum;
+  return effort(DynamicsModel(p), qf, rule);
+}
+double movement_effort(const DynamicsModel& m, const Eigen::Vector3d& qf,
+                       const MovementQuadratureRule& rule) {
+  return effort(m, qf, rule);
+}
+CostAndGradient movement_effort_and_gradient(const DynamicsModel& m, const Eigen::Vector3d& qf,
+                                             const MovementQuadratureRule& rule) {
+  return split(effort(m, seeded(qf), rule));
 }
 
 double movement_dissipation(const Parameters& p, const Eigen::Vector3d& qf,
                             const MovementQuadratureRule& rule) {
   const Eigen::Matrix3d B = joint_damping(p);
-  double sum = 0.0;
-  for (std::size_t i = 0; i < rule.times().size(); ++i) {
-    const JointSample x = sample(qf, rule.times()[i], rule.duration());
-    sum += rule.weights()[i] * x.qd.dot(B * x.qd);
-  }
-  return sum;
+  return integrate_minimum_jerk(0.0, Eigen::Vector3d(qf), rule,
+                                [&B](const Eigen::Vector3d&, const Eigen::Vector3d& qd,
+                                     const Eigen::Vector3d&) { return qd.dot(B * qd); });
 }
 
 }  // namespace wristlab
@@ -145,6 +191,8 @@ MovementSolveOptions read_movement_solve_options(TomlOptions& t) {
   o.solver = t.string("solver", "slsqp", {"slsqp", "ipopt"}) == "ipopt" ? NlpSolver::kIpopt
                                                                          : NlpSolver::kSlsqp;
   o.cross_check = t.boolean("cross_check", o.cross_check);
+  o.exact_gradient =
+      t.string("gradient", "exact", {"exact", "central-differences"}) == "exact";
   o.agreement_tolerance_deg =
       t.number("agreement_tolerance_deg", o.agreement_tolerance_deg, 0.0, 90.0);
   return o;
@@ -156,7 +204,16 @@ NlpProblem movement_nlp(const FinalPostureCost& cost, const Target& target,
   p.lower = NlpVector(3);
   p.lower << -o.ps_limit_deg * kDegree, -o.fe_limit_deg * kDegree, -o.rud_limit_deg * kDegree;
   p.upper = -p.lower;
-  p.objective.value = [cost](const NlpVector& x) { return cost(Eigen::Vector3d(x[0], x[1], x[2])); };
+  p.objective.value = [f = cost.value](const NlpVector& x) {
+    return f(Eigen::Vector3d(x[0], x[1], x[2]));
+  };
+  if (cost.value_and_gradient) {
+    p.objective.value_and_gradient = [f = cost.value_and_gradient](const NlpVector& x, NlpVector& g) {
+      const CostAndGradient v = f(Eigen::Vector3d(x[0], x[1], x[2]));
+      g = v.gradient;
+      return v.value;
+    };
+  }
   const double r = 2.0 * std::sin(0.5 * o.pointing_tolerance_deg * kDegree);
   NlpFunction c;
   c.value = [r, d = target.direction](const NlpVector& x) {
@@ -214,7 +271,7 @@ Prediction minimize_movement_cost(const FinalPostureCost& cost, const Target& ta
     bool inside = true;
     for (int k = 0; k < 3; ++k) inside = inside && (*q)[k] >= problem.lower[k] && (*q)[k] <= problem.upper[k];
     if (!inside) continue;
-    const double v = cost(*q);
+    const double v = cost.value(*q);
     if (std::isfinite(v)) values[static_cast<std::size_t>(i)] = v;
     qs[static_cast<std::size_t>(i)] = *q;
   }

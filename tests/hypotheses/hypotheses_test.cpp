@@ -14,6 +14,7 @@
 
 #include "wristlab/common/error.hpp"
 #include "wristlab/model/dynamics.hpp"
+#include "wristlab/model/dynamics_kernel.hpp"
 #include "wristlab/model/kinematics.hpp"
 #include "wristlab/model/parameters.hpp"
 #include "wristlab/study/hypothesis.hpp"
@@ -136,6 +137,63 @@ TEST(MovementCost, WorkIsPotentialEnergyPlusDissipation) {
     // The 1 ms trapezoid has an O(h^2) error: about 1e-7 relative here.
     EXPECT_NEAR(movement_work(p, qf, rule_ms), dV + diss, 1e-6 * std::abs(dV + diss));
   }
+}
+
+// The exact gradients (dual numbers through the minimum-jerk path and the dynamics) against
+// central differences of the cost, under each quadrature. Step h = 1e-6 rad: truncation
+// ~h^2 |f'''| ~ 1e-12 and roundoff ~eps |f| / h ~ 1e-11 for costs ~0.1; 1e-8 leaves room.
+TEST(MovementCost, ExactGradientsEqualCentralDifferences) {
+  Parameters p = mean_parameters();
+  p.orthosis.B(0, 0) = 0.05;  // the dissipation of an orthosis enters both costs
+  const DynamicsModel m(p);
+  MovementCostOptions options[3];
+  options[1].quadrature = MovementQuadrature::kGaussLegendre;
+  options[2].quadrature = MovementQuadrature::kThesis1ms;
+  constexpr double h = 1e-6;
+  for (const MovementCostOptions& o : options) {
+    const MovementQuadratureRule rule(o);
+    for (const Eigen::Vector3d& qf : {Eigen::Vector3d(0.3, -0.2, 0.25), Eigen::Vector3d(-0.6, 0.1, -0.3)}) {
+      const CostAndGradient w = movement_work_and_gradient(m, qf, rule);
+      const CostAndGradient e = movement_effort_and_gradient(m, qf, rule);
+      EXPECT_NEAR(w.value, movement_work(p, qf, rule), 1e-15);
+      EXPECT_NEAR(e.value, movement_effort(p, qf, rule), 1e-15);
+      for (int i = 0; i < 3; ++i) {
+        Eigen::Vector3d up = qf, down = qf;
+        up[i] += h;
+        down[i] -= h;
+        EXPECT_NEAR(w.gradient[i], (movement_work(m, up, rule) - movement_work(m, down, rule)) / (2 * h), 1e-8);
+        EXPECT_NEAR(e.gradient[i], (movement_effort(m, up, rule) - movement_effort(m, down, rule)) / (2 * h), 1e-8);
+      }
+    }
+  }
+}
+
+// The default rule computes the work by the work-energy theorem; the 32-node Gauss-Legendre sum
+// of tau . qdot integrates the same smooth integrand to rounding error (1e-13 J, as above),
+// with a tool off the pointing axis and an orthosis too.
+TEST(MovementCost, ClosedFormWorkEqualsTheQuadrature) {
+  Parameters with_both = mean_parameters();
+  with_both.tool.mass_kg = 0.3;
+  with_both.tool.com_m = Eigen::Vector3d(0.01, -0.09, 0.02);
+  with_both.tool.inertia_kg_m2 = 2e-4 * Eigen::Matrix3d::Identity();
+  with_both.orthosis.K(1, 1) = 0.8;
+  with_both.orthosis.B(2, 2) = 0.03;
+  MovementCostOptions gl;
+  gl.quadrature = MovementQuadrature::kGaussLegendre;
+  const MovementQuadratureRule closed{MovementCostOptions{}}, quadrature(gl);
+  for (const Parameters& p : {mean_parameters(), with_both})
+    for (const Eigen::Vector3d& qf : {Eigen::Vector3d(0.3, -0.2, 0.25), Eigen::Vector3d(-0.6, 0.1, -0.3)})
+      EXPECT_NEAR(movement_work(p, qf, closed), movement_work(p, qf, quadrature), 1e-13);
+}
+
+// The overloads on a model built once are the Parameters ones, bit for bit.
+TEST(MovementCost, ModelOverloadsEqualTheParametersOnes) {
+  const Parameters p = mean_parameters();
+  const DynamicsModel m(p);
+  const MovementQuadratureRule rule{MovementCostOptions{}};
+  const Eigen::Vector3d qf(0.4, -0.3, 0.2);
+  EXPECT_EQ(movement_work(m, qf, rule), movement_work(p, qf, rule));
+  EXPECT_EQ(movement_effort(m, qf, rule), movement_effort(p, qf, rule));
 }
 
 TEST(MovementCost, EndpointTermReproducesTheTrapezoidRule) {
@@ -348,6 +406,7 @@ TEST(AllHypotheses, RefuseBadOptionsWithFileLineAndKey) {
       {"path_length", "scan_points = 1\n", "inline.toml:1:15: key 'hypotheses.path_length.scan_points' must be an integer"},
       {"work", "\n\nquadrature = \"simpson\"\n", "inline.toml:3:14: key 'hypotheses.work.quadrature'"},
       {"effort", "pointing_tolerance_deg = -1\n", "key 'hypotheses.effort.pointing_tolerance_deg' must be a number"},
+      {"effort", "gradient = \"forward\"\n", "inline.toml:1:12: key 'hypotheses.effort.gradient': 'forward' is not one of"},
       {"interaction", "plan_model = \"2dof\"\n", "key 'hypotheses.interaction.plan_model': '2dof' is not one of"},
       {"coupled_interaction", "alpha_max_deg = \"90\"\n", "key 'hypotheses.coupled_interaction.alpha_max_deg' must be a number"},
       {"potential_energy", "cross_check = 1\n", "key 'hypotheses.potential_energy.cross_check' must be true or false"},

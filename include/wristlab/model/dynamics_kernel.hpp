@@ -26,7 +26,7 @@ struct DynamicsModel {
 
   bool tool = false;               ///< a tool is held: the body is general, not Table 2-3's hand
   Eigen::Vector3d hand_inertia;    ///< (I_Hx, I_Hy, I_Hz) [kg m^2]
-  Eigen::Matrix3d body_inertia;    ///< hand + tool about the wrist centre (with a tool) [kg m^2]
+  Eigen::Matrix3d body_inertia;    ///< hand + tool about the wrist centre; set with a tool only [kg m^2]
   Eigen::Vector3d first_moment;    ///< hand + tool mass times centre of mass, hand axes [kg m]
   double forearm_inertia = 0.0;    ///< I_Ay [kg m^2]
   double gravity = 0.0;            ///< g [m/s^2]
@@ -130,6 +130,18 @@ Eigen::Matrix<S, 3, 1> static_torque(const DynamicsModel& m, const Eigen::Matrix
   const k::Vector3<S> gravity =
       m.tool ? k::body_gravity_torque(m, t) : k::hand_gravity_torque(m.hand_weight_moment, t);
   return m.stiffness.cast<S>() * q + gravity;
+}
+
+/// Potential energy 1/2 q^T (K + K_o) q + g z(q) . h [J]: elastic plus gravitational, z the
+/// world's vertical in hand axes and h the first moment (zero at neutral for Table 2-3's hand).
+template <class S>
+S potential_energy(const DynamicsModel& m, const Eigen::Matrix<S, 3, 1>& q) {
+  namespace k = dynamics_kernel;
+  const k::Trig<S> t(q);
+  const Eigen::Vector3d& h = m.first_moment;
+  const S gravitational = m.gravity * (h[0] * (-t.cb * t.sa) + h[1] * (t.sb * t.sa * t.cg + t.sg * t.ca) +
+                                       h[2] * (t.cg * t.ca - t.sb * t.sg * t.sa));
+  return S(0.5 * q.dot(m.stiffness.cast<S>() * q)) + gravitational;
 }
 
 /// Total inverse-dynamics torque of the full model at (q, qdot, qddot) [N m].

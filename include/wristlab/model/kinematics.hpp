@@ -9,6 +9,7 @@
 /// components into the rotated frame). The hand points along its -y axis.
 
 #include <Eigen/Core>
+#include <cmath>
 #include <optional>
 
 namespace wristlab {
@@ -71,7 +72,14 @@ double angular_speed(const Eigen::Vector3d& q, const Eigen::Vector3d& qd);
 double rotation_angle_from_neutral(const Eigen::Vector3d& q);
 
 /// Magnitude of a joint-torque vector whose components act about the non-orthogonal joint axes
-/// j, k', i'' (Eq. 2-3, 3-4, 3-5): sqrt(Ma^2 + Mb^2 + Mg^2 + 2 Ma Mg sin b).
-double joint_torque_magnitude(const Eigen::Vector3d& M, double beta);
+/// j, k', i'' (Eq. 2-3, 3-4, 3-5): sqrt(Ma^2 + Mb^2 + Mg^2 + 2 Ma Mg sin b). For any scalar
+/// type (double, or dual numbers for exact derivatives).
+template <class S>
+S joint_torque_magnitude(const Eigen::Matrix<S, 3, 1>& M, const S& beta) {
+  using std::sin;
+  using std::sqrt;
+  const S s = M.squaredNorm() + 2.0 * M[0] * M[2] * sin(beta);
+  return s > 0.0 ? S(sqrt(s)) : S(0.0);  // roundoff can take s below zero
+}
 
 }  // namespace wristlab

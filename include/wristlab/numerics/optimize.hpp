@@ -105,8 +105,11 @@ using NlpVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxNlpVariables, 
 /// One smooth function of the variables: value, and optionally its analytic gradient.
 struct NlpFunction {
   std::function<double(const NlpVector& x)> value;
-  /// Fills grad (size n). Empty: central differences on `value`.
+  /// Fills grad (size n). Empty: value_and_gradient if set, else central differences on `value`.
   std::function<void(const NlpVector& x, NlpVector& grad)> gradient;
+  /// Returns the value and fills grad, for functions whose gradient comes with the value (e.g.
+  /// by dual numbers); used where a solver asks for both at once.
+  std::function<double(const NlpVector& x, NlpVector& grad)> value_and_gradient;
 };
 
 /// minimise f(x) subject to lower <= x <= upper, h_i(x) = 0, c_j(x) <= 0.

@@ -16,6 +16,9 @@
 /// f' is known in closed form (qdot = qddot = 0, so dtau/dt = M(q) q''' there). The default,
 /// "gauss-legendre-1ms", is Gauss-Legendre on one panel plus that endpoint term: the thesis's
 /// 1 ms rule to O(h^4) at a fraction of the cost. "gauss-legendre" is the exact integral.
+/// For the work the endpoint term is zero (f' = 0 at both ends), so the default is the exact
+/// integral, and it is computed in closed form by the work-energy theorem above (equal to the
+/// 32-node Gauss-Legendre sum to 1e-13 J, a test).
 
 #include <Eigen/Core>
 #include <functional>
@@ -23,6 +26,7 @@
 #include <vector>
 
 #include "wristlab/io/toml_options.hpp"
+#include "wristlab/model/dynamics_kernel.hpp"
 #include "wristlab/model/parameters.hpp"
 #include "wristlab/numerics/optimize.hpp"
 #include "wristlab/study/hypothesis.hpp"
@@ -56,12 +60,14 @@ class MovementQuadratureRule {
   const std::vector<double>& times() const { return t_; }    ///< [s]
   const std::vector<double>& weights() const { return w_; }  ///< [s]
   double duration() const { return duration_; }
+  MovementQuadrature quadrature() const { return quadrature_; }
   /// h^2 / 12 of the trapezoid endpoint term (0 unless kGaussLegendre1ms) [s^2].
   double endpoint_factor() const { return endpoint_factor_; }
 
  private:
   std::vector<double> t_, w_;
   double duration_, endpoint_factor_ = 0.0;
+  MovementQuadrature quadrature_;
 };
 
 /// Mechanical work of the minimum-jerk movement from neutral to q_f, Eq. 3-3 [J].
@@ -70,6 +76,23 @@ double movement_work(const Parameters& p, const Eigen::Vector3d& q_final,
 /// Movement effort, Eq. 3-4 [N m s].
 double movement_effort(const Parameters& p, const Eigen::Vector3d& q_final,
                        const MovementQuadratureRule& rule);
+
+/// A cost of the final posture and its exact gradient with respect to q_final.
+struct CostAndGradient {
+  double value = 0.0;
+  Eigen::Vector3d gradient = Eigen::Vector3d::Zero();  ///< [cost unit / rad]
+};
+/// The same work and effort on a model built once (bit for bit the values above), and with
+/// their gradients, by forward-mode differentiation through the minimum-jerk path and the
+/// inverse dynamics (model/dynamics_kernel.hpp).
+double movement_work(const DynamicsModel& m, const Eigen::Vector3d& q_final,
+                     const MovementQuadratureRule& rule);
+double movement_effort(const DynamicsModel& m, const Eigen::Vector3d& q_final,
+                       const MovementQuadratureRule& rule);
+CostAndGradient movement_work_and_gradient(const DynamicsModel& m, const Eigen::Vector3d& q_final,
+                                           const MovementQuadratureRule& rule);
+CostAndGradient movement_effort_and_gradient(const DynamicsModel& m, const Eigen::Vector3d& q_final,
+                                             const MovementQuadratureRule& rule);
 /// Damping dissipation integral qdot^T B qdot dt along the same movement [J].
 double movement_dissipation(const Parameters& p, const Eigen::Vector3d& q_final,
                             const MovementQuadratureRule& rule);
@@ -93,6 +116,9 @@ struct MovementSolveOptions {
   int starts = 1;               ///< [starts] solver starts: the best scanned local minima first
   NlpSolver solver = NlpSolver::kSlsqp;  ///< [solver] "slsqp" or "ipopt"
   bool cross_check = false;     ///< [cross_check] also solve with the other solver
+  /// [gradient] "exact" (forward-mode differentiation of the cost) or "central-differences"
+  /// (six more cost evaluations per gradient, as before exact gradients existed)
+  bool exact_gradient = true;
   /// [agreement_tolerance_deg] largest Delta-PS difference of the two solvers before a warning;
   /// effort's cost is so flat near its optimum that the solvers' stopping tests leave ~3e-4 deg.
   double agreement_tolerance_deg = 1e-3;
@@ -103,7 +129,11 @@ struct MovementSolveOptions {
 MovementSolveOptions read_movement_solve_options(TomlOptions& t);
 
 /// A cost of the final posture (through a movement to it).
-using FinalPostureCost = std::function<double(const Eigen::Vector3d& q_final)>;
+struct FinalPostureCost {
+  std::function<double(const Eigen::Vector3d& q_final)> value;
+  /// The value and its gradient; empty: the solvers take central differences of `value`.
+  std::function<CostAndGradient(const Eigen::Vector3d& q_final)> value_and_gradient;
+};
 
 /// The NLP of Section 3.2.2: min cost(q) s.t. angle(pointing(q), target) <= tolerance, written
 /// smoothly as (|p(q) - d|^2 - r^2) / (2 r) <= 0 with r = 2 sin(tolerance / 2), and the bounds.
