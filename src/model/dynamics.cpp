@@ -163,7 +163,11 @@ Eigen::Vector3d static_torque(const Parameters& p, const Eigen::Vector3d& q, App
 
 StateDynamics full_dynamics(const Parameters& p, const Eigen::Vector3d& q,
                             const Eigen::Vector3d& qd, const Eigen::Vector3d& qdd) {
-  const DynamicsModel m(p);
+  return full_dynamics(DynamicsModel(p), q, qd, qdd);
+}
+
+StateDynamics full_dynamics(const DynamicsModel& m, const Eigen::Vector3d& q,
+                            const Eigen::Vector3d& qd, const Eigen::Vector3d& qdd) {
   const Trig t(q);
   const Eigen::Matrix3d J = jacobian(t);
   StateDynamics d;
@@ -199,7 +203,12 @@ Eigen::Vector3d inverse_dynamics_total(const Parameters& p, const Eigen::Vector3
 
 Eigen::Vector3d forward_acceleration(const Parameters& p, const Eigen::Vector3d& q,
                                      const Eigen::Vector3d& qd, const Eigen::Vector3d& tau) {
-  const StateDynamics d = full_dynamics(p, q, qd, Eigen::Vector3d::Zero());
+  return forward_acceleration(DynamicsModel(p), q, qd, tau);
+}
+
+Eigen::Vector3d forward_acceleration(const DynamicsModel& m, const Eigen::Vector3d& q,
+                                     const Eigen::Vector3d& qd, const Eigen::Vector3d& tau) {
+  const StateDynamics d = full_dynamics(m, q, qd, Eigen::Vector3d::Zero());
   return d.mass_matrix.llt().solve(tau - d.torques.total);
 }
 

@@ -6,6 +6,7 @@
 
 #include "wristlab/common/error.hpp"
 #include "wristlab/model/dynamics.hpp"
+#include "wristlab/model/dynamics_kernel.hpp"
 #include "wristlab/model/simulator.hpp"
 #include "wristlab/model/trajectory.hpp"
 
@@ -26,6 +27,7 @@ SimulatedMovement run(const Parameters& p, const Eigen::Vector3d& q0, const Torq
                       const SimulatorOptions& so) {
   const SimulationResult r = simulate(p, q0, Eigen::Vector3d::Zero(), law, so);
   if (!r.ok()) throw NumericalError(r.message);
+  const DynamicsModel model(p);
   SimulatedMovement m;
   m.t = r.t;
   m.q = r.q;
@@ -34,7 +36,7 @@ SimulatedMovement run(const Parameters& p, const Eigen::Vector3d& q0, const Torq
   m.rhs_evaluations = r.rhs_evaluations;
   for (std::size_t k = 0; k < r.t.size(); ++k) {
     m.tau.push_back(law(r.t[k], r.q[k], r.qd[k]));
-    m.qdd.push_back(forward_acceleration(p, r.q[k], r.qd[k], m.tau.back()));
+    m.qdd.push_back(forward_acceleration(model, r.q[k], r.qd[k], m.tau.back()));
   }
   return m;
 }
@@ -68,9 +70,10 @@ SimulatedMovement simulate_planned_movement(const Parameters& p, const Eigen::Ve
                                             const MovementSimulationOptions& options) {
   SimulatorOptions so = simulator_options(options);
   const MinimumJerkMovement plan(q0, q1, duration);
-  const TorqueLaw law = [&p, &plan](double t, const Eigen::Vector3d&, const Eigen::Vector3d&) {
+  const DynamicsModel model(p);
+  const TorqueLaw law = [&model, &plan](double t, const Eigen::Vector3d&, const Eigen::Vector3d&) {
     const JointSample s = plan.sample(t);
-    return inverse_dynamics_total(p, s.q, s.qd, s.qdd);
+    return inverse_dynamics_total(model, s.q, s.qd, s.qdd);
   };
   so.t_end = duration + options.settle_s;
   so.breakpoints = {duration};

@@ -13,6 +13,7 @@
 
 #include "wristlab/common/error.hpp"
 #include "wristlab/model/dynamics.hpp"
+#include "wristlab/model/dynamics_kernel.hpp"
 #include "wristlab/model/kinematics.hpp"
 
 namespace wristlab {
@@ -20,7 +21,7 @@ namespace {
 
 // The right-hand side's view of the problem, passed to CVODE as user data.
 struct Problem {
-  const Parameters* p = nullptr;
+  const DynamicsModel* model = nullptr;  // built once per run
   const TorqueLaw* torque = nullptr;
   std::string error;  // set when the torque law or dynamics produced a non-finite value
 };
@@ -31,7 +32,7 @@ int rhs(sunrealtype t, N_Vector y, N_Vector ydot, void* user_data) {
   sunrealtype* d = N_VGetArrayPointer(ydot);
   const Eigen::Vector3d q(s[0], s[1], s[2]), qd(s[3], s[4], s[5]);
   const Eigen::Vector3d tau = (*prob->torque)(t, q, qd);
-  const Eigen::Vector3d qdd = forward_acceleration(*prob->p, q, qd, tau);
+  const Eigen::Vector3d qdd = forward_acceleration(*prob->model, q, qd, tau);
   if (!qdd.allFinite()) {
     std::ostringstream os;
     os << "non-finite acceleration at t = " << t << " s (torque " << tau.transpose() << ")";
@@ -138,7 +139,8 @@ SimulationResult Simulator::run(const Parameters& p, const Eigen::Vector3d& q0,
   if (const std::string e = validate(o); !e.empty()) throw InputError("simulator options: " + e);
   if (!q0.allFinite() || !qd0.allFinite()) throw InputError("simulator: initial state is not finite");
   Impl& s = *impl_;
-  Problem prob{&p, &torque, {}};
+  const DynamicsModel model(p);
+  Problem prob{&model, &torque, {}};
   sunrealtype* y = N_VGetArrayPointer(s.y);
   for (int i = 0; i < 3; ++i) {
     y[i] = q0[i];

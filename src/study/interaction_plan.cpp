@@ -13,7 +13,7 @@ double ps_baseline_torque(const Parameters& p) {
 
 InteractionPlan::InteractionPlan(const Parameters& p, const Target& target, double duration_s,
                                  PlanModel model)
-    : p_(&p), duration_(duration_s), baseline_(ps_baseline_torque(p)), model_(model) {
+    : p_(&p), dynamics_(p), duration_(duration_s), baseline_(ps_baseline_torque(p)), model_(model) {
   if (!(duration_s > 0.0)) throw InputError("interaction plan: duration must be positive");
   const auto q = posture_for_screen_point(0.0, target.screen);
   if (!q) throw InputError("interaction plan: the target cannot be reached with PS at 0");
@@ -24,7 +24,7 @@ InteractionPlan::InteractionPlan(const Parameters& p, const Target& target, doub
 Eigen::Vector3d InteractionPlan::torque(double t) const {
   const MinimumJerkProfile s = minimum_jerk_profile(std::min(t, duration_), duration_);
   const Eigen::Vector3d q = s.s * q_plan_, qd = s.sd * q_plan_, qdd = s.sdd * q_plan_;
-  Eigen::Vector3d tau = inverse_dynamics_total(*p_, q, qd, qdd);
+  Eigen::Vector3d tau = inverse_dynamics_total(dynamics_, q, qd, qdd);
   if (model_ == PlanModel::kWithoutGravity) tau -= gravity_torque(*p_, q);
   tau[0] = baseline_;
   return tau;

@@ -25,6 +25,8 @@
 
 namespace wristlab {
 
+struct DynamicsModel;
+
 /// The model and the simplifications of Section 2.3.3.
 enum class Approximation {
   kFull,        ///< Eq. 2-2 as derived
@@ -95,6 +97,9 @@ struct StateDynamics {
 };
 StateDynamics full_dynamics(const Parameters& p, const Eigen::Vector3d& q,
                             const Eigen::Vector3d& qd, const Eigen::Vector3d& qdd);
+/// The same on a model built once (model/dynamics_kernel.hpp), for loops over states.
+StateDynamics full_dynamics(const DynamicsModel& m, const Eigen::Vector3d& q,
+                            const Eigen::Vector3d& qd, const Eigen::Vector3d& qdd);
 
 /// Total inverse-dynamics torque of the full model, without the split (the fast path).
 Eigen::Vector3d inverse_dynamics_total(const Parameters& p, const Eigen::Vector3d& q,
@@ -102,6 +107,8 @@ Eigen::Vector3d inverse_dynamics_total(const Parameters& p, const Eigen::Vector3
 
 /// Forward dynamics of the full model: qddot = M^-1 (tau - c - B qdot - K q - g) [rad/s^2].
 Eigen::Vector3d forward_acceleration(const Parameters& p, const Eigen::Vector3d& q,
+                                     const Eigen::Vector3d& qd, const Eigen::Vector3d& tau);
+Eigen::Vector3d forward_acceleration(const DynamicsModel& m, const Eigen::Vector3d& q,
                                      const Eigen::Vector3d& qd, const Eigen::Vector3d& tau);
 
 /// Kinetic energy, Eq. 2-32 with its erratum fixed: 1/2 qdot^T M qdot [J].

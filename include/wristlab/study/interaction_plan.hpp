@@ -16,6 +16,7 @@
 #include <Eigen/Core>
 #include <string>
 
+#include "wristlab/model/dynamics_kernel.hpp"
 #include "wristlab/model/parameters.hpp"
 #include "wristlab/model/simulator.hpp"
 #include "wristlab/study/targets.hpp"
@@ -46,6 +47,7 @@ class InteractionPlan {
 
  private:
   const Parameters* p_;
+  DynamicsModel dynamics_;  // of *p_, built once
   Eigen::Vector3d q_plan_, final_torque_;
   double duration_, baseline_;
   PlanModel model_;
