@@ -90,6 +90,9 @@ InteractionOptions read_options(TomlOptions& t) {
   o.simulator.method =
       t.string("method", "bdf", {"bdf", "adams"}) == "adams" ? IntegrationMethod::kAdams
                                                              : IntegrationMethod::kBdf;
+  // The plan's torques are a function of time alone, so the model's Jacobian is exact.
+  o.simulator.exact_jacobian =
+      t.string("jacobian", "finite-differences", {"finite-differences", "exact"}) == "exact";
   return o;
 }
 

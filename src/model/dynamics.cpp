@@ -3,6 +3,7 @@
 #include <Eigen/Cholesky>
 #include <Eigen/Geometry>
 #include <cmath>
+#include <unsupported/Eigen/AutoDiff>
 
 #include "wristlab/common/error.hpp"
 #include "wristlab/model/distal_body.hpp"
@@ -210,6 +211,26 @@ Eigen::Vector3d forward_acceleration(const DynamicsModel& m, const Eigen::Vector
                                      const Eigen::Vector3d& qd, const Eigen::Vector3d& tau) {
   const StateDynamics d = full_dynamics(m, q, qd, Eigen::Vector3d::Zero());
   return d.mass_matrix.llt().solve(tau - d.torques.total);
+}
+
+Eigen::Matrix<double, 3, 6> forward_acceleration_jacobian(const DynamicsModel& m,
+                                                          const Eigen::Vector3d& q,
+                                                          const Eigen::Vector3d& qd,
+                                                          const Eigen::Vector3d& tau) {
+  // tau = ID(q, qd, qdd(q, qd)) for all (q, qd), so 0 = dID/d(q, qd) + M dqdd/d(q, qd).
+  const StateDynamics d = full_dynamics(m, q, qd, Eigen::Vector3d::Zero());
+  const Eigen::LLT<Eigen::Matrix3d> llt(d.mass_matrix);
+  const Eigen::Vector3d qdd = llt.solve(tau - d.torques.total);
+  using Dual = Eigen::AutoDiffScalar<Eigen::Matrix<double, 6, 1>>;
+  Eigen::Matrix<Dual, 3, 1> qx, qdx;
+  for (int i = 0; i < 3; ++i) {
+    qx[i] = Dual(q[i], 6, i);
+    qdx[i] = Dual(qd[i], 6, 3 + i);
+  }
+  const Eigen::Matrix<Dual, 3, 1> id = inverse_dynamics_total(m, qx, qdx, qdd.cast<Dual>().eval());
+  Eigen::Matrix<double, 3, 6> did;
+  for (int i = 0; i < 3; ++i) did.row(i) = id[i].derivatives().transpose();
+  return -llt.solve(did);
 }
 
 double kinetic_energy(const Parameters& p, const Eigen::Vector3d& q, const Eigen::Vector3d& qd) {

@@ -46,6 +46,24 @@ int rhs(sunrealtype t, N_Vector y, N_Vector ydot, void* user_data) {
   return 0;
 }
 
+// The Jacobian of the right-hand side for a torque law of time alone: d(qd)/d(qd) = I and the
+// forward dynamics' d qdd / d(q, qd).
+int jacobian(sunrealtype t, N_Vector y, N_Vector, SUNMatrix J, void* user_data, N_Vector,
+             N_Vector, N_Vector) {
+  auto* prob = static_cast<Problem*>(user_data);
+  const sunrealtype* s = N_VGetArrayPointer(y);
+  const Eigen::Vector3d q(s[0], s[1], s[2]), qd(s[3], s[4], s[5]);
+  const Eigen::Matrix<double, 3, 6> a =
+      forward_acceleration_jacobian(*prob->model, q, qd, (*prob->torque)(t, q, qd));
+  if (!a.allFinite()) return 1;  // recoverable: CVODE retries with a smaller step
+  SUNMatZero(J);
+  for (int i = 0; i < 3; ++i) {
+    SM_ELEMENT_D(J, i, i + 3) = 1.0;
+    for (int j = 0; j < 6; ++j) SM_ELEMENT_D(J, i + 3, j) = a(i, j);
+  }
+  return 0;
+}
+
 // CVodeGetReturnFlagName returns a malloc'ed string that the caller must free.
 std::string flag_name(int flag) {
   char* name = CVodeGetReturnFlagName(flag);
@@ -108,6 +126,7 @@ struct Simulator::Impl {
     check(CVodeSStolerances(mem, o.relative_tolerance, o.absolute_tolerance), "CVodeSStolerances");
     check(CVodeSetMaxNumSteps(mem, o.max_steps), "CVodeSetMaxNumSteps");
     check(CVodeSetMaxStep(mem, o.max_step), "CVodeSetMaxStep");
+    check(CVodeSetJacFn(mem, o.exact_jacobian ? jacobian : nullptr), "CVodeSetJacFn");
   }
 };
 

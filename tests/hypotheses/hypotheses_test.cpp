@@ -327,6 +327,21 @@ TEST(Interaction, DefaultIntegratorSettingsMatchTightOnes) {
   }
 }
 
+// The exact Jacobian changes only CVODE's Newton matrix, not the equations: Delta-PS within the
+// same 1e-6 deg of the tight solution as the default (finite-difference) Newton matrix.
+TEST(Interaction, ExactJacobianMatchesTightSettings) {
+  const Parameters p = mean_parameters();
+  const auto exact = make_with("interaction", "jacobian = \"exact\"\n");
+  const auto tight = make_with("interaction",
+                               "relative_tolerance = 1e-12\nabsolute_tolerance = 1e-14\n"
+                               "settle_speed_deg_s = 1e-9\noutput_dt_s = 0.001\n");
+  for (const Target& t : every(45.0)) {
+    const Prediction a = exact->predict(p, t);
+    ASSERT_EQ(a.status, PredictionStatus::kOk) << a.reason;
+    EXPECT_NEAR(a.delta_ps / kDeg, tight->predict(p, t).delta_ps / kDeg, 1e-6) << t.angle_deg;
+  }
+}
+
 TEST(Interaction, PlanWithoutGravityLetsTheHandSag) {
   const Parameters p = mean_parameters();
   const auto with = make_hypothesis("interaction");

@@ -114,6 +114,27 @@ TEST_P(DynamicsKernel, DerivativesEqualCentralDifferences) {
   }
 }
 
+// The forward dynamics' Jacobian (CVODE's Newton matrix) against central differences of
+// forward_acceleration(): step 1e-6, accelerations ~10-100 rad/s^2, so truncation ~1e-10 and
+// roundoff ~eps 100 / 1e-6 ~ 1e-8; 1e-6 rad/s^2 per unit leaves room.
+TEST_P(DynamicsKernel, ForwardAccelerationJacobianEqualsCentralDifferences) {
+  const Parameters p = params();
+  const DynamicsModel m(p);
+  constexpr double h = 1e-6;
+  for (unsigned s = 0; s < 20; ++s) {
+    const Vec q = random_posture(s), qd = random_velocity(s + 100), tau = random_velocity(s + 300, 0.5);
+    const Eigen::Matrix<double, 3, 6> exact = forward_acceleration_jacobian(m, q, qd, tau);
+    for (int j = 0; j < 6; ++j) {
+      Vec x[2][2] = {{q, qd}, {q, qd}};
+      x[0][j / 3][j % 3] += h;
+      x[1][j / 3][j % 3] -= h;
+      const Vec fd = (forward_acceleration(m, x[0][0], x[0][1], tau) -
+                      forward_acceleration(m, x[1][0], x[1][1], tau)) / (2 * h);
+      EXPECT_LT((exact.col(j) - fd).cwiseAbs().maxCoeff(), 1e-6) << "column " << j;
+    }
+  }
+}
+
 INSTANTIATE_TEST_SUITE_P(HandAndTool, DynamicsKernel, ::testing::Values(false, true),
                          [](const auto& info) { return info.param ? "WithTool" : "HandAlone"; });
 

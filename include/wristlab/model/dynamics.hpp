@@ -110,6 +110,12 @@ Eigen::Vector3d forward_acceleration(const Parameters& p, const Eigen::Vector3d&
                                      const Eigen::Vector3d& qd, const Eigen::Vector3d& tau);
 Eigen::Vector3d forward_acceleration(const DynamicsModel& m, const Eigen::Vector3d& q,
                                      const Eigen::Vector3d& qd, const Eigen::Vector3d& tau);
+/// Its Jacobian at fixed tau, d qddot / d(q, qdot) = -M^-1 d tau_ID / d(q, qdot) with tau_ID the
+/// inverse dynamics at (q, qdot, qddot) (3 x 6; by dual numbers through the kernel).
+Eigen::Matrix<double, 3, 6> forward_acceleration_jacobian(const DynamicsModel& m,
+                                                          const Eigen::Vector3d& q,
+                                                          const Eigen::Vector3d& qd,
+                                                          const Eigen::Vector3d& tau);
 
 /// Kinetic energy, Eq. 2-32 with its erratum fixed: 1/2 qdot^T M qdot [J].
 double kinetic_energy(const Parameters& p, const Eigen::Vector3d& q, const Eigen::Vector3d& qd);

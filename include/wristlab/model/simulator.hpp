@@ -41,6 +41,10 @@ struct SimulatorOptions {
   double max_step = 0.0;        ///< largest internal step [s]; 0: no limit
   long max_steps = 100000;      ///< internal steps allowed between two samples
   IntegrationMethod method = IntegrationMethod::kBdf;
+  /// CVODE's Newton matrix from the model's exact Jacobian (forward_acceleration_jacobian())
+  /// instead of CVODE's finite differences. Only for torque laws of time alone: the law's own
+  /// dependence on the state is not in it.
+  bool exact_jacobian = false;
   /// Times where the torque law changes its form (e.g. the end of a planned movement): the
   /// integrator stops there and restarts, instead of stepping over a kink.
   std::vector<double> breakpoints;
