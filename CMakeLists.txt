@@ -63,7 +63,7 @@ set(WRISTLAB_EXTERNAL_numerics Eigen3::Eigen NLopt::nlopt PkgConfig::IPOPT Boost
 set(WRISTLAB_EXTERNAL_model Eigen3::Eigen
   SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared
   SUNDIALS::sunmatrixdense_shared SUNDIALS::sunlinsoldense_shared)
-set(WRISTLAB_EXTERNAL_io tomlplusplus::tomlplusplus)
+set(WRISTLAB_EXTERNAL_io tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json)
 set(WRISTLAB_EXTERNAL_study nlohmann_json::nlohmann_json)
 set(WRISTLAB_EXTERNAL_recordings nlohmann_json::nlohmann_json)
 set(WRISTLAB_EXTERNAL_execution)

@@ -1,5 +1,6 @@
 #!/usr/bin/env python3
-"""Plots of a wristlab study, drawn from its summary.json (the numbers never depend on them).
+"""Plots of a wristlab study, drawn from its summary.json (the numbers never depend on them);
+the curves of a compact summary come from predictions.csv beside it.
 
 Usage: plot_study.py SUMMARY_JSON OUTPUT_DIR
 
@@ -13,6 +14,7 @@ Writes, as PNG and SVG:
                        drawn in the plots above, which show the base)
   estimate_profile     the misfit along each fitted parameter around the optimum ([estimate] only)
 """
+import csv
 import json
 import math
 import os
@@ -33,9 +35,26 @@ def save(fig, out_dir, name):
     plt.close(fig)
 
 
-def curve(h):
-    pts = [(t["angle_deg"], t["delta_ps_deg"]) for t in h["targets"]
-           if t["status"] != "failed" and t["delta_ps_deg"] is not None]
+# A compact summary (docs/study.md) has no targets: the curves come from predictions.csv beside it.
+_predictions = {}
+
+
+def read_predictions(summary_path):
+    path = os.path.join(os.path.dirname(summary_path), "predictions.csv")
+    with open(path, newline="") as f:
+        for row in csv.DictReader(f):
+            if row["status"] == "failed" or row["delta_ps_deg"] == "nan":
+                continue
+            key = (int(row["sweep_point"]), row["hypothesis"])
+            _predictions.setdefault(key, []).append((float(row["target_angle_deg"]), float(row["delta_ps_deg"])))
+
+
+def curve(h, point):
+    if "targets" in h:
+        pts = [(t["angle_deg"], t["delta_ps_deg"]) for t in h["targets"]
+               if t["status"] != "failed" and t["delta_ps_deg"] is not None]
+    else:
+        pts = _predictions.get((point, h["name"]), [])
     return [p[0] for p in pts], [p[1] for p in pts]
 
 
@@ -61,7 +80,7 @@ def plot_delta_ps(s, out_dir):
     for k, p in enumerate(points):
         ax = axes[k // cols][k % cols]
         for h in p["hypotheses"]:
-            x, y = curve(h)
+            x, y = curve(h, k)
             ax.plot(x, y, marker=".", ms=3, lw=1.2, label=h["name"])
         style_angle_axis(ax)
         ax.set_title(p["label"] if n > 1 else f"{s['study']}: predicted change in PS")
@@ -82,11 +101,11 @@ def plot_interaction_subjects(s, out_dir):
         y = [a * math.sin(b * math.radians(t) + math.radians(c)) for t in th]
         ax.plot(th, y, color="0.55", lw=0.7, label="subjects' sine fits (Table 3-1)" if j == 0 else None)
     drawn = 0
-    for p in shown_points(s):
+    for k, p in enumerate(shown_points(s)):
         for h in p["hypotheses"]:
             if h["name"] not in INTERACTION:
                 continue
-            x, y = curve(h)
+            x, y = curve(h, k)
             label = h["name"] + ("" if len(shown_points(s)) == 1 else f" ({p['label']})")
             ax.plot(x, y, lw=2.2, label=label)
             drawn += 1
@@ -189,6 +208,8 @@ def main():
         sys.exit(__doc__)
     with open(sys.argv[1]) as f:
         s = json.load(f)
+    if s.get("summary") == "compact":
+        read_predictions(sys.argv[1])
     out_dir = sys.argv[2]
     plot_delta_ps(s, out_dir)
     plot_interaction_subjects(s, out_dir)

@@ -71,19 +71,26 @@ std::string fingerprint(const std::string& text) {
 }
 
 std::string serialize_prediction(const Prediction& p) {
-  std::ostringstream os;
-  auto num = [&](double v) { os << ' ' << (std::isnan(v) ? std::string("nan") : format_double(v)); };
-  os << static_cast<int>(p.status);
+  std::string out = std::to_string(static_cast<int>(p.status));
+  auto num = [&](double v) {
+    out += ' ';
+    if (std::isnan(v)) out += "nan";
+    else append_double(out, v);
+  };
   for (int i = 0; i < 3; ++i) num(p.posture[i]);
   num(p.delta_ps);
   num(p.cost);
   num(p.pointing_error);
-  os << ' ' << escape(p.reason) << ' ' << p.diagnostics.size();
+  out += ' ';
+  out += escape(p.reason);
+  out += ' ';
+  out += std::to_string(p.diagnostics.size());
   for (const auto& [k, v] : p.diagnostics) {
-    os << ' ' << escape(k);
+    out += ' ';
+    out += escape(k);
     num(v);
   }
-  return os.str();
+  return out;
 }
 
 Prediction parse_prediction(const std::string& line, const std::string& where) {

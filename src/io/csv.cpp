@@ -2,7 +2,6 @@
 
 #include <charconv>
 #include <cmath>
-#include <cstdio>
 #include <fstream>
 #include <iostream>
 #include <sstream>
@@ -141,12 +140,24 @@ CsvTable read_csv_file(const std::string& path) {
 }
 
 std::string format_double(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  return buf;
+  std::string s;
+  append_double(s, v);
+  return s;
 }
 
 std::string format_number(double v) { return std::isfinite(v) ? format_double(v) : "nan"; }
+
+void append_double(std::string& out, double v) {
+  // std::to_chars with a precision is printf's %.17g (the standard defines it so), without the
+  // locale and format-string work of snprintf.
+  char buf[32];
+  out.append(buf, std::to_chars(buf, buf + sizeof buf, v, std::chars_format::general, 17).ptr);
+}
+
+void append_number(std::string& out, double v) {
+  if (std::isfinite(v)) append_double(out, v);
+  else out += "nan";
+}
 
 void write_csv(std::ostream& out, const CsvTable& table) {
   const auto line = [&out](const std::vector<std::string>& cells) {

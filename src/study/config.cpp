@@ -245,6 +245,12 @@ std::string SweepPoint::label() const {
   return s;
 }
 
+const char* to_string(SummaryMode m) { return m == SummaryMode::kCompact ? "compact" : "full"; }
+
+SummaryMode default_summary_mode(std::size_t sweep_points) {
+  return sweep_points > kCompactSummaryAbovePoints ? SummaryMode::kCompact : SummaryMode::kFull;
+}
+
 const char* to_string(SweepKind k) {
   switch (k) {
     case SweepKind::kGrid: return "grid";
@@ -269,7 +275,20 @@ StudyConfig parse_study_config(const std::string& text, const std::string& sourc
   if (!is_valid_study_name(c.name))
     throw InputError(top.where("study") + " must be a name of letters, digits, '.', '_' or '-'");
   c.description = top.string("description", "");
-  const std::string output = top.string("output", "");
+  // `output = "folder"`, or a table [output] with the folder and the summary's extent.
+  std::string output;
+  std::string summary;
+  if (const toml::node* o = top.node("output"); o && o->is_table()) {
+    TomlOptions t(o->as_table(), source, "output");
+    output = t.string("folder", "");
+    summary = t.string("summary", "", {"full", "compact"});
+    t.finish();
+  } else if (o && !o->is_string()) {
+    throw InputError(top.where("output") + " must be a string (the output folder) or a table "
+                     "[output] (folder, summary)");
+  } else {
+    output = top.string("output", "");
+  }
   c.output_dir = output.empty() ? (fs::path("results") / c.name).string() : resolve_config_path(output, base_dir);
 
   // Parameters: the base set; sweep points are checked below.
@@ -423,6 +442,11 @@ StudyConfig parse_study_config(const std::string& text, const std::string& sourc
   // Local sensitivity and parameter estimation (src/study/analysis_config.cpp).
   detail::read_study_analyses(top, root, c);
 
+  // The summary's extent, once the number of sweep points is known.
+  c.summary = summary == "compact" ? SummaryMode::kCompact
+              : summary == "full"  ? SummaryMode::kFull
+                                   : default_summary_mode(c.sweep.size());
+
   top.finish();
   return c;
 }
@@ -441,7 +465,8 @@ std::string StudyConfig::resolved_toml() const {
   toml::table out;
   out.insert("study", name);
   if (!description.empty()) out.insert("description", description);
-  out.insert("output", fs::absolute(output_dir).lexically_normal().string());
+  out.insert("output", toml::table{{"folder", fs::absolute(output_dir).lexically_normal().string()},
+                                   {"summary", std::string(to_string(summary))}});
   if (const toml::table* p = root["parameters"].as_table()) out.insert("parameters", *p);
   else out.insert("parameters", toml::table{{"preset", "mean"}});
   out.insert("targets", toml::table{{"count", targets.count}, {"radius_deg", targets.radius_deg}});

@@ -1,5 +1,6 @@
 #include "wristlab/study/report.hpp"
 
+#include <charconv>
 #include <cmath>
 #include <filesystem>
 #include <numbers>
@@ -7,6 +8,7 @@
 
 #include "wristlab/io/atomic_file.hpp"
 #include "wristlab/io/csv.hpp"
+#include "wristlab/io/json_writer.hpp"
 #include "wristlab/study/analysis.hpp"
 
 namespace wristlab {
@@ -18,11 +20,10 @@ constexpr double kRadToDeg = 180.0 / std::numbers::pi;
 
 std::string fixed(double v, int digits) {
   if (!std::isfinite(v)) return "-";
-  std::ostringstream os;
-  os.setf(std::ios::fixed);
-  os.precision(digits);
-  os << v;
-  return os.str();
+  // std::to_chars in fixed format with a precision is printf's %.*f, which is what a stream
+  // with std::fixed writes, without a stream and its locale per number.
+  char buf[400];  // |v| < 1e308: at most 309 digits before the point
+  return std::string(buf, std::to_chars(buf, buf + sizeof buf, v, std::chars_format::fixed, digits).ptr);
 }
 
 nlohmann::json point_json(const SweepPoint& p) {
@@ -40,19 +41,18 @@ nlohmann::json parameters_json(const Parameters& p) {
   return j;
 }
 
-nlohmann::json fit_json(const SineFit& f) {
-  return {{"amplitude_deg", f.amplitude},
-          {"frequency_cycles_per_rev", f.frequency},
-          {"phase_deg", f.phase * kRadToDeg},
-          {"offset_deg", f.offset},
-          {"rms_residual_deg", f.rms_residual},
-          {"r_squared", f.r_squared},
-          {"status", to_string(f.status)},
-          {"message", f.message},
-          {"evaluations", f.evaluations}};
-}
-
 nlohmann::json stat_json(const FitStatistic& s) { return {{"mean", s.mean}, {"sd", s.sd}}; }
+
+// What report.md says about summary.json: which extent, and how to get the other.
+std::string summary_extent(SummaryMode m) {
+  const std::string rule = "the default is compact for sweeps of more than " +
+                           std::to_string(kCompactSummaryAbovePoints) + " points and full otherwise";
+  if (m == SummaryMode::kCompact)
+    return "compact (the fits and verdicts of each sweep point, of its targets only those not ok; "
+           "predictions.csv has every target; " + rule + "); `[output] summary = \"full\"` writes every target";
+  return "full (every target of every sweep point; " + rule +
+         "); `[output] summary = \"compact\"` leaves the targets that are ok out";
+}
 
 std::string thesis_value(const std::optional<double>& v, int digits) {
   return v ? fixed(*v, digits) : "";
@@ -61,26 +61,123 @@ std::string thesis_value(const std::optional<double>& v, int digits) {
 }  // namespace
 
 std::string predictions_csv(const StudyConfig& c, const StudyResult& r) {
-  std::ostringstream os;
-  os << kPredictionColumns << '\n';
+  std::string out = kPredictionColumns;
+  out += '\n';
+  out.reserve(out.size() + 200 * study_items(c));  // a row is about 170 characters
   for (std::size_t p = 0; p < r.points.size(); ++p) {
+    const std::string point = std::to_string(p) + ',';
     for (const HypothesisResult& h : r.points[p].hypotheses) {
+      const std::string name = csv_field(h.name) + ',';
       for (const TargetResult& t : h.targets) {
         const Prediction& pr = t.prediction;
-        os << p << ',' << csv_field(h.name) << ',' << format_number(t.target.angle_deg) << ','
-           << format_number(pr.delta_ps * kRadToDeg) << ',' << format_number(pr.posture[0] * kRadToDeg) << ','
-           << format_number(pr.posture[1] * kRadToDeg) << ',' << format_number(pr.posture[2] * kRadToDeg) << ','
-           << format_number(pr.cost) << ',' << format_number(pr.pointing_error * kRadToDeg) << ','
-           << to_string(pr.status) << '\n';
+        out += point;
+        out += name;
+        for (const double v : {t.target.angle_deg, pr.delta_ps * kRadToDeg, pr.posture[0] * kRadToDeg,
+                               pr.posture[1] * kRadToDeg, pr.posture[2] * kRadToDeg, pr.cost,
+                               pr.pointing_error * kRadToDeg}) {
+          append_number(out, v);
+          out += ',';
+        }
+        out += to_string(pr.status);
+        out += '\n';
       }
     }
   }
-  (void)c;
-  return os.str();
+  return out;
 }
 
-nlohmann::json summary_json(const StudyConfig& c, const StudyResult& r) {
+namespace {
+
+// summary.json's sweep is written as it goes (JsonWriter); the keys of every object in the
+// order a dump of nlohmann's sorted objects gives them, so that the text is that of the tree.
+
+void write_fit(JsonWriter& w, const SineFit& f) {
+  w.begin_object()
+      .field("amplitude_deg", f.amplitude)
+      .field("evaluations", f.evaluations)
+      .field("frequency_cycles_per_rev", f.frequency)
+      .field("message", f.message)
+      .field("offset_deg", f.offset)
+      .field("phase_deg", f.phase * kRadToDeg)
+      .field("r_squared", f.r_squared)
+      .field("rms_residual_deg", f.rms_residual)
+      .field("status", to_string(f.status))
+      .end_object();
+}
+
+void write_target(JsonWriter& w, const TargetResult& t) {
+  const Prediction& pr = t.prediction;
+  w.begin_object()
+      .field("alpha_deg", pr.posture[0] * kRadToDeg)
+      .field("angle_deg", t.target.angle_deg)
+      .field("beta_deg", pr.posture[1] * kRadToDeg)
+      .field("cost", pr.cost)
+      .field("delta_ps_deg", pr.delta_ps * kRadToDeg)
+      .key("diagnostics")
+      .begin_object();
+  for (const auto& [k, v] : pr.diagnostics) w.field(k, v);  // a std::map: sorted as nlohmann sorts
+  w.end_object()
+      .field("gamma_deg", pr.posture[2] * kRadToDeg)
+      .field("pointing_error_deg", pr.pointing_error * kRadToDeg)
+      .field("reason", pr.reason)
+      .field("status", to_string(pr.status))
+      .end_object();
+}
+
+void write_hypothesis(JsonWriter& w, const HypothesisResult& h, SummaryMode mode) {
+  w.begin_object().field("failed_targets", h.failed_targets).key("fit");
+  write_fit(w, h.fit);
+  w.field("name", h.name)
+      .field("peak_abs_delta_ps_deg", h.peak_abs_delta_ps_deg)
+      .field("pointing_error_max_deg", h.pointing_error_max_deg)
+      .field("pointing_error_mean_deg", h.pointing_error_mean_deg);
+  if (mode == SummaryMode::kFull) {
+    w.key("targets").begin_array();
+    for (const TargetResult& t : h.targets) write_target(w, t);
+    w.end_array();
+  } else {
+    // Compact: only the targets that need a reason (failed or warned); predictions.csv has all.
+    w.key("targets_not_ok").begin_array();
+    for (const TargetResult& t : h.targets)
+      if (t.prediction.status != PredictionStatus::kOk) write_target(w, t);
+    w.end_array();
+  }
+  const Verdict& v = h.verdict;
+  w.field("usable_targets", h.usable_targets)
+      .key("verdict")
+      .begin_object()
+      .field("amplitude", v.amplitude)
+      .field("frequency", v.frequency)
+      .field("phase", v.phase)
+      .key("reasons")
+      .begin_object()
+      .field("amplitude", v.amplitude_reason)
+      .field("frequency", v.frequency_reason)
+      .field("phase", v.phase_reason)
+      .end_object()
+      .end_object()
+      .end_object();
+}
+
+void write_sweep(JsonWriter& w, const StudyConfig& c, const StudyResult& r) {
+  w.begin_array();
+  for (std::size_t p = 0; p < r.points.size(); ++p) {
+    w.begin_object().key("hypotheses").begin_array();
+    for (const HypothesisResult& h : r.points[p].hypotheses) write_hypothesis(w, h, c.summary);
+    w.end_array()
+        .field("label", c.sweep[p].label())
+        .field("parameters", parameters_json(c.sweep[p].parameters))
+        .field("point", point_json(c.sweep[p]))
+        .end_object();
+  }
+  w.end_array();
+}
+
+}  // namespace
+
+std::string summary_json_text(const StudyConfig& c, const StudyResult& r) {
   using nlohmann::json;
+  // Everything but the sweep is small: a tree, written into the stream at its sorted place.
   json j;
   j["study"] = c.name;
   j["description"] = c.description;
@@ -114,50 +211,9 @@ nlohmann::json summary_json(const StudyConfig& c, const StudyResult& r) {
                      {"phase_deg", stat_json(c.experiment.phase_deg)}};
   j["sweep_kind"] = to_string(c.sweep_kind);
   j["sweep_keys"] = c.sweep_keys;
-
-  json sweep = json::array();
-  for (std::size_t p = 0; p < r.points.size(); ++p) {
-    json hs = json::array();
-    for (const HypothesisResult& h : r.points[p].hypotheses) {
-      json targets = json::array();
-      for (const TargetResult& t : h.targets) {
-        const Prediction& pr = t.prediction;
-        json diag = json::object();
-        for (const auto& [k, v] : pr.diagnostics) diag[k] = json_number(v);
-        targets.push_back({{"angle_deg", t.target.angle_deg},
-                           {"delta_ps_deg", json_number(pr.delta_ps * kRadToDeg)},
-                           {"pointing_error_deg", json_number(pr.pointing_error * kRadToDeg)},
-                           {"status", to_string(pr.status)},
-                           {"reason", pr.reason},
-                           {"alpha_deg", json_number(pr.posture[0] * kRadToDeg)},
-                           {"beta_deg", json_number(pr.posture[1] * kRadToDeg)},
-                           {"gamma_deg", json_number(pr.posture[2] * kRadToDeg)},
-                           {"cost", json_number(pr.cost)},
-                           {"diagnostics", diag}});
-      }
-      const Verdict& v = h.verdict;
-      hs.push_back({{"name", h.name},
-                    {"fit", fit_json(h.fit)},
-                    {"peak_abs_delta_ps_deg", h.peak_abs_delta_ps_deg},
-                    {"verdict",
-                     {{"frequency", v.frequency},
-                      {"amplitude", v.amplitude},
-                      {"phase", v.phase},
-                      {"reasons", {{"frequency", v.frequency_reason},
-                                   {"amplitude", v.amplitude_reason},
-                                   {"phase", v.phase_reason}}}}},
-                    {"usable_targets", h.usable_targets},
-                    {"failed_targets", h.failed_targets},
-                    {"pointing_error_mean_deg", h.pointing_error_mean_deg},
-                    {"pointing_error_max_deg", h.pointing_error_max_deg},
-                    {"targets", targets}});
-    }
-    sweep.push_back({{"point", point_json(c.sweep[p])},
-                     {"label", c.sweep[p].label()},
-                     {"parameters", parameters_json(c.sweep[p].parameters)},
-                     {"hypotheses", hs}});
-  }
-  j["sweep"] = sweep;
+  // A full summary has no "summary" key (as before the compact mode existed).
+  if (c.summary == SummaryMode::kCompact) j["summary"] = to_string(c.summary);
+  j["sweep"] = nullptr;  // its place; written by write_sweep()
 
   // How it ran: the only part that depends on the machine and the thread count.
   json per_hyp = json::object();
@@ -171,7 +227,23 @@ nlohmann::json summary_json(const StudyConfig& c, const StudyResult& r) {
   json run = {{"threads", r.threads}, {"wall_seconds", r.wall_seconds}, {"predict_seconds_by_hypothesis", per_hyp}};
   if (r.analyses && r.analyses->estimate) run["estimate_seconds"] = r.analyses->estimate->seconds;
   j["run"] = run;
-  return j;
+
+  std::string text;
+  // About 400 bytes a target in a full summary.
+  if (c.summary == SummaryMode::kFull) text.reserve(4096 + 400 * study_items(c));
+  JsonWriter w(text, 1);
+  w.begin_object();
+  for (const auto& [key, value] : j.items()) {
+    w.key(key);
+    if (key == "sweep") write_sweep(w, c, r);
+    else w.value(value);
+  }
+  w.end_object();
+  return text;
+}
+
+nlohmann::json summary_json(const StudyConfig& c, const StudyResult& r) {
+  return nlohmann::json::parse(summary_json_text(c, r));
 }
 
 std::string report_markdown(const StudyConfig& c, const StudyResult& r) {
@@ -187,6 +259,7 @@ std::string report_markdown(const StudyConfig& c, const StudyResult& r) {
   os << "\n- Sine fit: dPS = A sin(B theta + C)" << (c.fit.fit_offset ? " + D" : "") << ", B scanned over ["
      << fixed(c.fit.min_frequency, 2) << ", " << fixed(c.fit.max_frequency, 2)
      << "] cycles/rev; amplitude for the verdict is the peak |dPS| (Section 3.2.3)\n"
+     << "- summary.json: " << summary_extent(c.summary) << "\n"
      << "- wristlab " << WRISTLAB_VERSION << "\n\n";
 
   os << "## Experiment\n\n"
@@ -277,7 +350,7 @@ std::string report_markdown(const StudyConfig& c, const StudyResult& r) {
 void write_study_outputs(const StudyConfig& c, const StudyResult& r, const std::string& dir) {
   // Render everything first, so that an error leaves the folder as it was.
   const std::string csv = predictions_csv(c, r);
-  const std::string json = summary_json(c, r).dump(1) + "\n";
+  const std::string json = summary_json_text(c, r) + "\n";
   const std::string md = report_markdown(c, r);
   const std::string toml = c.resolved_toml();
   const std::filesystem::path d(dir);

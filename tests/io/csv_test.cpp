@@ -2,6 +2,11 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <limits>
+#include <random>
 #include <sstream>
 
 #include "test_support.hpp"
@@ -73,6 +78,31 @@ TEST(AtomicFile, FailedWriteLeavesTheOldFile) {
                InputError);
   EXPECT_EQ(test::read_text(path), "first");
   EXPECT_EQ(std::distance(std::filesystem::directory_iterator(dir.path() / "sub"), {}), 1);
+}
+
+// format_double() is defined as printf's %.17g: every output with 17 significant digits
+// (predictions.csv, journals, recordings) must read as it did when snprintf wrote it.
+TEST(Csv, FormattedDoublesArePrintfs17g) {
+  std::vector<double> v = {0.0, -0.0, 1.0, 0.1, -2.5e-300, 5e-324, 1e21, 123456789.0,
+                           std::numeric_limits<double>::max(), std::numeric_limits<double>::infinity(),
+                           -std::numeric_limits<double>::infinity()};
+  std::mt19937_64 rng(17);
+  for (int i = 0; i < 20000; ++i) {
+    const std::uint64_t bits = rng();
+    double d;
+    std::memcpy(&d, &bits, sizeof d);
+    if (!std::isnan(d)) v.push_back(d);
+  }
+  for (double d : v) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.17g", d);
+    ASSERT_EQ(format_double(d), buf);
+    std::string appended = "x", expected = "x";
+    append_number(appended, d);
+    expected += std::isfinite(d) ? buf : "nan";
+    ASSERT_EQ(appended, expected);
+  }
+  EXPECT_EQ(format_number(std::nan("")), "nan");
 }
 
 }  // namespace

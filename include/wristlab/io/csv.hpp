@@ -53,6 +53,9 @@ bool parse_number(std::string_view cell, double& value);
 std::string format_double(double v);
 /// format_double(), or "nan" for a value that is not finite.
 std::string format_number(double v);
+/// Append format_double(v) or format_number(v) to `out` (no temporary string).
+void append_double(std::string& out, double v);
+void append_number(std::string& out, double v);
 /// A CSV field: as it is, or quoted (with doubled quotes) when it holds a comma, quote or newline.
 std::string csv_field(const std::string& s);
 

@@ -8,6 +8,8 @@
 ///     study = "thesis-chapter3"          # required: letters, digits, '.', '_', '-'
 ///     description = "..."                # optional
 ///     output = "../results/x"            # optional, relative to this file; default results/<study>
+///     [output]                           # or as a table: folder = "../results/x",
+///                                        #   summary = "full" | "compact" (SummaryMode)
 ///     [parameters]                       # preset + overrides (io/parameter_file.hpp)
 ///     [targets]                          # count, radius_deg
 ///     [hypotheses]                       # run = [...], and [hypotheses.<name>] option tables
@@ -17,6 +19,7 @@
 ///     [sensitivity]                      # local elasticities (not with [sweep]); analysis.hpp
 ///     [estimate]                         # parameter fit against the experiment; analysis.hpp
 
+#include <cstddef>
 #include <memory>
 #include <optional>
 #include <string>
@@ -62,6 +65,20 @@ enum class SweepKind {
 };
 /// "grid", "zip", "monte-carlo", "files".
 const char* to_string(SweepKind k);
+
+/// How much of each sweep point summary.json holds ([output] summary; docs/study.md).
+enum class SummaryMode {
+  kFull,     ///< every target of every sweep point
+  kCompact,  ///< the fits and verdicts of each point; of its targets only those not ok
+};
+/// "full", "compact".
+const char* to_string(SummaryMode m);
+/// Sweeps of more points than this get a compact summary.json unless [output] summary says
+/// otherwise (a 1000-subject Monte Carlo study's full summary is about 60 MB).
+inline constexpr std::size_t kCompactSummaryAbovePoints = 100;
+/// The summary of a study with `sweep_points` points when the config does not choose:
+/// compact above kCompactSummaryAbovePoints, full otherwise.
+SummaryMode default_summary_mode(std::size_t sweep_points);
 
 /// A hypothesis to run, built from its options table.
 struct HypothesisRun {
@@ -143,7 +160,9 @@ struct StudyConfig {
   ExperimentalFits experiment;
   std::string thesis_path;   ///< thesis reference file, resolved ("" for none)
   std::shared_ptr<const ThesisReference> thesis;  ///< null when thesis_path is ""
-  std::string output_dir;    ///< resolved output folder
+  std::string output_dir;    ///< resolved output folder (`output`, or [output] folder)
+  /// [output] summary; when not given, default_summary_mode() of the sweep's size.
+  SummaryMode summary = SummaryMode::kFull;
   std::optional<SensitivitySpec> sensitivity;  ///< [sensitivity], if given
   std::optional<EstimateSpec> estimate;        ///< [estimate], if given
 

@@ -26,13 +26,20 @@ inline constexpr const char* kPredictionColumns =
 /// defined is "nan".
 std::string predictions_csv(const StudyConfig& config, const StudyResult& result);
 
-/// summary.json: {"study", "sweep": [{"point", "parameters", "hypotheses": [{"name", "fit",
-/// "peak_abs_delta_ps_deg", "verdict", "targets": [...]}]}], "experiment", "config", "run", ...}.
-/// Everything but the "run" object (threads, timing) is independent of the thread count.
+/// summary.json's text (without the final newline), written as it goes rather than built as a
+/// tree: {"study", "sweep": [{"point", "parameters", "hypotheses": [{"name", "fit",
+/// "peak_abs_delta_ps_deg", "verdict", "targets": [...]}]}], "experiment", "config", "run", ...},
+/// laid out as nlohmann's dump(1). With config.summary compact, each hypothesis has
+/// "targets_not_ok" (the targets whose status is not ok) instead of "targets", and the top level
+/// says "summary": "compact" (docs/study.md). Everything but the "run" object (threads, timing)
+/// is independent of the thread count.
+std::string summary_json_text(const StudyConfig& config, const StudyResult& result);
+/// The same as a tree (parsed from summary_json_text()), for front ends that hand it on.
 nlohmann::json summary_json(const StudyConfig& config, const StudyResult& result);
 
-/// report.md: the experiment, the verdict rules, per sweep point the fits beside the thesis's
-/// numbers and a Table 3-2 style table, and for a sweep the amplitudes against the swept keys.
+/// report.md: the experiment, the verdict rules, which summary.json was written (full or compact),
+/// per sweep point the fits beside the thesis's numbers and a Table 3-2 style table, and for a
+/// sweep the amplitudes against the swept keys.
 std::string report_markdown(const StudyConfig& config, const StudyResult& result);
 
 /// The files write_study_outputs() writes, in order.

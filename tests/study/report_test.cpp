@@ -1,0 +1,180 @@
+// A study's outputs: the compact summary.json ([output] summary), its default by the number of
+// sweep points, its refusal of bad values, and summary.json as the text of a nlohmann dump.
+#include "wristlab/study/report.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <numbers>
+#include <nlohmann/json.hpp>
+
+#include "study_fixture.hpp"
+#include "wristlab/study/hypothesis.hpp"
+#include "wristlab/study/runner.hpp"
+
+namespace wristlab {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+constexpr double kDeg = std::numbers::pi / 180.0;
+
+// dPS = 3 sin(theta) deg, with a diagnostic; fails (with a reason that needs escaping in JSON)
+// at 90 deg and warns at 180 deg.
+class ReportHypothesis : public Hypothesis {
+ public:
+  Prediction predict(const Parameters& params, const Target& t) const override {
+    Prediction p;
+    p.delta_ps = 3.0 * kDeg * std::sin(t.angle_deg * kDeg) * mean_parameters().K(0, 0) / params.K(0, 0);
+    p.posture = Eigen::Vector3d(p.delta_ps, -t.screen.x(), -t.screen.y());
+    p.diagnostics["iterations"] = 7.0;
+    if (t.angle_deg == 90.0) {
+      p.status = PredictionStatus::kFailed;
+      p.reason = "no \"convergence\"\nat all";
+    } else if (t.angle_deg == 180.0) {
+      p.status = PredictionStatus::kWarning;
+      p.reason = "slow";
+    }
+    return p;
+  }
+};
+const RegisterHypothesis kReport("test_report", "3 sin(theta), failing at 90 deg (report test)",
+                                 [](TomlOptions&) { return std::make_unique<ReportHypothesis>(); });
+
+using ReportTest = test::StudyConfigTest;
+
+const std::string kStudy = R"(study = "r"
+[hypotheses]
+run = ["test_report"]
+[targets]
+count = 8
+[sweep]
+K_aa_scale = [1, 2]
+)";
+
+// A sweep of `points` points (K_aa_scale from 1 upwards).
+std::string sweep_of(std::size_t points, const std::string& output = "") {
+  std::string values;
+  for (std::size_t k = 0; k < points; ++k) values += (k ? ", " : "") + std::to_string(1.0 + 0.01 * k);
+  return "study = \"r\"\n" + output + "[hypotheses]\nrun = [\"test_report\"]\n[targets]\ncount = 1\n[sweep]\nK_aa_scale = [" +
+         values + "]\n";
+}
+
+TEST_F(ReportTest, CompactSummaryKeepsFitsAndVerdictsAndOnlyTheTargetsNotOk) {
+  const StudyConfig full = load(kStudy + "[output]\nsummary = \"full\"\n");
+  const StudyConfig compact = load(kStudy + "[output]\nsummary = \"compact\"\n");
+  ASSERT_EQ(full.summary, SummaryMode::kFull);
+  ASSERT_EQ(compact.summary, SummaryMode::kCompact);
+  StudyRunOptions o;
+  o.threads = 1;
+  const StudyResult r = run_study(full, o);
+  const json jf = summary_json(full, r), jc = summary_json(compact, r);
+
+  EXPECT_FALSE(jf.contains("summary"));  // a full summary is as it was before the compact mode
+  EXPECT_EQ(jc.at("summary"), "compact");
+  ASSERT_EQ(jc.at("sweep").size(), 2u);
+  for (std::size_t p = 0; p < 2; ++p) {
+    const json& hc = jc["sweep"][p]["hypotheses"][0];
+    const json& hf = jf["sweep"][p]["hypotheses"][0];
+    EXPECT_FALSE(hc.contains("targets"));
+    EXPECT_EQ(hf.at("targets").size(), 8u);
+    // Kept: everything of the point and the hypothesis but the targets, equal to the full summary's.
+    for (const char* key : {"name", "fit", "peak_abs_delta_ps_deg", "verdict", "usable_targets", "failed_targets",
+                            "pointing_error_mean_deg", "pointing_error_max_deg"})
+      EXPECT_EQ(hc.at(key), hf.at(key)) << key;
+    for (const char* key : {"point", "label", "parameters"})
+      EXPECT_EQ(jc["sweep"][p].at(key), jf["sweep"][p].at(key)) << key;
+    // The targets not ok (failed at 90, warned at 180 deg), as the full summary has them.
+    ASSERT_EQ(hc.at("targets_not_ok").size(), 2u);
+    EXPECT_EQ(hc["targets_not_ok"][0], hf["targets"][2]);
+    EXPECT_EQ(hc["targets_not_ok"][0]["reason"], "no \"convergence\"\nat all");
+    EXPECT_EQ(hc["targets_not_ok"][1], hf["targets"][4]);
+    EXPECT_EQ(hc.at("failed_targets"), 1);
+  }
+  // Everything outside the sweep is the same (but the config's text, which says which).
+  json a = jf, b = jc;
+  a["config"].erase("text");
+  b["config"].erase("text");
+  a.erase("sweep");
+  b.erase("sweep");
+  b.erase("summary");
+  EXPECT_EQ(a, b);
+  // predictions.csv does not depend on the summary's extent.
+  EXPECT_EQ(predictions_csv(full, r), predictions_csv(compact, r));
+}
+
+TEST_F(ReportTest, SummaryTextIsTheDumpOfItsOwnTree) {
+  // Parsing and dumping again sorts every object's keys and re-formats every number: the text is
+  // unchanged only if the writer put the keys in nlohmann's order and its digits are nlohmann's.
+  for (const char* mode : {"full", "compact"}) {
+    const StudyConfig c = load(kStudy + "[output]\nsummary = \"" + mode + "\"\n");
+    StudyRunOptions o;
+    o.threads = 1;
+    const std::string text = summary_json_text(c, run_study(c, o));
+    EXPECT_EQ(json::parse(text).dump(1), text) << mode;
+  }
+}
+
+TEST_F(ReportTest, DefaultIsCompactAboveOneHundredSweepPoints) {
+  EXPECT_EQ(kCompactSummaryAbovePoints, 100u);
+  EXPECT_EQ(default_summary_mode(1), SummaryMode::kFull);
+  EXPECT_EQ(load(sweep_of(100)).summary, SummaryMode::kFull);
+  EXPECT_EQ(load(sweep_of(101)).summary, SummaryMode::kCompact);
+  // The config's choice wins either way.
+  EXPECT_EQ(load(sweep_of(101, "[output]\nsummary = \"full\"\n")).summary, SummaryMode::kFull);
+  EXPECT_EQ(load(sweep_of(2, "[output]\nsummary = \"compact\"\n")).summary, SummaryMode::kCompact);
+}
+
+TEST_F(ReportTest, ReportSaysWhichSummaryAndHowToGetTheOther) {
+  StudyRunOptions o;
+  o.threads = 1;
+  const StudyConfig full = load(kStudy);
+  const std::string md_full = report_markdown(full, run_study(full, o));
+  EXPECT_NE(md_full.find("- summary.json: full (every target of every sweep point; the default is compact for sweeps "
+                         "of more than 100 points and full otherwise); `[output] summary = \"compact\"`"),
+            std::string::npos)
+      << md_full;
+  const StudyConfig compact = load(sweep_of(101));
+  const std::string md_compact = report_markdown(compact, run_study(compact, o));
+  EXPECT_NE(md_compact.find("- summary.json: compact ("), std::string::npos);
+  EXPECT_NE(md_compact.find("`[output] summary = \"full\"` writes every target"), std::string::npos);
+}
+
+TEST_F(ReportTest, BadOutputValuesAreRefusedWithFileLineAndKey) {
+  EXPECT_EQ(error_of(kStudy + "[output]\nsummary = \"short\"\n"),
+            "cfg.toml:9:11: key 'output.summary': 'short' is not one of full, compact");
+  EXPECT_EQ(error_of(kStudy + "[output]\nsummary = true\n"),
+            "cfg.toml:9:11: key 'output.summary' must be a string (full, compact)");
+  EXPECT_EQ(error_of(kStudy + "[output]\nsumary = \"full\"\n"),
+            "cfg.toml:9:1: unknown key 'output.sumary' (valid: folder, summary)");
+  EXPECT_EQ(error_of("output = 3\n" + kStudy),
+            "cfg.toml:1:10: key 'output' must be a string (the output folder) or a table [output] (folder, summary)");
+}
+
+TEST_F(ReportTest, OutputTableGivesTheFolderAndTheResolvedConfigKeepsTheSummary) {
+  const StudyConfig c = load(kStudy + "[output]\nfolder = \"out/here\"\nsummary = \"compact\"\n");
+  EXPECT_EQ(fs::path(c.output_dir), dir_ / "out" / "here");
+  EXPECT_EQ(fs::path(load("output = \"there\"\n" + kStudy).output_dir), dir_ / "there");
+  const StudyConfig back = parse_study_config(c.resolved_toml(), "resolved.toml", "");
+  EXPECT_EQ(back.summary, SummaryMode::kCompact);
+  EXPECT_EQ(back.output_dir, fs::absolute(c.output_dir).lexically_normal().string());
+  // A default is written out as the mode it resolved to.
+  EXPECT_EQ(parse_study_config(load(sweep_of(101)).resolved_toml(), "resolved.toml", "").summary,
+            SummaryMode::kCompact);
+}
+
+TEST_F(ReportTest, WrittenSummaryIsTheTextWithANewline) {
+  const StudyConfig c = load(kStudy + "[output]\nsummary = \"compact\"\n");
+  StudyRunOptions o;
+  o.threads = 1;
+  const StudyResult r = run_study(c, o);
+  write_study_outputs(c, r, (dir_ / "out").string());
+  std::ifstream in(dir_ / "out" / "summary.json");
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_EQ(text, summary_json_text(c, r) + "\n");
+}
+
+}  // namespace
+}  // namespace wristlab
