@@ -54,6 +54,54 @@ void pass_in_place(const SosFilter& f, std::array<double, N> u0,
   }
 }
 
+// pass_in_place() with every section in one sweep over the samples: each sample goes through
+// the S sections in turn (the same operations in the same order as section after section, so
+// the same numbers), which reads and writes the signal once instead of S times and lets the
+// sections' recursions overlap.
+template <std::size_t N, std::size_t S>
+void pass_fused(const SosFilter& f, std::array<double, N> u0, std::initializer_list<Stretch<N>> stretches) {
+  std::array<Biquad, S> sec;
+  std::array<std::array<double, N>, S> z1, z2;
+  for (std::size_t k = 0; k < S; ++k) {
+    sec[k] = f.sections[k];
+    const double g = dc_gain(sec[k]);
+    for (std::size_t c = 0; c < N; ++c) {
+      z2[k][c] = (sec[k].b2 - sec[k].a2 * g) * u0[c];
+      z1[k][c] = (sec[k].b1 - sec[k].a1 * g) * u0[c] + z2[k][c];
+    }
+    for (std::size_t c = 0; c < N; ++c) u0[c] *= g;
+  }
+  for (const Stretch<N>& st : stretches) {
+    std::array<double*, N> ptr = st.first;
+    for (std::size_t i = 0; i < st.n; ++i) {
+      for (std::size_t c = 0; c < N; ++c) {
+        double v = *ptr[c];
+        for (std::size_t k = 0; k < S; ++k) {
+          const double y = sec[k].b0 * v + z1[k][c];
+          z1[k][c] = sec[k].b1 * v - sec[k].a1 * y + z2[k][c];
+          z2[k][c] = sec[k].b2 * v - sec[k].a2 * y;
+          v = y;
+        }
+        *ptr[c] = v;
+        ptr[c] += st.step;
+      }
+    }
+  }
+}
+
+// The cascade over the stretches: fused for the section counts of Butterworth filters of order
+// 2 to 8, section by section otherwise.
+template <std::size_t N>
+void pass(const SosFilter& f, std::array<double, N> u0, std::initializer_list<Stretch<N>> stretches) {
+  switch (f.sections.size()) {
+    case 1: return pass_fused<N, 1>(f, u0, stretches);
+    case 2: return pass_fused<N, 2>(f, u0, stretches);
+    case 3: return pass_fused<N, 3>(f, u0, stretches);
+    case 4: return pass_fused<N, 4>(f, u0, stretches);
+    default: return pass_in_place<N>(f, u0, stretches);
+  }
+}
+
 std::string num(double v) {
   std::ostringstream o;
   o << v;
@@ -90,9 +138,9 @@ void filtfilt_in_place(const SosFilter& f, const std::array<std::vector<double>*
     bwd_back.first[c] = back[c].data() + (pad ? pad - 1 : 0);
     bwd_x.first[c] = v.data() + (n - 1);
   }
-  pass_in_place<N>(f, first, {fwd_front, fwd_x, fwd_back});
+  pass<N>(f, first, {fwd_front, fwd_x, fwd_back});
   for (std::size_t c = 0; c < N; ++c) last[c] = pad ? back[c][pad - 1] : (*x[c])[n - 1];
-  pass_in_place<N>(f, last, {bwd_back, bwd_x});
+  pass<N>(f, last, {bwd_back, bwd_x});
 }
 
 template void filtfilt_in_place<1>(const SosFilter&, const std::array<std::vector<double>*, 1>&,
@@ -143,7 +191,7 @@ std::complex<double> frequency_response(const SosFilter& f, double frequency_hz,
 
 std::vector<double> filter_forward(const SosFilter& f, const std::vector<double>& x) {
   std::vector<double> y = x;
-  if (!y.empty()) pass_in_place<1>(f, {y[0]}, {{{y.data()}, y.size(), 1}});
+  if (!y.empty()) pass<1>(f, {y[0]}, {{{y.data()}, y.size(), 1}});
   return y;
 }
 
@@ -186,6 +234,42 @@ std::vector<double> differentiate(const std::vector<double>& t, const std::vecto
                (2.0 * h2 + h1) / (h2 * (h1 + h2)) * x[n - 1];
   }
   return d;
+}
+
+void differentiate3(const std::vector<double>& t, const std::array<std::vector<double>, 3>& x,
+                    std::array<std::vector<double>, 3>& out) {
+  const std::size_t n = t.size();
+  if (n < 3 || x[0].size() != n || x[1].size() != n || x[2].size() != n)
+    throw InputError("differentiate: needs at least 3 samples and as many times as values");
+  for (std::vector<double>& d : out) d.resize(n);
+  double* d0 = out[0].data();
+  double* d1 = out[1].data();
+  double* d2 = out[2].data();
+  const double* x0 = x[0].data();
+  const double* x1 = x[1].data();
+  const double* x2 = x[2].data();
+  // differentiate()'s expressions, term for term, so that the numbers are the same.
+  for (std::size_t i = 1; i + 1 < n; ++i) {
+    const double h1 = t[i] - t[i - 1], h2 = t[i + 1] - t[i];
+    const double a = h1 * h1, b = h2 * h2, m = h2 * h2 - h1 * h1, den = h1 * h2 * (h1 + h2);
+    d0[i] = (a * x0[i + 1] - b * x0[i - 1] + m * x0[i]) / den;
+    d1[i] = (a * x1[i + 1] - b * x1[i - 1] + m * x1[i]) / den;
+    d2[i] = (a * x2[i + 1] - b * x2[i - 1] + m * x2[i]) / den;
+  }
+  for (int c = 0; c < 3; ++c) {
+    const std::vector<double>& v = x[c];
+    std::vector<double>& d = out[c];
+    {
+      const double h1 = t[1] - t[0], h2 = t[2] - t[1];
+      d[0] = -(2.0 * h1 + h2) / (h1 * (h1 + h2)) * v[0] + (h1 + h2) / (h1 * h2) * v[1] -
+             h1 / (h2 * (h1 + h2)) * v[2];
+    }
+    {
+      const double h1 = t[n - 2] - t[n - 3], h2 = t[n - 1] - t[n - 2];
+      d[n - 1] = h2 / (h1 * (h1 + h2)) * v[n - 3] - (h1 + h2) / (h1 * h2) * v[n - 2] +
+                 (2.0 * h2 + h1) / (h2 * (h1 + h2)) * v[n - 1];
+    }
+  }
 }
 
 }  // namespace wristlab

@@ -29,10 +29,58 @@ class Fitter {
   LinearFit solve(double frequency, bool exact_residual = false) {
     ++evaluations;
     // Normal equations from scalar sums (no allocation): columns sin(B theta), cos(B theta)[, 1].
-    double ss = 0.0, sc = 0.0, cc = 0.0, s1 = 0.0, c1 = 0.0, ys = 0.0, yc = 0.0, y1 = 0.0;
+    Sums m;
     for (std::size_t k = 0; k < theta_.size(); ++k) {
       const double x = frequency * theta_[k];
-      const double sn = std::sin(x), cs = std::cos(x), y = y_[k];
+      m.add(std::sin(x), std::cos(x), y_[k]);
+    }
+    return solve_sums(m, frequency, exact_residual);
+  }
+
+  // The residual sums of squares of the grid B_j = b0 + j step, j < n (the normal-equation
+  // identity, as solve()). sin and cos of B_j theta come from those of B_{j-1} theta by the
+  // angle-addition rotation by step theta, which is exact in arithmetic; its round-off, about
+  // 1e-16 a step, is reset by exact values every kExactEvery points, so the values differ from
+  // solve()'s by ~1e-15 relative, far below the differences a scan ranks.
+  std::vector<double> scan(double b0, double step, int n) {
+    constexpr int kExactEvery = 16;
+    const std::size_t m = theta_.size();
+    std::vector<double> sn(m), cs(m), rs(m), rc(m), out(static_cast<std::size_t>(n));
+    for (std::size_t k = 0; k < m; ++k) {
+      rs[k] = std::sin(step * theta_[k]);
+      rc[k] = std::cos(step * theta_[k]);
+    }
+    for (int j = 0; j < n; ++j) {
+      ++evaluations;
+      const double frequency = b0 + j * step;
+      Sums s;
+      if (j % kExactEvery == 0) {
+        for (std::size_t k = 0; k < m; ++k) {
+          const double x = frequency * theta_[k];
+          sn[k] = std::sin(x);
+          cs[k] = std::cos(x);
+          s.add(sn[k], cs[k], y_[k]);
+        }
+      } else {
+        for (std::size_t k = 0; k < m; ++k) {
+          const double a = sn[k] * rc[k] + cs[k] * rs[k];
+          const double b = cs[k] * rc[k] - sn[k] * rs[k];
+          sn[k] = a;
+          cs[k] = b;
+          s.add(a, b, y_[k]);
+        }
+      }
+      out[static_cast<std::size_t>(j)] = solve_sums(s, frequency, false).ss_res;
+    }
+    return out;
+  }
+
+  int evaluations = 0;
+
+ private:
+  struct Sums {
+    double ss = 0.0, sc = 0.0, cc = 0.0, s1 = 0.0, c1 = 0.0, ys = 0.0, yc = 0.0, y1 = 0.0;
+    void add(double sn, double cs, double y) {
       ss += sn * sn;
       sc += sn * cs;
       cc += cs * cs;
@@ -42,6 +90,10 @@ class Fitter {
       yc += y * cs;
       y1 += y;
     }
+  };
+
+  LinearFit solve_sums(const Sums& m, double frequency, bool exact_residual) const {
+    const double ss = m.ss, sc = m.sc, cc = m.cc, s1 = m.s1, c1 = m.c1, ys = m.ys, yc = m.yc, y1 = m.y1;
     LinearFit f;
     Eigen::Vector3d c = Eigen::Vector3d::Zero();
     // At most three unknowns on well-scaled columns; full pivoting guards the near-collinear
@@ -70,9 +122,6 @@ class Fitter {
     return f;
   }
 
-  int evaluations = 0;
-
- private:
   const std::vector<double>& theta_;
   const std::vector<double>& y_;
   bool offset_;
@@ -142,8 +191,9 @@ SineFit fit_sine(const std::vector<double>& theta, const std::vector<double>& y,
   const double step = (o.max_frequency - o.min_frequency) / (o.scan_points - 1);
   int best = 0;
   double best_ss = std::numeric_limits<double>::infinity();
+  const std::vector<double> grid_ss = fitter.scan(o.min_frequency, step, o.scan_points);
   for (int k = 0; k < o.scan_points; ++k) {
-    const double ss = fitter.solve(o.min_frequency + k * step).ss_res;
+    const double ss = grid_ss[static_cast<std::size_t>(k)];
     if (ss < best_ss) {
       best_ss = ss;
       best = k;

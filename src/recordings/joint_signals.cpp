@@ -54,9 +54,9 @@ ProcessedSignals process_joint_angles(const std::vector<double>& t,
   // place in the output (no other signal-sized buffer is allocated).
   out.q = q;
   filtfilt_in_place<3>(f, {&out.q[0], &out.q[1], &out.q[2]}, pad);
-  for (std::size_t j = 0; j < 3; ++j) out.qd[j] = differentiate(t, out.q[j]);
+  differentiate3(t, out.q, out.qd);
   filtfilt_in_place<3>(f, {&out.qd[0], &out.qd[1], &out.qd[2]}, pad);
-  for (std::size_t j = 0; j < 3; ++j) out.qdd[j] = differentiate(t, out.qd[j]);
+  differentiate3(t, out.qd, out.qdd);
   filtfilt_in_place<3>(f, {&out.qdd[0], &out.qdd[1], &out.qdd[2]}, pad);
   out.speed.resize(n);
   for (std::size_t i = 0; i < n; ++i)

@@ -180,11 +180,12 @@ SessionExtraction extract_outbound_movements(const PointingSession& session,
   const double fs = static_cast<double>(rec.size() - 1) / (rec.time.back() - rec.time.front());
   const SosFilter filter = butterworth_lowpass(options.signal.filter_order, options.signal.cutoff_hz, fs);
   const std::size_t pad = default_pad_length(filter);
-  std::array<std::vector<double>, 3> q, qd;
-  for (int c = 0; c < 3; ++c) {
-    q[c] = filtfilt(filter, rec.q[c], pad);
-    qd[c] = filtfilt(filter, differentiate(rec.time, q[c]), pad);
-  }
+  // The three channels filtered together (independent recursions interleaved, the numbers of
+  // one channel at a time), in place in their own buffers.
+  std::array<std::vector<double>, 3> q = rec.q, qd;
+  filtfilt_in_place<3>(filter, {&q[0], &q[1], &q[2]}, pad);
+  differentiate3(rec.time, q, qd);
+  filtfilt_in_place<3>(filter, {&qd[0], &qd[1], &qd[2]}, pad);
   std::vector<double> speed(rec.size());
   for (std::size_t i = 0; i < rec.size(); ++i)
     speed[i] = angular_speed(Eigen::Vector3d(q[0][i], q[1][i], q[2][i]),

@@ -81,6 +81,41 @@ TEST(Filtfilt, ThreeChannelsInPlaceEqualEachChannelAloneExactly) {
   for (std::size_t c = 0; c < 3; ++c) EXPECT_EQ(y[c], filtfilt(f, x[c], pad)) << "channel " << c;
 }
 
+// Butterworth filters (1 to 4 sections) run all sections in one sweep over the samples; other
+// cascades section after section. Sections that pass their input through unchanged
+// (y = 1 x + 0), added up to five, send the same filter down the second path: the same
+// operations in the same order, so the results must agree bit for bit.
+TEST(Filtfilt, SectionsInOneSweepEqualSectionAfterSectionExactly) {
+  for (int order : {2, 4, 6, 8}) {
+    const SosFilter f = butterworth_lowpass(order, kFc, kFs);
+    SosFilter g = f;
+    while (g.sections.size() < 5) g.sections.push_back(Biquad{1.0, 0.0, 0.0, 0.0, 0.0});
+    std::vector<double> x;
+    for (std::size_t i = 0; i < 500; ++i) {
+      const double t = static_cast<double>(i) / kFs;
+      x.push_back(0.2 + std::sin(2 * kPi * 3.0 * t) + 0.05 * std::sin(2 * kPi * 70.0 * t));
+    }
+    const std::size_t pad = default_pad_length(f);
+    EXPECT_EQ(filtfilt(f, x, pad), filtfilt(g, x, pad)) << "order " << order;
+    EXPECT_EQ(filter_forward(f, x), filter_forward(g, x)) << "order " << order;
+  }
+}
+
+// differentiate3() evaluates differentiate()'s expressions term for term.
+TEST(Differentiate, ThreeChannelsEqualEachChannelAloneExactly) {
+  std::vector<double> t;
+  std::array<std::vector<double>, 3> x, d;
+  for (int i = 0; i < 50; ++i) {
+    const double ti = 0.01 * i + 0.003 * std::sin(1.3 * i);
+    t.push_back(ti);
+    x[0].push_back(std::sin(5.0 * ti));
+    x[1].push_back(std::exp(ti) - 1.0);
+    x[2].push_back(0.1 * ti * ti * ti);
+  }
+  differentiate3(t, x, d);
+  for (std::size_t c = 0; c < 3; ++c) EXPECT_EQ(d[c], differentiate(t, x[c])) << "channel " << c;
+}
+
 TEST(Differentiate, ExactForQuadraticsOnNonUniformTimesIncludingEnds) {
   std::vector<double> t, x;
   for (int i = 0; i < 20; ++i) {

@@ -60,4 +60,10 @@ std::size_t default_pad_length(const SosFilter& filter);
 /// numpy.gradient with edge_order=2). Requires at least 3 samples and increasing t.
 std::vector<double> differentiate(const std::vector<double>& t, const std::vector<double>& x);
 
+/// differentiate() of three channels sampled at the same times, into `out` (resized): the
+/// spacing is worked out once per sample for all three, each result is exactly differentiate()
+/// of its channel.
+void differentiate3(const std::vector<double>& t, const std::array<std::vector<double>, 3>& x,
+                    std::array<std::vector<double>, 3>& out);
+
 }  // namespace wristlab
