@@ -86,12 +86,21 @@ std::optional<MovementSegment> segment_at_peak(const std::vector<double>& speed,
 std::vector<MovementSegment> detect_movements(const std::vector<double>& time,
                                               const std::vector<double>& speed,
                                               const SignalOptions& o) {
+  std::vector<double> sorted;
+  std::vector<char> taken;
+  return detect_movements(time, speed, o, sorted, taken);
+}
+
+std::vector<MovementSegment> detect_movements(const std::vector<double>& time,
+                                              const std::vector<double>& speed,
+                                              const SignalOptions& o, std::vector<double>& sorted,
+                                              std::vector<char>& taken) {
   if (const std::string e = o.validate(); !e.empty()) throw InputError("signal options: " + e);
   const std::size_t n = speed.size();
   std::vector<MovementSegment> found;
   if (n < 3 || time.size() != n) return found;
   // The still-period level: the 25th percentile of speed (movements fill less than 3/4).
-  std::vector<double> sorted = speed;
+  sorted.assign(speed.begin(), speed.end());
   auto q25 = sorted.begin() + static_cast<std::ptrdiff_t>(n / 4);
   std::nth_element(sorted.begin(), q25, sorted.end());
   const double threshold = std::max(o.min_peak_speed, o.still_factor * *q25);
@@ -103,7 +112,7 @@ std::vector<MovementSegment> detect_movements(const std::vector<double>& time,
   std::sort(peaks.begin(), peaks.end(), [&](std::size_t a, std::size_t b) {
     return speed[a] > speed[b] || (speed[a] == speed[b] && a < b);
   });
-  std::vector<char> taken(n, 0);
+  taken.assign(n, 0);
   for (std::size_t p : peaks) {
     if (taken[p]) continue;
     // Limits: the nearest taken samples on either side.

@@ -169,6 +169,14 @@ std::string PointingOptions::validate() const {
 SessionExtraction extract_outbound_movements(const PointingSession& session,
                                              const std::string& subject,
                                              const PointingOptions& options) {
+  ExtractionBuffers buffers;
+  return extract_outbound_movements(session, subject, options, buffers);
+}
+
+SessionExtraction extract_outbound_movements(const PointingSession& session,
+                                             const std::string& subject,
+                                             const PointingOptions& options,
+                                             ExtractionBuffers& buffers) {
   if (const std::string e = options.validate(); !e.empty()) throw InputError("pointing options: " + e);
   const JointRecording& rec = session.recording;
   if (session.targets.empty()) throw InputError(rec.source + ": the session has no targets");
@@ -182,15 +190,18 @@ SessionExtraction extract_outbound_movements(const PointingSession& session,
   const std::size_t pad = default_pad_length(filter);
   // The three channels filtered together (independent recursions interleaved, the numbers of
   // one channel at a time), in place in their own buffers.
-  std::array<std::vector<double>, 3> q = rec.q, qd;
+  std::array<std::vector<double>, 3>& q = buffers.q;
+  std::array<std::vector<double>, 3>& qd = buffers.qd;
+  for (int c = 0; c < 3; ++c) q[c].assign(rec.q[c].begin(), rec.q[c].end());
   filtfilt_in_place<3>(filter, {&q[0], &q[1], &q[2]}, pad);
   differentiate3(rec.time, q, qd);
   filtfilt_in_place<3>(filter, {&qd[0], &qd[1], &qd[2]}, pad);
-  std::vector<double> speed(rec.size());
+  std::vector<double>& speed = buffers.speed;
+  speed.resize(rec.size());
   for (std::size_t i = 0; i < rec.size(); ++i)
     speed[i] = angular_speed(Eigen::Vector3d(q[0][i], q[1][i], q[2][i]),
                              Eigen::Vector3d(qd[0][i], qd[1][i], qd[2][i]));
-  const std::vector<MovementSegment> segments = detect_movements(rec.time, speed, options.signal);
+  const std::vector<MovementSegment> segments = detect_movements(rec.time, speed, options.signal, buffers.sorted, buffers.taken);
 
   double min_radius = session.targets.front().target.radius_deg;
   for (const PointingTarget& t : session.targets) min_radius = std::min(min_radius, t.target.radius_deg);

@@ -377,8 +377,9 @@ PointingAnalysis analyze_pointing(const std::vector<std::string>& subjects,
   std::vector<std::string> errors(n);
   parallel_for(n, threads, [&](std::size_t j) {
     try {
+      ExtractionBuffers buffers;  // reused by the subject's sessions
       for (const PointingSession& s : sessions[j]) {
-        SessionExtraction e = extract_outbound_movements(s, subjects[j], options);
+        SessionExtraction e = extract_outbound_movements(s, subjects[j], options, buffers);
         counts[j].push_back({subjects[j], s.label, e.detected, e.outbound.size(), e.not_outbound,
                              e.trials_without_movement});
         for (PointingMovement& m : e.outbound) per[j].push_back(std::move(m));

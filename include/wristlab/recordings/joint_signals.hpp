@@ -70,5 +70,12 @@ std::optional<MovementSegment> segment_at_peak(const std::vector<double>& speed,
 std::vector<MovementSegment> detect_movements(const std::vector<double>& time,
                                               const std::vector<double>& speed,
                                               const SignalOptions& options = {});
+/// detect_movements() with its signal-sized scratch space (a copy of the speed for the
+/// percentile, the taken samples) in `sorted` and `taken`, for a caller that detects in
+/// recording after recording to reuse.
+std::vector<MovementSegment> detect_movements(const std::vector<double>& time,
+                                              const std::vector<double>& speed,
+                                              const SignalOptions& options, std::vector<double>& sorted,
+                                              std::vector<char>& taken);
 
 }  // namespace wristlab

@@ -25,6 +25,7 @@
 ///     starts at the centre and ends away from it is outbound and goes to the nearest target.
 
 #include <Eigen/Core>
+#include <array>
 #include <cstddef>
 #include <iosfwd>
 #include <string>
@@ -145,6 +146,19 @@ struct SessionExtraction {
 SessionExtraction extract_outbound_movements(const PointingSession& session,
                                              const std::string& subject,
                                              const PointingOptions& options);
+
+/// The signal-sized buffers of an extraction (filtered angles and velocities, speed), for a
+/// caller that extracts session after session to reuse: allocating them afresh for every
+/// session costs more than the filtering (fresh pages are faulted in and zeroed).
+struct ExtractionBuffers {
+  std::array<std::vector<double>, 3> q, qd;  ///< filtered angles [rad] and velocities [rad/s]
+  std::vector<double> speed;                 ///< Eq. 2-1 [rad/s]
+  std::vector<double> sorted;                ///< detect_movements()'s scratch space
+  std::vector<char> taken;
+};
+/// extract_outbound_movements() in `buffers` (their contents afterwards are unspecified).
+SessionExtraction extract_outbound_movements(const PointingSession& session, const std::string& subject,
+                                             const PointingOptions& options, ExtractionBuffers& buffers);
 
 /// Section 3.2.1 per subject: the pooled Delta-PS [deg], outliers and bias removed, sine fit.
 struct SubjectPointingFit {

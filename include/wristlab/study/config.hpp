@@ -74,7 +74,7 @@ enum class SummaryMode {
 /// "full", "compact".
 const char* to_string(SummaryMode m);
 /// Sweeps of more points than this get a compact summary.json unless [output] summary says
-/// otherwise (a 1000-subject Monte Carlo study's full summary is about 60 MB).
+/// otherwise (a 1000-subject Monte Carlo study's full summary is about 83 MB).
 inline constexpr std::size_t kCompactSummaryAbovePoints = 100;
 /// The summary of a study with `sweep_points` points when the config does not choose:
 /// compact above kCompactSummaryAbovePoints, full otherwise.
