@@ -5,6 +5,8 @@
 #include <IpTNLP.hpp>
 #include <nlopt.h>
 
+#include "ipopt_support.hpp"
+
 #include <algorithm>
 #include <cfloat>
 #include <cmath>
@@ -14,6 +16,15 @@
 #include <sstream>
 
 namespace wristlab {
+
+namespace detail {
+// MUMPS (sequential, Ipopt 3.11) keeps global state: one Ipopt solve at a time per process.
+std::mutex& ipopt_mutex() {
+  static std::mutex m;
+  return m;
+}
+}  // namespace detail
+
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
@@ -622,11 +633,9 @@ class DenseTnlp : public Ipopt::TNLP {
   int evaluations_ = 0;
 };
 
-// MUMPS (sequential, Ipopt 3.11) keeps global state: one Ipopt solve at a time per process.
-std::mutex& ipopt_mutex() {
-  static std::mutex m;
-  return m;
-}
+}  // namespace
+
+namespace detail {
 
 std::string ipopt_code(Ipopt::ApplicationReturnStatus s) {
   switch (s) {
@@ -649,7 +658,9 @@ std::string ipopt_code(Ipopt::ApplicationReturnStatus s) {
   }
 }
 
-}  // namespace
+}  // namespace detail
+
+using detail::ipopt_code;
 
 NlpResult solve_ipopt(const NlpProblem& p, const NlpVector& x0, const NlpOptions& o) {
   NlpResult r;
@@ -658,7 +669,7 @@ NlpResult solve_ipopt(const NlpProblem& p, const NlpVector& x0, const NlpOptions
     r.summary.message = "solve_ipopt: " + e;
     return r;
   }
-  std::lock_guard<std::mutex> lock(ipopt_mutex());
+  std::lock_guard<std::mutex> lock(detail::ipopt_mutex());
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
   Ipopt::SmartPtr<Ipopt::OptionsList> opts = app->Options();
   bool set = opts->SetIntegerValue("print_level", 0) && opts->SetStringValue("sb", "yes") &&
