@@ -17,7 +17,7 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 
 template <int NIn, int NOut, class F>
 std::shared_ptr<const LocalFunction> local(F f, bool affine = false) {
-  return std::make_shared<AutoDiffFunction<NIn, NOut, F>>(std::move(f), true, affine);
+  return std::make_shared<AutoDiffFunction<NIn, NOut, F>>(std::move(f), affine);
 }
 
 // Rest to rest in a double integrator, x'' = u, x: 0 -> 1 in T = 1, min integral u^2.

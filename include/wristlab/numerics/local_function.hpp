@@ -38,16 +38,15 @@ class LocalFunction {
 
 /// A LocalFunction from a functor `f(const Eigen::Matrix<S, NIn, 1>& z, Eigen::Matrix<S, NOut, 1>& y)`
 /// callable for S = double and for Eigen::AutoDiffScalar types (a generic lambda does). With
-/// `second_order` false the Hessian is not provided (for functors whose scalar code is itself
-/// AD and would nest too deep to be worth it).
-template <int NIn, int NOut, class F>
+/// SecondOrder false the Hessian is not provided and the functor is never instantiated for the
+/// nested type (for functors whose own scalar code is AD already, e.g. a time derivative).
+template <int NIn, int NOut, class F, bool SecondOrder = true>
 class AutoDiffFunction final : public LocalFunction {
  public:
   using First = Eigen::AutoDiffScalar<Eigen::Matrix<double, NIn, 1>>;
   using Second = Eigen::AutoDiffScalar<Eigen::Matrix<First, NIn, 1>>;
 
-  explicit AutoDiffFunction(F f, bool second_order = true, bool is_affine = false)
-      : f_(std::move(f)), second_order_(second_order), affine_(is_affine) {}
+  explicit AutoDiffFunction(F f, bool is_affine = false) : f_(std::move(f)), affine_(is_affine) {}
 
   int inputs() const override { return NIn; }
   int outputs() const override { return NOut; }
@@ -80,7 +79,17 @@ class AutoDiffFunction final : public LocalFunction {
       H.setZero();
       return true;
     }
-    if (!second_order_) return false;
+    if constexpr (!SecondOrder) {
+      (void)z, (void)weights;
+      return false;
+    } else {
+      return nested_hessian(z, weights, H);
+    }
+  }
+
+ private:
+  bool nested_hessian(const double* z, const double* weights,
+                      Eigen::Map<Eigen::Matrix<double, NIn, NIn>>& H) const {
     Eigen::Matrix<Second, NIn, 1> za;
     for (int i = 0; i < NIn; ++i) {
       za[i].value() = First(z[i], NIn, i);
@@ -101,16 +110,28 @@ class AutoDiffFunction final : public LocalFunction {
     return true;
   }
 
- private:
   F f_;
-  bool second_order_, affine_;
+  bool affine_;
 };
 
 /// AutoDiffFunction<NIn, NOut>(f) with the functor type deduced.
 template <int NIn, int NOut, class F>
-AutoDiffFunction<NIn, NOut, F> make_autodiff_function(F f, bool second_order = true,
-                                                      bool is_affine = false) {
-  return AutoDiffFunction<NIn, NOut, F>(std::move(f), second_order, is_affine);
+AutoDiffFunction<NIn, NOut, F> make_autodiff_function(F f, bool is_affine = false) {
+  return AutoDiffFunction<NIn, NOut, F>(std::move(f), is_affine);
 }
 
 }  // namespace wristlab
+
+namespace Eigen {
+// A double times an AD scalar nested in AD (the directional derivatives some LocalFunctions
+// take inside their own code): Eigen declares the mixed product only for an AD scalar's own
+// real type, which for the nested type is the inner AD type, not double.
+template <typename Inner, int R, int MR, typename BinOp>
+struct ScalarBinaryOpTraits<double, AutoDiffScalar<Matrix<AutoDiffScalar<Inner>, R, 1, 0, MR, 1>>, BinOp> {
+  using ReturnType = AutoDiffScalar<Matrix<AutoDiffScalar<Inner>, R, 1, 0, MR, 1>>;
+};
+template <typename Inner, int R, int MR, typename BinOp>
+struct ScalarBinaryOpTraits<AutoDiffScalar<Matrix<AutoDiffScalar<Inner>, R, 1, 0, MR, 1>>, double, BinOp> {
+  using ReturnType = AutoDiffScalar<Matrix<AutoDiffScalar<Inner>, R, 1, 0, MR, 1>>;
+};
+}  // namespace Eigen

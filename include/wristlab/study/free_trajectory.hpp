@@ -1,0 +1,119 @@
+#pragma once
+/// \file study/free_trajectory.hpp
+/// Free-trajectory hypotheses: the whole movement is optimal for a cost, not only its final
+/// posture. A movement of duration T from rest at neutral to rest at a free final posture q_f
+/// that points exactly at the target,
+///
+///     q(0) = 0, qdot(0) = 0, q(T) = q_f, qdot(T) = 0, screen(q_f) = target's screen point,
+///
+/// minimising one of
+///  - torque        integral tau^T tau dt, tau the full 3-DOF inverse dynamics of q(t) (Eq. 2-2);
+///                  qddot free at the ends unless zero_end_acceleration;
+///  - torque change integral taudot^T taudot dt (Uno, Kawato and Suzuki 1989), qddot(0) =
+///                  qddot(T) = 0, so the torque starts and ends at the static holding torques;
+///  - jerk          integral qdddot^T qdddot dt, qddot(0) = qddot(T) = 0: the minimum-jerk
+///                  straight line in joint space to the pointing posture nearest neutral.
+/// Transcription (numerics/collocation.hpp): for torque and jerk the joint angles as a chain of
+/// integrators, states (q, qdot) with control qddot, or states (q, qdot, qddot) with control the
+/// jerk; their dynamics enter through inverse dynamics in the cost (an implicit form, so the
+/// defects are linear). For torque change the torque is a state, its rate the control, and
+/// qddot = M^-1 (tau - c - B qdot - K q - g) the defect's dynamics (the cost is then quadratic).
+/// Exact first and second derivatives by AD of the model's dynamics kernel.
+///
+/// plan = "two_dof": the trajectory is optimal for the 2-DOF FE/RUD model with PS ignored (rows
+/// 2-3 of Eq. 2-2 at alpha = alpha_dot = alpha_ddot = 0, as the interaction hypothesis plans),
+/// ending at posture_for_screen_point(0, target); the 3-DOF model is then simulated with CVODE
+/// under those FE/RUD torques and PS at its baseline torque, the planned final posture's static
+/// torques held after T until the hand settles; Delta-PS is the settled PS angle.
+
+#include <Eigen/Core>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "wristlab/io/toml_options.hpp"
+#include "wristlab/model/parameters.hpp"
+#include "wristlab/model/simulator.hpp"
+#include "wristlab/numerics/collocation.hpp"
+#include "wristlab/study/hypothesis.hpp"
+#include "wristlab/study/targets.hpp"
+
+namespace wristlab {
+
+/// The cost a free trajectory minimises.
+enum class FreeTrajectoryCost {
+  kTorque,        ///< min_torque
+  kTorqueChange,  ///< min_torque_change
+  kJerk,          ///< min_jerk_free
+};
+
+/// Which model the trajectory is optimal for.
+enum class FreeTrajectoryPlan {
+  kThreeDof,  ///< "three_dof": the full model; Delta-PS is alpha(T) (default)
+  kTwoDof,    ///< "two_dof": FE/RUD only, then the 3-DOF model simulated (see the file comment)
+};
+
+/// Options of the free-trajectory hypotheses (TOML keys in brackets).
+struct FreeTrajectoryOptions {
+  double duration_s = 0.5;  ///< [duration_s] T [s]; Section 3.2.2: 0.5 s; (0, 100]
+  /// [intervals] N of the collocation grid; the default is set by the convergence test
+  /// (Delta-PS within 1e-3 deg of the grid twice as fine at every target); >= 4.
+  int intervals = 40;
+  Transcription transcription = Transcription::kHermiteSimpson;  ///< [transcription]
+  FreeTrajectoryPlan plan = FreeTrajectoryPlan::kThreeDof;      ///< [plan]
+  /// [zero_end_acceleration] min_torque only: also qddot(0) = qddot(T) = 0 (no torque jump).
+  bool zero_end_acceleration = false;
+  double fe_limit_deg = 30.0;   ///< [fe_limit_deg] |beta| bound along the path; Section 3.2.2
+  double rud_limit_deg = 30.0;  ///< [rud_limit_deg] |gamma| bound along the path; Section 3.2.2
+  double ps_limit_deg = 80.0;   ///< [ps_limit_deg] |alpha| bound along the path; Section 3.2.2
+  /// [hessian] "exact" (AD) or "limited-memory" (L-BFGS: 30-60 times more iterations, tested).
+  HessianMode hessian = HessianMode::kExact;
+  SparseNlpOptions nlp;         ///< [tolerance, constraint_tolerance, max_iterations]
+  // two_dof: the settling simulation, as the interaction hypothesis's.
+  double settle_speed_deg_s = 1e-5;  ///< [settle_speed_deg_s] Eq. 2-1 speed of rest [deg/s]
+  double settle_hold_s = 0.02;       ///< [settle_hold_s] held below it this long [s]
+  double settle_max_s = 10.0;        ///< [settle_max_s] longest simulated time after T [s]
+  SimulatorOptions simulator;        ///< [relative_tolerance, absolute_tolerance, output_dt_s, method]
+};
+
+/// Reads the options for a cost (strict ranges, file:line errors; finish() is the caller's).
+FreeTrajectoryOptions read_free_trajectory_options(TomlOptions& t, FreeTrajectoryCost cost);
+
+/// The pointing posture nearest neutral in the Euclidean norm of q (min |q|^2 on the exact
+/// pointing curve of Eq. 3-7/3-8, scan + Brent); nothing if no posture reaches the target.
+std::optional<Eigen::Vector3d> nearest_pointing_posture(const Target& target);
+
+/// A solved free trajectory, sampled at the collocation points.
+struct FreeTrajectory {
+  FreeTrajectoryCost cost_kind = FreeTrajectoryCost::kTorque;
+  FreeTrajectoryPlan plan = FreeTrajectoryPlan::kThreeDof;
+  std::vector<double> t;              ///< [s]
+  std::vector<Eigen::Vector3d> q;     ///< [rad]
+  std::vector<Eigen::Vector3d> qd;    ///< [rad/s]
+  std::vector<Eigen::Vector3d> qdd;   ///< [rad/s^2]
+  std::vector<Eigen::Vector3d> tau;   ///< inverse-dynamics torque of the plan's model [N m]
+  OptimalTrajectory solution;         ///< the collocation solution and its interpolants
+  double cost = 0.0;                  ///< the transcribed cost
+  SolverSummary summary;              ///< Ipopt's
+  double max_violation = 0.0;         ///< largest defect, bound or pointing violation
+  /// q, qdot, qddot at any t in [0, T] from the interpolants [rad, rad/s, rad/s^2].
+  void sample(const Parameters& p, double time, Eigen::Vector3d& q, Eigen::Vector3d& qd,
+              Eigen::Vector3d& qdd) const;
+  /// The torque of the plan's model at t [N m]: inverse dynamics of the interpolants (torque,
+  /// jerk) or the torque state (torque change); for two_dof PS at its baseline.
+  Eigen::Vector3d torque(const Parameters& p, double time) const;
+};
+
+/// Solves the free-trajectory problem for one target (no simulation; see predict_free_trajectory).
+FreeTrajectory solve_free_trajectory(const Parameters& p, const Target& target,
+                                     FreeTrajectoryCost cost, const FreeTrajectoryOptions& o);
+
+/// The prediction: Delta-PS, final posture, cost, pointing error, and the diagnostics
+/// ipopt_status (SolverStatus: 0 converged, 1 max-iterations, 2 infeasible, 3 failed),
+/// ipopt_iterations, ipopt_constraint_violation (and for two_dof the planned posture and the
+/// simulation's). An Ipopt failure is a failed prediction with Ipopt's message. When
+/// `trajectory` is given, the solved trajectory is stored there.
+Prediction predict_free_trajectory(const Parameters& p, const Target& target, FreeTrajectoryCost cost,
+                                   const FreeTrajectoryOptions& o, FreeTrajectory* trajectory = nullptr);
+
+}  // namespace wristlab

@@ -1,0 +1,426 @@
+#include "wristlab/study/free_trajectory.hpp"
+
+#include <cmath>
+#include <memory>
+#include <numbers>
+
+#include "wristlab/common/error.hpp"
+#include "wristlab/model/dynamics.hpp"
+#include "wristlab/model/dynamics_kernel.hpp"
+#include "wristlab/model/kinematics.hpp"
+#include "wristlab/model/pointing_kernel.hpp"
+#include "wristlab/model/trajectory.hpp"
+#include "wristlab/numerics/local_function.hpp"
+#include "wristlab/numerics/optimize.hpp"
+#include "wristlab/study/interaction_plan.hpp"
+
+namespace wristlab {
+namespace {
+
+constexpr double kDeg = std::numbers::pi / 180.0;
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+template <int NIn, int NOut, bool SecondOrder = true, class F>
+std::shared_ptr<const LocalFunction> local(F f, bool affine = false) {
+  return std::make_shared<AutoDiffFunction<NIn, NOut, F, SecondOrder>>(std::move(f), affine);
+}
+
+// The states and controls, z per collocation point:
+//   torque        (q, qdot | qddot)
+//   jerk          (q, qdot, qddot | jerk)
+//   torque change (q, qdot, tau | taudot)
+// Sum of squares of the rows the plan's model costs: all three, or FE and RUD (two_dof).
+template <class V>
+auto costed_squares(const V& v, bool two_dof) {
+  return two_dof ? v[1] * v[1] + v[2] * v[2] : v.squaredNorm();
+}
+
+// The running cost of each problem, on z = (q, qdot, qddot) or (q, qdot, qddot, jerk).
+std::shared_ptr<const LocalFunction> running_cost(const DynamicsModel* m, FreeTrajectoryCost c,
+                                                  bool two_dof) {
+  switch (c) {
+    case FreeTrajectoryCost::kTorque:
+      return local<9, 1>(
+          [m, two_dof](const auto& z, auto& y) {
+            using S = typename std::decay_t<decltype(z)>::Scalar;
+            const Eigen::Matrix<S, 3, 1> q = z.template segment<3>(0), qd = z.template segment<3>(3),
+                                         qdd = z.template segment<3>(6);
+            y[0] = costed_squares(inverse_dynamics_total(*m, q, qd, qdd), two_dof);
+          });
+    case FreeTrajectoryCost::kTorqueChange:
+      // z = (q, qdot, tau, taudot): the cost is the control's square.
+      return local<12, 1>(
+          [two_dof](const auto& z, auto& y) { y[0] = costed_squares(z.template segment<3>(9), two_dof); });
+    case FreeTrajectoryCost::kJerk:
+      return local<12, 1>(
+          [two_dof](const auto& z, auto& y) {
+            y[0] = costed_squares(z.template segment<3>(9), two_dof);
+          });
+  }
+  throw InputError("free trajectory: unknown cost");
+}
+
+// qddot of the plan's model from (q, qdot, tau): M^-1 (tau - tau(q, qdot, 0)) for the full model;
+// for two_dof the FE/RUD rows with alpha held at 0 (the 2 x 2 block of M), and alpha_ddot = 0.
+template <class S>
+Eigen::Matrix<S, 3, 1> plan_acceleration(const DynamicsModel& m, const Eigen::Matrix<S, 3, 1>& q,
+                                         const Eigen::Matrix<S, 3, 1>& qd,
+                                         const Eigen::Matrix<S, 3, 1>& tau, bool two_dof) {
+  const Eigen::Matrix<S, 3, 3> M = mass_matrix(m, q);
+  const Eigen::Matrix<S, 3, 1> r = tau - inverse_dynamics_total(m, q, qd, Eigen::Matrix<S, 3, 1>::Zero().eval());
+  Eigen::Matrix<S, 3, 1> a;
+  if (two_dof) {
+    const S det = M(1, 1) * M(2, 2) - M(1, 2) * M(2, 1);
+    a << S(0.0), (M(2, 2) * r[1] - M(1, 2) * r[2]) / det, (M(1, 1) * r[2] - M(2, 1) * r[1]) / det;
+    return a;
+  }
+  // Cramer's rule (M is symmetric positive definite, well conditioned in the wrist's range).
+  const Eigen::Matrix<S, 3, 1> c0 = M.col(0), c1 = M.col(1), c2 = M.col(2);
+  const S det = c0.dot(c1.cross(c2));
+  a << r.dot(c1.cross(c2)) / det, c0.dot(r.cross(c2)) / det, c0.dot(c1.cross(r)) / det;
+  return a;
+}
+
+// d/dt (q, qdot, tau) = (qdot, plan_acceleration(q, qdot, tau), taudot) on z = (q, qdot, tau,
+// taudot): only the middle rows are nonlinear, and they do not depend on taudot, so AD runs on
+// those 9 inputs only.
+struct PlanAcceleration {
+  const DynamicsModel* m;
+  bool two_dof;
+  template <class X, class Y>
+  void operator()(const X& x, Y& y) const {
+    using S = typename X::Scalar;
+    const Eigen::Matrix<S, 3, 1> q = x.template segment<3>(0), qd = x.template segment<3>(3),
+                                 tau = x.template segment<3>(6);
+    y = plan_acceleration(*m, q, qd, tau, two_dof);
+  }
+};
+
+class TorqueStateDynamics final : public LocalFunction {
+ public:
+  TorqueStateDynamics(const DynamicsModel* m, bool two_dof) : acc_(PlanAcceleration{m, two_dof}) {}
+  int inputs() const override { return 12; }
+  int outputs() const override { return 9; }
+  void evaluate(const double* z, double* y, double* jacobian) const override {
+    double a[3], Ja[27];
+    acc_.evaluate(z, a, jacobian ? Ja : nullptr);
+    for (int i = 0; i < 3; ++i) {
+      y[i] = z[3 + i];
+      y[3 + i] = a[i];
+      y[6 + i] = z[9 + i];
+    }
+    if (!jacobian) return;
+    Eigen::Map<Eigen::Matrix<double, 9, 12>> J(jacobian);
+    J.setZero();
+    for (int i = 0; i < 3; ++i) {
+      J(i, 3 + i) = 1.0;
+      J(6 + i, 9 + i) = 1.0;
+    }
+    J.block<3, 9>(3, 0) = Eigen::Map<const Eigen::Matrix<double, 3, 9>>(Ja);
+  }
+  bool weighted_hessian(const double* z, const double* weights, double* hessian) const override {
+    Eigen::Matrix<double, 9, 9> Ha;
+    if (!acc_.weighted_hessian(z, weights + 3, Ha.data())) return false;
+    Eigen::Map<Eigen::Matrix<double, 12, 12>> H(hessian);
+    H.setZero();
+    H.block<9, 9>(0, 0) = Ha;
+    return true;
+  }
+
+ private:
+  AutoDiffFunction<9, 3, PlanAcceleration> acc_;
+};
+
+// The chain of integrators: d/dt (q, qdot[, qddot]) = (qdot, qddot[, jerk]).
+std::shared_ptr<const LocalFunction> plan_dynamics(const DynamicsModel* m, FreeTrajectoryCost c, bool two_dof) {
+  if (c == FreeTrajectoryCost::kTorqueChange) return std::make_shared<TorqueStateDynamics>(m, two_dof);
+  if (c == FreeTrajectoryCost::kJerk)
+    return local<12, 9>([](const auto& z, auto& y) { y = z.template segment<9>(3); }, true);
+  return local<9, 6>([](const auto& z, auto& y) { y = z.template segment<6>(3); }, true);
+}
+
+// At T: screen(q(T)) = the target's screen point; with the torque as a state (torque change)
+// also tau(T) = K q(T) + g(q(T)), the holding torque (TorqueRows = 3, or 2 for FE/RUD only).
+template <int NZ, int TorqueRows>
+struct FinalConstraint {
+  const DynamicsModel* m;
+  Eigen::Vector2d screen;
+  template <class Z, class Y>
+  void operator()(const Z& z, Y& y) const {
+    using S = typename Z::Scalar;
+    const Eigen::Matrix<S, 3, 1> q = z.template head<3>();
+    const Eigen::Matrix<S, 2, 1> s = screen_point_of(q);
+    y[0] = s[0] - screen[0];
+    y[1] = s[1] - screen[1];
+    if constexpr (TorqueRows > 0) {
+      const Eigen::Matrix<S, 3, 1> hold = static_torque(*m, q);
+      for (int i = 0; i < TorqueRows; ++i) {
+        const int row = 3 - TorqueRows + i;
+        y[2 + i] = z[6 + row] - hold[row];
+      }
+    }
+  }
+};
+
+std::shared_ptr<const LocalFunction> final_constraint(const DynamicsModel* m, const Eigen::Vector2d& screen,
+                                                      FreeTrajectoryCost c, bool two_dof) {
+  switch (c) {
+    case FreeTrajectoryCost::kTorque:
+      return std::make_shared<AutoDiffFunction<9, 2, FinalConstraint<9, 0>>>(FinalConstraint<9, 0>{m, screen});
+    case FreeTrajectoryCost::kJerk:
+      return std::make_shared<AutoDiffFunction<12, 2, FinalConstraint<12, 0>>>(FinalConstraint<12, 0>{m, screen});
+    case FreeTrajectoryCost::kTorqueChange:
+      if (two_dof)
+        return std::make_shared<AutoDiffFunction<12, 4, FinalConstraint<12, 2>>>(FinalConstraint<12, 2>{m, screen});
+      return std::make_shared<AutoDiffFunction<12, 5, FinalConstraint<12, 3>>>(FinalConstraint<12, 3>{m, screen});
+  }
+  throw InputError("free trajectory: unknown cost");
+}
+
+// s''' of the minimum-jerk profile [1/s^3].
+double minimum_jerk_third(double t, double T) {
+  const double u = std::clamp(t / T, 0.0, 1.0);
+  return (60.0 - 360.0 * u + 360.0 * u * u) / (T * T * T);
+}
+
+}  // namespace
+
+FreeTrajectoryOptions read_free_trajectory_options(TomlOptions& t, FreeTrajectoryCost cost) {
+  FreeTrajectoryOptions o;
+  o.duration_s = t.number("duration_s", o.duration_s, 1e-3, 100.0);
+  o.intervals = static_cast<int>(t.integer("intervals", o.intervals, 4, 5000));
+  o.transcription = t.string("transcription", "hermite-simpson", {"hermite-simpson", "trapezoidal"}) ==
+                            "trapezoidal"
+                        ? Transcription::kTrapezoidal
+                        : Transcription::kHermiteSimpson;
+  o.plan = t.string("plan", "three_dof", {"three_dof", "two_dof"}) == "two_dof" ? FreeTrajectoryPlan::kTwoDof
+                                                                              : FreeTrajectoryPlan::kThreeDof;
+  if (cost == FreeTrajectoryCost::kTorque)
+    o.zero_end_acceleration = t.boolean("zero_end_acceleration", o.zero_end_acceleration);
+  o.fe_limit_deg = t.number("fe_limit_deg", o.fe_limit_deg, 1.0, 89.0);
+  o.rud_limit_deg = t.number("rud_limit_deg", o.rud_limit_deg, 1.0, 89.0);
+  o.ps_limit_deg = t.number("ps_limit_deg", o.ps_limit_deg, 1.0, 89.0);
+  o.hessian = t.string("hessian", "exact", {"exact", "limited-memory"}) == "exact" ? HessianMode::kExact
+                                                                               : HessianMode::kLimitedMemory;
+  o.nlp.tolerance = t.number("tolerance", o.nlp.tolerance, 1e-14, 1e-2);
+  o.nlp.constraint_tolerance = t.number("constraint_tolerance", o.nlp.constraint_tolerance, 1e-14, 1e-2);
+  o.nlp.max_iterations = static_cast<int>(t.integer("max_iterations", o.nlp.max_iterations, 1, 100000));
+  o.settle_speed_deg_s = t.number("settle_speed_deg_s", o.settle_speed_deg_s, 1e-12, 10.0);
+  o.settle_hold_s = t.number("settle_hold_s", o.settle_hold_s, 0.0, 10.0);
+  o.settle_max_s = t.number("settle_max_s", o.settle_max_s, 0.01, 1000.0);
+  // CVODE settings of the interaction hypothesis (Delta-PS within 1e-6 deg of tight tolerances).
+  o.simulator.relative_tolerance = t.number("relative_tolerance", 1e-7, 1e-14, 1e-2);
+  o.simulator.absolute_tolerance = t.number("absolute_tolerance", 1e-9, 1e-16, 1e-2);
+  o.simulator.output_dt = t.number("output_dt_s", 0.01, 1e-5, 1.0);
+  o.simulator.method = t.string("method", "bdf", {"bdf", "adams"}) == "adams" ? IntegrationMethod::kAdams
+                                                                               : IntegrationMethod::kBdf;
+  return o;
+}
+
+std::optional<Eigen::Vector3d> nearest_pointing_posture(const Target& target) {
+  const auto norm2 = [&](double alpha) {
+    const auto q = posture_for_screen_point(alpha, target.screen);
+    return q ? q->squaredNorm() : kInf;
+  };
+  ScanOptions so;
+  so.scan_points = 181;
+  so.x_tolerance = 1e-13;
+  const ScalarMinimum m = minimize_scalar_global(norm2, -90.0 * kDeg, 90.0 * kDeg, so);
+  if (!m.summary.ok()) return std::nullopt;
+  return posture_for_screen_point(m.x, target.screen);
+}
+
+void FreeTrajectory::sample(const Parameters& p, double time, Eigen::Vector3d& q, Eigen::Vector3d& qd,
+                            Eigen::Vector3d& qdd) const {
+  const Eigen::VectorXd x = solution.state(time);
+  q = x.segment<3>(0);
+  qd = x.segment<3>(3);
+  switch (cost_kind) {
+    case FreeTrajectoryCost::kTorque: qdd = solution.control(time); break;
+    case FreeTrajectoryCost::kJerk: qdd = x.segment<3>(6); break;
+    case FreeTrajectoryCost::kTorqueChange: {
+      const Eigen::Vector3d tau = x.segment<3>(6);
+      qdd = plan_acceleration(DynamicsModel(p), q, qd, tau, plan == FreeTrajectoryPlan::kTwoDof);
+      break;
+    }
+  }
+}
+
+Eigen::Vector3d FreeTrajectory::torque(const Parameters& p, double time) const {
+  Eigen::Vector3d tau;
+  if (cost_kind == FreeTrajectoryCost::kTorqueChange) {
+    tau = solution.state(time).segment<3>(6);
+  } else {
+    Eigen::Vector3d q, qd, qdd;
+    sample(p, time, q, qd, qdd);
+    tau = inverse_dynamics_total(p, q, qd, qdd);
+  }
+  if (plan == FreeTrajectoryPlan::kTwoDof) tau[0] = ps_baseline_torque(p);
+  return tau;
+}
+
+FreeTrajectory solve_free_trajectory(const Parameters& p, const Target& target, FreeTrajectoryCost cost,
+                                     const FreeTrajectoryOptions& o) {
+  if (!(o.duration_s > 0.0)) throw InputError("free trajectory: duration_s must be positive");
+  const bool two_dof = o.plan == FreeTrajectoryPlan::kTwoDof;
+  const int nx = cost == FreeTrajectoryCost::kTorque ? 6 : 9, nz = nx + 3;
+  const DynamicsModel model(p);
+
+  // The warm start's final posture: the nearest pointing posture, or the 2-DOF plan's.
+  const std::optional<Eigen::Vector3d> q_end =
+      two_dof ? posture_for_screen_point(0.0, target.screen) : nearest_pointing_posture(target);
+  if (!q_end) throw InputError("free trajectory: no posture points at the target");
+  const Eigen::Vector3d qf0 = *q_end;
+
+  OptimalControlProblem ocp;
+  ocp.states = nx;
+  ocp.controls = 3;
+  ocp.duration = o.duration_s;
+  ocp.dynamics = plan_dynamics(&model, cost, two_dof);
+  ocp.running_cost = running_cost(&model, cost, two_dof);
+  ocp.final_constraint = final_constraint(&model, target.screen, cost, two_dof);
+  // Path bounds: the joint limits on q; with two_dof, every PS entry (angle, rates, torque) at 0.
+  const Eigen::Vector3d lim(o.ps_limit_deg * kDeg, o.fe_limit_deg * kDeg, o.rud_limit_deg * kDeg);
+  ocp.lower = Eigen::VectorXd::Constant(nz, -kInf);
+  ocp.upper = Eigen::VectorXd::Constant(nz, kInf);
+  ocp.lower.head<3>() = -lim;
+  ocp.upper.head<3>() = lim;
+  if (two_dof)
+    for (int k = 0; k < nz; k += 3) ocp.lower[k] = ocp.upper[k] = 0.0;
+  ocp.initial_lower = ocp.lower;
+  ocp.initial_upper = ocp.upper;
+  ocp.final_lower = ocp.lower;
+  ocp.final_upper = ocp.upper;
+  // Rest at neutral at t = 0 and rest at T; qddot = 0 at both ends where the problem asks for it
+  // (a state for jerk, the control for torque; for torque change the torque at the holding
+  // torque, which is the same, at T by the final constraint).
+  const auto fix = [](Eigen::VectorXd& lo, Eigen::VectorXd& hi, int at, const Eigen::Vector3d& v) {
+    lo.segment<3>(at) = v;
+    hi.segment<3>(at) = v;
+  };
+  const Eigen::Vector3d zero = Eigen::Vector3d::Zero();
+  fix(ocp.initial_lower, ocp.initial_upper, 0, zero);
+  fix(ocp.initial_lower, ocp.initial_upper, 3, zero);
+  fix(ocp.final_lower, ocp.final_upper, 3, zero);
+  if (cost == FreeTrajectoryCost::kJerk || (cost == FreeTrajectoryCost::kTorque && o.zero_end_acceleration)) {
+    fix(ocp.initial_lower, ocp.initial_upper, 6, zero);
+    fix(ocp.final_lower, ocp.final_upper, 6, zero);
+  }
+  if (cost == FreeTrajectoryCost::kTorqueChange) {
+    Eigen::Vector3d tau0 = static_torque(p, zero);
+    if (two_dof) tau0[0] = 0.0;
+    fix(ocp.initial_lower, ocp.initial_upper, 6, tau0);
+  }
+
+  // Warm start: the minimum-jerk path to qf0.
+  const double T = o.duration_s;
+  const auto plan_torque = [&](double t) {
+    const MinimumJerkProfile s = minimum_jerk_profile(t, T);
+    Eigen::Vector3d tau = inverse_dynamics_total(model, Eigen::Vector3d(s.s * qf0), Eigen::Vector3d(s.sd * qf0),
+                                                 Eigen::Vector3d(s.sdd * qf0));
+    if (two_dof) tau[0] = 0.0;
+    return tau;
+  };
+  const auto guess = [&](double t) {
+    const MinimumJerkProfile s = minimum_jerk_profile(t, T);
+    Eigen::VectorXd z(nz);
+    z.segment<3>(0) = s.s * qf0;
+    z.segment<3>(3) = s.sd * qf0;
+    z.segment<3>(6) = s.sdd * qf0;
+    if (cost == FreeTrajectoryCost::kJerk) z.segment<3>(9) = minimum_jerk_third(t, T) * qf0;
+    if (cost == FreeTrajectoryCost::kTorqueChange) {
+      const double dt = 1e-6 * T;
+      z.segment<3>(6) = plan_torque(t);
+      z.segment<3>(9) = (plan_torque(std::min(t + dt, T)) - plan_torque(std::max(t - dt, 0.0))) /
+                        (std::min(t + dt, T) - std::max(t - dt, 0.0));
+    }
+    return z;
+  };
+  CollocationOptions co;
+  co.intervals = o.intervals;
+  co.transcription = o.transcription;
+  SparseNlpOptions so = o.nlp;
+  so.hessian = o.hessian;
+  const OptimalControlResult r = solve_optimal_control(ocp, guess, co, so);
+
+  FreeTrajectory tr;
+  tr.cost_kind = cost;
+  tr.plan = o.plan;
+  tr.solution = r.trajectory;
+  tr.cost = r.cost;
+  tr.summary = r.summary;
+  tr.max_violation = r.max_violation;
+  for (double t : r.trajectory.t) {
+    Eigen::Vector3d q, qd, qdd;
+    tr.sample(p, t, q, qd, qdd);
+    tr.t.push_back(t);
+    tr.q.push_back(q);
+    tr.qd.push_back(qd);
+    tr.qdd.push_back(qdd);
+    tr.tau.push_back(tr.torque(p, t));
+  }
+  return tr;
+}
+
+Prediction predict_free_trajectory(const Parameters& p, const Target& target, FreeTrajectoryCost cost,
+                                   const FreeTrajectoryOptions& o, FreeTrajectory* trajectory) {
+  Prediction pred;
+  FreeTrajectory tr = solve_free_trajectory(p, target, cost, o);
+  pred.cost = tr.cost;
+  pred.diagnostics["ipopt_status"] = static_cast<double>(tr.summary.status);
+  pred.diagnostics["ipopt_iterations"] = tr.summary.iterations;
+  pred.diagnostics["ipopt_constraint_violation"] = tr.max_violation;
+  const Eigen::Vector3d q_end = tr.q.back();
+  if (!tr.summary.ok()) {
+    pred.status = PredictionStatus::kFailed;
+    pred.reason = "ipopt: " + tr.summary.message;
+    if (trajectory) *trajectory = std::move(tr);
+    return pred;
+  }
+  if (o.plan == FreeTrajectoryPlan::kThreeDof) {
+    pred.posture = q_end;
+    pred.delta_ps = q_end[0];
+    pred.pointing_error = angle_between(pointing_direction(q_end), target.direction);
+    if (trajectory) *trajectory = std::move(tr);
+    return pred;
+  }
+
+  // two_dof: the 3-DOF model under the planned FE/RUD torques, PS at its baseline, the planned
+  // final posture's static torques held after T until the hand settles.
+  const double T = o.duration_s;
+  Eigen::Vector3d hold = static_torque(p, q_end);
+  hold[0] = ps_baseline_torque(p);
+  SimulatorOptions so = o.simulator;
+  so.t_start = 0.0;
+  so.t_end = T + o.settle_max_s;
+  so.breakpoints = {T};
+  so.settling.enabled = true;
+  so.settling.speed_threshold = o.settle_speed_deg_s * kDeg;
+  so.settling.hold_s = o.settle_hold_s;
+  so.settling.not_before_s = T;
+  const TorqueLaw law = [&](double t, const Eigen::Vector3d&, const Eigen::Vector3d&) {
+    return t < T ? tr.torque(p, t) : hold;
+  };
+  thread_local Simulator simulator;
+  const SimulationResult s = simulator.run(p, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), law, so);
+  pred.diagnostics["planned_beta_deg"] = q_end[1] / kDeg;
+  pred.diagnostics["planned_gamma_deg"] = q_end[2] / kDeg;
+  pred.diagnostics["simulation_steps"] = static_cast<double>(s.steps);
+  pred.diagnostics["settle_time_s"] = s.t.empty() ? 0.0 : s.t.back();
+  if (trajectory) *trajectory = std::move(tr);
+  if (!s.ok() || s.q.empty()) {
+    pred.status = PredictionStatus::kFailed;
+    pred.reason = "simulation: " + s.message;
+    return pred;
+  }
+  pred.posture = s.q.back();
+  pred.delta_ps = pred.posture[0];
+  pred.pointing_error = angle_between(pointing_direction(pred.posture), target.direction);
+  if (s.status != SimulationStatus::kSettled) {
+    pred.status = PredictionStatus::kWarning;
+    pred.reason = "not settled within settle_max_s after the movement";
+  }
+  return pred;
+}
+
+}  // namespace wristlab
