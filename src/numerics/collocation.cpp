@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <sstream>
 
 #include "wristlab/common/error.hpp"
@@ -16,6 +17,8 @@ std::string validate(const CollocationOptions& o) {
   std::ostringstream os;
   if (o.intervals < 2 || o.intervals > 100000)
     os << "intervals (" << o.intervals << ") must be in [2, 100000]";
+  else if (!(o.grading >= 0.0 && o.grading < 1.0))
+    os << "grading (" << o.grading << ") must be in [0, 1)";
   return os.str();
 }
 
@@ -47,7 +50,12 @@ CollocationNlp::CollocationNlp(OptimalControlProblem problem, CollocationOptions
   nz_ = nx_ + nu_;
   ne_ = p_.final_constraint ? p_.final_constraint->outputs() : 0;
   const int n = o_.intervals;
-  h_ = p_.duration / n;
+  // Nodes: a blend of equal spacing and Chebyshev-Lobatto spacing (finer near both ends).
+  for (int k = 0; k <= n; ++k) {
+    const double u = static_cast<double>(k) / n;
+    nodes_.push_back(p_.duration * ((1.0 - o_.grading) * u + o_.grading * 0.5 * (1.0 - std::cos(std::numbers::pi * u))));
+  }
+  nodes_.back() = p_.duration;
   const bool hs = o_.transcription == Transcription::kHermiteSimpson;
   points_ = hs ? 2 * n + 1 : n + 1;
 
@@ -55,21 +63,22 @@ CollocationNlp::CollocationNlp(OptimalControlProblem problem, CollocationOptions
   weights_.assign(static_cast<std::size_t>(points_), 0.0);
   int row = 0;
   for (int k = 0; k < n; ++k) {
+    const double h_ = nodes_[static_cast<std::size_t>(k + 1)] - nodes_[static_cast<std::size_t>(k)];
     if (hs) {
       const int a = 2 * k, m = 2 * k + 1, b = 2 * k + 2;
       weights_[static_cast<std::size_t>(a)] += h_ / 6.0;
       weights_[static_cast<std::size_t>(m)] += 4.0 * h_ / 6.0;
       weights_[static_cast<std::size_t>(b)] += h_ / 6.0;
-      Defect mid{row, 3, {a, m, b}, {-0.5, 1.0, -0.5}, {-0.125, 0.0, 0.125}};
+      Defect mid{row, 3, h_, {a, m, b}, {-0.5, 1.0, -0.5}, {-0.125, 0.0, 0.125}};
       row += nx_;
-      Defect simpson{row, 3, {a, m, b}, {-1.0, 0.0, 1.0}, {-1.0 / 6.0, -4.0 / 6.0, -1.0 / 6.0}};
+      Defect simpson{row, 3, h_, {a, m, b}, {-1.0, 0.0, 1.0}, {-1.0 / 6.0, -4.0 / 6.0, -1.0 / 6.0}};
       row += nx_;
       defects_.push_back(mid);
       defects_.push_back(simpson);
     } else {
       weights_[static_cast<std::size_t>(k)] += 0.5 * h_;
       weights_[static_cast<std::size_t>(k + 1)] += 0.5 * h_;
-      defects_.push_back(Defect{row, 2, {k, k + 1, 0}, {-1.0, 1.0, 0.0}, {-0.5, -0.5, 0.0}});
+      defects_.push_back(Defect{row, 2, h_, {k, k + 1, 0}, {-1.0, 1.0, 0.0}, {-0.5, -0.5, 0.0}});
       row += nx_;
     }
   }
@@ -104,8 +113,9 @@ CollocationNlp::CollocationNlp(OptimalControlProblem problem, CollocationOptions
 }
 
 double CollocationNlp::time(int point) const {
-  const double step = o_.transcription == Transcription::kHermiteSimpson ? 0.5 * h_ : h_;
-  return point == points_ - 1 ? p_.duration : point * step;
+  if (o_.transcription == Transcription::kTrapezoidal) return nodes_[static_cast<std::size_t>(point)];
+  const auto k = static_cast<std::size_t>(point / 2);
+  return point % 2 == 0 ? nodes_[k] : 0.5 * (nodes_[k] + nodes_[k + 1]);
 }
 
 Eigen::VectorXd CollocationNlp::variables_of(
@@ -170,7 +180,7 @@ void CollocationNlp::constraint_values(const Eigen::VectorXd& x, Eigen::VectorXd
     Eigen::VectorXd v = Eigen::VectorXd::Zero(nx_);
     for (int j = 0; j < d.count; ++j) {
       v += d.a[j] * x.segment(d.point[j] * nz_, nx_);
-      v += h_ * d.b[j] * f_.col(d.point[j]);
+      v += d.h * d.b[j] * f_.col(d.point[j]);
     }
     g.segment(d.row, nx_) = v;
   }
@@ -185,7 +195,7 @@ void CollocationNlp::jacobian_values(const Eigen::VectorXd& x, double* values) {
       const Eigen::MatrixXd& J = df_[static_cast<std::size_t>(d.point[j])];
       for (int c = 0; c < nz_; ++c)
         for (int r = 0; r < nx_; ++r)
-          values[k++] = h_ * d.b[j] * J(r, c) + (c == r ? d.a[j] : 0.0);
+          values[k++] = d.h * d.b[j] * J(r, c) + (c == r ? d.a[j] : 0.0);
     }
   for (int c = 0; c < nz_; ++c)
     for (int r = 0; r < ne_; ++r) values[k++] = de_(r, c);
@@ -196,7 +206,7 @@ void CollocationNlp::hessian_values(const Eigen::VectorXd& x, double objective_f
   // The multiplier of each point's f: h b_j times its defect rows' multipliers.
   Eigen::MatrixXd mu = Eigen::MatrixXd::Zero(nx_, points_);
   for (const Defect& d : defects_)
-    for (int j = 0; j < d.count; ++j) mu.col(d.point[j]) += h_ * d.b[j] * multipliers.segment(d.row, nx_);
+    for (int j = 0; j < d.count; ++j) mu.col(d.point[j]) += d.h * d.b[j] * multipliers.segment(d.row, nx_);
   Eigen::MatrixXd H(nz_, nz_), block(nz_, nz_);
   std::size_t k = 0;
   const double one = 1.0;
@@ -226,20 +236,21 @@ void CollocationNlp::hessian_values(const Eigen::VectorXd& x, double objective_f
 
 namespace {
 
-// The interval of t and the position in it, tau in [0, 1].
-int interval_of(double t, double T, int n, double& tau) {
-  const double s = std::clamp(t / T, 0.0, 1.0) * n;
-  const int k = std::min(static_cast<int>(std::floor(s)), n - 1);
-  tau = s - k;
+// The interval of t, its length and the position in it, tau in [0, 1].
+int interval_of(double t, const std::vector<double>& nodes, double& tau, double& h) {
+  const int n = static_cast<int>(nodes.size()) - 1;
+  const auto it = std::upper_bound(nodes.begin(), nodes.end(), t);
+  const int k = std::clamp(static_cast<int>(it - nodes.begin()) - 1, 0, n - 1);
+  h = nodes[static_cast<std::size_t>(k + 1)] - nodes[static_cast<std::size_t>(k)];
+  tau = std::clamp((t - nodes[static_cast<std::size_t>(k)]) / h, 0.0, 1.0);
   return k;
 }
 
 }  // namespace
 
 Eigen::VectorXd OptimalTrajectory::state(double time) const {
-  double s;
-  const int k = interval_of(time, duration, intervals, s);
-  const double h = duration / intervals;
+  double s, h;
+  const int k = interval_of(time, nodes, s, h);
   const bool hs = transcription == Transcription::kHermiteSimpson;
   const std::size_t a = hs ? 2 * k : k, b = hs ? 2 * k + 2 : k + 1;
   const Eigen::VectorXd x0 = z[a].head(states), x1 = z[b].head(states);
@@ -256,8 +267,8 @@ Eigen::VectorXd OptimalTrajectory::state(double time) const {
 }
 
 Eigen::VectorXd OptimalTrajectory::control(double time) const {
-  double s;
-  const int k = interval_of(time, duration, intervals, s);
+  double s, h;
+  const int k = interval_of(time, nodes, s, h);
   if (transcription == Transcription::kHermiteSimpson) {
     const Eigen::VectorXd u0 = z[2 * k].tail(controls), um = z[2 * k + 1].tail(controls),
                           u1 = z[2 * k + 2].tail(controls);
@@ -284,6 +295,7 @@ OptimalControlResult solve_optimal_control(const OptimalControlProblem& problem,
   tr.controls = problem.controls;
   tr.intervals = options.intervals;
   tr.duration = problem.duration;
+  tr.nodes = nlp.nodes();
   const int nz = problem.states + problem.controls;
   for (int pt = 0; pt < nlp.points(); ++pt) {
     tr.t.push_back(nlp.time(pt));

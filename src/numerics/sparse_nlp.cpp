@@ -173,7 +173,11 @@ SparseNlpResult solve_sparse_ipopt(SparseNlp& nlp, const Eigen::VectorXd& x0,
       opts->SetIntegerValue("max_iter", o.max_iterations) &&
       opts->SetStringValue("hessian_approximation", exact ? "exact" : "limited-memory") &&
       opts->SetStringValue("mu_strategy", "adaptive") &&
-      opts->SetStringValue("linear_solver", "mumps");
+      opts->SetStringValue("linear_solver", "mumps") &&
+      // Ipopt's default MUMPS workspace is 1000 % above MUMPS's estimate, allocated and cleared
+      // at every solve; for these banded KKT systems the estimate plus a margin suffices (Ipopt
+      // enlarges it and refactorises if MUMPS asks for more).
+      opts->SetIntegerValue("mumps_mem_percent", 50);
   if (!set) {
     r.summary.message = "solve_sparse_ipopt: setting an Ipopt option failed";
     return r;

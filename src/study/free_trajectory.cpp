@@ -185,14 +185,30 @@ double minimum_jerk_third(double t, double T) {
 
 }  // namespace
 
-FreeTrajectoryOptions read_free_trajectory_options(TomlOptions& t, FreeTrajectoryCost cost) {
+FreeTrajectoryOptions free_trajectory_defaults(FreeTrajectoryCost cost) {
   FreeTrajectoryOptions o;
+  // From the convergence test (tests/study/free_trajectory_test.cpp): the largest Delta-PS
+  // change on doubling N over the 72 targets is 5.6e-4 deg (torque), 1.2e-4 deg (torque change).
+  switch (cost) {
+    case FreeTrajectoryCost::kTorque:
+      o.intervals = 50;
+      o.grading = 0.5;
+      break;
+    case FreeTrajectoryCost::kTorqueChange: o.intervals = 30; break;
+    case FreeTrajectoryCost::kJerk: o.intervals = 20; break;
+  }
+  return o;
+}
+
+FreeTrajectoryOptions read_free_trajectory_options(TomlOptions& t, FreeTrajectoryCost cost) {
+  FreeTrajectoryOptions o = free_trajectory_defaults(cost);
   o.duration_s = t.number("duration_s", o.duration_s, 1e-3, 100.0);
   o.intervals = static_cast<int>(t.integer("intervals", o.intervals, 4, 5000));
   o.transcription = t.string("transcription", "hermite-simpson", {"hermite-simpson", "trapezoidal"}) ==
                             "trapezoidal"
                         ? Transcription::kTrapezoidal
                         : Transcription::kHermiteSimpson;
+  o.grading = t.number("grading", o.grading, 0.0, 0.95);
   o.plan = t.string("plan", "three_dof", {"three_dof", "two_dof"}) == "two_dof" ? FreeTrajectoryPlan::kTwoDof
                                                                               : FreeTrajectoryPlan::kThreeDof;
   if (cost == FreeTrajectoryCost::kTorque)
@@ -259,12 +275,14 @@ Eigen::Vector3d FreeTrajectory::torque(const Parameters& p, double time) const {
   return tau;
 }
 
-FreeTrajectory solve_free_trajectory(const Parameters& p, const Target& target, FreeTrajectoryCost cost,
-                                     const FreeTrajectoryOptions& o) {
+FreeTrajectoryProblem free_trajectory_problem(const Parameters& p, const Target& target, FreeTrajectoryCost cost,
+                                              const FreeTrajectoryOptions& o) {
   if (!(o.duration_s > 0.0)) throw InputError("free trajectory: duration_s must be positive");
   const bool two_dof = o.plan == FreeTrajectoryPlan::kTwoDof;
   const int nx = cost == FreeTrajectoryCost::kTorque ? 6 : 9, nz = nx + 3;
-  const DynamicsModel model(p);
+  FreeTrajectoryProblem out;
+  out.model = std::make_shared<const DynamicsModel>(p);
+  const DynamicsModel& model = *out.model;
 
   // The warm start's final posture: the nearest pointing posture, or the 2-DOF plan's.
   const std::optional<Eigen::Vector3d> q_end =
@@ -272,7 +290,7 @@ FreeTrajectory solve_free_trajectory(const Parameters& p, const Target& target, 
   if (!q_end) throw InputError("free trajectory: no posture points at the target");
   const Eigen::Vector3d qf0 = *q_end;
 
-  OptimalControlProblem ocp;
+  OptimalControlProblem& ocp = out.problem;
   ocp.states = nx;
   ocp.controls = 3;
   ocp.duration = o.duration_s;
@@ -314,14 +332,14 @@ FreeTrajectory solve_free_trajectory(const Parameters& p, const Target& target, 
 
   // Warm start: the minimum-jerk path to qf0.
   const double T = o.duration_s;
-  const auto plan_torque = [&](double t) {
+  const auto plan_torque = [two_dof, T, qf0, m = out.model](double t) {
     const MinimumJerkProfile s = minimum_jerk_profile(t, T);
-    Eigen::Vector3d tau = inverse_dynamics_total(model, Eigen::Vector3d(s.s * qf0), Eigen::Vector3d(s.sd * qf0),
+    Eigen::Vector3d tau = inverse_dynamics_total(*m, Eigen::Vector3d(s.s * qf0), Eigen::Vector3d(s.sd * qf0),
                                                  Eigen::Vector3d(s.sdd * qf0));
     if (two_dof) tau[0] = 0.0;
     return tau;
   };
-  const auto guess = [&](double t) {
+  out.guess = [nz, T, qf0, cost, plan_torque](double t) {
     const MinimumJerkProfile s = minimum_jerk_profile(t, T);
     Eigen::VectorXd z(nz);
     z.segment<3>(0) = s.s * qf0;
@@ -336,12 +354,19 @@ FreeTrajectory solve_free_trajectory(const Parameters& p, const Target& target, 
     }
     return z;
   };
+  return out;
+}
+
+FreeTrajectory solve_free_trajectory(const Parameters& p, const Target& target, FreeTrajectoryCost cost,
+                                     const FreeTrajectoryOptions& o) {
+  const FreeTrajectoryProblem fp = free_trajectory_problem(p, target, cost, o);
   CollocationOptions co;
   co.intervals = o.intervals;
   co.transcription = o.transcription;
+  co.grading = o.grading;
   SparseNlpOptions so = o.nlp;
   so.hessian = o.hessian;
-  const OptimalControlResult r = solve_optimal_control(ocp, guess, co, so);
+  const OptimalControlResult r = solve_optimal_control(fp.problem, fp.guess, co, so);
 
   FreeTrajectory tr;
   tr.cost_kind = cost;

@@ -30,7 +30,7 @@ TEST(ReadyConfigs, EveryConfigLoads) {
     }
     ++loaded;
   }
-  EXPECT_EQ(loaded, 12);  // the configs listed in docs/study.md, chapter2-torques and pointing-experiment
+  EXPECT_EQ(loaded, 13);  // the configs listed in docs/study.md, chapter2-torques and pointing-experiment
 }
 
 TEST(ReadyConfigs, TheDefaultStudyIsTheThesisChapter3Setup) {

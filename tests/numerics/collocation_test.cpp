@@ -57,6 +57,20 @@ TEST(Collocation, DoubleIntegratorIsExactWithHermiteSimpson) {
   }
 }
 
+TEST(Collocation, GradedGridKeepsTheExactAnswer) {
+  // Unequal intervals change nothing for a cubic state and a linear control.
+  CollocationOptions o;
+  o.intervals = 7;
+  o.grading = 0.8;
+  const OptimalControlResult r = solve_optimal_control(double_integrator(), zero_guess, o);
+  ASSERT_TRUE(r.summary.ok()) << r.summary.message;
+  EXPECT_LT(r.trajectory.nodes[1], 0.5 / 7);  // finer at the ends than equal steps
+  for (double t : {0.03, 0.37, 0.5, 0.97}) {
+    EXPECT_NEAR(r.trajectory.state(t)[0], 3 * t * t - 2 * t * t * t, 1e-8) << t;  // solver tolerance
+    EXPECT_NEAR(r.trajectory.control(t)[0], 6 - 12 * t, 1e-7) << t;
+  }
+}
+
 TEST(Collocation, TrapezoidalConvergesAtSecondOrder) {
   // The trapezoidal rule's piecewise-linear control misses u = 6 - 12 t by O(h^2) in the cost.
   double previous = 0.0;

@@ -6,7 +6,8 @@
 ///     subject to xdot = f(x, u),  lower <= (x, u) <= upper on [0, T],
 ///                bounds on (x, u) at t = 0 and at t = T,  e(x(T), u(T)) = 0,
 ///
-/// transcribed into a sparse NLP (numerics/sparse_nlp.hpp) on N equal intervals of h = T / N:
+/// transcribed into a sparse NLP (numerics/sparse_nlp.hpp) on N intervals (equal, or graded
+/// towards both ends where boundary layers need finer steps), h_k = t_k+1 - t_k:
 ///  - Hermite-Simpson (separated form, the default): (x, u) at the nodes t_k and midpoints
 ///    t_k + h/2 are variables; per interval the midpoint defect
 ///    x_m - (x_k + x_k+1)/2 - h/8 (f_k - f_k+1) = 0 and the Simpson defect
@@ -54,8 +55,11 @@ const char* to_string(Transcription t);
 
 /// Options of the transcription.
 struct CollocationOptions {
-  int intervals = 40;  ///< N, equal intervals on [0, T]; >= 2 (defaults of users are their own)
+  int intervals = 40;  ///< N intervals on [0, T]; >= 2 (defaults of users are their own)
   Transcription transcription = Transcription::kHermiteSimpson;
+  /// Node t_k = T ((1 - g) k/N + g (1 - cos(pi k/N)) / 2): 0 equal steps, towards 1 the
+  /// Chebyshev-Lobatto nodes (end steps ~ pi^2 g / (4 N^2) T); in [0, 1).
+  double grading = 0.0;
 };
 /// "" when valid, else the option, its value and the rule it broke.
 std::string validate(const CollocationOptions& o);
@@ -69,6 +73,7 @@ class CollocationNlp final : public SparseNlp {
   CollocationNlp(OptimalControlProblem problem, CollocationOptions options);
 
   int points() const { return points_; }   ///< collocation points (2N + 1 or N + 1)
+  const std::vector<double>& nodes() const { return nodes_; }  ///< t_0 = 0 .. t_N = T [s]
   double time(int point) const;            ///< [s]
   /// The NLP variables of a trajectory given as z(t).
   Eigen::VectorXd variables_of(const std::function<Eigen::VectorXd(double t)>& z_of_t) const;
@@ -95,6 +100,7 @@ class CollocationNlp final : public SparseNlp {
   struct Defect {
     int row = 0;
     int count = 0;
+    double h = 0.0;  // the interval's length [s]
     int point[3] = {0, 0, 0};
     double a[3] = {0, 0, 0}, b[3] = {0, 0, 0};
   };
@@ -103,7 +109,7 @@ class CollocationNlp final : public SparseNlp {
   OptimalControlProblem p_;
   CollocationOptions o_;
   int nx_, nu_, nz_, ne_, points_, rows_;
-  double h_;
+  std::vector<double> nodes_;
   std::vector<double> weights_;  // quadrature weight of each point [s]
   std::vector<Defect> defects_;
   std::vector<SparseEntry> jac_, hess_;
@@ -124,6 +130,7 @@ struct OptimalTrajectory {
   Transcription transcription = Transcription::kHermiteSimpson;
   int states = 0, controls = 0, intervals = 0;
   double duration = 0.0;
+  std::vector<double> nodes;          ///< interval ends t_0 = 0 .. t_N = T [s]
   std::vector<double> t;              ///< collocation point times [s]
   std::vector<Eigen::VectorXd> z;     ///< (x, u) at those times
   std::vector<Eigen::VectorXd> xdot;  ///< f(z) at those times

@@ -27,11 +27,14 @@
 /// torques held after T until the hand settles; Delta-PS is the settled PS angle.
 
 #include <Eigen/Core>
+#include <functional>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "wristlab/io/toml_options.hpp"
+#include "wristlab/model/dynamics_kernel.hpp"
 #include "wristlab/model/parameters.hpp"
 #include "wristlab/model/simulator.hpp"
 #include "wristlab/numerics/collocation.hpp"
@@ -56,12 +59,19 @@ enum class FreeTrajectoryPlan {
 /// Options of the free-trajectory hypotheses (TOML keys in brackets).
 struct FreeTrajectoryOptions {
   double duration_s = 0.5;  ///< [duration_s] T [s]; Section 3.2.2: 0.5 s; (0, 100]
-  /// [intervals] N of the collocation grid; the default is set by the convergence test
-  /// (Delta-PS within 1e-3 deg of the grid twice as fine at every target); >= 4.
+  /// [intervals] N of the collocation grid, >= 4; the defaults (free_trajectory_defaults) are
+  /// set by the convergence test: Delta-PS within 1e-3 deg of the grid twice as fine at every
+  /// one of the 72 targets.
   int intervals = 40;
   Transcription transcription = Transcription::kHermiteSimpson;  ///< [transcription]
+  /// [grading] node spacing towards the ends (numerics/collocation.hpp), in [0, 0.95]: the
+  /// qddot boundary layers of min_torque are resolved with fewer intervals.
+  double grading = 0.0;
   FreeTrajectoryPlan plan = FreeTrajectoryPlan::kThreeDof;      ///< [plan]
   /// [zero_end_acceleration] min_torque only: also qddot(0) = qddot(T) = 0 (no torque jump).
+  /// This problem has no minimiser (the cost involves qddot, not its rate, so the constraint can
+  /// be met by ever steeper ramps at no cost): the discrete answers converge at first order to
+  /// the free-end solution, with a boundary layer one interval wide. See docs/hypotheses.md.
   bool zero_end_acceleration = false;
   double fe_limit_deg = 30.0;   ///< [fe_limit_deg] |beta| bound along the path; Section 3.2.2
   double rud_limit_deg = 30.0;  ///< [rud_limit_deg] |gamma| bound along the path; Section 3.2.2
@@ -75,6 +85,10 @@ struct FreeTrajectoryOptions {
   double settle_max_s = 10.0;        ///< [settle_max_s] longest simulated time after T [s]
   SimulatorOptions simulator;        ///< [relative_tolerance, absolute_tolerance, output_dt_s, method]
 };
+
+/// The defaults of a cost: torque N = 50 with grading 0.5 (its qddot boundary layers), torque
+/// change N = 30, jerk N = 20 (its Delta-PS does not depend on N).
+FreeTrajectoryOptions free_trajectory_defaults(FreeTrajectoryCost cost);
 
 /// Reads the options for a cost (strict ranges, file:line errors; finish() is the caller's).
 FreeTrajectoryOptions read_free_trajectory_options(TomlOptions& t, FreeTrajectoryCost cost);
@@ -103,6 +117,16 @@ struct FreeTrajectory {
   /// jerk) or the torque state (torque change); for two_dof PS at its baseline.
   Eigen::Vector3d torque(const Parameters& p, double time) const;
 };
+
+/// The optimal control problem of one target and its warm start (the minimum-jerk path to the
+/// nearest pointing posture, or to the 2-DOF plan's posture), before transcription.
+struct FreeTrajectoryProblem {
+  OptimalControlProblem problem;
+  std::function<Eigen::VectorXd(double t)> guess;
+  std::shared_ptr<const DynamicsModel> model;  ///< the parameters the problem's functions use
+};
+FreeTrajectoryProblem free_trajectory_problem(const Parameters& p, const Target& target,
+                                              FreeTrajectoryCost cost, const FreeTrajectoryOptions& o);
 
 /// Solves the free-trajectory problem for one target (no simulation; see predict_free_trajectory).
 FreeTrajectory solve_free_trajectory(const Parameters& p, const Target& target,

@@ -1,0 +1,46 @@
+// One free-trajectory solve (Ipopt on the Hermite-Simpson transcription) at the default grid,
+// per hypothesis and Hessian, cycling through the 72 targets of the default study (mean
+// parameters, 15 deg). Counters: Ipopt iterations per solve (mean over the run).
+// Run: build/free_trajectory_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+// The whole-run timing of configs/free-trajectory.toml is bench/free_trajectory.sh.
+
+#include <benchmark/benchmark.h>
+
+#include "wristlab/model/parameters.hpp"
+#include "wristlab/study/free_trajectory.hpp"
+#include "wristlab/study/targets.hpp"
+
+namespace {
+
+using wristlab::FreeTrajectoryCost;
+
+void BM_FreeTrajectory(benchmark::State& state, FreeTrajectoryCost cost, wristlab::HessianMode hessian) {
+  const wristlab::Parameters p = wristlab::mean_parameters();
+  const std::vector<wristlab::Target> targets = wristlab::make_targets(72, 15.0);
+  wristlab::FreeTrajectoryOptions o;
+  o.hessian = hessian;
+  std::size_t i = 0;
+  double iterations = 0.0, failed = 0.0;
+  for (auto _ : state) {
+    const wristlab::Prediction pr = wristlab::predict_free_trajectory(p, targets[i], cost, o);
+    iterations += pr.diagnostics.at("ipopt_iterations");
+    failed += pr.status == wristlab::PredictionStatus::kFailed;
+    i = (i + 1) % targets.size();
+  }
+  state.counters["ipopt_iterations"] = benchmark::Counter(iterations, benchmark::Counter::kAvgIterations);
+  state.counters["failed"] = benchmark::Counter(failed, benchmark::Counter::kAvgIterations);
+  state.SetLabel("per target, N = " + std::to_string(o.intervals));
+}
+
+}  // namespace
+
+BENCHMARK_CAPTURE(BM_FreeTrajectory, min_torque, FreeTrajectoryCost::kTorque, wristlab::HessianMode::kExact)
+    ->Unit(benchmark::kMillisecond)->Iterations(72);
+BENCHMARK_CAPTURE(BM_FreeTrajectory, min_torque_change, FreeTrajectoryCost::kTorqueChange, wristlab::HessianMode::kExact)
+    ->Unit(benchmark::kMillisecond)->Iterations(72);
+BENCHMARK_CAPTURE(BM_FreeTrajectory, min_jerk_free, FreeTrajectoryCost::kJerk, wristlab::HessianMode::kExact)
+    ->Unit(benchmark::kMillisecond)->Iterations(72);
+// Ipopt's L-BFGS Hessian instead of the exact one: the comparison that chose the default.
+BENCHMARK_CAPTURE(BM_FreeTrajectory, min_torque_limited_memory, FreeTrajectoryCost::kTorque,
+                  wristlab::HessianMode::kLimitedMemory)
+    ->Unit(benchmark::kMillisecond)->Iterations(8);
