@@ -17,6 +17,7 @@ class MinJerkFree final : public Hypothesis {
   Prediction predict(const Parameters& p, const Target& target) const override {
     return predict_free_trajectory(p, target, FreeTrajectoryCost::kJerk, o_);
   }
+  bool serialises() const override { return true; }  // one Ipopt solve per target
 
  private:
   FreeTrajectoryOptions o_;

@@ -17,7 +17,7 @@ using wristlab::FreeTrajectoryCost;
 void BM_FreeTrajectory(benchmark::State& state, FreeTrajectoryCost cost, wristlab::HessianMode hessian) {
   const wristlab::Parameters p = wristlab::mean_parameters();
   const std::vector<wristlab::Target> targets = wristlab::make_targets(72, 15.0);
-  wristlab::FreeTrajectoryOptions o;
+  wristlab::FreeTrajectoryOptions o = wristlab::free_trajectory_defaults(cost);
   o.hessian = hessian;
   std::size_t i = 0;
   double iterations = 0.0, failed = 0.0;

@@ -28,6 +28,7 @@ struct Options {
   std::string config;
   std::string out;
   int threads = 0;
+  int processes = 0;
   bool no_plots = false;
   bool resume = false;
   std::string shard;
@@ -37,7 +38,7 @@ struct Options {
 std::atomic<bool> g_interrupted{false};
 extern "C" void on_sigint(int) { g_interrupted.store(true); }
 
-void report(const StudyConfig& config, const StudyResult& result, const char* who) {
+void report(const StudyConfig& config, const StudyResult& result, const char* who, int processes = 1) {
   int failed = 0;
   for (const PointResult& p : result.points)
     for (const HypothesisResult& h : p.hypotheses) failed += h.failed_targets;
@@ -48,8 +49,11 @@ void report(const StudyConfig& config, const StudyResult& result, const char* wh
       << (result.points.size() == 1 ? "" : "s") << " x " << config.hypotheses.size() << " hypotheses x "
       << config.targets.count << " targets";
   if (result.reused) msg << "; " << result.reused << " taken from earlier runs";
-  msg << ") in " << result.wall_seconds << " s on " << result.threads << " thread"
-      << (result.threads == 1 ? "" : "s");
+  if (processes > 1)
+    msg << ") in " << result.wall_seconds << " s on " << processes << " worker processes";
+  else
+    msg << ") in " << result.wall_seconds << " s on " << result.threads << " thread"
+        << (result.threads == 1 ? "" : "s");
   if (failed) msg << ", " << failed << " failed (see report.md)";
   const StudyAnalyses* a = result.analyses.get();
   if (a && a->estimate)
@@ -100,12 +104,14 @@ void plots(const StudyConfig& config, const Options& o) {
 void run(const Options& o) {
   // Everything that can be wrong with the input is found here, before anything is written.
   if (o.threads < 0) throw InputError("--threads must be >= 0 (0: one per hardware thread)");
+  if (o.processes < 0) throw InputError("--processes must be >= 0 (0: automatic)");
   MpiContext mpi(nullptr, nullptr);
   StudyConfig config = load_study_config(o.config);
   if (!o.out.empty()) config.output_dir = o.out;
 
   StudyExecutionOptions eo;
   eo.threads = o.threads;
+  eo.processes = o.processes;
   eo.resume = o.resume;
   if (!o.shard.empty()) {
     if (mpi.active() && mpi.size() > 1) throw InputError("--shard cannot be combined with mpirun");
@@ -132,7 +138,7 @@ void run(const Options& o) {
                 << "wristlab merge " << o.config << (o.out.empty() ? "" : " --out " + o.out) << "\n";
       return;
     case Outcome::kWritten:
-      report(config, s.result, "run");
+      report(config, s.result, "run", s.processes);
       plots(config, o);
       return;
   }
@@ -157,6 +163,10 @@ void add_run_command(CLI::App& app) {
   sub->add_option("config", o->config, "study config (TOML), e.g. configs/thesis-chapter3.toml")->required();
   sub->add_option("--out", o->out, "output folder (default: the config's output, else results/<study>)");
   sub->add_option("--threads", o->threads, "worker threads (0: one per hardware thread)")->capture_default_str();
+  sub->add_option("--processes", o->processes,
+                  "worker processes (0: one per thread when a hypothesis solves with Ipopt, whose "
+                  "solver serialises threads; 1: none)")
+      ->capture_default_str();
   sub->add_flag("--no-plots", o->no_plots, "skip the plots (the numbers are the same)");
   sub->add_flag("--resume", o->resume, "continue an interrupted run from its journal, recomputing nothing finished");
   sub->add_option("--shard", o->shard, "compute only slice I of N (I/N, 1-based) for a job array; then `merge`");

@@ -1,7 +1,17 @@
 #include "wristlab/execution/study_run.hpp"
 
+#include <poll.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <chrono>
+#include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <sstream>
+#include <thread>
 
 #include "wristlab/common/error.hpp"
 #include "wristlab/execution/journal.hpp"
@@ -59,7 +69,122 @@ void parse_items(const std::string& text, const std::string& where, std::map<std
   }
 }
 
+// Writes all of `text` to a pipe (retrying short writes and signals).
+bool write_all(int fd, const std::string& text) {
+  std::size_t done = 0;
+  while (done < text.size()) {
+    const ssize_t n = ::write(fd, text.data() + done, text.size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) return false;
+    done += static_cast<std::size_t>(n);
+  }
+  return true;
+}
+
+// The study's items computed by `n` forked workers (worker w: items i with i mod n = w, one
+// thread), each sending "index prediction" lines through a pipe; the parent journals them as
+// they arrive. Items the workers did not send (a worker died) are left out of `finished`.
+void run_in_workers(const StudyConfig& c, const StudyExecutionOptions& o, int n, Journal& journal,
+                    std::map<std::size_t, Prediction>& finished) {
+  using Clock = std::chrono::steady_clock;
+  const auto t0 = Clock::now();
+  const std::size_t items = study_items(c);
+  finished = journal.finished();
+  struct Worker {
+    pid_t pid = -1;
+    int fd = -1;
+    std::string pending;
+  };
+  std::vector<Worker> workers;
+  std::fflush(nullptr);  // nothing buffered is written twice by the children
+  for (int w = 0; w < n; ++w) {
+    int fds[2];
+    if (::pipe(fds) != 0) throw NumericalError(std::string("worker processes: pipe: ") + std::strerror(errno));
+    const pid_t pid = ::fork();
+    if (pid < 0) throw NumericalError(std::string("worker processes: fork: ") + std::strerror(errno));
+    if (pid == 0) {
+      // The worker: its slice on one thread, each item sent as soon as it is done.
+      ::close(fds[0]);
+      for (const Worker& other : workers) ::close(other.fd);
+      StudyRunOptions ro;
+      ro.threads = 1;
+      ro.slice = {static_cast<std::size_t>(w), static_cast<std::size_t>(n)};
+      ro.finished = &finished;
+      ro.stop_requested = [stop = o.stop] { return stop && stop->load(); };
+      bool ok = true;
+      ro.on_item_done = [&ok, fd = fds[1]](std::size_t i, const Prediction& p) {
+        ok = write_all(fd, std::to_string(i) + ' ' + serialize_prediction(p) + '\n') && ok;
+      };
+      int code = 0;
+      try {
+        run_study(c, ro);
+      } catch (...) {
+        code = 3;
+      }
+      ::close(fds[1]);
+      ::_exit(ok ? code : 4);
+    }
+    ::close(fds[1]);
+    workers.push_back({pid, fds[0], ""});
+  }
+  // The parent: read every worker's lines until all pipes are closed.
+  std::size_t open = workers.size();
+  char buffer[65536];
+  auto last_progress = Clock::now();
+  while (open > 0) {
+    std::vector<pollfd> fds;
+    for (const Worker& w : workers)
+      if (w.fd >= 0) fds.push_back({w.fd, POLLIN, 0});
+    const int ready = ::poll(fds.data(), fds.size(), 250);
+    if (ready < 0 && errno != EINTR) throw NumericalError(std::string("worker processes: poll: ") + std::strerror(errno));
+    for (Worker& w : workers) {
+      if (w.fd < 0) continue;
+      const auto it = std::find_if(fds.begin(), fds.end(), [&](const pollfd& p) { return p.fd == w.fd; });
+      if (it == fds.end() || !(it->revents & (POLLIN | POLLHUP | POLLERR))) continue;
+      const ssize_t got = ::read(w.fd, buffer, sizeof buffer);
+      if (got < 0 && errno == EINTR) continue;
+      if (got <= 0) {
+        ::close(w.fd);
+        w.fd = -1;
+        --open;
+        continue;
+      }
+      w.pending.append(buffer, static_cast<std::size_t>(got));
+      std::size_t start = 0, end;
+      while ((end = w.pending.find('\n', start)) != std::string::npos) {
+        const std::string line = w.pending.substr(start, end - start);
+        start = end + 1;
+        const auto space = line.find(' ');
+        if (space == std::string::npos) throw NumericalError("worker processes: malformed record");
+        const std::size_t i = std::stoul(line.substr(0, space));
+        const Prediction p = parse_prediction(line.substr(space + 1), "worker process");
+        journal.record(i, p);
+        finished[i] = p;
+      }
+      w.pending.erase(0, start);
+    }
+    if (o.on_progress && Clock::now() - last_progress > std::chrono::milliseconds(250)) {
+      o.on_progress({finished.size(), items, std::chrono::duration<double>(Clock::now() - t0).count()});
+      last_progress = Clock::now();
+    }
+  }
+  for (const Worker& w : workers) {
+    int status = 0;
+    while (::waitpid(w.pid, &status, 0) < 0 && errno == EINTR) {
+    }
+  }
+}
+
 }  // namespace
+
+int worker_processes(const StudyConfig& c, const StudyExecutionOptions& o) {
+  if (o.processes >= 1) return o.processes;
+  const unsigned hw = std::max(std::thread::hardware_concurrency(), 1u);
+  const int threads = o.threads > 0 ? o.threads : static_cast<int>(hw);
+  for (const HypothesisRun& h : c.hypotheses)
+    if (h.hypothesis->serialises()) return threads;
+  return 1;
+}
 
 std::string study_fingerprint(const StudyConfig& c) {
   return fingerprint(std::string("wristlab ") + WRISTLAB_VERSION + "\n" + c.text);
@@ -104,7 +229,24 @@ StudyExecutionSummary execute_study(const StudyConfig& c, const StudyExecutionOp
   if (o.shard) ro.slice = *o.shard;
   ro.finished = &journal.finished();
   ro.on_item_done = [&journal](std::size_t i, const Prediction& p) { journal.record(i, p); };
+  // Hypotheses that serialise (Ipopt) run in worker processes; the parent then computes only
+  // what they left (nothing, unless a worker died) and fits the curves.
+  std::map<std::size_t, Prediction> from_workers;
+  const int processes = o.shard ? 1 : worker_processes(c, o);
+  const auto t0 = std::chrono::steady_clock::now();
+  if (processes > 1) {
+    run_in_workers(c, o, processes, journal, from_workers);
+    ro.finished = &from_workers;
+    out.processes = processes;
+  }
   out.result = run_study(c, ro);
+  if (processes > 1) {
+    // Report the workers' run as this process's: its wall time, what it computed and reused.
+    out.result.threads = processes;
+    out.result.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    out.result.reused = journal.finished().size();
+    out.result.computed = from_workers.size() - journal.finished().size() + out.result.computed;
+  }
   out.file = file;
   const bool slice_done = [&] {
     for (std::size_t i = 0; i < items; ++i)

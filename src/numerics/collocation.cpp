@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <random>
 #include <sstream>
 
 #include "wristlab/common/error.hpp"
@@ -84,25 +85,75 @@ CollocationNlp::CollocationNlp(OptimalControlProblem problem, CollocationOptions
   }
   rows_ = row + ne_;
 
-  // Jacobian: a dense nx x nz block per (defect, point), then e's block on the last point.
-  for (const Defect& d : defects_)
-    for (int j = 0; j < d.count; ++j)
-      for (int c = 0; c < nz_; ++c)
-        for (int r = 0; r < nx_; ++r) jac_.push_back({d.row + r, d.point[j] * nz_ + c});
-  for (int c = 0; c < nz_; ++c)
-    for (int r = 0; r < ne_; ++r) jac_.push_back({row + r, (points_ - 1) * nz_ + c});
-
-  // Hessian: every function depends on one point, so it is block diagonal.
-  for (int pt = 0; pt < points_; ++pt)
-    for (int c = 0; c < nz_; ++c)
-      for (int r = c; r < nz_; ++r) hess_.push_back({pt * nz_ + r, pt * nz_ + c});
-  // Exact Hessians when every nonlinear function has them (probed once at z = 0).
+  // Exact Hessians when every nonlinear function has them (asked once at z = 0).
   const Eigen::VectorXd z0 = Eigen::VectorXd::Zero(nz_);
   Eigen::MatrixXd H(nz_, nz_);
   const Eigen::VectorXd w1 = Eigen::VectorXd::Ones(std::max(nx_, std::max(ne_, 1)));
   has_hessian_ = p_.running_cost->weighted_hessian(z0.data(), w1.data(), H.data()) &&
                  (p_.dynamics->affine() || p_.dynamics->weighted_hessian(z0.data(), w1.data(), H.data())) &&
                  (!p_.final_constraint || p_.final_constraint->weighted_hessian(z0.data(), w1.data(), H.data()));
+
+  // Sparsity: the structural nonzeros of f's and e's Jacobians and of the Hessians, found by
+  // evaluating at a few pseudo-random points (an entry that vanishes at all of them by
+  // coincidence has probability zero); the patterns set the NLP's nonzeros, which keeps
+  // MUMPS's work proportional to the real couplings (chains of integrators are very sparse).
+  std::mt19937 gen(20240601u);
+  std::uniform_real_distribution<double> uni(-1.0, 1.0);
+  Eigen::MatrixXd fpat = Eigen::MatrixXd::Zero(nx_, nz_), epat = Eigen::MatrixXd::Zero(ne_, nz_);
+  Eigen::MatrixXd hpat = Eigen::MatrixXd::Zero(nz_, nz_), hlast = hpat;
+  for (int probe = 0; probe < 3; ++probe) {
+    Eigen::VectorXd z(nz_), y(std::max(nx_, std::max(ne_, 1))), w(std::max(nx_, std::max(ne_, 1)));
+    for (int i = 0; i < nz_; ++i) z[i] = 0.5 * uni(gen);
+    for (Eigen::Index i = 0; i < w.size(); ++i) w[i] = uni(gen);
+    Eigen::MatrixXd J(nx_, nz_);
+    p_.dynamics->evaluate(z.data(), y.data(), J.data());
+    fpat += J.cwiseAbs();
+    if (ne_ > 0) {
+      Eigen::MatrixXd Je(ne_, nz_);
+      p_.final_constraint->evaluate(z.data(), y.data(), Je.data());
+      epat += Je.cwiseAbs();
+    }
+    if (!has_hessian_) continue;
+    const double one = 1.0;
+    p_.running_cost->weighted_hessian(z.data(), &one, H.data());
+    hpat += H.cwiseAbs();
+    if (!p_.dynamics->affine()) {
+      p_.dynamics->weighted_hessian(z.data(), w.data(), H.data());
+      hpat += H.cwiseAbs();
+    }
+    if (ne_ > 0) {
+      p_.final_constraint->weighted_hessian(z.data(), w.data(), H.data());
+      hlast += H.cwiseAbs();
+    }
+  }
+  hlast += hpat;
+
+  // Jacobian: per (defect, point) the entries a_j I (on x) + h b_j df/dz; then e on the last point.
+  for (const Defect& d : defects_)
+    for (int j = 0; j < d.count; ++j)
+      for (int c = 0; c < nz_; ++c)
+        for (int r = 0; r < nx_; ++r)
+          if ((r == c && d.a[j] != 0.0) || (d.b[j] != 0.0 && fpat(r, c) > 0.0)) {
+            jac_.push_back({d.row + r, d.point[j] * nz_ + c});
+            jac_source_.push_back({d.point[j], r, c, d.h * d.b[j], r == c ? d.a[j] : 0.0});
+          }
+  for (int c = 0; c < nz_; ++c)
+    for (int r = 0; r < ne_; ++r)
+      if (epat(r, c) > 0.0) {
+        jac_.push_back({row + r, (points_ - 1) * nz_ + c});
+        jac_source_.push_back({-1, r, c, 1.0, 0.0});
+      }
+
+  // Hessian: every function depends on one point, so it is block diagonal.
+  for (int pt = 0; pt < points_; ++pt) {
+    const Eigen::MatrixXd& pat = pt == points_ - 1 ? hlast : hpat;
+    for (int c = 0; c < nz_; ++c)
+      for (int r = c; r < nz_; ++r)
+        if (pat(r, c) > 0.0 || pat(c, r) > 0.0) {
+          hess_.push_back({pt * nz_ + r, pt * nz_ + c});
+          hess_source_.push_back({pt, r, c});
+        }
+  }
 
   f_.resize(nx_, points_);
   df_.assign(static_cast<std::size_t>(points_), Eigen::MatrixXd(nx_, nz_));
@@ -189,16 +240,10 @@ void CollocationNlp::constraint_values(const Eigen::VectorXd& x, Eigen::VectorXd
 
 void CollocationNlp::jacobian_values(const Eigen::VectorXd& x, double* values) {
   evaluate(x, true);
-  std::size_t k = 0;
-  for (const Defect& d : defects_)
-    for (int j = 0; j < d.count; ++j) {
-      const Eigen::MatrixXd& J = df_[static_cast<std::size_t>(d.point[j])];
-      for (int c = 0; c < nz_; ++c)
-        for (int r = 0; r < nx_; ++r)
-          values[k++] = d.h * d.b[j] * J(r, c) + (c == r ? d.a[j] : 0.0);
-    }
-  for (int c = 0; c < nz_; ++c)
-    for (int r = 0; r < ne_; ++r) values[k++] = de_(r, c);
+  for (std::size_t k = 0; k < jac_source_.size(); ++k) {
+    const JacobianSource& s = jac_source_[k];
+    values[k] = s.point < 0 ? de_(s.r, s.c) : s.b * df_[static_cast<std::size_t>(s.point)](s.r, s.c) + s.a;
+  }
 }
 
 void CollocationNlp::hessian_values(const Eigen::VectorXd& x, double objective_factor,
@@ -211,6 +256,7 @@ void CollocationNlp::hessian_values(const Eigen::VectorXd& x, double objective_f
   std::size_t k = 0;
   const double one = 1.0;
   for (int pt = 0; pt < points_; ++pt) {
+    if (k < hess_source_.size() && hess_source_[k].point != pt) continue;  // no entries here
     const double* z = x.data() + pt * nz_;
     block.setZero();
     const double w = objective_factor * weights_[static_cast<std::size_t>(pt)];
@@ -227,8 +273,8 @@ void CollocationNlp::hessian_values(const Eigen::VectorXd& x, double objective_f
       p_.final_constraint->weighted_hessian(z, lam.data(), H.data());
       block += H;
     }
-    for (int c = 0; c < nz_; ++c)
-      for (int r = c; r < nz_; ++r) values[k++] = block(r, c);
+    for (; k < hess_source_.size() && hess_source_[k].point == pt; ++k)
+      values[k] = block(hess_source_[k].r, hess_source_[k].c);
   }
 }
 

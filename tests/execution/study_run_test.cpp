@@ -70,6 +70,43 @@ TEST(StudyExecution, ShardsMergedEqualTheWholeRun) {
   expect_same_outputs(whole.output_dir, sharded.output_dir);
 }
 
+TEST(StudyExecution, WorkerProcessesEqualOneProcess) {
+  // A study with an Ipopt hypothesis (serialised within a process) run by 1, 2 and 3 forked
+  // workers: the same outputs, and the journal is removed as after any complete run.
+  const std::string text = R"(study = "workers"
+[targets]
+count = 6
+[hypotheses]
+run = ["min_jerk_free", "path_length"]
+)";
+  TempDir dir;
+  std::string first;
+  for (int processes : {1, 2, 3}) {
+    std::string out = "p";
+    out += std::to_string(processes);  // (not "p" + ...: a false -Wrestrict of g++ 12)
+    const StudyConfig c = load(dir, "w.toml", out, text);
+    StudyExecutionOptions o;
+    o.processes = processes;
+    const StudyExecutionSummary s = execute_study(c, o);
+    EXPECT_EQ(s.processes, processes);
+    EXPECT_EQ(s.result.computed, 12u);
+    EXPECT_FALSE(fs::exists(journal_path(c)));
+    if (first.empty()) first = c.output_dir;
+    else expect_same_outputs(first, c.output_dir);
+  }
+}
+
+TEST(StudyExecution, IpoptHypothesesChooseWorkerProcesses) {
+  TempDir dir;
+  StudyExecutionOptions o;
+  o.threads = 2;
+  EXPECT_EQ(worker_processes(load(dir, "a.toml", "a"), o), 1);  // threads suffice
+  const StudyConfig free = load(dir, "b.toml", "b", "study = \"b\"\n[hypotheses]\nrun = [\"min_torque\"]\n");
+  EXPECT_EQ(worker_processes(free, o), 2);  // one per thread
+  o.processes = 1;
+  EXPECT_EQ(worker_processes(free, o), 1);  // asked for none
+}
+
 TEST(StudyExecution, MergeRefusesMissingOrForeignShards) {
   TempDir dir;
   const StudyConfig c = load(dir, "c.toml", "out");

@@ -20,6 +20,12 @@ namespace wristlab {
 /// Options of execute_study().
 struct StudyExecutionOptions {
   int threads = 0;                 ///< worker threads per process (0: one per hardware thread)
+  /// Worker processes of a single-process run (not with a shard or MPI): 0 chooses one per
+  /// thread (`threads`) when a hypothesis serialises (Hypothesis::serialises(), i.e. Ipopt
+  /// solves), else none; 1 never forks; N > 1 forks N workers of one thread each. Item i goes
+  /// to worker i mod N; the parent journals what they send and finishes any item they did not
+  /// compute, so the outputs are those of a single-process run for any N.
+  int processes = 0;
   bool resume = false;             ///< continue from the journal instead of starting afresh
   std::optional<WorkSlice> shard;  ///< compute one slice and write it as a shard file
   const MpiContext* mpi = nullptr; ///< spread the items over the ranks when active
@@ -42,6 +48,7 @@ struct StudyExecutionSummary {
   Outcome outcome = Outcome::kWritten;
   std::string file;       ///< the journal or shard file
   StudyResult result;     ///< complete when outcome is kWritten
+  int processes = 1;      ///< worker processes used (1: none)
 };
 
 /// The fingerprint that ties journals and shards to a config (its text and the version).
@@ -50,6 +57,9 @@ std::string study_fingerprint(const StudyConfig& config);
 std::string journal_path(const StudyConfig& config);
 /// "<output>/shard-I-of-N.txt" (1-based I).
 std::string shard_path(const StudyConfig& config, const WorkSlice& slice);
+
+/// The worker processes execute_study() would use for `config` (see StudyExecutionOptions).
+int worker_processes(const StudyConfig& config, const StudyExecutionOptions& options);
 
 /// Runs the study as the options say and writes what this process owns.
 StudyExecutionSummary execute_study(const StudyConfig& config, const StudyExecutionOptions& options);

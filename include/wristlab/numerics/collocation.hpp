@@ -17,7 +17,8 @@
 ///  - trapezoidal: (x, u) at the nodes only; x_k+1 - x_k - h/2 (f_k + f_k+1) = 0, the cost by
 ///    the trapezoidal rule; second order. Used as the second opinion.
 /// f, L and e are LocalFunctions of one point's (x, u), so the constraint Jacobian and the
-/// Lagrangian's Hessian are made of small dense blocks (block-diagonal Hessian).
+/// Lagrangian's Hessian are made of small blocks (block-diagonal Hessian) whose structural
+/// zeros are found once by evaluating the functions at a few points.
 
 #include <Eigen/Core>
 #include <functional>
@@ -113,6 +114,17 @@ class CollocationNlp final : public SparseNlp {
   std::vector<double> weights_;  // quadrature weight of each point [s]
   std::vector<Defect> defects_;
   std::vector<SparseEntry> jac_, hess_;
+  // Where each nonzero's value comes from: b df/dz(r, c) of a point plus a (point >= 0), or
+  // de/dz(r, c) (point -1); the Hessian's from one point's block.
+  struct JacobianSource {
+    int point, r, c;
+    double b, a;
+  };
+  struct HessianSource {
+    int point, r, c;
+  };
+  std::vector<JacobianSource> jac_source_;
+  std::vector<HessianSource> hess_source_;
   bool has_hessian_ = false;
   // Evaluations at the last x.
   Eigen::VectorXd cached_x_;

@@ -46,6 +46,11 @@ class Hypothesis {
   virtual ~Hypothesis() = default;
   /// The final posture and Delta-PS for a movement from neutral to `target`.
   virtual Prediction predict(const Parameters& params, const Target& target) const = 0;
+  /// True when predict() spends most of its time holding a process-wide lock (an Ipopt solve:
+  /// MUMPS in this Ipopt build is not safe for concurrent solves), so that threads gain
+  /// nothing; a study with such a hypothesis runs its items in worker processes instead
+  /// (execution/study_run.hpp).
+  virtual bool serialises() const { return false; }
 };
 
 /// Builds a hypothesis from its options table (strict: unknown keys are errors via finish()).
