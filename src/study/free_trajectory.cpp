@@ -39,14 +39,18 @@ auto costed_squares(const V& v, bool two_dof) {
 std::shared_ptr<const LocalFunction> running_cost(const DynamicsModel* m, FreeTrajectoryCost c,
                                                   bool two_dof) {
   switch (c) {
-    case FreeTrajectoryCost::kTorque:
-      return local<9, 1>(
-          [m, two_dof](const auto& z, auto& y) {
-            using S = typename std::decay_t<decltype(z)>::Scalar;
-            const Eigen::Matrix<S, 3, 1> q = z.template segment<3>(0), qd = z.template segment<3>(3),
-                                         qdd = z.template segment<3>(6);
-            y[0] = costed_squares(inverse_dynamics_total(*m, q, qd, qdd), two_dof);
-          });
+    case FreeTrajectoryCost::kTorque: {
+      // |tau|^2 with tau affine in qddot (the last three inputs): the squared-residual form
+      // nests AD over (q, qdot) only.
+      const auto residual = [m, two_dof](const auto& z, auto& r) {
+        using S = typename std::decay_t<decltype(z)>::Scalar;
+        const Eigen::Matrix<S, 3, 1> q = z.template segment<3>(0), qd = z.template segment<3>(3),
+                                     qdd = z.template segment<3>(6);
+        r = inverse_dynamics_total(*m, q, qd, qdd);
+        if (two_dof) r[0] = S(0.0);
+      };
+      return std::make_shared<SquaredResidualFunction<9, 3, 6, decltype(residual)>>(residual);
+    }
     case FreeTrajectoryCost::kTorqueChange:
       // z = (q, qdot, tau, taudot): the cost is the control's square.
       return local<12, 1>(

@@ -207,5 +207,33 @@ TEST(LocalFunction, AutoDiffMatchesTheAnalyticDerivatives) {
   EXPECT_NEAR(H[3], -w * e * s, 1e-14);
 }
 
+TEST(LocalFunction, SquaredResidualEqualsTheFullNestedHessian) {
+  // r affine in its last two inputs; |r|^2 by both adapters: the same value, gradient and
+  // Hessian to roundoff (the squared-residual form only skips zero and symmetric work).
+  const auto r = [](const auto& z, auto& y) {
+    using std::cos;
+    using std::sin;
+    y[0] = sin(z[0]) * z[2] + z[1] * z[1] * z[3] + 0.5;
+    y[1] = cos(z[1]) * z[3] - z[0] * z[2] + z[0] * z[1];
+  };
+  const auto sq = [r](const auto& z, auto& y) {
+    using S = typename std::decay_t<decltype(z)>::Scalar;
+    Eigen::Matrix<S, 2, 1> v;
+    r(z, v);
+    y[0] = v.squaredNorm();
+  };
+  const SquaredResidualFunction<4, 2, 2, decltype(r)> a(r);
+  const AutoDiffFunction<4, 1, decltype(sq)> b(sq);
+  const double z[4] = {0.3, -0.7, 1.1, 0.4}, w = 1.7;
+  double ya, yb, ga[4], gb[4], Ha[16], Hb[16];
+  a.evaluate(z, &ya, ga);
+  b.evaluate(z, &yb, gb);
+  ASSERT_TRUE(a.weighted_hessian(z, &w, Ha));
+  ASSERT_TRUE(b.weighted_hessian(z, &w, Hb));
+  EXPECT_NEAR(ya, yb, 1e-14);
+  for (int i = 0; i < 4; ++i) EXPECT_NEAR(ga[i], gb[i], 1e-13) << i;
+  for (int i = 0; i < 16; ++i) EXPECT_NEAR(Ha[i], Hb[i], 1e-13) << i;
+}
+
 }  // namespace
 }  // namespace wristlab

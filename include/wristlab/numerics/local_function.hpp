@@ -114,6 +114,77 @@ class AutoDiffFunction final : public LocalFunction {
   bool affine_;
 };
 
+/// L(z) = |r(z)|^2 (one output) for a residual r of NRes entries that is affine in its last
+/// NIn - NNonlinear inputs, from a functor `r(const Eigen::Matrix<S, NIn, 1>& z,
+/// Eigen::Matrix<S, NRes, 1>& r)`. The Hessian is 2 J^T J + 2 sum_i r_i d^2 r_i / dz^2, the
+/// second term by AD nested only over the first NNonlinear inputs (its rows for the affine
+/// inputs follow by symmetry, and their own block is zero): the same numbers as
+/// AutoDiffFunction on |r|^2 at NNonlinear / NIn of its cost.
+template <int NIn, int NRes, int NNonlinear, class F>
+class SquaredResidualFunction final : public LocalFunction {
+ public:
+  using First = Eigen::AutoDiffScalar<Eigen::Matrix<double, NIn, 1>>;
+  using Second = Eigen::AutoDiffScalar<Eigen::Matrix<First, NNonlinear, 1>>;
+  static_assert(NNonlinear >= 1 && NNonlinear <= NIn, "NNonlinear must be in [1, NIn]");
+
+  explicit SquaredResidualFunction(F f) : f_(std::move(f)) {}
+  int inputs() const override { return NIn; }
+  int outputs() const override { return 1; }
+
+  void evaluate(const double* z, double* y, double* jacobian) const override {
+    if (!jacobian) {
+      const Eigen::Matrix<double, NIn, 1> zd = Eigen::Map<const Eigen::Matrix<double, NIn, 1>>(z);
+      Eigen::Matrix<double, NRes, 1> r;
+      f_(zd, r);
+      y[0] = r.squaredNorm();
+      return;
+    }
+    Eigen::Matrix<First, NIn, 1> za;
+    for (int i = 0; i < NIn; ++i) za[i] = First(z[i], NIn, i);
+    Eigen::Matrix<First, NRes, 1> r;
+    f_(za, r);
+    Eigen::Map<Eigen::Matrix<double, 1, NIn>> g(jacobian);
+    g.setZero();
+    y[0] = 0.0;
+    for (int k = 0; k < NRes; ++k) {
+      y[0] += r[k].value() * r[k].value();
+      if (r[k].derivatives().size() == NIn) g += 2.0 * r[k].value() * r[k].derivatives().transpose();
+    }
+  }
+
+  bool weighted_hessian(const double* z, const double* weights, double* hessian) const override {
+    Eigen::Matrix<Second, NIn, 1> za;
+    for (int i = 0; i < NIn; ++i) {
+      za[i].value() = First(z[i], NIn, i);
+      za[i].derivatives() = Eigen::Matrix<First, NNonlinear, 1>::Zero();
+      if (i < NNonlinear) za[i].derivatives()[i] = First(1.0, Eigen::Matrix<double, NIn, 1>::Zero());
+    }
+    Eigen::Matrix<Second, NRes, 1> r;
+    f_(za, r);
+    Eigen::Matrix<double, NRes, NIn> J = Eigen::Matrix<double, NRes, NIn>::Zero();
+    Eigen::Matrix<double, NIn, NIn> C = Eigen::Matrix<double, NIn, NIn>::Zero();  // sum r_i Hess r_i
+    for (int k = 0; k < NRes; ++k) {
+      const First& v = r[k].value();
+      if (v.derivatives().size() == NIn) J.row(k) = v.derivatives().transpose();
+      if (r[k].derivatives().size() != NNonlinear) continue;
+      for (int j = 0; j < NNonlinear; ++j) {
+        const auto& d = r[k].derivatives()[j].derivatives();
+        if (d.size() == NIn) C.row(j) += v.value() * d.transpose();
+      }
+    }
+    // The affine inputs' rows from symmetry; their own block stays zero.
+    C.bottomLeftCorner(NIn - NNonlinear, NNonlinear) = C.topRightCorner(NNonlinear, NIn - NNonlinear).transpose();
+    C.topLeftCorner(NNonlinear, NNonlinear) =
+        0.5 * (C.topLeftCorner(NNonlinear, NNonlinear) + C.topLeftCorner(NNonlinear, NNonlinear).transpose()).eval();
+    Eigen::Map<Eigen::Matrix<double, NIn, NIn>> H(hessian);
+    H = weights[0] * 2.0 * (J.transpose() * J + C);
+    return true;
+  }
+
+ private:
+  F f_;
+};
+
 /// AutoDiffFunction<NIn, NOut>(f) with the functor type deduced.
 template <int NIn, int NOut, class F>
 AutoDiffFunction<NIn, NOut, F> make_autodiff_function(F f, bool is_affine = false) {
