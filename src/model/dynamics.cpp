@@ -3,6 +3,7 @@
 #include <Eigen/Cholesky>
 #include <Eigen/Geometry>
 #include <cmath>
+#include <unsupported/Eigen/AutoDiff>
 
 #include "wristlab/common/error.hpp"
 #include "wristlab/model/distal_body.hpp"
@@ -46,12 +47,13 @@ Eigen::Vector3d body_velocity_torque(const DynamicsModel& m, const Trig& t, cons
 DynamicsModel::DynamicsModel(const Parameters& p)
     : tool(has_tool(p)),
       hand_inertia(p.I_Hx, p.I_Hy, p.I_Hz),
+      first_moment(0.0, -p.m * p.l, 0.0),
       forearm_inertia(p.I_Ay),
       gravity(p.g),
       hand_weight_moment(p.g * p.l * p.m),
       stiffness(joint_stiffness(p)),
       damping(joint_damping(p)) {
-  // Table 2-3's hand needs neither (its terms are written out); spare the per-state callers
+  // Table 2-3's hand needs no tensor (its terms are written out); spare the per-state callers
   // of the Parameters overloads the parallel-axis sum.
   if (!tool) return;
   const DistalBody body = distal_body(p);
@@ -162,7 +164,11 @@ Eigen::Vector3d static_torque(const Parameters& p, const Eigen::Vector3d& q, App
 
 StateDynamics full_dynamics(const Parameters& p, const Eigen::Vector3d& q,
                             const Eigen::Vector3d& qd, const Eigen::Vector3d& qdd) {
-  const DynamicsModel m(p);
+  return full_dynamics(DynamicsModel(p), q, qd, qdd);
+}
+
+StateDynamics full_dynamics(const DynamicsModel& m, const Eigen::Vector3d& q,
+                            const Eigen::Vector3d& qd, const Eigen::Vector3d& qdd) {
   const Trig t(q);
   const Eigen::Matrix3d J = jacobian(t);
   StateDynamics d;
@@ -198,8 +204,33 @@ Eigen::Vector3d inverse_dynamics_total(const Parameters& p, const Eigen::Vector3
 
 Eigen::Vector3d forward_acceleration(const Parameters& p, const Eigen::Vector3d& q,
                                      const Eigen::Vector3d& qd, const Eigen::Vector3d& tau) {
-  const StateDynamics d = full_dynamics(p, q, qd, Eigen::Vector3d::Zero());
+  return forward_acceleration(DynamicsModel(p), q, qd, tau);
+}
+
+Eigen::Vector3d forward_acceleration(const DynamicsModel& m, const Eigen::Vector3d& q,
+                                     const Eigen::Vector3d& qd, const Eigen::Vector3d& tau) {
+  const StateDynamics d = full_dynamics(m, q, qd, Eigen::Vector3d::Zero());
   return d.mass_matrix.llt().solve(tau - d.torques.total);
+}
+
+Eigen::Matrix<double, 3, 6> forward_acceleration_jacobian(const DynamicsModel& m,
+                                                          const Eigen::Vector3d& q,
+                                                          const Eigen::Vector3d& qd,
+                                                          const Eigen::Vector3d& tau) {
+  // tau = ID(q, qd, qdd(q, qd)) for all (q, qd), so 0 = dID/d(q, qd) + M dqdd/d(q, qd).
+  const StateDynamics d = full_dynamics(m, q, qd, Eigen::Vector3d::Zero());
+  const Eigen::LLT<Eigen::Matrix3d> llt(d.mass_matrix);
+  const Eigen::Vector3d qdd = llt.solve(tau - d.torques.total);
+  using Dual = Eigen::AutoDiffScalar<Eigen::Matrix<double, 6, 1>>;
+  Eigen::Matrix<Dual, 3, 1> qx, qdx;
+  for (int i = 0; i < 3; ++i) {
+    qx[i] = Dual(q[i], 6, i);
+    qdx[i] = Dual(qd[i], 6, 3 + i);
+  }
+  const Eigen::Matrix<Dual, 3, 1> id = inverse_dynamics_total(m, qx, qdx, qdd.cast<Dual>().eval());
+  Eigen::Matrix<double, 3, 6> did;
+  for (int i = 0; i < 3; ++i) did.row(i) = id[i].derivatives().transpose();
+  return -llt.solve(did);
 }
 
 double kinetic_energy(const Parameters& p, const Eigen::Vector3d& q, const Eigen::Vector3d& qd) {

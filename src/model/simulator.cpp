@@ -13,6 +13,7 @@
 
 #include "wristlab/common/error.hpp"
 #include "wristlab/model/dynamics.hpp"
+#include "wristlab/model/dynamics_kernel.hpp"
 #include "wristlab/model/kinematics.hpp"
 
 namespace wristlab {
@@ -20,7 +21,7 @@ namespace {
 
 // The right-hand side's view of the problem, passed to CVODE as user data.
 struct Problem {
-  const Parameters* p = nullptr;
+  const DynamicsModel* model = nullptr;  // built once per run
   const TorqueLaw* torque = nullptr;
   std::string error;  // set when the torque law or dynamics produced a non-finite value
 };
@@ -31,7 +32,7 @@ int rhs(sunrealtype t, N_Vector y, N_Vector ydot, void* user_data) {
   sunrealtype* d = N_VGetArrayPointer(ydot);
   const Eigen::Vector3d q(s[0], s[1], s[2]), qd(s[3], s[4], s[5]);
   const Eigen::Vector3d tau = (*prob->torque)(t, q, qd);
-  const Eigen::Vector3d qdd = forward_acceleration(*prob->p, q, qd, tau);
+  const Eigen::Vector3d qdd = forward_acceleration(*prob->model, q, qd, tau);
   if (!qdd.allFinite()) {
     std::ostringstream os;
     os << "non-finite acceleration at t = " << t << " s (torque " << tau.transpose() << ")";
@@ -41,6 +42,24 @@ int rhs(sunrealtype t, N_Vector y, N_Vector ydot, void* user_data) {
   for (int i = 0; i < 3; ++i) {
     d[i] = qd[i];
     d[i + 3] = qdd[i];
+  }
+  return 0;
+}
+
+// The Jacobian of the right-hand side for a torque law of time alone: d(qd)/d(qd) = I and the
+// forward dynamics' d qdd / d(q, qd).
+int jacobian(sunrealtype t, N_Vector y, N_Vector, SUNMatrix J, void* user_data, N_Vector,
+             N_Vector, N_Vector) {
+  auto* prob = static_cast<Problem*>(user_data);
+  const sunrealtype* s = N_VGetArrayPointer(y);
+  const Eigen::Vector3d q(s[0], s[1], s[2]), qd(s[3], s[4], s[5]);
+  const Eigen::Matrix<double, 3, 6> a =
+      forward_acceleration_jacobian(*prob->model, q, qd, (*prob->torque)(t, q, qd));
+  if (!a.allFinite()) return 1;  // recoverable: CVODE retries with a smaller step
+  SUNMatZero(J);
+  for (int i = 0; i < 3; ++i) {
+    SM_ELEMENT_D(J, i, i + 3) = 1.0;
+    for (int j = 0; j < 6; ++j) SM_ELEMENT_D(J, i + 3, j) = a(i, j);
   }
   return 0;
 }
@@ -107,6 +126,7 @@ struct Simulator::Impl {
     check(CVodeSStolerances(mem, o.relative_tolerance, o.absolute_tolerance), "CVodeSStolerances");
     check(CVodeSetMaxNumSteps(mem, o.max_steps), "CVodeSetMaxNumSteps");
     check(CVodeSetMaxStep(mem, o.max_step), "CVodeSetMaxStep");
+    check(CVodeSetJacFn(mem, o.exact_jacobian ? jacobian : nullptr), "CVodeSetJacFn");
   }
 };
 
@@ -138,7 +158,8 @@ SimulationResult Simulator::run(const Parameters& p, const Eigen::Vector3d& q0,
   if (const std::string e = validate(o); !e.empty()) throw InputError("simulator options: " + e);
   if (!q0.allFinite() || !qd0.allFinite()) throw InputError("simulator: initial state is not finite");
   Impl& s = *impl_;
-  Problem prob{&p, &torque, {}};
+  const DynamicsModel model(p);
+  Problem prob{&model, &torque, {}};
   sunrealtype* y = N_VGetArrayPointer(s.y);
   for (int i = 0; i < 3; ++i) {
     y[i] = q0[i];
