@@ -1,0 +1,208 @@
+#pragma once
+/// \file numerics/local_function.hpp
+/// A smooth vector function y = f(z) of a few variables with its first and second derivatives,
+/// the building block of the sparse NLPs (numerics/sparse_nlp.hpp) and of the collocation
+/// transcription (numerics/collocation.hpp): every nonlinear function there depends on the
+/// variables of one point in time only, so its derivatives are small dense blocks.
+///
+/// AutoDiffFunction makes one from a functor written once for any scalar type: the values in
+/// double, the Jacobian by forward-mode automatic differentiation (Eigen's AutoDiffScalar with
+/// a fixed-size derivative vector, no heap allocation) and the Hessians by AD nested in AD.
+
+#include <Eigen/Core>
+#include <unsupported/Eigen/AutoDiff>
+
+#include <utility>
+
+namespace wristlab {
+
+/// y = f(z), z of size inputs(), y of size outputs(). Implementations are immutable and
+/// thread-safe.
+class LocalFunction {
+ public:
+  virtual ~LocalFunction() = default;
+  virtual int inputs() const = 0;
+  virtual int outputs() const = 0;
+  /// y = f(z); when `jacobian` is not null also dy/dz into it (outputs x inputs, column-major).
+  virtual void evaluate(const double* z, double* y, double* jacobian) const = 0;
+  /// sum_i weights_i d^2 y_i / dz^2 (inputs x inputs, column-major, symmetric) into
+  /// `hessian`. Returns false when the function has no second derivatives (the NLP then needs a
+  /// quasi-Newton Hessian).
+  virtual bool weighted_hessian(const double* z, const double* weights, double* hessian) const {
+    (void)z, (void)weights, (void)hessian;
+    return false;
+  }
+  /// True when f is affine (its Hessians are zero and need not be evaluated).
+  virtual bool affine() const { return false; }
+};
+
+/// A LocalFunction from a functor `f(const Eigen::Matrix<S, NIn, 1>& z, Eigen::Matrix<S, NOut, 1>& y)`
+/// callable for S = double and for Eigen::AutoDiffScalar types (a generic lambda does). With
+/// SecondOrder false the Hessian is not provided and the functor is never instantiated for the
+/// nested type (for functors whose own scalar code is AD already, e.g. a time derivative).
+template <int NIn, int NOut, class F, bool SecondOrder = true>
+class AutoDiffFunction final : public LocalFunction {
+ public:
+  using First = Eigen::AutoDiffScalar<Eigen::Matrix<double, NIn, 1>>;
+  using Second = Eigen::AutoDiffScalar<Eigen::Matrix<First, NIn, 1>>;
+
+  explicit AutoDiffFunction(F f, bool is_affine = false) : f_(std::move(f)), affine_(is_affine) {}
+
+  int inputs() const override { return NIn; }
+  int outputs() const override { return NOut; }
+  bool affine() const override { return affine_; }
+
+  void evaluate(const double* z, double* y, double* jacobian) const override {
+    if (!jacobian) {
+      const Eigen::Matrix<double, NIn, 1> zd = Eigen::Map<const Eigen::Matrix<double, NIn, 1>>(z);
+      Eigen::Matrix<double, NOut, 1> yd;
+      f_(zd, yd);
+      for (int r = 0; r < NOut; ++r) y[r] = yd[r];
+      return;
+    }
+    Eigen::Matrix<First, NIn, 1> za;
+    for (int i = 0; i < NIn; ++i) za[i] = First(z[i], NIn, i);
+    Eigen::Matrix<First, NOut, 1> ya;
+    f_(za, ya);
+    Eigen::Map<Eigen::Matrix<double, NOut, NIn>> J(jacobian);
+    for (int r = 0; r < NOut; ++r) {
+      y[r] = ya[r].value();
+      // A result that does not depend on z has an empty derivative vector.
+      if (ya[r].derivatives().size() == NIn) J.row(r) = ya[r].derivatives().transpose();
+      else J.row(r).setZero();
+    }
+  }
+
+  bool weighted_hessian(const double* z, const double* weights, double* hessian) const override {
+    Eigen::Map<Eigen::Matrix<double, NIn, NIn>> H(hessian);
+    if (affine_) {
+      H.setZero();
+      return true;
+    }
+    if constexpr (!SecondOrder) {
+      (void)z, (void)weights;
+      return false;
+    } else {
+      return nested_hessian(z, weights, H);
+    }
+  }
+
+ private:
+  bool nested_hessian(const double* z, const double* weights,
+                      Eigen::Map<Eigen::Matrix<double, NIn, NIn>>& H) const {
+    Eigen::Matrix<Second, NIn, 1> za;
+    for (int i = 0; i < NIn; ++i) {
+      za[i].value() = First(z[i], NIn, i);
+      za[i].derivatives() = Eigen::Matrix<First, NIn, 1>::Zero();
+      za[i].derivatives()[i] = First(1.0, Eigen::Matrix<double, NIn, 1>::Zero());
+    }
+    Eigen::Matrix<Second, NOut, 1> ya;
+    f_(za, ya);
+    H.setZero();
+    for (int r = 0; r < NOut; ++r) {
+      if (weights[r] == 0.0 || ya[r].derivatives().size() != NIn) continue;
+      for (int j = 0; j < NIn; ++j) {
+        const auto& d = ya[r].derivatives()[j].derivatives();
+        if (d.size() == NIn) H.col(j) += weights[r] * d;
+      }
+    }
+    H = 0.5 * (H + H.transpose()).eval();  // exact up to roundoff; make it exactly symmetric
+    return true;
+  }
+
+  F f_;
+  bool affine_;
+};
+
+/// L(z) = |r(z)|^2 (one output) for a residual r of NRes entries that is affine in its last
+/// NIn - NNonlinear inputs, from a functor `r(const Eigen::Matrix<S, NIn, 1>& z,
+/// Eigen::Matrix<S, NRes, 1>& r)`. The Hessian is 2 J^T J + 2 sum_i r_i d^2 r_i / dz^2, the
+/// second term by AD nested only over the first NNonlinear inputs (its rows for the affine
+/// inputs follow by symmetry, and their own block is zero): the same numbers as
+/// AutoDiffFunction on |r|^2 at NNonlinear / NIn of its cost.
+template <int NIn, int NRes, int NNonlinear, class F>
+class SquaredResidualFunction final : public LocalFunction {
+ public:
+  using First = Eigen::AutoDiffScalar<Eigen::Matrix<double, NIn, 1>>;
+  using Second = Eigen::AutoDiffScalar<Eigen::Matrix<First, NNonlinear, 1>>;
+  static_assert(NNonlinear >= 1 && NNonlinear <= NIn, "NNonlinear must be in [1, NIn]");
+
+  explicit SquaredResidualFunction(F f) : f_(std::move(f)) {}
+  int inputs() const override { return NIn; }
+  int outputs() const override { return 1; }
+
+  void evaluate(const double* z, double* y, double* jacobian) const override {
+    if (!jacobian) {
+      const Eigen::Matrix<double, NIn, 1> zd = Eigen::Map<const Eigen::Matrix<double, NIn, 1>>(z);
+      Eigen::Matrix<double, NRes, 1> r;
+      f_(zd, r);
+      y[0] = r.squaredNorm();
+      return;
+    }
+    Eigen::Matrix<First, NIn, 1> za;
+    for (int i = 0; i < NIn; ++i) za[i] = First(z[i], NIn, i);
+    Eigen::Matrix<First, NRes, 1> r;
+    f_(za, r);
+    Eigen::Map<Eigen::Matrix<double, 1, NIn>> g(jacobian);
+    g.setZero();
+    y[0] = 0.0;
+    for (int k = 0; k < NRes; ++k) {
+      y[0] += r[k].value() * r[k].value();
+      if (r[k].derivatives().size() == NIn) g += 2.0 * r[k].value() * r[k].derivatives().transpose();
+    }
+  }
+
+  bool weighted_hessian(const double* z, const double* weights, double* hessian) const override {
+    Eigen::Matrix<Second, NIn, 1> za;
+    for (int i = 0; i < NIn; ++i) {
+      za[i].value() = First(z[i], NIn, i);
+      za[i].derivatives() = Eigen::Matrix<First, NNonlinear, 1>::Zero();
+      if (i < NNonlinear) za[i].derivatives()[i] = First(1.0, Eigen::Matrix<double, NIn, 1>::Zero());
+    }
+    Eigen::Matrix<Second, NRes, 1> r;
+    f_(za, r);
+    Eigen::Matrix<double, NRes, NIn> J = Eigen::Matrix<double, NRes, NIn>::Zero();
+    Eigen::Matrix<double, NIn, NIn> C = Eigen::Matrix<double, NIn, NIn>::Zero();  // sum r_i Hess r_i
+    for (int k = 0; k < NRes; ++k) {
+      const First& v = r[k].value();
+      if (v.derivatives().size() == NIn) J.row(k) = v.derivatives().transpose();
+      if (r[k].derivatives().size() != NNonlinear) continue;
+      for (int j = 0; j < NNonlinear; ++j) {
+        const auto& d = r[k].derivatives()[j].derivatives();
+        if (d.size() == NIn) C.row(j) += v.value() * d.transpose();
+      }
+    }
+    // The affine inputs' rows from symmetry; their own block stays zero.
+    C.bottomLeftCorner(NIn - NNonlinear, NNonlinear) = C.topRightCorner(NNonlinear, NIn - NNonlinear).transpose();
+    C.topLeftCorner(NNonlinear, NNonlinear) =
+        0.5 * (C.topLeftCorner(NNonlinear, NNonlinear) + C.topLeftCorner(NNonlinear, NNonlinear).transpose()).eval();
+    Eigen::Map<Eigen::Matrix<double, NIn, NIn>> H(hessian);
+    H = weights[0] * 2.0 * (J.transpose() * J + C);
+    return true;
+  }
+
+ private:
+  F f_;
+};
+
+/// AutoDiffFunction<NIn, NOut>(f) with the functor type deduced.
+template <int NIn, int NOut, class F>
+AutoDiffFunction<NIn, NOut, F> make_autodiff_function(F f, bool is_affine = false) {
+  return AutoDiffFunction<NIn, NOut, F>(std::move(f), is_affine);
+}
+
+}  // namespace wristlab
+
+namespace Eigen {
+// A double times an AD scalar nested in AD (the directional derivatives some LocalFunctions
+// take inside their own code): Eigen declares the mixed product only for an AD scalar's own
+// real type, which for the nested type is the inner AD type, not double.
+template <typename Inner, int R, int MR, typename BinOp>
+struct ScalarBinaryOpTraits<double, AutoDiffScalar<Matrix<AutoDiffScalar<Inner>, R, 1, 0, MR, 1>>, BinOp> {
+  using ReturnType = AutoDiffScalar<Matrix<AutoDiffScalar<Inner>, R, 1, 0, MR, 1>>;
+};
+template <typename Inner, int R, int MR, typename BinOp>
+struct ScalarBinaryOpTraits<AutoDiffScalar<Matrix<AutoDiffScalar<Inner>, R, 1, 0, MR, 1>>, double, BinOp> {
+  using ReturnType = AutoDiffScalar<Matrix<AutoDiffScalar<Inner>, R, 1, 0, MR, 1>>;
+};
+}  // namespace Eigen
