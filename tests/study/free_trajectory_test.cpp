@@ -198,7 +198,7 @@ TEST(FreeTrajectory, ForwardSimulationLandsOnTheOptimalPosture) {
       };
       const SimulationResult r = simulate(p, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), law, so);
       ASSERT_TRUE(r.ok()) << r.message;
-      // The criterion: within 0.01 deg of the optimal final posture (CVODE's own error
+      // The criterion: within 0.01 deg of the optimal final posture (CVODE's own error
       // at these tolerances is ~1e-8 deg; the rest is the interpolants' O(h^3..h^4) torque error).
       const double miss = (r.q.back() - tr.q.back()).cwiseAbs().maxCoeff() / kDeg;
       EXPECT_LT(miss, 0.01);
