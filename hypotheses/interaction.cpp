@@ -54,19 +54,7 @@ class Interaction final : public Hypothesis {
     pred.diagnostics["planned_gamma_deg"] = plan.planned_posture()[2] / kDeg;
     pred.diagnostics["fe_torque_nm"] = plan.final_torque()[1];
     pred.diagnostics["rud_torque_nm"] = plan.final_torque()[2];
-    if (!r.ok() || r.q.empty()) {
-      pred.status = PredictionStatus::kFailed;
-      pred.reason = "simulation: " + r.message;
-      return pred;
-    }
-    pred.posture = r.q.back();
-    pred.delta_ps = pred.posture[0];
-    pred.pointing_error = angle_between(pointing_direction(pred.posture), target.direction);
-    if (r.status != SimulationStatus::kSettled) {
-      pred.status = PredictionStatus::kWarning;
-      pred.reason = "not settled within settle_max_s after the movement";
-    }
-    return pred;
+    return settled_prediction(r, target, std::move(pred));
   }
 
  private:

@@ -437,19 +437,7 @@ Prediction predict_free_trajectory(const Parameters& p, const Target& target, Fr
   pred.diagnostics["simulation_steps"] = static_cast<double>(s.steps);
   pred.diagnostics["settle_time_s"] = s.t.empty() ? 0.0 : s.t.back();
   if (trajectory) *trajectory = std::move(tr);
-  if (!s.ok() || s.q.empty()) {
-    pred.status = PredictionStatus::kFailed;
-    pred.reason = "simulation: " + s.message;
-    return pred;
-  }
-  pred.posture = s.q.back();
-  pred.delta_ps = pred.posture[0];
-  pred.pointing_error = angle_between(pointing_direction(pred.posture), target.direction);
-  if (s.status != SimulationStatus::kSettled) {
-    pred.status = PredictionStatus::kWarning;
-    pred.reason = "not settled within settle_max_s after the movement";
-  }
-  return pred;
+  return settled_prediction(s, target, std::move(pred));
 }
 
 }  // namespace wristlab

@@ -11,6 +11,22 @@ double ps_baseline_torque(const Parameters& p) {
   return static_torque(p, Eigen::Vector3d::Zero())[0];
 }
 
+Prediction settled_prediction(const SimulationResult& r, const Target& target, Prediction pred) {
+  if (!r.ok() || r.q.empty()) {
+    pred.status = PredictionStatus::kFailed;
+    pred.reason = "simulation: " + r.message;
+    return pred;
+  }
+  pred.posture = r.q.back();
+  pred.delta_ps = pred.posture[0];
+  pred.pointing_error = angle_between(pointing_direction(pred.posture), target.direction);
+  if (r.status != SimulationStatus::kSettled) {
+    pred.status = PredictionStatus::kWarning;
+    pred.reason = "not settled within settle_max_s after the movement";
+  }
+  return pred;
+}
+
 InteractionPlan::InteractionPlan(const Parameters& p, const Target& target, double duration_s,
                                  PlanModel model)
     : p_(&p), dynamics_(p), duration_(duration_s), baseline_(ps_baseline_torque(p)), model_(model) {

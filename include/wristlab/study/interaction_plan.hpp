@@ -19,12 +19,17 @@
 #include "wristlab/model/dynamics_kernel.hpp"
 #include "wristlab/model/parameters.hpp"
 #include "wristlab/model/simulator.hpp"
+#include "wristlab/study/hypothesis.hpp"
 #include "wristlab/study/targets.hpp"
 
 namespace wristlab {
 
 /// The PS torque that "zero torque in PS" refers to: (K q + g(q))_alpha at q = 0 [N m] (= 0).
 double ps_baseline_torque(const Parameters& p);
+
+/// `pred` completed from a movement simulated until the hand settled: Delta-PS is the settled
+/// alpha; a failed simulation is a failed prediction, one that did not settle a warning.
+Prediction settled_prediction(const SimulationResult& r, const Target& target, Prediction pred);
 
 /// Which model the 2-DOF plan uses for its FE and RUD torques.
 enum class PlanModel {
