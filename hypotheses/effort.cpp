@@ -23,6 +23,11 @@ class Effort final : public Hypothesis {
       };
     return minimize_movement_cost(cost, target, options_);
   }
+  std::optional<MovementPath> movement_path() const override { return MovementPath::kMinimumJerk; }
+  std::optional<PredictedMovement> movement(const Parameters& p, const Target&,
+                                            const Prediction& prediction) const override {
+    return minimum_jerk_movement_to(p, prediction.posture, options_.cost.duration_s);
+  }
 
  private:
   MovementSolveOptions options_;

@@ -13,6 +13,9 @@ Writes, as PNG and SVG:
                        of the first quantity ([sensitivity] only; the perturbed points are not
                        drawn in the plots above, which show the base)
   estimate_profile     the misfit along each fitted parameter around the optimum ([estimate] only)
+  trajectories         screen-plane paths and the PS time course of a few targets, free paths
+                       solid, minimum-jerk paths dashed ([output] trajectories; from
+                       trajectories.csv beside the summary; first sweep point)
 """
 import csv
 import json
@@ -203,6 +206,59 @@ def plot_estimate_profile(s, out_dir):
     save(fig, out_dir, "estimate_profile")
 
 
+TRAJECTORY_TARGETS_DEG = (0.0, 90.0, 180.0, 270.0)
+
+
+def read_trajectories(path):
+    """{(hypothesis, path kind): {target angle: [rows]}} of sweep point 0."""
+    out = {}
+    with open(path, newline="") as f:
+        for row in csv.DictReader(f):
+            if row["sweep_point"] != "0":
+                continue
+            key = (row["hypothesis"], row["path"])
+            out.setdefault(key, {}).setdefault(float(row["target_angle_deg"]), []).append(row)
+    return out
+
+
+def plot_trajectories(summary_path, out_dir):
+    path = os.path.join(os.path.dirname(os.path.abspath(summary_path)), "trajectories.csv")
+    if not os.path.exists(path):
+        return
+    movements = read_trajectories(path)
+    if not movements:
+        return
+    angles = sorted({a for per_target in movements.values() for a in per_target})
+    # The targets nearest 0, 90, 180 and 270 deg (the study's own, whatever its count).
+    shown = sorted({min(angles, key=lambda a: abs((a - w + 180.0) % 360.0 - 180.0))
+                    for w in TRAJECTORY_TARGETS_DEG})
+    fig, (ax_screen, ax_ps) = plt.subplots(1, 2, figsize=(12, 5))
+    colours = plt.rcParams["axes.prop_cycle"].by_key()["color"]
+    names = sorted({h for h, _ in movements})
+    for (hyp, kind), per_target in sorted(movements.items()):
+        colour = colours[names.index(hyp) % len(colours)]
+        style = "-" if kind == "free" else "--"
+        for k, angle in enumerate(shown):
+            rows = per_target.get(angle)
+            if not rows:
+                continue
+            label = f"{hyp} ({kind.replace('_', ' ')})" if k == 0 else None
+            ax_screen.plot([float(r["screen_x"]) for r in rows], [float(r["screen_y"]) for r in rows],
+                           style, color=colour, label=label)
+            ax_ps.plot([float(r["time_s"]) for r in rows], [float(r["alpha_deg"]) for r in rows],
+                       style, color=colour, label=label)
+    ax_screen.plot([0.0], [0.0], "k+")
+    ax_screen.set_aspect("equal", adjustable="datalim")
+    ax_screen.set_xlabel("screen x (C = 1)")
+    ax_screen.set_ylabel("screen y")
+    ax_screen.set_title("pointing paths to the targets at " + ", ".join(f"{a:g}" for a in shown) + " deg")
+    ax_ps.set_xlabel("time [s]")
+    ax_ps.set_ylabel("PS angle alpha [deg]")
+    ax_ps.set_title("PS during the movement (solid: free path, dashed: minimum jerk)")
+    ax_ps.legend(fontsize="small")
+    save(fig, out_dir, "trajectories")
+
+
 def main():
     if len(sys.argv) != 3:
         sys.exit(__doc__)
@@ -216,6 +272,7 @@ def main():
     plot_amplitude_sweep(s, out_dir)
     plot_tornado(s, out_dir)
     plot_estimate_profile(s, out_dir)
+    plot_trajectories(sys.argv[1], out_dir)
     print(f"plots: written to {out_dir}", file=sys.stderr)
 
 

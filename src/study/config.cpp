@@ -278,14 +278,16 @@ StudyConfig parse_study_config(const std::string& text, const std::string& sourc
   // `output = "folder"`, or a table [output] with the folder and the summary's extent.
   std::string output;
   std::string summary;
+  const toml::node* trajectories = nullptr;  // checked once the hypotheses are known
   if (const toml::node* o = top.node("output"); o && o->is_table()) {
     TomlOptions t(o->as_table(), source, "output");
     output = t.string("folder", "");
     summary = t.string("summary", "", {"full", "compact"});
+    trajectories = t.node("trajectories");
     t.finish();
   } else if (o && !o->is_string()) {
     throw InputError(top.where("output") + " must be a string (the output folder) or a table "
-                     "[output] (folder, summary)");
+                     "[output] (folder, summary, trajectories)");
   } else {
     output = top.string("output", "");
   }
@@ -321,21 +323,40 @@ StudyConfig parse_study_config(const std::string& text, const std::string& sourc
       const auto name = n.value<std::string>();
       if (!name || !n.is_string())
         throw InputError(toml_location(source, n) + ": key 'hypotheses.run': every entry must be a string");
-      const auto info = std::find_if(registered.begin(), registered.end(),
-                                     [&](const HypothesisInfo& r) { return r.name == *name; });
-      if (info == registered.end())
-        throw InputError(toml_location(source, n) + ": key 'hypotheses.run': unknown hypothesis '" +
-                         *name + "' (registered: " + valid + ")");
+      const auto find = [&](const std::string& r) {
+        return std::find_if(registered.begin(), registered.end(),
+                            [&](const HypothesisInfo& i) { return i.name == r; });
+      };
       for (const HypothesisRun& prev : c.hypotheses)
         if (prev.name == *name)
           throw InputError(toml_location(source, n) + ": key 'hypotheses.run': '" + *name +
                            "' is listed twice");
       const toml::table* opts = h.table(*name);
       TomlOptions o(opts, source, "hypotheses." + *name);
+      // A variant: a name of its own and `hypothesis` naming the registered one it runs, so
+      // that one hypothesis can run with several option sets.
+      std::string base = *name;
+      if (o.has("hypothesis")) {
+        if (find(*name) != registered.end())
+          throw InputError(o.where("hypothesis") + ": '" + *name +
+                           "' is a registered hypothesis; give the variant a name of its own");
+        if (!is_valid_study_name(*name))
+          throw InputError(toml_location(source, n) + ": key 'hypotheses.run': a variant's name must be "
+                           "letters, digits, '.', '_' or '-'");
+        base = o.string("hypothesis", "");
+        if (find(base) == registered.end())
+          throw InputError(o.where("hypothesis") + ": unknown hypothesis '" + base + "' (registered: " +
+                           valid + ")");
+      } else if (find(*name) == registered.end()) {
+        throw InputError(toml_location(source, n) + ": key 'hypotheses.run': unknown hypothesis '" +
+                         *name + "' (registered: " + valid + "; or a variant, with [hypotheses." + *name +
+                         "] hypothesis = \"<registered>\")");
+      }
       HypothesisRun hr;
       hr.name = *name;
-      hr.description = info->description;
-      hr.hypothesis = make_hypothesis(*name, o);
+      hr.hypothesis_name = base;
+      hr.description = find(base)->description;
+      hr.hypothesis = make_hypothesis(base, o);
       hr.options_json = json_of(opts);
       c.hypotheses.push_back(std::move(hr));
     }
@@ -351,6 +372,35 @@ StudyConfig parse_study_config(const std::string& text, const std::string& sourc
       }
     }
     h.finish();
+  }
+
+  // [output] trajectories: true (every hypothesis that predicts a movement) or a list of names.
+  if (trajectories) {
+    const std::string where = toml_location(source, *trajectories) + ": key 'output.trajectories'";
+    if (const auto all = trajectories->value<bool>(); all && trajectories->is_boolean()) {
+      if (*all) {
+        for (const HypothesisRun& h : c.hypotheses)
+          if (h.hypothesis->movement_path()) c.trajectories.push_back(h.name);
+        if (c.trajectories.empty())
+          throw InputError(where + ": no hypothesis in hypotheses.run predicts a movement");
+      }
+    } else if (const toml::array* names = trajectories->as_array()) {
+      for (const toml::node& n : *names) {
+        const auto name = n.value<std::string>();
+        const auto run = std::find_if(c.hypotheses.begin(), c.hypotheses.end(),
+                                      [&](const HypothesisRun& h) { return n.is_string() && h.name == *name; });
+        if (run == c.hypotheses.end())
+          throw InputError(toml_location(source, n) + ": key 'output.trajectories': every entry must be "
+                           "a name in hypotheses.run");
+        if (!run->hypothesis->movement_path())
+          throw InputError(toml_location(source, n) + ": key 'output.trajectories': '" + *name +
+                           "' predicts a final posture only, not a movement");
+        if (std::find(c.trajectories.begin(), c.trajectories.end(), *name) == c.trajectories.end())
+          c.trajectories.push_back(*name);
+      }
+    } else {
+      throw InputError(where + " must be true, false or a list of hypothesis names");
+    }
   }
 
   // Sweep: points of overrides on top of [parameters], each checked as a parameter set.
@@ -465,8 +515,14 @@ std::string StudyConfig::resolved_toml() const {
   toml::table out;
   out.insert("study", name);
   if (!description.empty()) out.insert("description", description);
-  out.insert("output", toml::table{{"folder", fs::absolute(output_dir).lexically_normal().string()},
-                                   {"summary", std::string(to_string(summary))}});
+  toml::table output{{"folder", fs::absolute(output_dir).lexically_normal().string()},
+                     {"summary", std::string(to_string(summary))}};
+  if (!trajectories.empty()) {
+    toml::array names;
+    for (const std::string& n : trajectories) names.push_back(n);
+    output.insert("trajectories", names);
+  }
+  out.insert("output", output);
   if (const toml::table* p = root["parameters"].as_table()) out.insert("parameters", *p);
   else out.insert("parameters", toml::table{{"preset", "mean"}});
   out.insert("targets", toml::table{{"count", targets.count}, {"radius_deg", targets.radius_deg}});

@@ -400,6 +400,8 @@ Prediction predict_free_trajectory(const Parameters& p, const Target& target, Fr
   pred.diagnostics["ipopt_iterations"] = tr.summary.iterations;
   pred.diagnostics["ipopt_constraint_violation"] = tr.max_violation;
   const Eigen::Vector3d q_end = tr.q.back();
+  pred.diagnostics["path_distance_from_minimum_jerk_deg"] =
+      largest_distance_from_minimum_jerk(predicted_movement(tr)) / kDeg;
   if (!tr.summary.ok()) {
     pred.status = PredictionStatus::kFailed;
     pred.reason = "ipopt: " + tr.summary.message;
@@ -438,6 +440,16 @@ Prediction predict_free_trajectory(const Parameters& p, const Target& target, Fr
   pred.diagnostics["settle_time_s"] = s.t.empty() ? 0.0 : s.t.back();
   if (trajectory) *trajectory = std::move(tr);
   return settled_prediction(s, target, std::move(pred));
+}
+
+PredictedMovement predicted_movement(const FreeTrajectory& tr) {
+  PredictedMovement m;
+  m.path = MovementPath::kFree;
+  m.t = tr.t;
+  m.q = tr.q;
+  m.qd = tr.qd;
+  m.tau = tr.tau;
+  return m;
 }
 
 }  // namespace wristlab

@@ -9,7 +9,9 @@
 #include "wristlab/io/atomic_file.hpp"
 #include "wristlab/io/csv.hpp"
 #include "wristlab/io/json_writer.hpp"
+#include "wristlab/model/kinematics.hpp"
 #include "wristlab/study/analysis.hpp"
+#include "wristlab/study/path_comparison.hpp"
 
 namespace wristlab {
 nlohmann::json json_number(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(); }
@@ -81,6 +83,30 @@ std::string predictions_csv(const StudyConfig& c, const StudyResult& r) {
         out += to_string(pr.status);
         out += '\n';
       }
+    }
+  }
+  return out;
+}
+
+std::string trajectories_csv(const StudyConfig& c, const StudyResult& r) {
+  std::string out = kTrajectoryColumns;
+  out += '\n';
+  if (!r.movements) return out;
+  for (const StudyMovement& m : *r.movements) {
+    const TargetResult& t = r.points[m.point].hypotheses[m.hypothesis].targets[m.target];
+    const std::string head = std::to_string(m.point) + ',' + csv_field(c.hypotheses[m.hypothesis].name) + ',' +
+                             to_string(m.movement.path) + ',';
+    const PredictedMovement& mv = m.movement;
+    for (std::size_t k = 0; k < mv.t.size(); ++k) {
+      out += head;
+      const Eigen::Vector2d xy = screen_coordinates(mv.q[k]);
+      for (const double v : {t.target.angle_deg, mv.t[k], mv.q[k][0] * kRadToDeg, mv.q[k][1] * kRadToDeg,
+                             mv.q[k][2] * kRadToDeg, mv.qd[k][0] * kRadToDeg, mv.qd[k][1] * kRadToDeg,
+                             mv.qd[k][2] * kRadToDeg, mv.tau[k][0], mv.tau[k][1], mv.tau[k][2], xy[0], xy[1]}) {
+        append_number(out, v);
+        out += ',';
+      }
+      out.back() = '\n';
     }
   }
   return out;
@@ -259,7 +285,15 @@ std::string report_markdown(const StudyConfig& c, const StudyResult& r) {
   os << "\n- Sine fit: dPS = A sin(B theta + C)" << (c.fit.fit_offset ? " + D" : "") << ", B scanned over ["
      << fixed(c.fit.min_frequency, 2) << ", " << fixed(c.fit.max_frequency, 2)
      << "] cycles/rev; amplitude for the verdict is the peak |dPS| (Section 3.2.3)\n"
-     << "- summary.json: " << summary_extent(c.summary) << "\n"
+     << "- summary.json: " << summary_extent(c.summary) << "\n";
+  if (r.movements) {
+    os << "- trajectories.csv: the movements of ";
+    for (std::size_t k = 0; k < c.trajectories.size(); ++k) os << (k ? ", " : "") << '`' << c.trajectories[k] << '`';
+    os << " at every usable target";
+    if (r.movements_missing) os << " (" << r.movements_missing << " could not be had: a free trajectory that did not solve again)";
+    os << "\n";
+  }
+  os
      << "- wristlab " << WRISTLAB_VERSION << "\n\n";
 
   os << "## Experiment\n\n"
@@ -319,6 +353,7 @@ std::string report_markdown(const StudyConfig& c, const StudyResult& r) {
     }
   }
 
+  os << path_comparison_markdown(c, r);
   if (r.analyses && r.analyses->sensitivity) os << sensitivity_markdown(c, *r.analyses->sensitivity);
   if (r.analyses && r.analyses->estimate) os << estimate_markdown(c, *r.analyses->estimate);
 
@@ -361,6 +396,7 @@ void write_study_outputs(const StudyConfig& c, const StudyResult& r, const std::
   if (r.analyses && r.analyses->estimate) extra.emplace_back("estimate.csv", estimate_csv(c, *r.analyses->estimate));
   for (std::size_t k = 0; k < 4; ++k)
     write_file_atomically((d / kStudyOutputFiles[k]).string(), [&](std::ostream& os) { os << *texts[k]; });
+  if (r.movements) extra.emplace_back("trajectories.csv", trajectories_csv(c, r));
   for (const auto& [name, text] : extra)
     write_file_atomically((d / name).string(), [&](std::ostream& os) { os << text; });
 }

@@ -78,6 +78,42 @@ const Prediction& StudyResult::item(std::size_t i) const {
   return points.at(i / (nt * nh)).hypotheses.at((i / nt) % nh).targets.at(i % nt).prediction;
 }
 
+namespace {
+
+// The movements of the hypotheses config.trajectories names, at their usable targets.
+void record_movements(const StudyConfig& c, StudyResult& r) {
+  std::vector<StudyMovement> wanted;
+  for (std::size_t p = 0; p < r.points.size(); ++p)
+    for (std::size_t h = 0; h < c.hypotheses.size(); ++h) {
+      if (std::find(c.trajectories.begin(), c.trajectories.end(), c.hypotheses[h].name) == c.trajectories.end())
+        continue;
+      const std::vector<TargetResult>& targets = r.points[p].hypotheses[h].targets;
+      for (std::size_t t = 0; t < targets.size(); ++t)
+        if (targets[t].prediction.status != PredictionStatus::kFailed) wanted.push_back({p, h, t, {}});
+    }
+  std::vector<char> found(wanted.size(), 0);
+  parallel_for(wanted.size(), r.threads, [&](std::size_t k) {
+    StudyMovement& m = wanted[k];
+    const TargetResult& tr = r.points[m.point].hypotheses[m.hypothesis].targets[m.target];
+    try {
+      if (auto mv = c.hypotheses[m.hypothesis].hypothesis->movement(c.sweep[m.point].parameters, tr.target,
+                                                                   tr.prediction)) {
+        m.movement = std::move(*mv);
+        found[k] = 1;
+      }
+    } catch (const std::exception&) {
+      // Counted as missing below; the prediction itself stands.
+    }
+  });
+  auto kept = std::make_shared<std::vector<StudyMovement>>();
+  for (std::size_t k = 0; k < wanted.size(); ++k)
+    if (found[k]) kept->push_back(std::move(wanted[k]));
+  r.movements_missing = wanted.size() - kept->size();
+  r.movements = std::move(kept);
+}
+
+}  // namespace
+
 StudyResult run_study(const StudyConfig& c, const StudyRunOptions& o) {
   const auto t0 = Clock::now();
   StudyResult r;
@@ -141,6 +177,7 @@ StudyResult run_study(const StudyConfig& c, const StudyRunOptions& o) {
   // Elasticities from the points' fits; parameter estimation (one-point studies of its own).
   if (r.complete && (c.sensitivity || c.estimate))
     r.analyses = std::make_shared<const StudyAnalyses>(analyse_study(c, r, r.threads));
+  if (r.complete && !c.trajectories.empty()) record_movements(c, r);
   r.wall_seconds = seconds_since(t0);
   return r;
 }

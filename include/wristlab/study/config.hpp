@@ -9,10 +9,13 @@
 ///     description = "..."                # optional
 ///     output = "../results/x"            # optional, relative to this file; default results/<study>
 ///     [output]                           # or as a table: folder = "../results/x",
-///                                        #   summary = "full" | "compact" (SummaryMode)
+///                                        #   summary = "full" | "compact" (SummaryMode),
+///                                        #   trajectories = true | ["name", ...] (trajectories.csv)
 ///     [parameters]                       # preset + overrides (io/parameter_file.hpp)
 ///     [targets]                          # count, radius_deg
-///     [hypotheses]                       # run = [...], and [hypotheses.<name>] option tables
+///     [hypotheses]                       # run = [...], and [hypotheses.<name>] option tables;
+///                                        #   a name that is not registered is a variant:
+///                                        #   [hypotheses.<name>] hypothesis = "<registered>"
 ///     [sweep]                            # kind = "grid" | "zip", then KEY = [values...]
 ///     [fit]                              # sine-fit options
 ///     [comparison]                       # experimental fits, thesis reference, verdict tolerances
@@ -82,7 +85,8 @@ SummaryMode default_summary_mode(std::size_t sweep_points);
 
 /// A hypothesis to run, built from its options table.
 struct HypothesisRun {
-  std::string name;
+  std::string name;             ///< as listed in hypotheses.run (a variant's own name)
+  std::string hypothesis_name;  ///< the registered hypothesis: `name`, or a variant's `hypothesis`
   std::string description;
   std::shared_ptr<const Hypothesis> hypothesis;
   std::string options_json;  ///< the options table as given ("{}" when absent), for the record
@@ -163,6 +167,9 @@ struct StudyConfig {
   std::string output_dir;    ///< resolved output folder (`output`, or [output] folder)
   /// [output] summary; when not given, default_summary_mode() of the sweep's size.
   SummaryMode summary = SummaryMode::kFull;
+  /// [output] trajectories: the hypotheses (names in hypotheses.run, each predicting a
+  /// movement) whose movements go to trajectories.csv; empty: none.
+  std::vector<std::string> trajectories;
   std::optional<SensitivitySpec> sensitivity;  ///< [sensitivity], if given
   std::optional<EstimateSpec> estimate;        ///< [estimate], if given
 

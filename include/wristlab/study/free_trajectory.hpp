@@ -39,6 +39,7 @@
 #include "wristlab/model/simulator.hpp"
 #include "wristlab/numerics/collocation.hpp"
 #include "wristlab/study/hypothesis.hpp"
+#include "wristlab/study/predicted_movement.hpp"
 #include "wristlab/study/targets.hpp"
 
 namespace wristlab {
@@ -135,9 +136,14 @@ FreeTrajectory solve_free_trajectory(const Parameters& p, const Target& target,
 /// The prediction: Delta-PS, final posture, cost, pointing error, and the diagnostics
 /// ipopt_status (SolverStatus: 0 converged, 1 max-iterations, 2 infeasible, 3 failed),
 /// ipopt_iterations, ipopt_constraint_violation (and for two_dof the planned posture and the
-/// simulation's). An Ipopt failure is a failed prediction with Ipopt's message. When
+/// simulation's) and path_distance_from_minimum_jerk_deg (the optimal path's largest distance
+/// from the minimum-jerk path to its own end). An Ipopt failure is a failed prediction with Ipopt's message. When
 /// `trajectory` is given, the solved trajectory is stored there.
 Prediction predict_free_trajectory(const Parameters& p, const Target& target, FreeTrajectoryCost cost,
                                    const FreeTrajectoryOptions& o, FreeTrajectory* trajectory = nullptr);
+
+/// A solved trajectory as the movement it predicts, at its collocation points: q, qdot and
+/// the torque of the plan's model (for two_dof the 2-DOF plan, PS at rest at its baseline).
+PredictedMovement predicted_movement(const FreeTrajectory& trajectory);
 
 }  // namespace wristlab

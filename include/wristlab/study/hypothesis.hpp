@@ -9,11 +9,13 @@
 #include <limits>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "wristlab/io/toml_options.hpp"
 #include "wristlab/model/parameters.hpp"
+#include "wristlab/study/predicted_movement.hpp"
 #include "wristlab/study/targets.hpp"
 
 namespace wristlab {
@@ -51,6 +53,17 @@ class Hypothesis {
   /// nothing; a study with such a hypothesis runs its items in worker processes instead
   /// (execution/study_run.hpp).
   virtual bool serialises() const { return false; }
+  /// The kind of path movement() gives (the movement hypotheses); nothing for the hypotheses
+  /// that predict a final posture only.
+  virtual std::optional<MovementPath> movement_path() const { return std::nullopt; }
+  /// The movement behind `prediction` (predict()'s answer for `target`), sampled in time; nothing
+  /// for the hypotheses that predict a final posture only. Deterministic, like predict(): a
+  /// free trajectory is solved again and gives the same movement.
+  virtual std::optional<PredictedMovement> movement(const Parameters& params, const Target& target,
+                                                    const Prediction& prediction) const {
+    (void)params, (void)target, (void)prediction;
+    return std::nullopt;
+  }
 };
 
 /// Builds a hypothesis from its options table (strict: unknown keys are errors via finish()).

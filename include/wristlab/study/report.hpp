@@ -26,6 +26,17 @@ inline constexpr const char* kPredictionColumns =
 /// defined is "nan".
 std::string predictions_csv(const StudyConfig& config, const StudyResult& result);
 
+/// The columns of trajectories.csv, in order.
+inline constexpr const char* kTrajectoryColumns =
+    "sweep_point,hypothesis,path,target_angle_deg,time_s,alpha_deg,beta_deg,gamma_deg,"
+    "alpha_dot_deg_s,beta_dot_deg_s,gamma_dot_deg_s,tau_alpha_nm,tau_beta_nm,tau_gamma_nm,"
+    "screen_x,screen_y";
+
+/// trajectories.csv ([output] trajectories): one row per sample of each predicted movement
+/// (result.movements); path is "free" or "minimum_jerk"; (screen_x, screen_y) the pointing
+/// direction on the screen (Eq. 3-7/3-8, targets at C = 1, as Target::screen).
+std::string trajectories_csv(const StudyConfig& config, const StudyResult& result);
+
 /// summary.json's text (without the final newline), written as it goes rather than built as a
 /// tree: {"study", "sweep": [{"point", "parameters", "hypotheses": [{"name", "fit",
 /// "peak_abs_delta_ps_deg", "verdict", "targets": [...]}]}], "experiment", "config", "run", ...},
@@ -38,15 +49,16 @@ std::string summary_json_text(const StudyConfig& config, const StudyResult& resu
 nlohmann::json summary_json(const StudyConfig& config, const StudyResult& result);
 
 /// report.md: the experiment, the verdict rules, which summary.json was written (full or compact),
-/// per sweep point the fits beside the thesis's numbers and a Table 3-2 style table, and for a
-/// sweep the amplitudes against the swept keys.
+/// per sweep point the fits beside the thesis's numbers and a Table 3-2 style table, free paths
+/// beside minimum-jerk paths (study/path_comparison.hpp), and for a sweep the amplitudes
+/// against the swept keys.
 std::string report_markdown(const StudyConfig& config, const StudyResult& result);
 
 /// The files write_study_outputs() writes, in order.
 inline constexpr const char* kStudyOutputFiles[] = {"predictions.csv", "summary.json", "report.md",
                                                     "config.toml"};
 
-/// Renders every output, then writes each atomically into `dir` (created if missing).
+/// Renders every output (and trajectories.csv when result.movements is set), then writes each atomically into `dir` (created if missing).
 void write_study_outputs(const StudyConfig& config, const StudyResult& result, const std::string& dir);
 
 }  // namespace wristlab

@@ -86,6 +86,12 @@ struct PointResult {
 
 struct StudyAnalyses;  // analysis.hpp
 
+/// The movement behind one target's prediction ([output] trajectories).
+struct StudyMovement {
+  std::size_t point = 0, hypothesis = 0, target = 0;  ///< indices into StudyResult::points
+  PredictedMovement movement;
+};
+
 /// A finished study.
 struct StudyResult {
   std::vector<PointResult> points;  ///< in the config's sweep order
@@ -97,6 +103,10 @@ struct StudyResult {
   /// [sensitivity] and [estimate] results (analysis.hpp); null when the config has
   /// neither or the study is not complete.
   std::shared_ptr<const StudyAnalyses> analyses;
+  /// The movements of config.trajectories' hypotheses at every usable target, in item order,
+  /// once the study is complete (null otherwise). A free trajectory is solved again for it.
+  std::shared_ptr<const std::vector<StudyMovement>> movements;
+  std::size_t movements_missing = 0;  ///< usable targets whose movement could not be had
 
   /// The prediction of item i (see study_items()).
   const Prediction& item(std::size_t i) const;

@@ -1,0 +1,53 @@
+#include "wristlab/study/free_trajectory_hypothesis.hpp"
+
+#include "wristlab/study/minimum_jerk_counterpart.hpp"
+
+namespace wristlab {
+namespace {
+
+class FreeTrajectoryHypothesis final : public Hypothesis {
+ public:
+  FreeTrajectoryHypothesis(FreeTrajectoryCost cost, const FreeTrajectoryOptions& o) : cost_(cost), o_(o) {}
+  Prediction predict(const Parameters& p, const Target& target) const override {
+    return predict_free_trajectory(p, target, cost_, o_);
+  }
+  bool serialises() const override { return true; }  // one Ipopt solve per target
+  std::optional<MovementPath> movement_path() const override { return MovementPath::kFree; }
+  std::optional<PredictedMovement> movement(const Parameters& p, const Target& target,
+                                            const Prediction&) const override {
+    const FreeTrajectory tr = solve_free_trajectory(p, target, cost_, o_);
+    if (!tr.summary.ok()) return std::nullopt;
+    return predicted_movement(tr);
+  }
+
+ private:
+  FreeTrajectoryCost cost_;
+  FreeTrajectoryOptions o_;
+};
+
+class MinimumJerkCounterpart final : public Hypothesis {
+ public:
+  MinimumJerkCounterpart(FreeTrajectoryCost cost, const MovementSolveOptions& o) : cost_(cost), o_(o) {}
+  Prediction predict(const Parameters& p, const Target& target) const override {
+    return predict_minimum_jerk_counterpart(p, target, cost_, o_);
+  }
+  std::optional<MovementPath> movement_path() const override { return MovementPath::kMinimumJerk; }
+  std::optional<PredictedMovement> movement(const Parameters& p, const Target&,
+                                            const Prediction& prediction) const override {
+    return minimum_jerk_movement_to(p, prediction.posture, o_.cost.duration_s);
+  }
+
+ private:
+  FreeTrajectoryCost cost_;
+  MovementSolveOptions o_;
+};
+
+}  // namespace
+
+std::unique_ptr<Hypothesis> make_free_trajectory_hypothesis(TomlOptions& t, FreeTrajectoryCost cost) {
+  if (t.string("path", "free", {"free", "minimum_jerk"}) == "minimum_jerk")
+    return std::make_unique<MinimumJerkCounterpart>(cost, read_minimum_jerk_counterpart_options(t));
+  return std::make_unique<FreeTrajectoryHypothesis>(cost, read_free_trajectory_options(t, cost));
+}
+
+}  // namespace wristlab
