@@ -221,7 +221,7 @@ def read_trajectories(path):
     return out
 
 
-def plot_trajectories(summary_path, out_dir):
+def plot_trajectories(s, summary_path, out_dir):
     path = os.path.join(os.path.dirname(os.path.abspath(summary_path)), "trajectories.csv")
     if not os.path.exists(path):
         return
@@ -232,30 +232,37 @@ def plot_trajectories(summary_path, out_dir):
     # The targets nearest 0, 90, 180 and 270 deg (the study's own, whatever its count).
     shown = sorted({min(angles, key=lambda a: abs((a - w + 180.0) % 360.0 - 180.0))
                     for w in TRAJECTORY_TARGETS_DEG})
-    fig, (ax_screen, ax_ps) = plt.subplots(1, 2, figsize=(12, 5))
+    # One colour per registered hypothesis, so that a free path and its minimum-jerk
+    # counterpart (a variant, `hypothesis = ...`) share it: solid free, dashed minimum jerk.
+    base = {h["name"]: (h.get("options") or {}).get("hypothesis", h["name"]) for h in s.get("hypotheses", [])}
+    families = sorted({base.get(h, h) for h, _ in movements})
     colours = plt.rcParams["axes.prop_cycle"].by_key()["color"]
-    names = sorted({h for h, _ in movements})
-    for (hyp, kind), per_target in sorted(movements.items()):
-        colour = colours[names.index(hyp) % len(colours)]
-        style = "-" if kind == "free" else "--"
-        for k, angle in enumerate(shown):
+    fig, axes = plt.subplots(2, len(shown), figsize=(4.2 * len(shown), 8), squeeze=False)
+    for k, angle in enumerate(shown):
+        ax_screen, ax_ps = axes[0][k], axes[1][k]
+        for (hyp, kind), per_target in sorted(movements.items()):
             rows = per_target.get(angle)
             if not rows:
                 continue
+            colour = colours[families.index(base.get(hyp, hyp)) % len(colours)]
+            style = "-" if kind == "free" else "--"
             label = f"{hyp} ({kind.replace('_', ' ')})" if k == 0 else None
             ax_screen.plot([float(r["screen_x"]) for r in rows], [float(r["screen_y"]) for r in rows],
                            style, color=colour, label=label)
             ax_ps.plot([float(r["time_s"]) for r in rows], [float(r["alpha_deg"]) for r in rows],
-                       style, color=colour, label=label)
-    ax_screen.plot([0.0], [0.0], "k+")
-    ax_screen.set_aspect("equal", adjustable="datalim")
-    ax_screen.set_xlabel("screen x (C = 1)")
-    ax_screen.set_ylabel("screen y")
-    ax_screen.set_title("pointing paths to the targets at " + ", ".join(f"{a:g}" for a in shown) + " deg")
-    ax_ps.set_xlabel("time [s]")
-    ax_ps.set_ylabel("PS angle alpha [deg]")
-    ax_ps.set_title("PS during the movement (solid: free path, dashed: minimum jerk)")
-    ax_ps.legend(fontsize="small")
+                       style, color=colour)
+        ax_screen.plot([0.0], [0.0], "k+")
+        ax_screen.set_aspect("equal", adjustable="datalim")
+        ax_screen.set_title(f"target {angle:g} deg: screen path")
+        ax_screen.set_xlabel("screen x (C = 1)")
+        ax_ps.set_title(f"target {angle:g} deg: PS angle")
+        ax_ps.set_xlabel("time [s]")
+    axes[0][0].set_ylabel("screen y")
+    axes[1][0].set_ylabel("alpha [deg]")
+    fig.legend(loc="lower center", ncol=4, fontsize="small")
+    fig.suptitle("Predicted movements: free paths solid, minimum-jerk paths dashed "
+                 "(a hypothesis and its variants share a colour)")
+    fig.tight_layout(rect=(0, 0.08, 1, 0.96))
     save(fig, out_dir, "trajectories")
 
 
@@ -272,7 +279,7 @@ def main():
     plot_amplitude_sweep(s, out_dir)
     plot_tornado(s, out_dir)
     plot_estimate_profile(s, out_dir)
-    plot_trajectories(sys.argv[1], out_dir)
+    plot_trajectories(s, sys.argv[1], out_dir)
     print(f"plots: written to {out_dir}", file=sys.stderr)
 
 

@@ -90,6 +90,18 @@ std::string serialize_prediction(const Prediction& p) {
     out += escape(k);
     num(v);
   }
+  // The movement, when there is one: "movement <path> <samples>" and per sample t, q, qdot, tau.
+  if (const PredictedMovement* m = p.movement.get()) {
+    out += " movement ";
+    out += to_string(m->path);
+    out += ' ';
+    out += std::to_string(m->t.size());
+    for (std::size_t k = 0; k < m->t.size(); ++k) {
+      num(m->t[k]);
+      for (const Eigen::Vector3d* v : {&m->q[k], &m->qd[k], &m->tau[k]})
+        for (int i = 0; i < 3; ++i) num((*v)[i]);
+    }
+  }
   return out;
 }
 
@@ -115,7 +127,28 @@ Prediction parse_prediction(const std::string& line, const std::string& where) {
     const std::string key = unescape(next());
     p.diagnostics[key] = parse_number(next(), where);
   }
-  if (is >> tok) throw InputError(where + ": trailing text '" + tok + "'");
+  tok.clear();  // a failed extraction leaves it as it was
+  if ((is >> tok) && tok == "movement") {
+    auto m = std::make_shared<PredictedMovement>();
+    const std::string path = next();
+    if (path != "free" && path != "minimum_jerk") throw InputError(where + ": bad movement path '" + path + "'");
+    m->path = path == "free" ? MovementPath::kFree : MovementPath::kMinimumJerk;
+    const double samples = parse_number(next(), where);
+    if (samples < 2 || samples > 1e6 || samples != static_cast<int>(samples))
+      throw InputError(where + ": bad movement sample count");
+    for (int k = 0; k < static_cast<int>(samples); ++k) {
+      m->t.push_back(parse_number(next(), where));
+      for (std::vector<Eigen::Vector3d>* v : {&m->q, &m->qd, &m->tau}) {
+        Eigen::Vector3d x;
+        for (int i = 0; i < 3; ++i) x[i] = parse_number(next(), where);
+        v->push_back(x);
+      }
+    }
+    p.movement = std::move(m);
+    tok.clear();
+    is >> tok;
+  }
+  if (!tok.empty()) throw InputError(where + ": trailing text '" + tok + "'");
   return p;
 }
 

@@ -19,6 +19,13 @@ class FreeTrajectoryHypothesis final : public Hypothesis {
     if (!tr.summary.ok()) return std::nullopt;
     return predicted_movement(tr);
   }
+  Prediction predict_with_movement(const Parameters& p, const Target& target) const override {
+    FreeTrajectory tr;
+    Prediction pred = predict_free_trajectory(p, target, cost_, o_, &tr);
+    if (pred.status != PredictionStatus::kFailed)
+      pred.movement = std::make_shared<const PredictedMovement>(predicted_movement(tr));
+    return pred;
+  }
 
  private:
   FreeTrajectoryCost cost_;

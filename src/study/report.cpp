@@ -95,8 +95,8 @@ std::string trajectories_csv(const StudyConfig& c, const StudyResult& r) {
   for (const StudyMovement& m : *r.movements) {
     const TargetResult& t = r.points[m.point].hypotheses[m.hypothesis].targets[m.target];
     const std::string head = std::to_string(m.point) + ',' + csv_field(c.hypotheses[m.hypothesis].name) + ',' +
-                             to_string(m.movement.path) + ',';
-    const PredictedMovement& mv = m.movement;
+                             to_string(m.movement->path) + ',';
+    const PredictedMovement& mv = *m.movement;
     for (std::size_t k = 0; k < mv.t.size(); ++k) {
       out += head;
       const Eigen::Vector2d xy = screen_coordinates(mv.q[k]);
@@ -290,7 +290,7 @@ std::string report_markdown(const StudyConfig& c, const StudyResult& r) {
     os << "- trajectories.csv: the movements of ";
     for (std::size_t k = 0; k < c.trajectories.size(); ++k) os << (k ? ", " : "") << '`' << c.trajectories[k] << '`';
     os << " at every usable target";
-    if (r.movements_missing) os << " (" << r.movements_missing << " could not be had: a free trajectory that did not solve again)";
+    if (r.movements_missing) os << " (" << r.movements_missing << " usable targets without one)";
     os << "\n";
   }
   os

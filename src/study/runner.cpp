@@ -46,10 +46,10 @@ void summarise(HypothesisResult& h, const StudyConfig& c) {
 
 }  // namespace
 
-Prediction predict_target(const Hypothesis& h, const Parameters& p, const Target& t) {
+Prediction predict_target(const Hypothesis& h, const Parameters& p, const Target& t, bool with_movement) {
   Prediction pr;
   try {
-    pr = h.predict(p, t);
+    pr = with_movement ? h.predict_with_movement(p, t) : h.predict(p, t);
   } catch (const std::exception& e) {
     pr = Prediction{};
     pr.status = PredictionStatus::kFailed;
@@ -80,35 +80,24 @@ const Prediction& StudyResult::item(std::size_t i) const {
 
 namespace {
 
+bool writes_movements(const StudyConfig& c, std::size_t h) {
+  return std::find(c.trajectories.begin(), c.trajectories.end(), c.hypotheses[h].name) != c.trajectories.end();
+}
+
 // The movements of the hypotheses config.trajectories names, at their usable targets.
-void record_movements(const StudyConfig& c, StudyResult& r) {
-  std::vector<StudyMovement> wanted;
+void collect_movements(const StudyConfig& c, StudyResult& r) {
+  auto kept = std::make_shared<std::vector<StudyMovement>>();
   for (std::size_t p = 0; p < r.points.size(); ++p)
     for (std::size_t h = 0; h < c.hypotheses.size(); ++h) {
-      if (std::find(c.trajectories.begin(), c.trajectories.end(), c.hypotheses[h].name) == c.trajectories.end())
-        continue;
+      if (!writes_movements(c, h)) continue;
       const std::vector<TargetResult>& targets = r.points[p].hypotheses[h].targets;
-      for (std::size_t t = 0; t < targets.size(); ++t)
-        if (targets[t].prediction.status != PredictionStatus::kFailed) wanted.push_back({p, h, t, {}});
-    }
-  std::vector<char> found(wanted.size(), 0);
-  parallel_for(wanted.size(), r.threads, [&](std::size_t k) {
-    StudyMovement& m = wanted[k];
-    const TargetResult& tr = r.points[m.point].hypotheses[m.hypothesis].targets[m.target];
-    try {
-      if (auto mv = c.hypotheses[m.hypothesis].hypothesis->movement(c.sweep[m.point].parameters, tr.target,
-                                                                   tr.prediction)) {
-        m.movement = std::move(*mv);
-        found[k] = 1;
+      for (std::size_t t = 0; t < targets.size(); ++t) {
+        const Prediction& pr = targets[t].prediction;
+        if (pr.status == PredictionStatus::kFailed) continue;
+        if (pr.movement) kept->push_back({p, h, t, pr.movement});
+        else ++r.movements_missing;
       }
-    } catch (const std::exception&) {
-      // Counted as missing below; the prediction itself stands.
     }
-  });
-  auto kept = std::make_shared<std::vector<StudyMovement>>();
-  for (std::size_t k = 0; k < wanted.size(); ++k)
-    if (found[k]) kept->push_back(std::move(wanted[k]));
-  r.movements_missing = wanted.size() - kept->size();
   r.movements = std::move(kept);
 }
 
@@ -151,6 +140,8 @@ StudyResult run_study(const StudyConfig& c, const StudyRunOptions& o) {
     slot.prediction.reason = kNotComputedHere;
     if (o.slice.owns(i)) todo.push_back(i);
   }
+  std::vector<char> with_movement(nh);
+  for (std::size_t h = 0; h < nh; ++h) with_movement[h] = writes_movements(c, h);
   std::atomic<std::size_t> computed{0};
   parallel_for(
       todo.size(), r.threads,
@@ -159,7 +150,8 @@ StudyResult run_study(const StudyConfig& c, const StudyRunOptions& o) {
         const std::size_t t = i % nt, h = (i / nt) % nh, p = i / (nt * nh);
         TargetResult& slot = r.points[p].hypotheses[h].targets[t];
         const auto s0 = Clock::now();
-        slot.prediction = predict_target(*c.hypotheses[h].hypothesis, c.sweep[p].parameters, targets[t]);
+        slot.prediction =
+            predict_target(*c.hypotheses[h].hypothesis, c.sweep[p].parameters, targets[t], with_movement[h]);
         slot.seconds = seconds_since(s0);
         ++computed;
         if (o.on_item_done) o.on_item_done(i, slot.prediction);
@@ -177,7 +169,7 @@ StudyResult run_study(const StudyConfig& c, const StudyRunOptions& o) {
   // Elasticities from the points' fits; parameter estimation (one-point studies of its own).
   if (r.complete && (c.sensitivity || c.estimate))
     r.analyses = std::make_shared<const StudyAnalyses>(analyse_study(c, r, r.threads));
-  if (r.complete && !c.trajectories.empty()) record_movements(c, r);
+  if (r.complete && !c.trajectories.empty()) collect_movements(c, r);
   r.wall_seconds = seconds_since(t0);
   return r;
 }

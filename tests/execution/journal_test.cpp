@@ -46,6 +46,34 @@ TEST(Journal, PredictionsRoundTripExactly) {
   EXPECT_THROW(parse_prediction("7 1 2 3 4 5 6 x 0", "here"), InputError);
 }
 
+TEST(Journal, MovementsRoundTripExactly) {
+  Prediction p = sample_prediction(0.25);
+  auto m = std::make_shared<PredictedMovement>();
+  m->path = MovementPath::kFree;
+  for (int k = 0; k < 3; ++k) {
+    m->t.push_back(k / 3.0);
+    m->q.push_back(Eigen::Vector3d(k, -1.0 / 7.0, 1e-300));
+    m->qd.push_back(Eigen::Vector3d(0.1 * k, 2.0 / 3.0, -5e10));
+    m->tau.push_back(Eigen::Vector3d(-k, 1.0 / 9.0, 0.0));
+  }
+  p.movement = m;
+  const Prediction back = parse_prediction(serialize_prediction(p), "here");
+  expect_same(back, p);
+  ASSERT_TRUE(back.movement);
+  EXPECT_EQ(back.movement->path, MovementPath::kFree);
+  EXPECT_EQ(back.movement->t, m->t);
+  EXPECT_EQ(back.movement->q, m->q);
+  EXPECT_EQ(back.movement->qd, m->qd);
+  EXPECT_EQ(back.movement->tau, m->tau);
+  EXPECT_FALSE(parse_prediction(serialize_prediction(sample_prediction(0.25)), "here").movement);
+  // Cut short, a bad path or count, or text after it: refused.
+  const std::string line = serialize_prediction(p);
+  EXPECT_THROW(parse_prediction(line.substr(0, line.size() - 4), "here"), InputError);
+  for (const char* bad : {" movement curved 2 0 0 0 0 0 0 0 0 0 0", " movement free 1 0 0 0 0 0 0 0 0 0 0"})
+    EXPECT_THROW(parse_prediction(serialize_prediction(sample_prediction(0.25)) + bad, "here"), InputError);
+  EXPECT_THROW(parse_prediction(line + " 1", "here"), InputError);
+}
+
 TEST(Journal, ResumeReadsFinishedItemsAndIgnoresACutLastLine) {
   test::TempDir dir;
   const std::string path = dir.file("study.journal");

@@ -49,6 +49,10 @@ void expect_same_outputs(const std::string& a, const std::string& b) {
   EXPECT_EQ(read_text(a + "/report.md"), read_text(b + "/report.md"));
   EXPECT_EQ(summary_without_run(a), summary_without_run(b));
   EXPECT_FALSE(read_text(a + "/predictions.csv").empty());
+  EXPECT_EQ(fs::exists(a + "/trajectories.csv"), fs::exists(b + "/trajectories.csv"));
+  if (fs::exists(a + "/trajectories.csv")) {
+    EXPECT_EQ(read_text(a + "/trajectories.csv"), read_text(b + "/trajectories.csv"));
+  }
 }
 
 TEST(StudyExecution, ShardsMergedEqualTheWholeRun) {
@@ -72,8 +76,11 @@ TEST(StudyExecution, ShardsMergedEqualTheWholeRun) {
 
 TEST(StudyExecution, WorkerProcessesEqualOneProcess) {
   // A study with an Ipopt hypothesis (serialised within a process) run by 1, 2 and 3 forked
-  // workers: the same outputs, and the journal is removed as after any complete run.
+  // workers: the same outputs, the movements (which travel with the predictions) included,
+  // and the journal is removed as after any complete run.
   const std::string text = R"(study = "workers"
+[output]
+trajectories = true
 [targets]
 count = 6
 [hypotheses]
@@ -94,6 +101,16 @@ run = ["min_jerk_free", "path_length"]
     if (first.empty()) first = c.output_dir;
     else expect_same_outputs(first, c.output_dir);
   }
+  EXPECT_NE(read_text(first + "/trajectories.csv").find("\n0,min_jerk_free,free,0,0,"), std::string::npos);
+  // Shards carry them too.
+  const StudyConfig sharded = load(dir, "w.toml", "sharded", text);
+  for (std::size_t part = 0; part < 2; ++part) {
+    StudyExecutionOptions o;
+    o.shard = WorkSlice{part, 2};
+    execute_study(sharded, o);
+  }
+  merge_study_shards(sharded, 1);
+  expect_same_outputs(first, sharded.output_dir);
 }
 
 TEST(StudyExecution, IpoptHypothesesChooseWorkerProcesses) {

@@ -238,7 +238,7 @@ TEST(StudyMovements, AreThePredictedPathsAndTheirTorques) {
   const Parameters& p = c.sweep[0].parameters;
   for (const StudyMovement& m : *r.movements) {
     const Prediction& pred = r.points[m.point].hypotheses[m.hypothesis].targets[m.target].prediction;
-    const PredictedMovement& mv = m.movement;
+    const PredictedMovement& mv = *m.movement;
     ASSERT_GE(mv.t.size(), 21u);
     EXPECT_EQ(mv.t.front(), 0.0);
     EXPECT_NEAR(mv.t.back(), 0.5, 1e-15);
@@ -246,8 +246,8 @@ TEST(StudyMovements, AreThePredictedPathsAndTheirTorques) {
     // tolerance, 1e-10 rad) ...
     EXPECT_LT(mv.q.front().norm(), 1e-10);
     EXPECT_LT(mv.qd.front().norm(), 1e-10);
-    // ... to rest at the predicted posture: the free trajectory, solved again, is the same
-    // deterministic solve (bit for bit here: 1e-12 rad leaves room for nothing but rounding).
+    // ... to rest at the predicted posture (the same solve gave both; 1e-12 rad leaves room for
+    // nothing but rounding).
     EXPECT_LT((mv.q.back() - pred.posture).norm(), 1e-12) << c.hypotheses[m.hypothesis].name;
     EXPECT_LT(mv.qd.back().norm(), 1e-10);
     // At rest the torque is the static holding torque (Eq. 2-2 with qdot = 0), whether qddot is
@@ -269,7 +269,7 @@ TEST(StudyMovements, GoToTrajectoriesCsvAndTheReportPairsThePaths) {
   EXPECT_EQ(line, kTrajectoryColumns);
   std::size_t rows = 0, samples = 0;
   while (std::getline(in, line)) ++rows;
-  for (const StudyMovement& m : *r.movements) samples += m.movement.t.size();
+  for (const StudyMovement& m : *r.movements) samples += m.movement->t.size();
   EXPECT_EQ(rows, samples);
   EXPECT_NE(csv.find("\n0,torque_on_min_jerk,minimum_jerk,90,"), std::string::npos);
   EXPECT_NE(csv.find("\n0,min_torque,free,0,0,"), std::string::npos);

@@ -39,6 +39,9 @@ struct Prediction {
   std::string reason;           ///< why the status is not ok
   /// Solver diagnostics worth keeping per target, e.g. {"solver_spread_deg", 1e-7}.
   std::map<std::string, double> diagnostics;
+  /// The movement behind the prediction, when the study asks for it ([output] trajectories;
+  /// Hypothesis::predict_with_movement); null otherwise.
+  std::shared_ptr<const PredictedMovement> movement;
 };
 
 /// A hypothesis about how the neuromuscular system resolves the redundancy of pointing.
@@ -64,6 +67,10 @@ class Hypothesis {
     (void)params, (void)target, (void)prediction;
     return std::nullopt;
   }
+  /// predict() with Prediction::movement set when it is usable: by default predict() and then
+  /// movement(); a hypothesis whose movement is a by-product of its solve (a free trajectory)
+  /// gives both from the one solve.
+  virtual Prediction predict_with_movement(const Parameters& params, const Target& target) const;
 };
 
 /// Builds a hypothesis from its options table (strict: unknown keys are errors via finish()).

@@ -55,8 +55,10 @@ inline constexpr const char* kNotComputedHere = "not computed in this run";
 std::size_t study_items(const StudyConfig& config);
 
 /// One target's prediction as a study records it: never throws; an exception (its message
-/// after "exception: ") or a non-finite answer becomes a failed status with the reason.
-Prediction predict_target(const Hypothesis& hypothesis, const Parameters& params, const Target& target);
+/// after "exception: ") or a non-finite answer becomes a failed status with the reason. With
+/// `with_movement`, Hypothesis::predict_with_movement (the movement behind it as well).
+Prediction predict_target(const Hypothesis& hypothesis, const Parameters& params, const Target& target,
+                          bool with_movement = false);
 
 /// One target's prediction.
 struct TargetResult {
@@ -89,7 +91,7 @@ struct StudyAnalyses;  // analysis.hpp
 /// The movement behind one target's prediction ([output] trajectories).
 struct StudyMovement {
   std::size_t point = 0, hypothesis = 0, target = 0;  ///< indices into StudyResult::points
-  PredictedMovement movement;
+  std::shared_ptr<const PredictedMovement> movement;  ///< never null
 };
 
 /// A finished study.
@@ -104,9 +106,10 @@ struct StudyResult {
   /// neither or the study is not complete.
   std::shared_ptr<const StudyAnalyses> analyses;
   /// The movements of config.trajectories' hypotheses at every usable target, in item order,
-  /// once the study is complete (null otherwise). A free trajectory is solved again for it.
+  /// once the study is complete (null otherwise): each computed with its prediction, so that
+  /// they travel with it through journals, shards, workers and ranks.
   std::shared_ptr<const std::vector<StudyMovement>> movements;
-  std::size_t movements_missing = 0;  ///< usable targets whose movement could not be had
+  std::size_t movements_missing = 0;  ///< usable targets of those hypotheses without a movement
 
   /// The prediction of item i (see study_items()).
   const Prediction& item(std::size_t i) const;
