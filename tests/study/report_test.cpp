@@ -148,9 +148,9 @@ TEST_F(ReportTest, BadOutputValuesAreRefusedWithFileLineAndKey) {
   EXPECT_EQ(error_of(kStudy + "[output]\nsummary = true\n"),
             "cfg.toml:9:11: key 'output.summary' must be a string (full, compact)");
   EXPECT_EQ(error_of(kStudy + "[output]\nsumary = \"full\"\n"),
-            "cfg.toml:9:1: unknown key 'output.sumary' (valid: folder, summary)");
+            "cfg.toml:9:1: unknown key 'output.sumary' (valid: folder, summary, trajectories)");
   EXPECT_EQ(error_of("output = 3\n" + kStudy),
-            "cfg.toml:1:10: key 'output' must be a string (the output folder) or a table [output] (folder, summary)");
+            "cfg.toml:1:10: key 'output' must be a string (the output folder) or a table [output] (folder, summary, trajectories)");
 }
 
 TEST_F(ReportTest, OutputTableGivesTheFolderAndTheResolvedConfigKeepsTheSummary) {
