@@ -60,6 +60,7 @@ py::dict run(const py::handle& config_in, const std::optional<std::string>& out,
   py::dict d;
   d["summary"] = from_json(summary_json(config, result));
   d["predictions_csv"] = predictions_csv(config, result);
+  if (result.movements) d["trajectories_csv"] = trajectories_csv(config, result);
   d["output_dir"] = config.output_dir;
   return d;
 }

@@ -95,19 +95,27 @@ class StudyResult:
     (amplitude_deg, frequency_cycles_per_rev, phase_deg, offset_deg, rms_residual_deg,
     r_squared, fit_status), peak_abs_delta_ps_deg, the verdicts (verdict_frequency,
     verdict_amplitude, verdict_phase), usable_targets, failed_targets and the pointing errors. output_dir: where the outputs were written (when run_study was given `out`).
+    trajectories: with `[output] trajectories` in the config, the columns of trajectories.csv
+    (sweep_point, hypothesis, path, target_angle_deg, time_s, the joint angles, rates and
+    torques, screen_x, screen_y); None otherwise.
     """
 
-    def __init__(self, summary, predictions, output_dir=None):
+    def __init__(self, summary, predictions, output_dir=None, trajectories=None):
         self.summary = summary
         self.predictions = predictions
         self.output_dir = output_dir
         self.fits = _fit_columns(summary)
+        self.trajectories = trajectories
 
     def to_pandas(self, table="predictions"):
-        """The predictions (or, with table="fits", the fits) as a pandas DataFrame."""
-        if table not in ("predictions", "fits"):
-            raise ValueError(f"table must be 'predictions' or 'fits', got {table!r}")
-        return _to_pandas(self.predictions if table == "predictions" else self.fits)
+        """The predictions (or, with table="fits" or "trajectories", the fits or the
+        movements) as a pandas DataFrame."""
+        if table not in ("predictions", "fits", "trajectories"):
+            raise ValueError(f"table must be 'predictions', 'fits' or 'trajectories', got {table!r}")
+        if table == "trajectories" and self.trajectories is None:
+            raise ValueError("this study wrote no trajectories (set [output] trajectories in its config)")
+        return _to_pandas({"predictions": self.predictions, "fits": self.fits,
+                           "trajectories": self.trajectories}[table])
 
     def __repr__(self):
         return f"StudyResult(study={self.summary['study']!r}, predictions={len(self.predictions['status'])})"
@@ -169,7 +177,8 @@ def run_study(config, out=None, threads=None, plots=False):
     if out is not None:
         out = os.fspath(out)
     r = _wristlab._run_study(config, out, threads)
-    result = StudyResult(r["summary"], _columns(r["predictions_csv"]), out)
+    trajectories = _columns(r["trajectories_csv"]) if "trajectories_csv" in r else None
+    result = StudyResult(r["summary"], _columns(r["predictions_csv"]), out, trajectories)
     if plots and out is not None:
         _draw_plots("plot_study.py", [os.path.join(out, "summary.json"), out])
     return result

@@ -79,6 +79,29 @@ def test_run_study_of_a_dict_is_that_of_the_file(monkeypatch):
     assert from_dict.summary["sweep"] == from_file.summary["sweep"]
 
 
+def test_trajectories_are_the_written_file_and_a_variant_runs_beside_its_hypothesis(tmp_path):
+    config = {"study": "paths", "output": {"trajectories": ["work", "work_1s"]},
+              "targets": {"count": 3},
+              "hypotheses": {"run": ["work", "work_1s", "path_length"],
+                             "work_1s": {"hypothesis": "work", "duration_s": 1.0}}}
+    r = wristlab.run_study(config, out=str(tmp_path))
+    written = read_columns(tmp_path / "trajectories.csv")
+    assert set(r.trajectories) == set(written)
+    for name, column in written.items():
+        assert np.array_equal(r.trajectories[name], column), name
+    frame = r.to_pandas("trajectories")
+    assert set(frame["hypothesis"]) == {"work", "work_1s"}
+    # Each movement ends at its prediction's posture, at its own duration.
+    for hyp, duration in (("work", 0.5), ("work_1s", 1.0)):
+        rows = frame[(frame["hypothesis"] == hyp) & (frame["target_angle_deg"] == 120.0)]
+        pred = r.to_pandas().query("hypothesis == @hyp and target_angle_deg == 120.0").iloc[0]
+        assert rows["time_s"].iloc[-1] == duration
+        assert rows["beta_deg"].iloc[-1] == pytest.approx(pred["beta_deg"], abs=1e-12)
+    assert wristlab.run_study({"study": "p", "targets": {"count": 2}, "hypotheses": {"run": ["work"]}}).trajectories is None
+    with pytest.raises(ValueError, match="wrote no trajectories"):
+        wristlab.run_study({"study": "p", "targets": {"count": 2}, "hypotheses": {"run": ["work"]}}).to_pandas("trajectories")
+
+
 def test_bad_configs_raise_the_command_lines_message(tmp_path):
     bad = tmp_path / "bad.toml"
     bad.write_text('study = "b"\n[targets]\ncount = 0\n[hypotheses]\nrun = ["work"]\n')
