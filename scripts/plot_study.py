@@ -13,6 +13,9 @@ Writes, as PNG and SVG:
                        of the first quantity ([sensitivity] only; the perturbed points are not
                        drawn in the plots above, which show the base)
   estimate_profile     the misfit along each fitted parameter around the optimum ([estimate] only)
+  trajectories         screen-plane paths and the PS time course of a few targets, free paths
+                       solid, minimum-jerk paths dashed ([output] trajectories; from
+                       trajectories.csv beside the summary; first sweep point)
 """
 import csv
 import json
@@ -203,6 +206,66 @@ def plot_estimate_profile(s, out_dir):
     save(fig, out_dir, "estimate_profile")
 
 
+TRAJECTORY_TARGETS_DEG = (0.0, 90.0, 180.0, 270.0)
+
+
+def read_trajectories(path):
+    """{(hypothesis, path kind): {target angle: [rows]}} of sweep point 0."""
+    out = {}
+    with open(path, newline="") as f:
+        for row in csv.DictReader(f):
+            if row["sweep_point"] != "0":
+                continue
+            key = (row["hypothesis"], row["path"])
+            out.setdefault(key, {}).setdefault(float(row["target_angle_deg"]), []).append(row)
+    return out
+
+
+def plot_trajectories(s, summary_path, out_dir):
+    path = os.path.join(os.path.dirname(os.path.abspath(summary_path)), "trajectories.csv")
+    if not os.path.exists(path):
+        return
+    movements = read_trajectories(path)
+    if not movements:
+        return
+    angles = sorted({a for per_target in movements.values() for a in per_target})
+    # The targets nearest 0, 90, 180 and 270 deg (the study's own, whatever its count).
+    shown = sorted({min(angles, key=lambda a: abs((a - w + 180.0) % 360.0 - 180.0))
+                    for w in TRAJECTORY_TARGETS_DEG})
+    # One colour per registered hypothesis, so that a free path and its minimum-jerk
+    # counterpart (a variant, `hypothesis = ...`) share it: solid free, dashed minimum jerk.
+    base = {h["name"]: (h.get("options") or {}).get("hypothesis", h["name"]) for h in s.get("hypotheses", [])}
+    families = sorted({base.get(h, h) for h, _ in movements})
+    colours = plt.rcParams["axes.prop_cycle"].by_key()["color"]
+    fig, axes = plt.subplots(2, len(shown), figsize=(4.2 * len(shown), 8), squeeze=False)
+    for k, angle in enumerate(shown):
+        ax_screen, ax_ps = axes[0][k], axes[1][k]
+        for (hyp, kind), per_target in sorted(movements.items()):
+            rows = per_target.get(angle)
+            if not rows:
+                continue
+            colour = colours[families.index(base.get(hyp, hyp)) % len(colours)]
+            style = "-" if kind == "free" else "--"
+            label = f"{hyp} ({kind.replace('_', ' ')})" if k == 0 else None
+            ax_screen.plot([float(r["screen_x"]) for r in rows], [float(r["screen_y"]) for r in rows],
+                           style, color=colour, label=label)
+            ax_ps.plot([float(r["time_s"]) for r in rows], [float(r["alpha_deg"]) for r in rows],
+                       style, color=colour)
+        ax_screen.plot([0.0], [0.0], "k+")
+        ax_screen.set_aspect("equal", adjustable="datalim")
+        ax_screen.set_title(f"target {angle:g} deg: screen path")
+        ax_screen.set_xlabel("screen x (C = 1)")
+        ax_ps.set_title(f"target {angle:g} deg: PS angle")
+        ax_ps.set_xlabel("time [s]")
+    axes[0][0].set_ylabel("screen y")
+    axes[1][0].set_ylabel("alpha [deg]")
+    fig.legend(loc="lower center", ncol=4, fontsize="small")
+    fig.suptitle("Predicted movements: free paths solid, minimum-jerk paths dashed "
+                 "(a hypothesis and its variants share a colour)")
+    fig.tight_layout(rect=(0, 0.08, 1, 0.96))
+    save(fig, out_dir, "trajectories")
+
+
 def main():
     if len(sys.argv) != 3:
         sys.exit(__doc__)
@@ -216,6 +279,7 @@ def main():
     plot_amplitude_sweep(s, out_dir)
     plot_tornado(s, out_dir)
     plot_estimate_profile(s, out_dir)
+    plot_trajectories(s, sys.argv[1], out_dir)
     print(f"plots: written to {out_dir}", file=sys.stderr)
 
 

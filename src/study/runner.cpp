@@ -46,10 +46,10 @@ void summarise(HypothesisResult& h, const StudyConfig& c) {
 
 }  // namespace
 
-Prediction predict_target(const Hypothesis& h, const Parameters& p, const Target& t) {
+Prediction predict_target(const Hypothesis& h, const Parameters& p, const Target& t, bool with_movement) {
   Prediction pr;
   try {
-    pr = h.predict(p, t);
+    pr = with_movement ? h.predict_with_movement(p, t) : h.predict(p, t);
   } catch (const std::exception& e) {
     pr = Prediction{};
     pr.status = PredictionStatus::kFailed;
@@ -77,6 +77,31 @@ const Prediction& StudyResult::item(std::size_t i) const {
   const std::size_t nh = points.at(0).hypotheses.size(), nt = points[0].hypotheses.at(0).targets.size();
   return points.at(i / (nt * nh)).hypotheses.at((i / nt) % nh).targets.at(i % nt).prediction;
 }
+
+namespace {
+
+bool writes_movements(const StudyConfig& c, std::size_t h) {
+  return std::find(c.trajectories.begin(), c.trajectories.end(), c.hypotheses[h].name) != c.trajectories.end();
+}
+
+// The movements of the hypotheses config.trajectories names, at their usable targets.
+void collect_movements(const StudyConfig& c, StudyResult& r) {
+  auto kept = std::make_shared<std::vector<StudyMovement>>();
+  for (std::size_t p = 0; p < r.points.size(); ++p)
+    for (std::size_t h = 0; h < c.hypotheses.size(); ++h) {
+      if (!writes_movements(c, h)) continue;
+      const std::vector<TargetResult>& targets = r.points[p].hypotheses[h].targets;
+      for (std::size_t t = 0; t < targets.size(); ++t) {
+        const Prediction& pr = targets[t].prediction;
+        if (pr.status == PredictionStatus::kFailed) continue;
+        if (pr.movement) kept->push_back({p, h, t, pr.movement});
+        else ++r.movements_missing;
+      }
+    }
+  r.movements = std::move(kept);
+}
+
+}  // namespace
 
 StudyResult run_study(const StudyConfig& c, const StudyRunOptions& o) {
   const auto t0 = Clock::now();
@@ -115,6 +140,8 @@ StudyResult run_study(const StudyConfig& c, const StudyRunOptions& o) {
     slot.prediction.reason = kNotComputedHere;
     if (o.slice.owns(i)) todo.push_back(i);
   }
+  std::vector<char> with_movement(nh);
+  for (std::size_t h = 0; h < nh; ++h) with_movement[h] = writes_movements(c, h);
   std::atomic<std::size_t> computed{0};
   parallel_for(
       todo.size(), r.threads,
@@ -123,7 +150,8 @@ StudyResult run_study(const StudyConfig& c, const StudyRunOptions& o) {
         const std::size_t t = i % nt, h = (i / nt) % nh, p = i / (nt * nh);
         TargetResult& slot = r.points[p].hypotheses[h].targets[t];
         const auto s0 = Clock::now();
-        slot.prediction = predict_target(*c.hypotheses[h].hypothesis, c.sweep[p].parameters, targets[t]);
+        slot.prediction =
+            predict_target(*c.hypotheses[h].hypothesis, c.sweep[p].parameters, targets[t], with_movement[h]);
         slot.seconds = seconds_since(s0);
         ++computed;
         if (o.on_item_done) o.on_item_done(i, slot.prediction);
@@ -141,6 +169,7 @@ StudyResult run_study(const StudyConfig& c, const StudyRunOptions& o) {
   // Elasticities from the points' fits; parameter estimation (one-point studies of its own).
   if (r.complete && (c.sensitivity || c.estimate))
     r.analyses = std::make_shared<const StudyAnalyses>(analyse_study(c, r, r.threads));
+  if (r.complete && !c.trajectories.empty()) collect_movements(c, r);
   r.wall_seconds = seconds_since(t0);
   return r;
 }
