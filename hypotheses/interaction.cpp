@@ -23,6 +23,10 @@ struct InteractionOptions {
   double settle_speed_deg_s = 1e-5; ///< Eq. 2-1 speed below which the hand is at rest [deg/s]
   double settle_hold_s = 0.02;      ///< the speed must stay below it this long [s]
   double settle_max_s = 10.0;       ///< longest simulated time after the movement [s]
+  /// Once the linear motion about the equilibrium of the held torques stays within this of it,
+  /// the settling is that motion's in closed form (model/linear_settling.hpp) [deg]; 0: CVODE
+  /// to the end.
+  double settle_linear_radius_deg = 1.0;
   SimulatorOptions simulator;       ///< tolerances, method, output spacing (see below)
 };
 
@@ -41,6 +45,8 @@ class Interaction final : public Hypothesis {
     so.settling.speed_threshold = o_.settle_speed_deg_s * kDeg;
     so.settling.hold_s = o_.settle_hold_s;
     so.settling.not_before_s = o_.duration_s;
+    so.settling.held_torque = plan.final_torque();
+    so.settling.linear_radius = o_.settle_linear_radius_deg * kDeg;
     const TorqueLaw law = [&plan](double t, const Eigen::Vector3d&, const Eigen::Vector3d&) {
       return plan.torque(t);
     };
@@ -50,6 +56,7 @@ class Interaction final : public Hypothesis {
     pred.diagnostics["simulation_steps"] = static_cast<double>(r.steps);
     pred.diagnostics["rhs_evaluations"] = static_cast<double>(r.rhs_evaluations);
     pred.diagnostics["settle_time_s"] = r.t.empty() ? 0.0 : r.t.back();
+    if (std::isfinite(r.linear_from)) pred.diagnostics["linear_settling_from_s"] = r.linear_from;
     pred.diagnostics["planned_beta_deg"] = plan.planned_posture()[1] / kDeg;
     pred.diagnostics["planned_gamma_deg"] = plan.planned_posture()[2] / kDeg;
     pred.diagnostics["fe_torque_nm"] = plan.final_torque()[1];
@@ -71,6 +78,8 @@ InteractionOptions read_options(TomlOptions& t) {
   o.settle_speed_deg_s = t.number("settle_speed_deg_s", o.settle_speed_deg_s, 1e-12, 10.0);
   o.settle_hold_s = t.number("settle_hold_s", o.settle_hold_s, 0.0, 10.0);
   o.settle_max_s = t.number("settle_max_s", o.settle_max_s, 0.01, 1000.0);
+  o.settle_linear_radius_deg =
+      t.number("settle_linear_radius_deg", o.settle_linear_radius_deg, 0.0, 10.0);
   // CVODE settings tuned by tests (Delta-PS within 1e-6 deg of tight tolerances).
   o.simulator.relative_tolerance = t.number("relative_tolerance", 1e-7, 1e-14, 1e-2);
   o.simulator.absolute_tolerance = t.number("absolute_tolerance", 1e-9, 1e-16, 1e-2);

@@ -15,6 +15,7 @@
 #include "wristlab/model/dynamics.hpp"
 #include "wristlab/model/dynamics_kernel.hpp"
 #include "wristlab/model/kinematics.hpp"
+#include "wristlab/model/linear_settling.hpp"
 
 namespace wristlab {
 namespace {
@@ -146,6 +147,10 @@ std::string validate(const SimulatorOptions& o) {
     os << "max_steps (" << o.max_steps << ") must be positive";
   else if (o.settling.enabled && !(o.settling.speed_threshold > 0.0 && o.settling.hold_s >= 0.0))
     os << "settling: speed_threshold must be positive and hold_s >= 0";
+  else if (!(o.settling.linear_radius >= 0.0) || !std::isfinite(o.settling.linear_radius))
+    os << "settling: linear_radius (" << o.settling.linear_radius << ") must be finite and >= 0";
+  else if (o.settling.held_torque && !o.settling.held_torque->allFinite())
+    os << "settling: held_torque must be finite";
   return os.str();
 }
 
@@ -181,19 +186,15 @@ SimulationResult Simulator::run(const Parameters& p, const Eigen::Vector3d& q0,
   r.t.reserve(n_out + 2);
   r.q.reserve(n_out + 2);
   r.qd.reserve(n_out + 2);
-  auto record = [&](double t) {
+  auto record = [&](double t, const Eigen::Vector3d& q, const Eigen::Vector3d& qd) {
     r.t.push_back(t);
-    r.q.emplace_back(y[0], y[1], y[2]);
-    r.qd.emplace_back(y[3], y[4], y[5]);
+    r.q.push_back(q);
+    r.qd.push_back(qd);
   };
-  record(o.t_start);
+  record(o.t_start, q0, qd0);
 
-  double rest_since = -1.0;
-  r.status = SimulationStatus::kReachedEnd;
-  for (std::size_t k = 1; k <= n_out + 1; ++k) {
-    double tout = k <= n_out ? o.t_start + static_cast<double>(k) * o.output_dt : o.t_end;
-    if (k == n_out + 1 && o.t_end - r.t.back() < 1e-12) break;  // t_end already recorded
-    tout = std::min(tout, o.t_end);
+  // Integrates to tout, across breakpoints; on failure sets the status and message.
+  auto integrate_to = [&](double tout) {
     double t = r.t.back();
     while (t < tout - 1e-14) {
       const int flag = CVode(s.mem, tout, s.y, &t, CV_NORMAL);
@@ -204,7 +205,7 @@ SimulationResult Simulator::run(const Parameters& p, const Eigen::Vector3d& q0,
         else if (!s.cvode_message.empty()) os << " (" << s.cvode_message << ")";
         r.status = SimulationStatus::kFailed;
         r.message = os.str();
-        break;
+        return;
       }
       if (flag == CV_TSTOP_RETURN && next_break + 1 < breaks.size()) {
         // Restart at the breakpoint so that no step straddles it.
@@ -218,9 +219,41 @@ SimulationResult Simulator::run(const Parameters& p, const Eigen::Vector3d& q0,
         CVodeSetStopTime(s.mem, breaks[next_break]);
       }
     }
-    if (r.status == SimulationStatus::kFailed) break;
-    record(tout);
+  };
+
+  // The linear settling: tried once, at the first sample of the held torque, and in use from
+  // the first sample whose reach is within linear_radius.
+  const bool may_linearize =
+      o.settling.enabled && o.settling.held_torque && o.settling.linear_radius > 0.0;
+  std::optional<LinearSettling> linear;
+  bool linear_tried = false, linear_on = false;
+
+  double rest_since = -1.0;
+  r.status = SimulationStatus::kReachedEnd;
+  for (std::size_t k = 1; k <= n_out + 1; ++k) {
+    double tout = k <= n_out ? o.t_start + static_cast<double>(k) * o.output_dt : o.t_end;
+    if (k == n_out + 1 && o.t_end - r.t.back() < 1e-12) break;  // t_end already recorded
+    tout = std::min(tout, o.t_end);
+    if (linear_on) {
+      Eigen::Vector3d q = r.q.back(), qd = r.qd.back();
+      linear->advance(q, qd, tout - r.t.back());
+      record(tout, q, qd);
+    } else {
+      integrate_to(tout);
+      if (r.status == SimulationStatus::kFailed) break;
+      record(tout, Eigen::Vector3d(y[0], y[1], y[2]), Eigen::Vector3d(y[3], y[4], y[5]));
+    }
     if (o.settling.enabled && tout >= o.settling.not_before_s) {
+      if (may_linearize && !linear_on) {
+        if (!linear_tried) {
+          linear = linear_settling(p, *o.settling.held_torque, r.q.back(), o.output_dt);
+          linear_tried = true;
+        }
+        if (linear && linear->reach(r.q.back(), r.qd.back()) <= o.settling.linear_radius) {
+          linear_on = true;
+          r.linear_from = tout;
+        }
+      }
       const bool at_rest = angular_speed(r.q.back(), r.qd.back()) < o.settling.speed_threshold;
       if (!at_rest) rest_since = -1.0;
       else if (rest_since < 0.0) rest_since = tout;

@@ -5,7 +5,9 @@
 
 #include <Eigen/Core>
 #include <functional>
+#include <limits>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -29,6 +31,12 @@ struct SettlingOptions {
   double speed_threshold = 1e-4; ///< Eq. 2-1 speed below which the hand is at rest [rad/s]
   double hold_s = 0.05;          ///< the speed must stay below the threshold this long [s]
   double not_before_s = 0.0;     ///< rest is not checked before this time (e.g. movement end) [s]
+  /// The torque the law holds from not_before_s on, when it is constant there. Then, once the
+  /// linear motion about the static equilibrium of that torque can no longer leave
+  /// linear_radius of it (LinearSettling::reach()), the samples are that motion's, in closed
+  /// form (model/linear_settling.hpp), instead of the integrator's.
+  std::optional<Eigen::Vector3d> held_torque;
+  double linear_radius = 0.0;    ///< [rad]; 0: integrate to the end
 };
 
 /// Options of simulate(). IsValid-style checking by validate().
@@ -70,6 +78,8 @@ struct SimulationResult {
   std::string message;               ///< failure: the CVODE call, its flag and the time
   long steps = 0;                    ///< internal integrator steps
   long rhs_evaluations = 0;          ///< right-hand-side evaluations
+  /// The first sample after which the samples are the linear settling's [s]; NaN: none are.
+  double linear_from = std::numeric_limits<double>::quiet_NaN();
   bool ok() const { return status != SimulationStatus::kFailed; }
 };
 
