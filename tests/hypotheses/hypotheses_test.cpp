@@ -342,6 +342,54 @@ TEST(Interaction, ExactJacobianMatchesTightSettings) {
   }
 }
 
+// The closed-form settling (model/linear_settling.hpp) against CVODE integrating the settling
+// to the end at tight tolerances, with the same rule for the settled sample. The difference is
+// the movement's own integration error at the default tolerances and the linearisation's
+// neglected quadratic terms, each of order 1e-9 deg here; 1e-8 deg is far inside the 1e-6 deg
+// to which Delta-PS is resolved, and the old integration to the end differs by up to 6e-7.
+TEST(Interaction, LinearSettlingMatchesIntegratingToTheEnd) {
+  const auto fast = make_hypothesis("interaction");
+  const auto integrated = make_with("interaction",
+                                    "settle_linear_radius_deg = 0\n"
+                                    "relative_tolerance = 1e-12\nabsolute_tolerance = 1e-14\n");
+  for (const Parameters& p : {mean_parameters(), male_parameters(), female_parameters()}) {
+    for (const Target& t : every(30.0)) {
+      const Prediction a = fast->predict(p, t), b = integrated->predict(p, t);
+      ASSERT_EQ(a.status, PredictionStatus::kOk) << a.reason;
+      EXPECT_EQ(a.diagnostics.at("linear_settling_from_s"), 0.5);  // used, from the movement's end
+      EXPECT_EQ(b.diagnostics.count("linear_settling_from_s"), 0u);
+      EXPECT_NEAR(a.delta_ps / kDeg, b.delta_ps / kDeg, 1e-8) << t.angle_deg;
+    }
+  }
+}
+
+// As DefaultIntegratorSettingsMatchTightOnes, with the tight reference integrating the settling
+// to the end instead of in closed form: the brief's 1e-6 deg on Delta-PS.
+TEST(Interaction, DefaultSettingsMatchTightIntegrationToTheEnd) {
+  const Parameters p = mean_parameters();
+  const auto fast = make_hypothesis("interaction");
+  const auto tight = make_with("interaction",
+                               "settle_linear_radius_deg = 0\n"
+                               "relative_tolerance = 1e-12\nabsolute_tolerance = 1e-14\n"
+                               "settle_speed_deg_s = 1e-9\noutput_dt_s = 0.001\n");
+  for (const Target& t : every(45.0)) {
+    const double a = fast->predict(p, t).delta_ps / kDeg, b = tight->predict(p, t).delta_ps / kDeg;
+    EXPECT_NEAR(a, b, 1e-6) << t.angle_deg;
+  }
+}
+
+TEST(Interaction, RefusesANegativeLinearRadius) {
+  try {
+    make_with("interaction", "settle_linear_radius_deg = -1\n");
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("inline.toml:1:"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("key 'hypotheses.interaction.settle_linear_radius_deg'"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
 TEST(Interaction, PlanWithoutGravityLetsTheHandSag) {
   const Parameters p = mean_parameters();
   const auto with = make_hypothesis("interaction");
