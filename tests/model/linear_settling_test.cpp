@@ -97,6 +97,51 @@ TEST(LinearSettling, ReachBoundsTheLaterDistance) {
   EXPECT_GT(farthest, 0.2 * bound);  // and the bound is not vacuous
 }
 
+// Off the sample spacing (the last, shorter sample before t_end) advance() takes expm(A h):
+// two half steps are one whole step, to rounding of states of order 1e-2.
+TEST(LinearSettling, AdvanceComposes) {
+  const Parameters p = mean_parameters();
+  const Vec q_star(0.1, -0.2, 0.15);
+  const auto lin = linear_settling(p, static_torque(p, q_star), q_star, 0.01);
+  ASSERT_TRUE(lin.has_value());
+  Vec q1 = q_star + Vec(0.01, -0.02, 0.005), qd1(0.03, 0.01, -0.02), q2 = q1, qd2 = qd1;
+  lin->advance(q1, qd1, 0.01);
+  lin->advance(q2, qd2, 0.005);
+  lin->advance(q2, qd2, 0.005);
+  EXPECT_LT((q1 - q2).lpNorm<Eigen::Infinity>(), 1e-15);
+  EXPECT_LT((qd1 - qd2).lpNorm<Eigen::Infinity>(), 1e-13);
+}
+
+// The simulator switches at the first sample of the held torque whose reach is within the
+// radius, not before: with a 0.5 kg tool the hand is still more than 1 deg out at T.
+TEST(LinearSettling, SimulatorSwitchesAtTheFirstSampleWithinTheRadius) {
+  const Parameters p = with_tool(0.5);
+  const Vec q_star(10 * kDeg, -5 * kDeg, 8 * kDeg), tau = static_torque(p, q_star);
+  const Vec q0 = q_star + Vec(4, -3, 2) * kDeg;
+  SimulatorOptions o;
+  o.t_end = 10.0;
+  o.output_dt = 0.01;
+  o.settling.enabled = true;
+  o.settling.speed_threshold = 1e-5 * kDeg;
+  o.settling.hold_s = 0.02;
+  o.settling.held_torque = tau;
+  o.settling.linear_radius = 1.0 * kDeg;
+  const SimulationResult r =
+      simulate(p, q0, Vec::Zero(), [&tau](double, const Vec&, const Vec&) { return tau; }, o);
+  ASSERT_EQ(r.status, SimulationStatus::kSettled) << r.message;
+  ASSERT_TRUE(std::isfinite(r.linear_from));
+  const auto lin = linear_settling(p, tau, q0, 0.01);
+  ASSERT_TRUE(lin.has_value());
+  for (std::size_t k = 0; k < r.t.size() && r.t[k] <= r.linear_from; ++k) {
+    const double reach = lin->reach(r.q[k], r.qd[k]);
+    if (r.t[k] < r.linear_from) EXPECT_GT(reach, o.settling.linear_radius) << r.t[k];
+    else EXPECT_LE(reach, o.settling.linear_radius);
+  }
+  EXPECT_GT(r.linear_from, 0.0);
+  // The settled posture is the equilibrium, to the distance the rule leaves (1e-5 deg/s).
+  EXPECT_LT((r.q.back() - q_star).lpNorm<Eigen::Infinity>(), 1e-5 * kDeg);
+}
+
 TEST(LinearSettling, RefusesWhatItCannotTrust) {
   const Parameters p = mean_parameters();
   EXPECT_FALSE(linear_settling(p, Vec(NAN, 0, 0), Vec::Zero(), 0.01));
