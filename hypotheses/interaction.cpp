@@ -80,9 +80,13 @@ InteractionOptions read_options(TomlOptions& t) {
   o.settle_max_s = t.number("settle_max_s", o.settle_max_s, 0.01, 1000.0);
   o.settle_linear_radius_deg =
       t.number("settle_linear_radius_deg", o.settle_linear_radius_deg, 0.0, 10.0);
-  // CVODE settings tuned by tests (Delta-PS within 1e-6 deg of tight tolerances).
-  o.simulator.relative_tolerance = t.number("relative_tolerance", 1e-7, 1e-14, 1e-2);
-  o.simulator.absolute_tolerance = t.number("absolute_tolerance", 1e-9, 1e-16, 1e-2);
+  // CVODE settings tuned by tests (Delta-PS within 1e-6 deg of tight tolerances). They need
+  // only be tight enough for the movement: the settled angle is the held torques' equilibrium
+  // plus a remainder of ~1e-6 deg, and the closed-form settling solves the one and follows the
+  // other exactly, so the state at T needs a relative accuracy of ~1e-3 only (docs/hypotheses.md;
+  // without the closed form, settle_linear_radius_deg = 0, use 1e-7 and 1e-9).
+  o.simulator.relative_tolerance = t.number("relative_tolerance", 1e-5, 1e-14, 1e-2);
+  o.simulator.absolute_tolerance = t.number("absolute_tolerance", 1e-7, 1e-16, 1e-2);
   o.simulator.output_dt = t.number("output_dt_s", 0.01, 1e-5, 1.0);
   o.simulator.method =
       t.string("method", "bdf", {"bdf", "adams"}) == "adams" ? IntegrationMethod::kAdams
