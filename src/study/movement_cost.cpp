@@ -3,12 +3,12 @@
 #include <cmath>
 #include <numbers>
 #include <sstream>
-#include <unsupported/Eigen/AutoDiff>
 
 #include "wristlab/common/error.hpp"
 #include "wristlab/model/dynamics.hpp"
 #include "wristlab/model/kinematics.hpp"
 #include "wristlab/model/trajectory.hpp"
+#include "wristlab/numerics/dual.hpp"
 #include "wristlab/numerics/quadrature.hpp"
 
 namespace wristlab {
@@ -55,15 +55,17 @@ namespace {
 template <class S>
 using Vector3 = Eigen::Matrix<S, 3, 1>;
 // Dual numbers carrying d/dq_final.
-using Dual = Eigen::AutoDiffScalar<Eigen::Vector3d>;
+using FinalPostureDual = Dual<3>;
 
-Vector3<Dual> seeded(const Eigen::Vector3d& qf) {
-  Vector3<Dual> x;
-  for (int i = 0; i < 3; ++i) x[i] = Dual(qf[i], 3, i);
+Vector3<FinalPostureDual> seeded(const Eigen::Vector3d& qf) {
+  Vector3<FinalPostureDual> x;
+  for (int i = 0; i < 3; ++i) x[i] = FinalPostureDual::variable(qf[i], i);
   return x;
 }
 
-CostAndGradient split(const Dual& d) { return {d.value(), d.derivatives()}; }
+CostAndGradient split(const FinalPostureDual& d) {
+  return {d.value, Eigen::Vector3d(d.derivative[0], d.derivative[1], d.derivative[2])};
+}
 
 // sum plus the quadrature of f(q, qd, qdd) along the minimum-jerk path q(t) = s(t) q_f from
 // neutral.
@@ -145,11 +147,11 @@ double movement_effort(const Parameters& p, const Eigen::Vector3d& qf,
                        const MovementQuadratureRule& rule) {
   return effort(DynamicsModel(p), qf, rule);
 }
-double movement_effort(const DynamicsModel& m, const Eigen::Vector3d& qf,
-                       const MovementQuadratureRule& rule) {
+[[gnu::flatten]] double movement_effort(const DynamicsModel& m, const Eigen::Vector3d& qf,
+                                        const MovementQuadratureRule& rule) {
   return effort(m, qf, rule);
 }
-CostAndGradient movement_effort_and_gradient(const DynamicsModel& m, const Eigen::Vector3d& qf,
+[[gnu::flatten]] CostAndGradient movement_effort_and_gradient(const DynamicsModel& m, const Eigen::Vector3d& qf,
                                              const MovementQuadratureRule& rule) {
   return split(effort(m, seeded(qf), rule));
 }

@@ -168,6 +168,34 @@ TEST(MovementCost, ExactGradientsEqualCentralDifferences) {
   }
 }
 
+// The same with a tool off the pointing axis (a general body inertia and first moment) at postures
+// across the joint range, for the default rule the effort hypothesis minimises. The costs are
+// ~0.1-1, so the step and tolerance above hold.
+TEST(MovementCost, ExactGradientsEqualCentralDifferencesWithATool) {
+  Parameters p = mean_parameters();
+  p.tool.mass_kg = 0.3;
+  p.tool.com_m = Eigen::Vector3d(0.01, -0.09, 0.02);
+  p.tool.inertia_kg_m2 << 4e-4, 3e-5, -2e-5, 3e-5, 1e-4, 4e-5, -2e-5, 4e-5, 3.6e-4;
+  const DynamicsModel m(p);
+  const MovementQuadratureRule rule{MovementCostOptions{}};
+  constexpr double h = 1e-6;
+  for (unsigned seed = 0; seed < 6; ++seed) {
+    const Eigen::Vector3d qf = test::random_posture(seed).cwiseProduct(Eigen::Vector3d(0.8, 1.2, 1.2));
+    const CostAndGradient w = movement_work_and_gradient(m, qf, rule);
+    const CostAndGradient e = movement_effort_and_gradient(m, qf, rule);
+    // Eigen may sum the double products in another order than the dual ones: a few ulps.
+    EXPECT_NEAR(e.value, movement_effort(m, qf, rule), 1e-14);
+    for (int i = 0; i < 3; ++i) {
+      Eigen::Vector3d up = qf, down = qf;
+      up[i] += h;
+      down[i] -= h;
+      EXPECT_NEAR(w.gradient[i], (movement_work(m, up, rule) - movement_work(m, down, rule)) / (2 * h), 1e-8);
+      EXPECT_NEAR(e.gradient[i], (movement_effort(m, up, rule) - movement_effort(m, down, rule)) / (2 * h), 1e-8)
+          << "seed " << seed << ", component " << i;
+    }
+  }
+}
+
 // The default rule computes the work by the work-energy theorem; the 32-node Gauss-Legendre sum
 // of tau . qdot integrates the same smooth integrand to rounding error (1e-13 J, as above),
 // with a tool off the pointing axis and an orthosis too.

@@ -6,6 +6,8 @@
 
 #include "test_support.hpp"
 #include "wristlab/model/dynamics.hpp"
+#include "wristlab/model/kinematics.hpp"
+#include "wristlab/numerics/dual.hpp"
 
 namespace wristlab {
 namespace {
@@ -132,6 +134,46 @@ TEST_P(DynamicsKernel, ForwardAccelerationJacobianEqualsCentralDifferences) {
                       forward_acceleration(m, x[1][0], x[1][1], tau)) / (2 * h);
       EXPECT_LT((exact.col(j) - fd).cwiseAbs().maxCoeff(), 1e-6) << "column " << j;
     }
+  }
+}
+
+// The kernel on the light dual numbers (numerics/dual.hpp) gives bit for bit what it gives on
+// Eigen's AutoDiffScalar, values and derivatives with respect to a final posture q_f along
+// q = s q_f (as the movement costs seed them), for each function the movement costs use.
+TEST_P(DynamicsKernel, LightDualNumbersEqualAutoDiffScalarBitForBit) {
+  using Light = Dual<3>;
+  using Eigen3 = Eigen::AutoDiffScalar<Eigen::Vector3d>;
+  const DynamicsModel m(params());
+  const auto expect_same = [](const Light& a, const Eigen3& b) {
+    EXPECT_EQ(a.value, b.value());
+    for (int i = 0; i < 3; ++i) EXPECT_EQ(a.derivative[i], b.derivatives()[i]);
+  };
+  for (unsigned s = 0; s < 20; ++s) {
+    const Vec qf = random_posture(s);
+    Eigen::Matrix<Light, 3, 1> light;
+    Eigen::Matrix<Eigen3, 3, 1> eigen;
+    for (int i = 0; i < 3; ++i) {
+      light[i] = Light::variable(qf[i], i);
+      eigen[i] = Eigen3(qf[i], 3, i);
+    }
+    const double ps = 0.3, psd = 2.1, psdd = -7.5;  // s(t), s'(t), s''(t) at some instant
+    const Eigen::Matrix<Light, 3, 1> tau_light =
+        inverse_dynamics_total(m, Eigen::Matrix<Light, 3, 1>(ps * light), Eigen::Matrix<Light, 3, 1>(psd * light),
+                               Eigen::Matrix<Light, 3, 1>(psdd * light));
+    const Eigen::Matrix<Eigen3, 3, 1> tau_eigen =
+        inverse_dynamics_total(m, Eigen::Matrix<Eigen3, 3, 1>(ps * eigen), Eigen::Matrix<Eigen3, 3, 1>(psd * eigen),
+                               Eigen::Matrix<Eigen3, 3, 1>(psdd * eigen));
+    const Eigen::Matrix<Light, 3, 1> static_light = static_torque(m, light);
+    const Eigen::Matrix<Eigen3, 3, 1> static_eigen = static_torque(m, eigen);
+    const Eigen::Matrix<Light, 3, 3> mass_light = mass_matrix(m, light);
+    const Eigen::Matrix<Eigen3, 3, 3> mass_eigen = mass_matrix(m, eigen);
+    for (int i = 0; i < 3; ++i) {
+      expect_same(tau_light[i], tau_eigen[i]);
+      expect_same(static_light[i], static_eigen[i]);
+      for (int j = 0; j < 3; ++j) expect_same(mass_light(i, j), mass_eigen(i, j));
+    }
+    expect_same(joint_torque_magnitude(tau_light, light[1]), joint_torque_magnitude(tau_eigen, eigen[1]));
+    expect_same(potential_energy(m, light), potential_energy(m, eigen));
   }
 }
 

@@ -1,0 +1,163 @@
+#pragma once
+/// \file numerics/dual.hpp
+/// Dual<N>: a forward-mode dual number with a fixed number of derivatives, a value and its
+/// gradient with respect to N seeded inputs, for the templated kernels (model/dynamics_kernel.hpp)
+/// in the hot loops of an optimisation. It is a plain struct whose operators the compiler
+/// inlines completely, where Eigen's AutoDiffScalar (unsupported/Eigen/AutoDiff) builds
+/// expression templates that, inside Eigen's own products, are evaluated by out-of-line loops
+/// (several times the arithmetic of the value alone).
+///
+/// Each operator computes the value and the derivatives by the same formula, in the same
+/// order, as AutoDiffScalar<Matrix<double, N, 1>>, so a kernel gives bit for bit the same
+/// numbers with either type (e.g. a / b: derivatives (a' b - b' a) * (1 / b^2), not
+/// (a' - b' a / b) / b). Only what the kernels use is defined.
+
+#include <Eigen/Core>
+#include <cmath>
+
+namespace wristlab {
+
+/// value + sum_i derivative[i] e_i, e_i the seeded directions.
+template <int N>
+struct Dual {
+  static_assert(N > 0, "Dual<N> needs at least one derivative");
+  double value = 0.0;
+  double derivative[N] = {};  ///< d value / d input_i
+
+  Dual() = default;
+  /// A constant: all derivatives zero (implicit, like a double in a formula).
+  Dual(double v) : value(v) {}  // NOLINT(google-explicit-constructor)
+  /// The input `index` of value v: derivative e_index.
+  static Dual variable(double v, int index) {
+    Dual x(v);
+    x.derivative[index] = 1.0;
+    return x;
+  }
+
+  Dual& operator+=(const Dual& b) { return *this = *this + b; }
+  Dual& operator-=(const Dual& b) { return *this = *this - b; }
+  Dual& operator*=(const Dual& b) { return *this = *this * b; }
+  Dual& operator/=(const Dual& b) { return *this = *this / b; }
+  Dual& operator+=(double b) { return value += b, *this; }
+  Dual& operator-=(double b) { return value -= b, *this; }
+  Dual& operator*=(double b) { return *this = *this * b; }
+  Dual& operator/=(double b) { return *this = *this / b; }
+
+  friend Dual operator-(const Dual& a) {
+    Dual r(-a.value);
+    for (int i = 0; i < N; ++i) r.derivative[i] = -a.derivative[i];
+    return r;
+  }
+  friend Dual operator+(const Dual& a) { return a; }
+
+  friend Dual operator+(const Dual& a, const Dual& b) {
+    Dual r(a.value + b.value);
+    for (int i = 0; i < N; ++i) r.derivative[i] = a.derivative[i] + b.derivative[i];
+    return r;
+  }
+  friend Dual operator-(const Dual& a, const Dual& b) {
+    Dual r(a.value - b.value);
+    for (int i = 0; i < N; ++i) r.derivative[i] = a.derivative[i] - b.derivative[i];
+    return r;
+  }
+  friend Dual operator*(const Dual& a, const Dual& b) {
+    Dual r(a.value * b.value);
+    for (int i = 0; i < N; ++i) r.derivative[i] = a.derivative[i] * b.value + b.derivative[i] * a.value;
+    return r;
+  }
+  friend Dual operator/(const Dual& a, const Dual& b) {
+    Dual r(a.value / b.value);
+    const double inverse_square = 1.0 / (b.value * b.value);
+    for (int i = 0; i < N; ++i)
+      r.derivative[i] = (a.derivative[i] * b.value - b.derivative[i] * a.value) * inverse_square;
+    return r;
+  }
+
+  friend Dual operator+(const Dual& a, double b) {
+    Dual r = a;
+    r.value += b;
+    return r;
+  }
+  friend Dual operator+(double a, const Dual& b) { return b + a; }
+  friend Dual operator-(const Dual& a, double b) {
+    Dual r = a;
+    r.value -= b;
+    return r;
+  }
+  friend Dual operator-(double a, const Dual& b) {
+    Dual r = -b;
+    r.value = a - b.value;
+    return r;
+  }
+  friend Dual operator*(const Dual& a, double b) {
+    Dual r(a.value * b);
+    for (int i = 0; i < N; ++i) r.derivative[i] = a.derivative[i] * b;
+    return r;
+  }
+  friend Dual operator*(double a, const Dual& b) { return b * a; }
+  friend Dual operator/(const Dual& a, double b) {
+    Dual r(a.value / b);
+    const double inverse = 1.0 / b;
+    for (int i = 0; i < N; ++i) r.derivative[i] = a.derivative[i] * inverse;
+    return r;
+  }
+  friend Dual operator/(double a, const Dual& b) {
+    Dual r(a / b.value);
+    const double factor = -a / (b.value * b.value);
+    for (int i = 0; i < N; ++i) r.derivative[i] = b.derivative[i] * factor;
+    return r;
+  }
+
+  // Comparisons look at the values (the branches of a kernel follow the value).
+  friend bool operator<(const Dual& a, const Dual& b) { return a.value < b.value; }
+  friend bool operator>(const Dual& a, const Dual& b) { return a.value > b.value; }
+  friend bool operator<=(const Dual& a, const Dual& b) { return a.value <= b.value; }
+  friend bool operator>=(const Dual& a, const Dual& b) { return a.value >= b.value; }
+  friend bool operator==(const Dual& a, const Dual& b) { return a.value == b.value; }
+  friend bool operator!=(const Dual& a, const Dual& b) { return a.value != b.value; }
+  friend bool operator<(const Dual& a, double b) { return a.value < b; }
+  friend bool operator>(const Dual& a, double b) { return a.value > b; }
+  friend bool operator<=(const Dual& a, double b) { return a.value <= b; }
+  friend bool operator>=(const Dual& a, double b) { return a.value >= b; }
+  friend bool operator<(double a, const Dual& b) { return a < b.value; }
+  friend bool operator>(double a, const Dual& b) { return a > b.value; }
+
+  friend Dual sin(const Dual& x) { return x.chain(std::sin(x.value), std::cos(x.value)); }
+  friend Dual cos(const Dual& x) { return x.chain(std::cos(x.value), -std::sin(x.value)); }
+  friend Dual sqrt(const Dual& x) {
+    const double root = std::sqrt(x.value);
+    return x.chain(root, 0.5 / root);
+  }
+
+ private:
+  // f(x) from f(x.value) and f'(x.value).
+  Dual chain(double f, double df) const {
+    Dual r(f);
+    for (int i = 0; i < N; ++i) r.derivative[i] = derivative[i] * df;
+    return r;
+  }
+};
+
+}  // namespace wristlab
+
+namespace Eigen {
+/// Dual<N> as an Eigen scalar: a real, unvectorised type with the costs of a double (the costs
+/// of AutoDiffScalar, so that Eigen unrolls and sums products in the same order).
+template <int N>
+struct NumTraits<wristlab::Dual<N>> : NumTraits<double> {
+  using Real = wristlab::Dual<N>;
+  using NonInteger = wristlab::Dual<N>;
+  using Nested = wristlab::Dual<N>;
+  using Literal = double;
+  enum { RequireInitialization = 1 };
+};
+/// A double and a Dual<N> in one Eigen expression (a constant times a dual vector).
+template <int N, typename BinOp>
+struct ScalarBinaryOpTraits<wristlab::Dual<N>, double, BinOp> {
+  using ReturnType = wristlab::Dual<N>;
+};
+template <int N, typename BinOp>
+struct ScalarBinaryOpTraits<double, wristlab::Dual<N>, BinOp> {
+  using ReturnType = wristlab::Dual<N>;
+};
+}  // namespace Eigen
