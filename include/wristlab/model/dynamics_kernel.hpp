@@ -105,8 +105,8 @@ Vector3<S> body_inertia_times(const Eigen::Matrix3d& I, const Vector3<S>& v) {
 template <class S>
 Matrix3<S> mass_matrix(const DynamicsModel& m, const Matrix3<S>& J) {
   Matrix3<S> M;
-  if (m.tool) M.noalias() = J.transpose() * m.body_inertia.cast<S>() * J;
-  else M.noalias() = J.transpose() * m.hand_inertia.cast<S>().asDiagonal() * J;
+  if (m.tool) M.noalias() = J.transpose() * m.body_inertia * J;
+  else M.noalias() = J.transpose() * m.hand_inertia.asDiagonal() * J;
   M(1, 0) = M(0, 1);
   M(2, 0) = M(0, 2);
   M(2, 1) = M(1, 2);
@@ -129,7 +129,7 @@ Eigen::Matrix<S, 3, 1> static_torque(const DynamicsModel& m, const Eigen::Matrix
   const k::Trig<S> t(q);
   const k::Vector3<S> gravity =
       m.tool ? k::body_gravity_torque(m, t) : k::hand_gravity_torque(m.hand_weight_moment, t);
-  return m.stiffness.cast<S>() * q + gravity;
+  return m.stiffness * q + gravity;
 }
 
 /// Potential energy 1/2 q^T (K + K_o) q + g z(q) . h [J]: elastic plus gravitational, z the
@@ -141,7 +141,7 @@ S potential_energy(const DynamicsModel& m, const Eigen::Matrix<S, 3, 1>& q) {
   const Eigen::Vector3d& h = m.first_moment;
   const S gravitational = m.gravity * (h[0] * (-t.cb * t.sa) + h[1] * (t.sb * t.sa * t.cg + t.sg * t.ca) +
                                        h[2] * (t.cg * t.ca - t.sb * t.sg * t.sa));
-  return S(0.5 * q.dot(m.stiffness.cast<S>() * q)) + gravitational;
+  return S(0.5 * q.dot(m.stiffness * q)) + gravitational;
 }
 
 /// Total inverse-dynamics torque of the full model at (q, qdot, qddot) [N m].
@@ -159,11 +159,11 @@ Eigen::Matrix<S, 3, 1> inverse_dynamics_total(const DynamicsModel& m, const Eige
     tau = J.transpose() * (k::body_inertia_times(m.body_inertia, wdot) +
                            w.cross(k::body_inertia_times(m.body_inertia, w)));
   } else {
-    const k::Vector3<S> Iw = m.hand_inertia.cast<S>().cwiseProduct(w);
-    tau = J.transpose() * (m.hand_inertia.cast<S>().cwiseProduct(wdot) + w.cross(Iw));
+    const k::Vector3<S> Iw = w.cwiseProduct(m.hand_inertia);
+    tau = J.transpose() * (wdot.cwiseProduct(m.hand_inertia) + w.cross(Iw));
   }
   tau[0] += m.forearm_inertia * qdd[0];
-  tau.noalias() += m.damping.cast<S>() * qd + m.stiffness.cast<S>() * q;
+  tau.noalias() += m.damping * qd + m.stiffness * q;
   return tau + (m.tool ? k::body_gravity_torque(m, t) : k::hand_gravity_torque(m.hand_weight_moment, t));
 }
 

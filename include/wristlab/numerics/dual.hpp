@@ -21,12 +21,17 @@ namespace wristlab {
 template <int N>
 struct Dual {
   static_assert(N > 0, "Dual<N> needs at least one derivative");
+  /// Lanes stored: N rounded up to even, so that they pair in SIMD registers. The padding lanes
+  /// start at zero and are never read.
+  static constexpr int kLanes = (N + 1) / 2 * 2;
+  using Lanes = Eigen::Array<double, kLanes, 1>;
   double value = 0.0;
-  double derivative[N] = {};  ///< d value / d input_i
+  Lanes derivative = Lanes::Zero();  ///< d value / d input_i, i < N
 
   Dual() = default;
   /// A constant: all derivatives zero (implicit, like a double in a formula).
   Dual(double v) : value(v) {}  // NOLINT(google-explicit-constructor)
+  Dual(double v, const Lanes& d) : value(v), derivative(d) {}
   /// The input `index` of value v: derivative e_index.
   static Dual variable(double v, int index) {
     Dual x(v);
@@ -44,33 +49,22 @@ struct Dual {
   Dual& operator/=(double b) { return *this = *this / b; }
 
   friend Dual operator-(const Dual& a) {
-    Dual r(-a.value);
-    for (int i = 0; i < N; ++i) r.derivative[i] = -a.derivative[i];
-    return r;
+    return Dual(-a.value, -a.derivative);
   }
   friend Dual operator+(const Dual& a) { return a; }
 
   friend Dual operator+(const Dual& a, const Dual& b) {
-    Dual r(a.value + b.value);
-    for (int i = 0; i < N; ++i) r.derivative[i] = a.derivative[i] + b.derivative[i];
-    return r;
+    return Dual(a.value + b.value, a.derivative + b.derivative);
   }
   friend Dual operator-(const Dual& a, const Dual& b) {
-    Dual r(a.value - b.value);
-    for (int i = 0; i < N; ++i) r.derivative[i] = a.derivative[i] - b.derivative[i];
-    return r;
+    return Dual(a.value - b.value, a.derivative - b.derivative);
   }
   friend Dual operator*(const Dual& a, const Dual& b) {
-    Dual r(a.value * b.value);
-    for (int i = 0; i < N; ++i) r.derivative[i] = a.derivative[i] * b.value + b.derivative[i] * a.value;
-    return r;
+    return Dual(a.value * b.value, a.derivative * b.value + b.derivative * a.value);
   }
   friend Dual operator/(const Dual& a, const Dual& b) {
-    Dual r(a.value / b.value);
     const double inverse_square = 1.0 / (b.value * b.value);
-    for (int i = 0; i < N; ++i)
-      r.derivative[i] = (a.derivative[i] * b.value - b.derivative[i] * a.value) * inverse_square;
-    return r;
+    return Dual(a.value / b.value, (a.derivative * b.value - b.derivative * a.value) * inverse_square);
   }
 
   friend Dual operator+(const Dual& a, double b) {
@@ -90,22 +84,14 @@ struct Dual {
     return r;
   }
   friend Dual operator*(const Dual& a, double b) {
-    Dual r(a.value * b);
-    for (int i = 0; i < N; ++i) r.derivative[i] = a.derivative[i] * b;
-    return r;
+    return Dual(a.value * b, a.derivative * b);
   }
   friend Dual operator*(double a, const Dual& b) { return b * a; }
   friend Dual operator/(const Dual& a, double b) {
-    Dual r(a.value / b);
-    const double inverse = 1.0 / b;
-    for (int i = 0; i < N; ++i) r.derivative[i] = a.derivative[i] * inverse;
-    return r;
+    return Dual(a.value / b, a.derivative * (1.0 / b));
   }
   friend Dual operator/(double a, const Dual& b) {
-    Dual r(a / b.value);
-    const double factor = -a / (b.value * b.value);
-    for (int i = 0; i < N; ++i) r.derivative[i] = b.derivative[i] * factor;
-    return r;
+    return Dual(a / b.value, b.derivative * (-a / (b.value * b.value)));
   }
 
   // Comparisons look at the values (the branches of a kernel follow the value).
@@ -132,9 +118,7 @@ struct Dual {
  private:
   // f(x) from f(x.value) and f'(x.value).
   Dual chain(double f, double df) const {
-    Dual r(f);
-    for (int i = 0; i < N; ++i) r.derivative[i] = derivative[i] * df;
-    return r;
+    return Dual(f, derivative * df);
   }
 };
 
