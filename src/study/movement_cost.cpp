@@ -48,6 +48,7 @@ MovementQuadratureRule::MovementQuadratureRule(const MovementCostOptions& o)
       w_.push_back(0.5 * (left + right));
     }
   }
+  for (const double t : t_) profiles_.push_back(minimum_jerk_profile(t, duration_));
 }
 
 namespace {
@@ -73,7 +74,7 @@ template <class S, class Integrand>
 S integrate_minimum_jerk(S sum, const Vector3<S>& qf, const MovementQuadratureRule& rule,
                          Integrand f) {
   for (std::size_t i = 0; i < rule.times().size(); ++i) {
-    const MinimumJerkProfile s = minimum_jerk_profile(rule.times()[i], rule.duration());
+    const MinimumJerkProfile& s = rule.profiles()[i];
     const Vector3<S> q = s.s * qf, qd = s.sd * qf, qdd = s.sdd * qf;
     sum += rule.weights()[i] * f(q, qd, qdd);
   }

@@ -73,6 +73,21 @@ Matrix3<S> jacobian_dot(const Trig<S>& t, const Vector3<S>& qd) {
   return Jd;
 }
 
+/// J v with J's zeros and ones written out: every row has at most two products, so the sum has
+/// one order and equals Eigen's product of the full matrix (the dual numbers skip the products
+/// by constants).
+template <class S>
+Vector3<S> jacobian_times(const Matrix3<S>& J, const Vector3<S>& v) {
+  return Vector3<S>(J(0, 0) * v[0] + v[2], J(1, 0) * v[0] + J(1, 1) * v[1], J(2, 0) * v[0] + J(2, 1) * v[1]);
+}
+
+/// Jdot(qd) qd from the entries of jacobian_dot, its zeros written out as in jacobian_times.
+template <class S>
+Vector3<S> jacobian_dot_times_velocity(const Trig<S>& t, const Vector3<S>& qd) {
+  const Matrix3<S> Jd = jacobian_dot(t, qd);
+  return Vector3<S>(Jd(0, 0) * qd[0], Jd(1, 0) * qd[0] + Jd(1, 1) * qd[1], Jd(2, 0) * qd[0] + Jd(2, 1) * qd[1]);
+}
+
 /// Table 2-3's hand: centre of mass at (0, -l, 0), Eq. 2-2's gravity torque.
 template <class S>
 Vector3<S> hand_gravity_torque(double glm, const Trig<S>& t) {
@@ -152,8 +167,8 @@ Eigen::Matrix<S, 3, 1> inverse_dynamics_total(const DynamicsModel& m, const Eige
   namespace k = dynamics_kernel;
   const k::Trig<S> t(q);
   const k::Matrix3<S> J = k::jacobian(t);
-  const k::Vector3<S> w = J * qd;
-  const k::Vector3<S> wdot = J * qdd + k::jacobian_dot(t, qd) * qd;
+  const k::Vector3<S> w = k::jacobian_times(J, qd);
+  const k::Vector3<S> wdot = k::jacobian_times(J, qdd) + k::jacobian_dot_times_velocity(t, qd);
   k::Vector3<S> tau;
   if (m.tool) {
     tau = J.transpose() * (k::body_inertia_times(m.body_inertia, wdot) +

@@ -28,6 +28,7 @@
 #include "wristlab/io/toml_options.hpp"
 #include "wristlab/model/dynamics_kernel.hpp"
 #include "wristlab/model/parameters.hpp"
+#include "wristlab/model/trajectory.hpp"
 #include "wristlab/numerics/optimize.hpp"
 #include "wristlab/study/hypothesis.hpp"
 #include "wristlab/study/targets.hpp"
@@ -59,6 +60,8 @@ class MovementQuadratureRule {
   explicit MovementQuadratureRule(const MovementCostOptions& o);
   const std::vector<double>& times() const { return t_; }    ///< [s]
   const std::vector<double>& weights() const { return w_; }  ///< [s]
+  /// The minimum-jerk profile s(t), s'(t), s''(t) at each node, computed once with the rule.
+  const std::vector<MinimumJerkProfile>& profiles() const { return profiles_; }
   double duration() const { return duration_; }
   MovementQuadrature quadrature() const { return quadrature_; }
   /// h^2 / 12 of the trapezoid endpoint term (0 unless kGaussLegendre1ms) [s^2].
@@ -66,6 +69,7 @@ class MovementQuadratureRule {
 
  private:
   std::vector<double> t_, w_;
+  std::vector<MinimumJerkProfile> profiles_;
   double duration_, endpoint_factor_ = 0.0;
   MovementQuadrature quadrature_;
 };
