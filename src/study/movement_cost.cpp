@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "wristlab/common/error.hpp"
+#include "wristlab/common/hot_function.hpp"
 #include "wristlab/model/dynamics.hpp"
 #include "wristlab/model/kinematics.hpp"
 #include "wristlab/model/trajectory.hpp"
@@ -148,12 +149,14 @@ double movement_effort(const Parameters& p, const Eigen::Vector3d& qf,
                        const MovementQuadratureRule& rule) {
   return effort(DynamicsModel(p), qf, rule);
 }
-[[gnu::flatten]] double movement_effort(const DynamicsModel& m, const Eigen::Vector3d& qf,
-                                        const MovementQuadratureRule& rule) {
+// The two evaluations the effort hypothesis's solver repeats (common/hot_function.hpp).
+WRISTLAB_HOT_FUNCTION double movement_effort(const DynamicsModel& m, const Eigen::Vector3d& qf,
+                                             const MovementQuadratureRule& rule) {
   return effort(m, qf, rule);
 }
-[[gnu::flatten]] CostAndGradient movement_effort_and_gradient(const DynamicsModel& m, const Eigen::Vector3d& qf,
-                                             const MovementQuadratureRule& rule) {
+WRISTLAB_HOT_FUNCTION CostAndGradient movement_effort_and_gradient(const DynamicsModel& m,
+                                                                   const Eigen::Vector3d& qf,
+                                                                   const MovementQuadratureRule& rule) {
   return split(effort(m, seeded(qf), rule));
 }
 

@@ -137,6 +137,19 @@ TEST_P(DynamicsKernel, ForwardAccelerationJacobianEqualsCentralDifferences) {
   }
 }
 
+// The Jacobian products with the zeros written out are Eigen's full products, bit for bit: each
+// row has at most two nonzero terms, whose sum has one order.
+TEST(DynamicsKernelProducts, JacobianTimesIsTheFullProduct) {
+  namespace k = dynamics_kernel;
+  for (unsigned s = 0; s < 50; ++s) {
+    const k::Trig<double> t(random_posture(s));
+    const Vec v = random_velocity(s + 100), qd = random_velocity(s + 200);
+    const Eigen::Matrix3d J = k::jacobian(t);
+    EXPECT_EQ(k::jacobian_times(J, v), Vec(J * v));
+    EXPECT_EQ(k::jacobian_dot_times_velocity(t, qd), Vec(k::jacobian_dot(t, qd) * qd));
+  }
+}
+
 // The kernel on the light dual numbers (numerics/dual.hpp) gives bit for bit what it gives on
 // Eigen's AutoDiffScalar, values and derivatives with respect to a final posture q_f along
 // q = s q_f (as the movement costs seed them), for each function the movement costs use.

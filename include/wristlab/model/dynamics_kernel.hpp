@@ -1,10 +1,12 @@
 #pragma once
 /// \file model/dynamics_kernel.hpp
 /// The full model's inverse dynamics, Eq. 2-2, written once for any scalar type: double in the
-/// hot loops, Eigen's AutoDiffScalar for exact derivatives (the gradients of the movement costs,
-/// the Jacobians of a transcription). It evaluates on a DynamicsModel, the parameter set
-/// arranged once (the hand, or hand plus tool, about the wrist centre; K + K_o; B + B_o), so
-/// that nothing that depends on the parameters alone is recomputed per state.
+/// hot loops, dual numbers for exact derivatives (numerics/dual.hpp for the gradients of the
+/// movement costs, Eigen's AutoDiffScalar for the Jacobians and Hessians of a transcription).
+/// It evaluates on a DynamicsModel, the parameter set arranged once (the hand, or hand plus
+/// tool, about the wrist centre; K + K_o; B + B_o), so that nothing that depends on the
+/// parameters alone is recomputed per state; its constant matrices multiply the scalar type as
+/// doubles (a dual number would multiply their zero derivatives too).
 ///
 ///     tau = J^T (I (J qdd + Jdot qd) + w x (I w)) + I_Ay qdd_a e1 + B qd + K q + g(q),  w = J qd
 ///

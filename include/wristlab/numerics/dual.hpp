@@ -2,10 +2,10 @@
 /// \file numerics/dual.hpp
 /// Dual<N>: a forward-mode dual number with a fixed number of derivatives, a value and its
 /// gradient with respect to N seeded inputs, for the templated kernels (model/dynamics_kernel.hpp)
-/// in the hot loops of an optimisation. It is a plain struct whose operators the compiler
-/// inlines completely, where Eigen's AutoDiffScalar (unsupported/Eigen/AutoDiff) builds
-/// expression templates that, inside Eigen's own products, are evaluated by out-of-line loops
-/// (several times the arithmetic of the value alone).
+/// in the hot loops of an optimisation. It is a plain struct whose operators inline into
+/// straight-line code, the derivatives in pairs of SIMD lanes, where Eigen's AutoDiffScalar
+/// (unsupported/Eigen/AutoDiff) builds expression templates that, inside Eigen's own products,
+/// are evaluated by out-of-line loops over one lane at a time.
 ///
 /// Each operator computes the value and the derivatives by the same formula, in the same
 /// order, as AutoDiffScalar<Matrix<double, N, 1>>, so a kernel gives bit for bit the same
@@ -21,8 +21,8 @@ namespace wristlab {
 template <int N>
 struct Dual {
   static_assert(N > 0, "Dual<N> needs at least one derivative");
-  /// Lanes stored: N rounded up to even, so that they pair in SIMD registers. The padding lanes
-  /// start at zero and are never read.
+  /// Lanes stored: N rounded up to even, so that they pair in SIMD registers. A padding lane
+  /// starts at zero, carries no meaning and is never read.
   static constexpr int kLanes = (N + 1) / 2 * 2;
   using Lanes = Eigen::Array<double, kLanes, 1>;
   double value = 0.0;
@@ -31,6 +31,7 @@ struct Dual {
   Dual() = default;
   /// A constant: all derivatives zero (implicit, like a double in a formula).
   Dual(double v) : value(v) {}  // NOLINT(google-explicit-constructor)
+  /// A value and its derivatives.
   Dual(double v, const Lanes& d) : value(v), derivative(d) {}
   /// The input `index` of value v: derivative e_index.
   static Dual variable(double v, int index) {
