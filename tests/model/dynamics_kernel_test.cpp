@@ -154,7 +154,7 @@ TEST(DynamicsKernelProducts, JacobianTimesIsTheFullProduct) {
 // Eigen's AutoDiffScalar, values and derivatives with respect to a final posture q_f along
 // q = s q_f (as the movement costs seed them), for each function the movement costs use.
 TEST_P(DynamicsKernel, LightDualNumbersEqualAutoDiffScalarBitForBit) {
-  using Light = Dual<3>;
+  using Light = wristlab::Dual<3>;  // the file's Dual is the 9-input AutoDiffScalar
   using Eigen3 = Eigen::AutoDiffScalar<Eigen::Vector3d>;
   const DynamicsModel m(params());
   const auto expect_same = [](const Light& a, const Eigen3& b) {
