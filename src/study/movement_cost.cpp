@@ -3,12 +3,13 @@
 #include <cmath>
 #include <numbers>
 #include <sstream>
-#include <unsupported/Eigen/AutoDiff>
 
 #include "wristlab/common/error.hpp"
+#include "wristlab/common/hot_function.hpp"
 #include "wristlab/model/dynamics.hpp"
 #include "wristlab/model/kinematics.hpp"
 #include "wristlab/model/trajectory.hpp"
+#include "wristlab/numerics/dual.hpp"
 #include "wristlab/numerics/quadrature.hpp"
 
 namespace wristlab {
@@ -48,6 +49,7 @@ MovementQuadratureRule::MovementQuadratureRule(const MovementCostOptions& o)
       w_.push_back(0.5 * (left + right));
     }
   }
+  for (const double t : t_) profiles_.push_back(minimum_jerk_profile(t, duration_));
 }
 
 namespace {
@@ -55,15 +57,17 @@ namespace {
 template <class S>
 using Vector3 = Eigen::Matrix<S, 3, 1>;
 // Dual numbers carrying d/dq_final.
-using Dual = Eigen::AutoDiffScalar<Eigen::Vector3d>;
+using FinalPostureDual = Dual<3>;
 
-Vector3<Dual> seeded(const Eigen::Vector3d& qf) {
-  Vector3<Dual> x;
-  for (int i = 0; i < 3; ++i) x[i] = Dual(qf[i], 3, i);
+Vector3<FinalPostureDual> seeded(const Eigen::Vector3d& qf) {
+  Vector3<FinalPostureDual> x;
+  for (int i = 0; i < 3; ++i) x[i] = FinalPostureDual::variable(qf[i], i);
   return x;
 }
 
-CostAndGradient split(const Dual& d) { return {d.value(), d.derivatives()}; }
+CostAndGradient split(const FinalPostureDual& d) {
+  return {d.value, Eigen::Vector3d(d.derivative[0], d.derivative[1], d.derivative[2])};
+}
 
 // sum plus the quadrature of f(q, qd, qdd) along the minimum-jerk path q(t) = s(t) q_f from
 // neutral.
@@ -71,7 +75,7 @@ template <class S, class Integrand>
 S integrate_minimum_jerk(S sum, const Vector3<S>& qf, const MovementQuadratureRule& rule,
                          Integrand f) {
   for (std::size_t i = 0; i < rule.times().size(); ++i) {
-    const MinimumJerkProfile s = minimum_jerk_profile(rule.times()[i], rule.duration());
+    const MinimumJerkProfile& s = rule.profiles()[i];
     const Vector3<S> q = s.s * qf, qd = s.sd * qf, qdd = s.sdd * qf;
     sum += rule.weights()[i] * f(q, qd, qdd);
   }
@@ -87,7 +91,7 @@ S work(const DynamicsModel& m, const Vector3<S>& qf, const MovementQuadratureRul
     // the potential changes by V(q_f) - V(0), and the damping dissipates
     // q_f^T B q_f integral s'(t)^2 dt = 10 / (7 T) q_f^T B q_f along s(t) q_f.
     const Vector3<S> neutral = Vector3<S>::Zero();
-    const S dissipation = S(qf.dot(m.damping.cast<S>() * qf)) * (10.0 / (7.0 * rule.duration()));
+    const S dissipation = S(qf.dot(m.damping * qf)) * (10.0 / (7.0 * rule.duration()));
     return potential_energy(m, qf) - potential_energy(m, neutral) + dissipation;
   }
   return integrate_minimum_jerk(S(0.0), qf, rule, [&m](const Vector3<S>& q, const Vector3<S>& qd,
@@ -145,12 +149,14 @@ double movement_effort(const Parameters& p, const Eigen::Vector3d& qf,
                        const MovementQuadratureRule& rule) {
   return effort(DynamicsModel(p), qf, rule);
 }
-double movement_effort(const DynamicsModel& m, const Eigen::Vector3d& qf,
-                       const MovementQuadratureRule& rule) {
+// The two evaluations the effort hypothesis's solver repeats (common/hot_function.hpp).
+WRISTLAB_HOT_FUNCTION double movement_effort(const DynamicsModel& m, const Eigen::Vector3d& qf,
+                                             const MovementQuadratureRule& rule) {
   return effort(m, qf, rule);
 }
-CostAndGradient movement_effort_and_gradient(const DynamicsModel& m, const Eigen::Vector3d& qf,
-                                             const MovementQuadratureRule& rule) {
+WRISTLAB_HOT_FUNCTION CostAndGradient movement_effort_and_gradient(const DynamicsModel& m,
+                                                                   const Eigen::Vector3d& qf,
+                                                                   const MovementQuadratureRule& rule) {
   return split(effort(m, seeded(qf), rule));
 }
 

@@ -1,10 +1,12 @@
 #pragma once
 /// \file model/dynamics_kernel.hpp
 /// The full model's inverse dynamics, Eq. 2-2, written once for any scalar type: double in the
-/// hot loops, Eigen's AutoDiffScalar for exact derivatives (the gradients of the movement costs,
-/// the Jacobians of a transcription). It evaluates on a DynamicsModel, the parameter set
-/// arranged once (the hand, or hand plus tool, about the wrist centre; K + K_o; B + B_o), so
-/// that nothing that depends on the parameters alone is recomputed per state.
+/// hot loops, dual numbers for exact derivatives (numerics/dual.hpp for the gradients of the
+/// movement costs, Eigen's AutoDiffScalar for the Jacobians and Hessians of a transcription).
+/// It evaluates on a DynamicsModel, the parameter set arranged once (the hand, or hand plus
+/// tool, about the wrist centre; K + K_o; B + B_o), so that nothing that depends on the
+/// parameters alone is recomputed per state; its constant matrices multiply the scalar type as
+/// doubles (a dual number would multiply their zero derivatives too).
 ///
 ///     tau = J^T (I (J qdd + Jdot qd) + w x (I w)) + I_Ay qdd_a e1 + B qd + K q + g(q),  w = J qd
 ///
@@ -73,6 +75,21 @@ Matrix3<S> jacobian_dot(const Trig<S>& t, const Vector3<S>& qd) {
   return Jd;
 }
 
+/// J v with J's zeros and ones written out: every row has at most two products, so the sum has
+/// one order and equals Eigen's product of the full matrix (the dual numbers skip the products
+/// by constants).
+template <class S>
+Vector3<S> jacobian_times(const Matrix3<S>& J, const Vector3<S>& v) {
+  return Vector3<S>(J(0, 0) * v[0] + v[2], J(1, 0) * v[0] + J(1, 1) * v[1], J(2, 0) * v[0] + J(2, 1) * v[1]);
+}
+
+/// Jdot(qd) qd from the entries of jacobian_dot, its zeros written out as in jacobian_times.
+template <class S>
+Vector3<S> jacobian_dot_times_velocity(const Trig<S>& t, const Vector3<S>& qd) {
+  const Matrix3<S> Jd = jacobian_dot(t, qd);
+  return Vector3<S>(Jd(0, 0) * qd[0], Jd(1, 0) * qd[0] + Jd(1, 1) * qd[1], Jd(2, 0) * qd[0] + Jd(2, 1) * qd[1]);
+}
+
 /// Table 2-3's hand: centre of mass at (0, -l, 0), Eq. 2-2's gravity torque.
 template <class S>
 Vector3<S> hand_gravity_torque(double glm, const Trig<S>& t) {
@@ -105,8 +122,8 @@ Vector3<S> body_inertia_times(const Eigen::Matrix3d& I, const Vector3<S>& v) {
 template <class S>
 Matrix3<S> mass_matrix(const DynamicsModel& m, const Matrix3<S>& J) {
   Matrix3<S> M;
-  if (m.tool) M.noalias() = J.transpose() * m.body_inertia.cast<S>() * J;
-  else M.noalias() = J.transpose() * m.hand_inertia.cast<S>().asDiagonal() * J;
+  if (m.tool) M.noalias() = J.transpose() * m.body_inertia * J;
+  else M.noalias() = J.transpose() * m.hand_inertia.asDiagonal() * J;
   M(1, 0) = M(0, 1);
   M(2, 0) = M(0, 2);
   M(2, 1) = M(1, 2);
@@ -129,7 +146,7 @@ Eigen::Matrix<S, 3, 1> static_torque(const DynamicsModel& m, const Eigen::Matrix
   const k::Trig<S> t(q);
   const k::Vector3<S> gravity =
       m.tool ? k::body_gravity_torque(m, t) : k::hand_gravity_torque(m.hand_weight_moment, t);
-  return m.stiffness.cast<S>() * q + gravity;
+  return m.stiffness * q + gravity;
 }
 
 /// Potential energy 1/2 q^T (K + K_o) q + g z(q) . h [J]: elastic plus gravitational, z the
@@ -141,7 +158,7 @@ S potential_energy(const DynamicsModel& m, const Eigen::Matrix<S, 3, 1>& q) {
   const Eigen::Vector3d& h = m.first_moment;
   const S gravitational = m.gravity * (h[0] * (-t.cb * t.sa) + h[1] * (t.sb * t.sa * t.cg + t.sg * t.ca) +
                                        h[2] * (t.cg * t.ca - t.sb * t.sg * t.sa));
-  return S(0.5 * q.dot(m.stiffness.cast<S>() * q)) + gravitational;
+  return S(0.5 * q.dot(m.stiffness * q)) + gravitational;
 }
 
 /// Total inverse-dynamics torque of the full model at (q, qdot, qddot) [N m].
@@ -152,18 +169,18 @@ Eigen::Matrix<S, 3, 1> inverse_dynamics_total(const DynamicsModel& m, const Eige
   namespace k = dynamics_kernel;
   const k::Trig<S> t(q);
   const k::Matrix3<S> J = k::jacobian(t);
-  const k::Vector3<S> w = J * qd;
-  const k::Vector3<S> wdot = J * qdd + k::jacobian_dot(t, qd) * qd;
+  const k::Vector3<S> w = k::jacobian_times(J, qd);
+  const k::Vector3<S> wdot = k::jacobian_times(J, qdd) + k::jacobian_dot_times_velocity(t, qd);
   k::Vector3<S> tau;
   if (m.tool) {
     tau = J.transpose() * (k::body_inertia_times(m.body_inertia, wdot) +
                            w.cross(k::body_inertia_times(m.body_inertia, w)));
   } else {
-    const k::Vector3<S> Iw = m.hand_inertia.cast<S>().cwiseProduct(w);
-    tau = J.transpose() * (m.hand_inertia.cast<S>().cwiseProduct(wdot) + w.cross(Iw));
+    const k::Vector3<S> Iw = w.cwiseProduct(m.hand_inertia);
+    tau = J.transpose() * (wdot.cwiseProduct(m.hand_inertia) + w.cross(Iw));
   }
   tau[0] += m.forearm_inertia * qdd[0];
-  tau.noalias() += m.damping.cast<S>() * qd + m.stiffness.cast<S>() * q;
+  tau.noalias() += m.damping * qd + m.stiffness * q;
   return tau + (m.tool ? k::body_gravity_torque(m, t) : k::hand_gravity_torque(m.hand_weight_moment, t));
 }
 
