@@ -11,9 +11,22 @@
 ///   multiply-add (that is FMA, a separate extension, not enabled), so both copies round every
 ///   operation alike and give the same bits.
 ///
-/// Elsewhere it is `flatten` alone, or nothing.
+/// Elsewhere it is `flatten` alone, or nothing. Under AddressSanitizer it is nothing: the
+/// instrumented, fully inlined body takes GCC tens of minutes to compile, and the sanitizer
+/// build checks memory, not speed.
 
-#if defined(__GNUC__) && defined(__x86_64__) && defined(__linux__)
+#if defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define WRISTLAB_ADDRESS_SANITIZER 1
+#endif
+#endif
+#if defined(__SANITIZE_ADDRESS__)
+#define WRISTLAB_ADDRESS_SANITIZER 1
+#endif
+
+#if defined(WRISTLAB_ADDRESS_SANITIZER)
+#define WRISTLAB_HOT_FUNCTION
+#elif defined(__GNUC__) && defined(__x86_64__) && defined(__linux__)
 #define WRISTLAB_HOT_FUNCTION [[gnu::flatten, gnu::target_clones("avx", "default")]]
 #elif defined(__GNUC__)
 #define WRISTLAB_HOT_FUNCTION [[gnu::flatten]]
