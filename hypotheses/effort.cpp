@@ -10,9 +10,10 @@
 namespace wristlab {
 namespace {
 
-class Effort final : public Hypothesis {
+class Effort final : public MinimumJerkPathHypothesis {
  public:
-  explicit Effort(const MovementSolveOptions& o) : options_(o), rule_(o.cost) {}
+  explicit Effort(const MovementSolveOptions& o)
+      : MinimumJerkPathHypothesis(o.cost.duration_s), options_(o), rule_(o.cost) {}
   Prediction predict(const Parameters& p, const Target& target) const override {
     const DynamicsModel model(p);
     FinalPostureCost cost;
@@ -22,11 +23,6 @@ class Effort final : public Hypothesis {
         return movement_effort_and_gradient(model, q, rule_);
       };
     return minimize_movement_cost(cost, target, options_);
-  }
-  std::optional<MovementPath> movement_path() const override { return MovementPath::kMinimumJerk; }
-  std::optional<PredictedMovement> movement(const Parameters& p, const Target&,
-                                            const Prediction& prediction) const override {
-    return minimum_jerk_movement_to(p, prediction.posture, options_.cost.duration_s);
   }
 
  private:

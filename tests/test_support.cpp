@@ -7,6 +7,7 @@
 #include <numbers>
 #include <random>
 #include <sstream>
+#include <toml++/toml.h>
 
 namespace wristlab::test {
 
@@ -51,6 +52,13 @@ CommandResult run_command(const std::string& command, const std::string& stdin_t
 
 CommandResult run_cli(const std::string& args, const std::string& stdin_text) {
   return run_command(std::string("'") + WRISTLAB_CLI_PATH + "' " + args, stdin_text);
+}
+
+std::unique_ptr<Hypothesis> make_hypothesis_with(const std::string& name, const std::string& toml_text) {
+  static thread_local toml::table table;  // kept alive while the hypothesis reads it
+  table = toml::parse(toml_text, std::string_view("inline.toml"));
+  TomlOptions o(&table, "inline.toml", "hypotheses." + name);
+  return make_hypothesis(name, o);
 }
 
 std::vector<std::string> project_hypotheses() {

@@ -3,7 +3,10 @@
 #include <Eigen/Core>
 #include <filesystem>
 #include <string>
+#include <memory>
 #include <vector>
+
+#include "wristlab/study/hypothesis.hpp"
 
 namespace wristlab::test {
 
@@ -34,6 +37,10 @@ CommandResult run_command(const std::string& command, const std::string& stdin_t
 CommandResult run_cli(const std::string& args, const std::string& stdin_text = "");
 
 std::string read_text(const std::string& path);
+
+/// A hypothesis from an inline TOML options table ("inline.toml"), as a study config would give
+/// them (strict: an unknown key is an InputError).
+std::unique_ptr<Hypothesis> make_hypothesis_with(const std::string& name, const std::string& toml_text);
 
 /// The hypotheses of hypotheses/ (the test suite registers test-only ones besides).
 std::vector<std::string> project_hypotheses();

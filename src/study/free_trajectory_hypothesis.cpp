@@ -32,16 +32,12 @@ class FreeTrajectoryHypothesis final : public Hypothesis {
   FreeTrajectoryOptions o_;
 };
 
-class MinimumJerkCounterpart final : public Hypothesis {
+class MinimumJerkCounterpart final : public MinimumJerkPathHypothesis {
  public:
-  MinimumJerkCounterpart(FreeTrajectoryCost cost, const MovementSolveOptions& o) : cost_(cost), o_(o) {}
+  MinimumJerkCounterpart(FreeTrajectoryCost cost, const MovementSolveOptions& o)
+      : MinimumJerkPathHypothesis(o.cost.duration_s), cost_(cost), o_(o) {}
   Prediction predict(const Parameters& p, const Target& target) const override {
     return predict_minimum_jerk_counterpart(p, target, cost_, o_);
-  }
-  std::optional<MovementPath> movement_path() const override { return MovementPath::kMinimumJerk; }
-  std::optional<PredictedMovement> movement(const Parameters& p, const Target&,
-                                            const Prediction& prediction) const override {
-    return minimum_jerk_movement_to(p, prediction.posture, o_.cost.duration_s);
   }
 
  private:

@@ -28,13 +28,7 @@ namespace {
 
 constexpr double kDeg = std::numbers::pi / 180.0;
 
-// The options of one hypothesis from an inline TOML table, as a study config would give them.
-std::unique_ptr<Hypothesis> make_with(const std::string& name, const std::string& toml_text) {
-  static thread_local toml::table table;  // kept alive while the hypothesis reads it
-  table = toml::parse(toml_text, std::string_view("inline.toml"));
-  TomlOptions o(&table, "inline.toml", "hypotheses." + name);
-  return make_hypothesis(name, o);
-}
+using test::make_hypothesis_with;
 
 std::vector<Target> every(double step_deg, double radius_deg = 15.0) {
   std::vector<Target> out;
@@ -54,7 +48,7 @@ constexpr double kStaticAgreementDeg = 1e-5;
 TEST(StaticHypotheses, CurveMinimumSlsqpAndIpoptAgree) {
   const Parameters p = mean_parameters();
   for (const char* name : {"postural_effort", "potential_energy", "path_length"}) {
-    const auto h = make_with(name, "cross_check = true\n");
+    const auto h = make_hypothesis_with(name, "cross_check = true\n");
     for (const Target& t : every(45.0)) {
       const Prediction pr = h->predict(p, t);
       SCOPED_TRACE(std::string(name) + " at " + std::to_string(t.angle_deg) + " deg");
@@ -252,7 +246,7 @@ TEST(MovementHypotheses, GaussLegendreMatchesTheThesisRule) {
   const Parameters p = mean_parameters();
   for (const char* name : {"work", "effort"}) {
     const auto gl = make_hypothesis(name);
-    const auto ms = make_with(name, "quadrature = \"thesis-1ms\"\n");
+    const auto ms = make_hypothesis_with(name, "quadrature = \"thesis-1ms\"\n");
     for (double th : {0.0, 100.0, 225.0, 315.0}) {
       const Target t = make_target(th, 15.0);
       const Prediction a = gl->predict(p, t), b = ms->predict(p, t);
@@ -273,7 +267,7 @@ constexpr double kMovementSolversDeg = 1e-3;
 TEST(MovementHypotheses, SlsqpAndIpoptAgree) {
   const Parameters p = mean_parameters();
   for (const char* name : {"work", "effort"}) {
-    const auto h = make_with(name, "cross_check = true\nstarts = 3\n");
+    const auto h = make_hypothesis_with(name, "cross_check = true\nstarts = 3\n");
     for (const Target& t : every(40.0)) {
       const Prediction pr = h->predict(p, t);
       SCOPED_TRACE(std::string(name) + " at " + std::to_string(t.angle_deg));
@@ -290,7 +284,7 @@ TEST(MovementHypotheses, SlsqpAndIpoptAgree) {
 
 TEST(MovementHypotheses, RespectTheJointBounds) {
   const Parameters p = mean_parameters();
-  const auto h = make_with("effort", "ps_limit_deg = 20\n");
+  const auto h = make_hypothesis_with("effort", "ps_limit_deg = 20\n");
   for (const Target& t : every(30.0)) {
     const Prediction pr = h->predict(p, t);
     EXPECT_LE(std::abs(pr.delta_ps), 20.0 * kDeg + 1e-10);
@@ -346,7 +340,7 @@ TEST(Interaction, SettlesAtTheStaticEquilibriumOfTheHeldTorques) {
 TEST(Interaction, DefaultIntegratorSettingsMatchTightOnes) {
   const Parameters p = mean_parameters();
   const auto fast = make_hypothesis("interaction");
-  const auto tight = make_with("interaction",
+  const auto tight = make_hypothesis_with("interaction",
                                "relative_tolerance = 1e-12\nabsolute_tolerance = 1e-14\n"
                                "settle_speed_deg_s = 1e-9\noutput_dt_s = 0.001\n");
   for (const Target& t : every(45.0)) {
@@ -359,8 +353,8 @@ TEST(Interaction, DefaultIntegratorSettingsMatchTightOnes) {
 // same 1e-6 deg of the tight solution as the default (finite-difference) Newton matrix.
 TEST(Interaction, ExactJacobianMatchesTightSettings) {
   const Parameters p = mean_parameters();
-  const auto exact = make_with("interaction", "jacobian = \"exact\"\n");
-  const auto tight = make_with("interaction",
+  const auto exact = make_hypothesis_with("interaction", "jacobian = \"exact\"\n");
+  const auto tight = make_hypothesis_with("interaction",
                                "relative_tolerance = 1e-12\nabsolute_tolerance = 1e-14\n"
                                "settle_speed_deg_s = 1e-9\noutput_dt_s = 0.001\n");
   for (const Target& t : every(45.0)) {
@@ -377,7 +371,7 @@ TEST(Interaction, ExactJacobianMatchesTightSettings) {
 // to which Delta-PS is resolved, and the old integration to the end differs by up to 6e-7.
 TEST(Interaction, LinearSettlingMatchesIntegratingToTheEnd) {
   const auto fast = make_hypothesis("interaction");
-  const auto integrated = make_with("interaction",
+  const auto integrated = make_hypothesis_with("interaction",
                                     "settle_linear_radius_deg = 0\n"
                                     "relative_tolerance = 1e-12\nabsolute_tolerance = 1e-14\n");
   for (const Parameters& p : {mean_parameters(), male_parameters(), female_parameters()}) {
@@ -396,7 +390,7 @@ TEST(Interaction, LinearSettlingMatchesIntegratingToTheEnd) {
 TEST(Interaction, DefaultSettingsMatchTightIntegrationToTheEnd) {
   const Parameters p = mean_parameters();
   const auto fast = make_hypothesis("interaction");
-  const auto tight = make_with("interaction",
+  const auto tight = make_hypothesis_with("interaction",
                                "settle_linear_radius_deg = 0\n"
                                "relative_tolerance = 1e-12\nabsolute_tolerance = 1e-14\n"
                                "settle_speed_deg_s = 1e-9\noutput_dt_s = 0.001\n");
@@ -408,7 +402,7 @@ TEST(Interaction, DefaultSettingsMatchTightIntegrationToTheEnd) {
 
 TEST(Interaction, RefusesANegativeLinearRadius) {
   try {
-    make_with("interaction", "settle_linear_radius_deg = -1\n");
+    make_hypothesis_with("interaction", "settle_linear_radius_deg = -1\n");
     ADD_FAILURE() << "no error";
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("inline.toml:1:"), std::string::npos) << e.what();
@@ -421,7 +415,7 @@ TEST(Interaction, RefusesANegativeLinearRadius) {
 TEST(Interaction, PlanWithoutGravityLetsTheHandSag) {
   const Parameters p = mean_parameters();
   const auto with = make_hypothesis("interaction");
-  const auto without = make_with("interaction", "plan_model = \"without-gravity\"\n");
+  const auto without = make_hypothesis_with("interaction", "plan_model = \"without-gravity\"\n");
   double err_with = 0, err_without = 0;
   for (const Target& t : every(30.0)) {
     err_with = std::max(err_with, with->predict(p, t).pointing_error / kDeg);
@@ -504,7 +498,7 @@ TEST(AllHypotheses, RefuseBadOptionsWithFileLineAndKey) {
   };
   for (const Case& c : cases) {
     try {
-      make_with(c.name, c.toml);
+      make_hypothesis_with(c.name, c.toml);
       ADD_FAILURE() << c.name << ": no error";
     } catch (const InputError& e) {
       EXPECT_NE(std::string(e.what()).find(c.expected), std::string::npos) << e.what();

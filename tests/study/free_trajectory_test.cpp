@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include "test_support.hpp"
+
 #include <cmath>
 #include <cstdio>
 #include <numbers>
@@ -28,16 +30,11 @@ namespace {
 
 constexpr double kDeg = std::numbers::pi / 180.0;
 
-std::unique_ptr<Hypothesis> make_with(const std::string& name, const std::string& toml_text) {
-  static thread_local toml::table table;
-  table = toml::parse(toml_text, std::string_view("inline.toml"));
-  TomlOptions o(&table, "inline.toml", "hypotheses." + name);
-  return make_hypothesis(name, o);
-}
+using test::make_hypothesis_with;
 
 std::string error_of(const std::string& name, const std::string& toml_text) {
   try {
-    make_with(name, toml_text);
+    make_hypothesis_with(name, toml_text);
   } catch (const InputError& e) {
     return e.what();
   }
@@ -276,7 +273,7 @@ TEST(FreeTrajectory, NlpDerivativesMatchFiniteDifferences) {
 TEST(FreeTrajectory, TwoDofMinimumJerkIsTheInteractionHypothesis) {
   // With plan = "two_dof" the minimum-jerk path is the interaction hypothesis's plan exactly
   // (the straight line to posture_for_screen_point(0, target)): the same settled Delta-PS.
-  const auto free = make_with("min_jerk_free", "plan = \"two_dof\"\n");
+  const auto free = make_hypothesis_with("min_jerk_free", "plan = \"two_dof\"\n");
   const auto interaction = make_hypothesis("interaction");
   for (const Target& t : every(60.0)) {
     const Prediction a = free->predict(mean_parameters(), t), b = interaction->predict(mean_parameters(), t);
@@ -291,9 +288,9 @@ TEST(FreeTrajectory, TwoDofSettledPsDoesNotDependOnThePath) {
   // After T the planned posture's static torques are held, so the hand settles at the same
   // equilibrium whatever path led there: the three costs agree on the settled Delta-PS.
   const Target t = make_target(30.0, 15.0);
-  const double jerk = make_with("min_jerk_free", "plan = \"two_dof\"\n")->predict(mean_parameters(), t).delta_ps;
+  const double jerk = make_hypothesis_with("min_jerk_free", "plan = \"two_dof\"\n")->predict(mean_parameters(), t).delta_ps;
   for (const char* name : {"min_torque", "min_torque_change"}) {
-    const Prediction pr = make_with(name, "plan = \"two_dof\"\n")->predict(mean_parameters(), t);
+    const Prediction pr = make_hypothesis_with(name, "plan = \"two_dof\"\n")->predict(mean_parameters(), t);
     ASSERT_EQ(pr.status, PredictionStatus::kOk) << pr.reason;
     EXPECT_NEAR(pr.delta_ps / kDeg, jerk / kDeg, 1e-5) << name;  // the settling tolerance, as above
   }
@@ -322,7 +319,7 @@ TEST(FreeTrajectory, RefuseBadOptionsWithFileLineAndKey) {
 }
 
 TEST(FreeTrajectory, IpoptFailureIsAFailedPredictionWithTheReason) {
-  const Prediction pr = make_with("min_torque", "max_iterations = 1\n")->predict(mean_parameters(), make_target(0, 15));
+  const Prediction pr = make_hypothesis_with("min_torque", "max_iterations = 1\n")->predict(mean_parameters(), make_target(0, 15));
   EXPECT_EQ(pr.status, PredictionStatus::kFailed);
   EXPECT_NE(pr.reason.find("Ipopt Maximum_Iterations_Exceeded"), std::string::npos) << pr.reason;
   EXPECT_EQ(pr.diagnostics.at("ipopt_iterations"), 1.0);

@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include "test_support.hpp"
+
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -30,14 +32,7 @@ namespace {
 
 constexpr double kDeg = std::numbers::pi / 180.0;
 
-std::unique_ptr<Hypothesis> make_with(const std::string& name, const std::string& toml_text) {
-  static thread_local toml::table table;
-  table = toml::parse(toml_text, std::string_view("inline.toml"));
-  TomlOptions o(&table, "inline.toml", "hypotheses." + name);
-  auto h = make_hypothesis(name, o);
-  o.finish();
-  return h;
-}
+using test::make_hypothesis_with;
 
 std::string config_error(const std::string& text) {
   try {
@@ -104,7 +99,7 @@ TEST(MinimumJerkCounterpart, OfMinimumJerkIsMinJerkFree) {
   // SLSQP with pointing to 1e-6 deg, the other by Ipopt pointing exactly. The posture moves
   // along the pointing curve by at most ~ the pointing tolerance: 1e-5 deg allows ten times it.
   const auto free = make_hypothesis("min_jerk_free");
-  const auto counterpart = make_with("min_jerk_free", "path = \"minimum_jerk\"\n");
+  const auto counterpart = make_hypothesis_with("min_jerk_free", "path = \"minimum_jerk\"\n");
   for (double angle : {0.0, 75.0, 200.0, 315.0}) {
     const Target t = make_target(angle, 15.0);
     const Prediction a = free->predict(mean_parameters(), t), b = counterpart->predict(mean_parameters(), t);
@@ -124,7 +119,7 @@ TEST(MinimumJerkCounterpart, TheFreePathCostsNoMoreThanTheMinimumJerkPath) {
   // by less than that. A ratio above 1 + 1e-3 would be a wrong transcription or a local optimum.
   for (const char* name : {"min_torque", "min_torque_change"}) {
     const auto free = make_hypothesis(name);
-    const auto counterpart = make_with(name, "path = \"minimum_jerk\"\n");
+    const auto counterpart = make_hypothesis_with(name, "path = \"minimum_jerk\"\n");
     for (double angle : {30.0, 150.0, 270.0}) {
       const Target t = make_target(angle, 15.0);
       const Prediction a = free->predict(mean_parameters(), t), b = counterpart->predict(mean_parameters(), t);
@@ -148,7 +143,7 @@ TEST(MinimumJerkCounterpart, RefusesOptionsItDoesNotHave) {
        }) {
     std::string e = "(no error)";
     try {
-      make_with("min_torque", c.toml);
+      make_hypothesis_with("min_torque", c.toml);
     } catch (const InputError& x) {
       e = x.what();
     }

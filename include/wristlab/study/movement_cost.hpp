@@ -22,6 +22,7 @@
 
 #include <Eigen/Core>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -143,6 +144,21 @@ struct FinalPostureCost {
 /// smoothly as (|p(q) - d|^2 - r^2) / (2 r) <= 0 with r = 2 sin(tolerance / 2), and the bounds.
 NlpProblem movement_nlp(const FinalPostureCost& cost, const Target& target,
                         const MovementSolveOptions& o);
+
+/// A hypothesis whose movement is the minimum-jerk path of duration_s to its predicted posture
+/// (work, effort, the minimum-jerk counterparts): its movement() from the prediction alone.
+class MinimumJerkPathHypothesis : public Hypothesis {
+ public:
+  explicit MinimumJerkPathHypothesis(double duration_s) : duration_s_(duration_s) {}
+  std::optional<MovementPath> movement_path() const override { return MovementPath::kMinimumJerk; }
+  std::optional<PredictedMovement> movement(const Parameters& p, const Target&,
+                                            const Prediction& prediction) const override {
+    return minimum_jerk_movement_to(p, prediction.posture, duration_s_);
+  }
+
+ private:
+  double duration_s_;
+};
 
 /// Minimises `cost` (see movement_nlp) with options.solver from options.starts starts; with
 /// cross_check also by the other solver, recording "<solver>_delta_ps_deg" and
