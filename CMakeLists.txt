@@ -15,6 +15,7 @@ option(WRISTLAB_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(WRISTLAB_BUILD_BENCH "Build the Google Benchmark programs" ON)
 option(WRISTLAB_MPI "Build MPI execution of studies when MPI is found" ON)
 option(WRISTLAB_PYTHON "Build the Python package (python/) when pybind11 is found" ON)
+option(WRISTLAB_PRECOMPILE_HEADERS "Precompile the third-party headers of the larger targets" ON)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(SUNDIALS REQUIRED)
@@ -98,6 +99,22 @@ if(MPI_CXX_FOUND)
   target_compile_definitions(wristlab_execution PUBLIC WRISTLAB_HAVE_MPI=1)
 endif()
 
+# Parsing Eigen, nlohmann-json, toml++ and GoogleTest is 40 % of compiling a typical source
+# (5.5 s of 13.4 s for a test at -O3), so the larger targets precompile them once. Only
+# third-party headers go in, so a missing include of the project's own headers still fails.
+set(WRISTLAB_PRECOMPILED <Eigen/Dense> <algorithm> <cmath> <filesystem> <functional> <map>
+  <memory> <optional> <sstream> <string> <vector>)
+function(wristlab_precompile target)
+  if(WRISTLAB_PRECOMPILE_HEADERS)
+    target_precompile_headers(${target} PRIVATE ${WRISTLAB_PRECOMPILED} ${ARGN})
+  endif()
+endfunction()
+wristlab_precompile(wristlab_numerics)
+wristlab_precompile(wristlab_model)
+foreach(module io study recordings hypotheses)  # the modules that see io's TOML and JSON
+  wristlab_precompile(wristlab_${module} <nlohmann/json.hpp> <toml++/toml.h>)
+endforeach()
+
 # The library: every module but the hypotheses, as one static library.
 add_library(wristlab_core STATIC)
 # MPI comes first: Ipopt's sequential MUMPS carries a dummy MPI (libmpiseq) whose C symbols
@@ -118,6 +135,7 @@ file(GLOB WRISTLAB_CLI_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/cli/*
 add_executable(wristlab ${WRISTLAB_CLI_SOURCES})
 wristlab_link_program(wristlab)
 target_link_libraries(wristlab PRIVATE CLI11::CLI11)
+wristlab_precompile(wristlab <nlohmann/json.hpp> <toml++/toml.h>)
 
 if(WRISTLAB_BUILD_TESTS)
   enable_testing()
@@ -134,6 +152,14 @@ if(WRISTLAB_BUILD_TESTS)
   add_executable(wristlab_tests ${WRISTLAB_TESTS} ${PROJECT_SOURCE_DIR}/tests/test_support.cpp)
   wristlab_link_program(wristlab_tests)
   target_link_libraries(wristlab_tests PRIVATE GTest::gtest GTest::gtest_main)
+  wristlab_precompile(wristlab_tests <gtest/gtest.h> <nlohmann/json.hpp> <toml++/toml.h>)
+  if(WRISTLAB_PRECOMPILE_HEADERS AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    # With a precompiled header GCC 12 reports its known false -Warray-bounds and
+    # -Wstringop-overflow in libstdc++'s inlined string concatenation (bug 105651) at tests that
+    # build paths with operator+; the library keeps both, and the sanitizer build checks the
+    # tests' bounds at run time.
+    target_compile_options(wristlab_tests PRIVATE -Wno-array-bounds -Wno-stringop-overflow)
+  endif()
   target_include_directories(wristlab_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
   target_compile_definitions(wristlab_tests PRIVATE
     WRISTLAB_CLI_PATH="$<TARGET_FILE:wristlab>")

@@ -88,12 +88,16 @@ InteractionOptions read_options(TomlOptions& t) {
   o.simulator.relative_tolerance = t.number("relative_tolerance", 1e-5, 1e-14, 1e-2);
   o.simulator.absolute_tolerance = t.number("absolute_tolerance", 1e-7, 1e-16, 1e-2);
   o.simulator.output_dt = t.number("output_dt_s", 0.01, 1e-5, 1.0);
+  // Adams with the model's exact Newton matrix: the movement is smooth and not stiff, and at
+  // 77 steps a target rebuilding the matrix by finite differences is no longer negligible; 20 %
+  // less time than BDF with finite differences, Delta-PS within 3e-7 deg of it and as close or
+  // closer to the tight solution (docs/hypotheses.md).
   o.simulator.method =
-      t.string("method", "bdf", {"bdf", "adams"}) == "adams" ? IntegrationMethod::kAdams
-                                                             : IntegrationMethod::kBdf;
+      t.string("method", "adams", {"bdf", "adams"}) == "adams" ? IntegrationMethod::kAdams
+                                                               : IntegrationMethod::kBdf;
   // The plan's torques are a function of time alone, so the model's Jacobian is exact.
   o.simulator.exact_jacobian =
-      t.string("jacobian", "finite-differences", {"finite-differences", "exact"}) == "exact";
+      t.string("jacobian", "exact", {"finite-differences", "exact"}) == "exact";
   return o;
 }
 

@@ -4,16 +4,22 @@
 
 #include <benchmark/benchmark.h>
 
+#include <toml++/toml.h>
+
+#include "wristlab/io/toml_options.hpp"
 #include "wristlab/model/parameters.hpp"
 #include "wristlab/study/hypothesis.hpp"
 #include "wristlab/study/targets.hpp"
 
 namespace {
 
-void BM_Hypothesis(benchmark::State& state, const std::string& name) {
+// `options`: the hypothesis's options as TOML text, to time a variant against the defaults.
+void BM_Hypothesis(benchmark::State& state, const std::string& name, const std::string& options = "") {
   const wristlab::Parameters p = wristlab::mean_parameters();
   const std::vector<wristlab::Target> targets = wristlab::make_targets(72, 15.0);
-  const auto h = wristlab::make_hypothesis(name);
+  const toml::table table = toml::parse(options, std::string_view("bench.toml"));
+  wristlab::TomlOptions read(&table, "bench.toml", "hypotheses." + name);
+  const auto h = wristlab::make_hypothesis(name, read);
   std::size_t i = 0;
   for (auto _ : state) {
     benchmark::DoNotOptimize(h->predict(p, targets[i]));
@@ -35,3 +41,8 @@ WRISTLAB_HYPOTHESIS_BENCH(work);
 WRISTLAB_HYPOTHESIS_BENCH(effort);
 WRISTLAB_HYPOTHESIS_BENCH(interaction);
 WRISTLAB_HYPOTHESIS_BENCH(coupled_interaction);
+// The interaction's former integrator settings (BDF, CVODE's finite-difference Newton matrix).
+BENCHMARK_CAPTURE(BM_Hypothesis, interaction_bdf_finite_differences, std::string("interaction"),
+                  std::string("method = \"bdf\"\njacobian = \"finite-differences\"\n"))
+    ->Unit(benchmark::kMicrosecond)
+    ->Iterations(72 * 4);

@@ -341,7 +341,7 @@ TEST(Interaction, DefaultIntegratorSettingsMatchTightOnes) {
   const Parameters p = mean_parameters();
   const auto fast = make_hypothesis("interaction");
   const auto tight = make_hypothesis_with("interaction",
-                               "relative_tolerance = 1e-12\nabsolute_tolerance = 1e-14\n"
+                               "relative_tolerance = 1e-12\nabsolute_tolerance = 1e-14\nmethod = \"bdf\"\n"
                                "settle_speed_deg_s = 1e-9\noutput_dt_s = 0.001\n");
   for (const Target& t : every(45.0)) {
     const double a = fast->predict(p, t).delta_ps / kDeg, b = tight->predict(p, t).delta_ps / kDeg;
@@ -349,13 +349,15 @@ TEST(Interaction, DefaultIntegratorSettingsMatchTightOnes) {
   }
 }
 
-// The exact Jacobian changes only CVODE's Newton matrix, not the equations: Delta-PS within the
-// same 1e-6 deg of the tight solution as the default (finite-difference) Newton matrix.
-TEST(Interaction, ExactJacobianMatchesTightSettings) {
+// The former defaults, BDF with CVODE's finite-difference Newton matrix: only the method and the
+// Newton matrix differ, not the equations, so Delta-PS is within the same 1e-6 deg of the tight
+// solution as the defaults (Adams, exact matrix).
+TEST(Interaction, BdfWithFiniteDifferenceJacobianMatchesTightSettings) {
   const Parameters p = mean_parameters();
-  const auto exact = make_hypothesis_with("interaction", "jacobian = \"exact\"\n");
+  const auto exact =
+      make_hypothesis_with("interaction", "method = \"bdf\"\njacobian = \"finite-differences\"\n");
   const auto tight = make_hypothesis_with("interaction",
-                               "relative_tolerance = 1e-12\nabsolute_tolerance = 1e-14\n"
+                               "relative_tolerance = 1e-12\nabsolute_tolerance = 1e-14\nmethod = \"bdf\"\n"
                                "settle_speed_deg_s = 1e-9\noutput_dt_s = 0.001\n");
   for (const Target& t : every(45.0)) {
     const Prediction a = exact->predict(p, t);
@@ -373,7 +375,7 @@ TEST(Interaction, LinearSettlingMatchesIntegratingToTheEnd) {
   const auto fast = make_hypothesis("interaction");
   const auto integrated = make_hypothesis_with("interaction",
                                     "settle_linear_radius_deg = 0\n"
-                                    "relative_tolerance = 1e-12\nabsolute_tolerance = 1e-14\n");
+                                    "relative_tolerance = 1e-12\nabsolute_tolerance = 1e-14\nmethod = \"bdf\"\n");
   for (const Parameters& p : {mean_parameters(), male_parameters(), female_parameters()}) {
     for (const Target& t : every(30.0)) {
       const Prediction a = fast->predict(p, t), b = integrated->predict(p, t);
@@ -392,7 +394,7 @@ TEST(Interaction, DefaultSettingsMatchTightIntegrationToTheEnd) {
   const auto fast = make_hypothesis("interaction");
   const auto tight = make_hypothesis_with("interaction",
                                "settle_linear_radius_deg = 0\n"
-                               "relative_tolerance = 1e-12\nabsolute_tolerance = 1e-14\n"
+                               "relative_tolerance = 1e-12\nabsolute_tolerance = 1e-14\nmethod = \"bdf\"\n"
                                "settle_speed_deg_s = 1e-9\noutput_dt_s = 0.001\n");
   for (const Target& t : every(45.0)) {
     const double a = fast->predict(p, t).delta_ps / kDeg, b = tight->predict(p, t).delta_ps / kDeg;
