@@ -10,6 +10,16 @@
 
 namespace wristlab::test {
 
+/// True in the sanitizer build (GCC defines __SANITIZE_ADDRESS__ under -fsanitize=address). That
+/// build is there for memory errors and undefined behaviour along every code path; the
+/// convergence sweeps over many targets, about ten times slower instrumented, run in full in the
+/// Release build and on a few of their targets in this one.
+#ifdef __SANITIZE_ADDRESS__
+inline constexpr bool kSanitizerBuild = true;
+#else
+inline constexpr bool kSanitizerBuild = false;
+#endif
+
 /// A fresh temporary folder, removed when the object goes.
 class TempDir {
  public:

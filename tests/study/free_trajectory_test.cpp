@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <numbers>
 #include <toml++/toml.h>
+#include <vector>
 
 #include "wristlab/common/error.hpp"
 #include "wristlab/model/dynamics.hpp"
@@ -139,8 +140,10 @@ double observed_order(FreeTrajectoryCost c, double angle, Transcription tr, int 
 }
 
 TEST(FreeTrajectory, ErrorFallsAtTheTranscriptionsOrder) {
+  const std::vector<double> angles = test::kSanitizerBuild ? std::vector<double>{0.0}
+                                                           : std::vector<double>{0.0, 270.0};
   for (FreeTrajectoryCost c : {FreeTrajectoryCost::kTorque, FreeTrajectoryCost::kTorqueChange}) {
-    for (double angle : {0.0, 270.0}) {
+    for (double angle : angles) {
       SCOPED_TRACE(std::to_string(static_cast<int>(c)) + " " + std::to_string(angle));
       // Hermite-Simpson is fourth order: Delta-PS converges at least as h^4 (3.5 leaves room
       // for the pre-asymptotic ratios; torque change, whose cost is quadratic in the control,
@@ -153,13 +156,14 @@ TEST(FreeTrajectory, ErrorFallsAtTheTranscriptionsOrder) {
 }
 
 TEST(FreeTrajectory, DefaultGridIsConvergedAtEveryTarget) {
-  // Delta-PS moves by less than 1e-3 deg when the default grid is doubled, at all 72 targets.
-  // (min_jerk_free's Delta-PS does not depend on the grid at all, see above.)
+  // Delta-PS moves by less than 1e-3 deg when the default grid is doubled, at all 72 targets
+  // (8 of them in the sanitizer build). (min_jerk_free's Delta-PS does not depend on the grid at
+  // all, see above.)
   for (FreeTrajectoryCost c : {FreeTrajectoryCost::kTorque, FreeTrajectoryCost::kTorqueChange}) {
     FreeTrajectoryOptions coarse = free_trajectory_defaults(c), fine = coarse;
     fine.intervals = 2 * coarse.intervals;
     double worst = 0.0;
-    for (const Target& t : every(5.0))
+    for (const Target& t : every(test::kSanitizerBuild ? 45.0 : 5.0))
       worst = std::max(worst, std::abs(delta_ps_deg(c, t, coarse) - delta_ps_deg(c, t, fine)));
     std::printf("cost %d: largest Delta-PS change on doubling N = %d: %.2e deg\n", static_cast<int>(c),
                 coarse.intervals, worst);
@@ -214,8 +218,10 @@ TEST(FreeTrajectory, TrapezoidalTranscriptionAgreesOnDeltaPs) {
   // Hermite-Simpson on the default grid. Both approximate the same optimum; the default grid's
   // own error is below 1e-3 deg (the convergence test), which bounds the spread.
   double spread = 0.0;
+  const std::vector<double> angles = test::kSanitizerBuild ? std::vector<double>{90.0}
+                                                           : std::vector<double>{0.0, 90.0, 200.0};
   for (FreeTrajectoryCost c : {FreeTrajectoryCost::kTorque, FreeTrajectoryCost::kTorqueChange}) {
-    for (double angle : {0.0, 90.0, 200.0}) {
+    for (double angle : angles) {
       FreeTrajectoryOptions hs = free_trajectory_defaults(c), tz = hs;
       tz.grading = 0.0;
       tz.transcription = Transcription::kTrapezoidal;
