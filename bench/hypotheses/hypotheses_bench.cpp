@@ -4,8 +4,7 @@
 
 #include <benchmark/benchmark.h>
 
-#include <toml++/toml.h>
-
+#include "wristlab/io/toml.hpp"
 #include "wristlab/io/toml_options.hpp"
 #include "wristlab/model/parameters.hpp"
 #include "wristlab/study/hypothesis.hpp"
@@ -17,7 +16,7 @@ namespace {
 void BM_Hypothesis(benchmark::State& state, const std::string& name, const std::string& options = "") {
   const wristlab::Parameters p = wristlab::mean_parameters();
   const std::vector<wristlab::Target> targets = wristlab::make_targets(72, 15.0);
-  const toml::table table = toml::parse(options, std::string_view("bench.toml"));
+  const toml::table table = wristlab::parse_toml(options, "bench.toml");
   wristlab::TomlOptions read(&table, "bench.toml", "hypotheses." + name);
   const auto h = wristlab::make_hypothesis(name, read);
   std::size_t i = 0;

@@ -337,12 +337,15 @@ TEST(Interaction, SettlesAtTheStaticEquilibriumOfTheHeldTorques) {
   }
 }
 
+// The tight reference of the interaction tests: BDF, so that it is a second method beside the
+// defaults' Adams, at tolerances 1e-12 / 1e-14.
+const std::string kTightBdf = "relative_tolerance = 1e-12\nabsolute_tolerance = 1e-14\nmethod = \"bdf\"\n";
+
 TEST(Interaction, DefaultIntegratorSettingsMatchTightOnes) {
   const Parameters p = mean_parameters();
   const auto fast = make_hypothesis("interaction");
-  const auto tight = make_hypothesis_with("interaction",
-                               "relative_tolerance = 1e-12\nabsolute_tolerance = 1e-14\nmethod = \"bdf\"\n"
-                               "settle_speed_deg_s = 1e-9\noutput_dt_s = 0.001\n");
+  const auto tight =
+      make_hypothesis_with("interaction", kTightBdf + "settle_speed_deg_s = 1e-9\noutput_dt_s = 0.001\n");
   for (const Target& t : every(45.0)) {
     const double a = fast->predict(p, t).delta_ps / kDeg, b = tight->predict(p, t).delta_ps / kDeg;
     EXPECT_NEAR(a, b, 1e-6) << t.angle_deg;  // the brief's bound on Delta-PS
@@ -354,13 +357,12 @@ TEST(Interaction, DefaultIntegratorSettingsMatchTightOnes) {
 // solution as the defaults (Adams, exact matrix).
 TEST(Interaction, BdfWithFiniteDifferenceJacobianMatchesTightSettings) {
   const Parameters p = mean_parameters();
-  const auto exact =
+  const auto former =
       make_hypothesis_with("interaction", "method = \"bdf\"\njacobian = \"finite-differences\"\n");
-  const auto tight = make_hypothesis_with("interaction",
-                               "relative_tolerance = 1e-12\nabsolute_tolerance = 1e-14\nmethod = \"bdf\"\n"
-                               "settle_speed_deg_s = 1e-9\noutput_dt_s = 0.001\n");
+  const auto tight =
+      make_hypothesis_with("interaction", kTightBdf + "settle_speed_deg_s = 1e-9\noutput_dt_s = 0.001\n");
   for (const Target& t : every(45.0)) {
-    const Prediction a = exact->predict(p, t);
+    const Prediction a = former->predict(p, t);
     ASSERT_EQ(a.status, PredictionStatus::kOk) << a.reason;
     EXPECT_NEAR(a.delta_ps / kDeg, tight->predict(p, t).delta_ps / kDeg, 1e-6) << t.angle_deg;
   }
@@ -374,8 +376,7 @@ TEST(Interaction, BdfWithFiniteDifferenceJacobianMatchesTightSettings) {
 TEST(Interaction, LinearSettlingMatchesIntegratingToTheEnd) {
   const auto fast = make_hypothesis("interaction");
   const auto integrated = make_hypothesis_with("interaction",
-                                    "settle_linear_radius_deg = 0\n"
-                                    "relative_tolerance = 1e-12\nabsolute_tolerance = 1e-14\nmethod = \"bdf\"\n");
+                                    "settle_linear_radius_deg = 0\n" + kTightBdf);
   for (const Parameters& p : {mean_parameters(), male_parameters(), female_parameters()}) {
     for (const Target& t : every(30.0)) {
       const Prediction a = fast->predict(p, t), b = integrated->predict(p, t);
@@ -393,8 +394,7 @@ TEST(Interaction, DefaultSettingsMatchTightIntegrationToTheEnd) {
   const Parameters p = mean_parameters();
   const auto fast = make_hypothesis("interaction");
   const auto tight = make_hypothesis_with("interaction",
-                               "settle_linear_radius_deg = 0\n"
-                               "relative_tolerance = 1e-12\nabsolute_tolerance = 1e-14\nmethod = \"bdf\"\n"
+                               "settle_linear_radius_deg = 0\n" + kTightBdf +
                                "settle_speed_deg_s = 1e-9\noutput_dt_s = 0.001\n");
   for (const Target& t : every(45.0)) {
     const double a = fast->predict(p, t).delta_ps / kDeg, b = tight->predict(p, t).delta_ps / kDeg;
