@@ -13,22 +13,24 @@
 #include "wristlab/numerics/optimize.hpp"
 #include "wristlab/study/hypothesis.hpp"
 #include "wristlab/study/interaction_plan.hpp"
+#include "wristlab/study/static_posture.hpp"
 
 namespace wristlab {
 namespace {
 
 constexpr double kDeg = std::numbers::pi / 180.0;
 
-struct CoupledOptions {
-  double alpha_min_deg = -90.0;  ///< PS range searched [deg]; Section 3.2.2
-  double alpha_max_deg = 90.0;
-  int scan_points = 181;         ///< sign-change scan (1 deg)
-  double alpha_tolerance_deg = 1e-10;
-};
+// A sign-change scan every 1 deg, roots refined to 1e-10 deg.
+PsScanOptions coupled_scan() {
+  PsScanOptions o;
+  o.scan_points = 181;
+  o.alpha_tolerance_deg = 1e-10;
+  return o;
+}
 
 class CoupledInteraction final : public Hypothesis {
  public:
-  explicit CoupledInteraction(const CoupledOptions& o) : o_(o) {}
+  explicit CoupledInteraction(const PsScanOptions& o) : o_(o) {}
 
   Prediction predict(const Parameters& p, const Target& target) const override {
     Prediction pred;
@@ -65,20 +67,15 @@ class CoupledInteraction final : public Hypothesis {
   }
 
  private:
-  CoupledOptions o_;
+  PsScanOptions o_;
 };
 
-const RegisterHypothesis kRegistered(
+const RegisterHypothesis kRegistered(declared_hypothesis<PsScanOptions>(
     "coupled_interaction",
     "static posture pointing exactly at the target with the PS torque at its baseline",
-    [](TomlOptions& t) -> std::unique_ptr<Hypothesis> {
-      CoupledOptions o;
-      o.alpha_min_deg = t.number("alpha_min_deg", o.alpha_min_deg, -90.0, 0.0);
-      o.alpha_max_deg = t.number("alpha_max_deg", o.alpha_max_deg, 0.0, 90.0);
-      o.scan_points = static_cast<int>(t.integer("scan_points", o.scan_points, 3, 100000));
-      o.alpha_tolerance_deg = t.number("alpha_tolerance_deg", o.alpha_tolerance_deg, 1e-14, 1.0);
+    coupled_scan(), [](const PsScanOptions& o) -> std::unique_ptr<Hypothesis> {
       return std::make_unique<CoupledInteraction>(o);
-    });
+    }));
 
 }  // namespace
 }  // namespace wristlab

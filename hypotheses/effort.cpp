@@ -18,7 +18,7 @@ class Effort final : public MinimumJerkPathHypothesis {
     const DynamicsModel model(p);
     FinalPostureCost cost;
     cost.value = [&](const Eigen::Vector3d& q) { return movement_effort(model, q, rule_); };
-    if (options_.exact_gradient)
+    if (options_.gradient == CostGradient::kExact)
       cost.value_and_gradient = [&](const Eigen::Vector3d& q) {
         return movement_effort_and_gradient(model, q, rule_);
       };
@@ -30,12 +30,10 @@ class Effort final : public MinimumJerkPathHypothesis {
   MovementQuadratureRule rule_;
 };
 
-const RegisterHypothesis kRegistered(
+const RegisterHypothesis kRegistered(declared_hypothesis<MovementSolveOptions>(
     "effort",
     "minimum integral of the torque magnitude over a 0.5 s minimum-jerk movement (Eq. 3-4)",
-    [](TomlOptions& t) -> std::unique_ptr<Hypothesis> {
-      return std::make_unique<Effort>(read_movement_solve_options(t));
-    });
+    MovementSolveOptions{}, [](const MovementSolveOptions& o) -> std::unique_ptr<Hypothesis> { return std::make_unique<Effort>(o); }));
 
 }  // namespace
 }  // namespace wristlab

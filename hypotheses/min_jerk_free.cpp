@@ -13,11 +13,9 @@ namespace wristlab {
 namespace {
 
 const RegisterHypothesis kRegistered(
-    "min_jerk_free",
-    "minimum integral of squared joint jerk over the whole free trajectory (closed-form check)",
-    [](TomlOptions& t) -> std::unique_ptr<Hypothesis> {
-      return make_free_trajectory_hypothesis(t, FreeTrajectoryCost::kJerk);
-    });
+    free_trajectory_hypothesis("min_jerk_free",
+                               "minimum integral of squared joint jerk over the whole free trajectory (closed-form check)",
+                               FreeTrajectoryCost::kJerk));
 
 }  // namespace
 }  // namespace wristlab

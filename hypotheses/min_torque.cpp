@@ -12,11 +12,9 @@ namespace wristlab {
 namespace {
 
 const RegisterHypothesis kRegistered(
-    "min_torque",
-    "minimum integral of tau^T tau over the whole free trajectory (full inverse dynamics, Ipopt collocation)",
-    [](TomlOptions& t) -> std::unique_ptr<Hypothesis> {
-      return make_free_trajectory_hypothesis(t, FreeTrajectoryCost::kTorque);
-    });
+    free_trajectory_hypothesis("min_torque",
+                               "minimum integral of tau^T tau over the whole free trajectory (full inverse dynamics, Ipopt collocation)",
+                               FreeTrajectoryCost::kTorque));
 
 }  // namespace
 }  // namespace wristlab

@@ -11,11 +11,9 @@ namespace wristlab {
 namespace {
 
 const RegisterHypothesis kRegistered(
-    "min_torque_change",
-    "minimum integral of taudot^T taudot over the whole free trajectory (Uno, Kawato and Suzuki 1989)",
-    [](TomlOptions& t) -> std::unique_ptr<Hypothesis> {
-      return make_free_trajectory_hypothesis(t, FreeTrajectoryCost::kTorqueChange);
-    });
+    free_trajectory_hypothesis("min_torque_change",
+                               "minimum integral of taudot^T taudot over the whole free trajectory (Uno, Kawato and Suzuki 1989)",
+                               FreeTrajectoryCost::kTorqueChange));
 
 }  // namespace
 }  // namespace wristlab

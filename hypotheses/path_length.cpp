@@ -22,12 +22,10 @@ class PathLength final : public Hypothesis {
   StaticPostureOptions options_;
 };
 
-const RegisterHypothesis kRegistered(
+const RegisterHypothesis kRegistered(declared_hypothesis<StaticPostureOptions>(
     "path_length",
     "minimum rotation angle of the hand frame from neutral (Eq. 3-9)",
-    [](TomlOptions& t) -> std::unique_ptr<Hypothesis> {
-      return std::make_unique<PathLength>(read_static_posture_options(t));
-    });
+    StaticPostureOptions{}, [](const StaticPostureOptions& o) -> std::unique_ptr<Hypothesis> { return std::make_unique<PathLength>(o); }));
 
 }  // namespace
 }  // namespace wristlab

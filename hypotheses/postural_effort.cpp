@@ -26,12 +26,10 @@ class PosturalEffort final : public Hypothesis {
   StaticPostureOptions options_;
 };
 
-const RegisterHypothesis kRegistered(
+const RegisterHypothesis kRegistered(declared_hypothesis<StaticPostureOptions>(
     "postural_effort",
     "minimum magnitude of the static torque K q + g(q) holding the final posture (Eq. 3-5/3-6)",
-    [](TomlOptions& t) -> std::unique_ptr<Hypothesis> {
-      return std::make_unique<PosturalEffort>(read_static_posture_options(t));
-    });
+    StaticPostureOptions{}, [](const StaticPostureOptions& o) -> std::unique_ptr<Hypothesis> { return std::make_unique<PosturalEffort>(o); }));
 
 }  // namespace
 }  // namespace wristlab

@@ -23,12 +23,10 @@ class PotentialEnergy final : public Hypothesis {
   StaticPostureOptions options_;
 };
 
-const RegisterHypothesis kRegistered(
+const RegisterHypothesis kRegistered(declared_hypothesis<StaticPostureOptions>(
     "potential_energy",
     "minimum change in potential energy (elastic + gravitational) from neutral to the final posture",
-    [](TomlOptions& t) -> std::unique_ptr<Hypothesis> {
-      return std::make_unique<PotentialEnergy>(read_static_posture_options(t));
-    });
+    StaticPostureOptions{}, [](const StaticPostureOptions& o) -> std::unique_ptr<Hypothesis> { return std::make_unique<PotentialEnergy>(o); }));
 
 }  // namespace
 }  // namespace wristlab

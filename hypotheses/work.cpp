@@ -18,7 +18,7 @@ class Work final : public MinimumJerkPathHypothesis {
     const DynamicsModel model(p);
     FinalPostureCost cost;
     cost.value = [&](const Eigen::Vector3d& q) { return movement_work(model, q, rule_); };
-    if (options_.exact_gradient)
+    if (options_.gradient == CostGradient::kExact)
       cost.value_and_gradient = [&](const Eigen::Vector3d& q) {
         return movement_work_and_gradient(model, q, rule_);
       };
@@ -30,12 +30,10 @@ class Work final : public MinimumJerkPathHypothesis {
   MovementQuadratureRule rule_;
 };
 
-const RegisterHypothesis kRegistered(
+const RegisterHypothesis kRegistered(declared_hypothesis<MovementSolveOptions>(
     "work",
     "minimum mechanical work of a 0.5 s minimum-jerk movement to the final posture (Eq. 3-3)",
-    [](TomlOptions& t) -> std::unique_ptr<Hypothesis> {
-      return std::make_unique<Work>(read_movement_solve_options(t));
-    });
+    MovementSolveOptions{}, [](const MovementSolveOptions& o) -> std::unique_ptr<Hypothesis> { return std::make_unique<Work>(o); }));
 
 }  // namespace
 }  // namespace wristlab

@@ -72,8 +72,9 @@ void register_python_hypothesis(const std::string& name, const std::string& desc
                                 bool replace) {
   // The registry outlives the interpreter, so it holds a reference that is never released.
   PyObject* fn = predict.inc_ref().ptr();
-  register_hypothesis({name, description,
-                       [name, fn](TomlOptions&) { return std::make_unique<PythonHypothesis>(name, fn); }},
+  register_hypothesis(declared_hypothesis<NoOptions>(
+                          name, description, NoOptions{},
+                          [name, fn](const NoOptions&) { return std::make_unique<PythonHypothesis>(name, fn); }),
                       replace);
 }
 

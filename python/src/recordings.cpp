@@ -20,8 +20,8 @@ py::dict analyze_torques(const py::handle& config, const std::string& params, bo
                          const std::optional<std::string>& out) {
   TorqueStudyConfig c;
   if (py::isinstance<py::dict>(config)) {
-    c = parse_torque_study(toml_text(toml_table_from_dict(config, "")), "<dict>",
-                           std::filesystem::current_path().string());
+    const toml::table table = toml_table_from_dict(config, "");
+    c = parse_torque_study(table, toml_text(table), "<dict>", std::filesystem::current_path().string());
   } else {
     const std::string path = path_of(config);
     c = path.ends_with(".toml") ? load_torque_study(path) : torque_study_of_recording(path, params, degrees);
@@ -30,6 +30,7 @@ py::dict analyze_torques(const py::handle& config, const std::string& params, bo
   {
     py::gil_scoped_release nogil;
     r = run_torque_study(c);
+    if (out) c.output_dir = *out;
     if (out) write_torque_study(c, r, *out);
   }
   std::ostringstream movements;
@@ -41,10 +42,13 @@ py::dict analyze_torques(const py::handle& config, const std::string& params, bo
 }
 
 py::dict analyze_pointing(const py::handle& config, const std::optional<std::string>& out) {
-  PointingStudyConfig c = py::isinstance<py::dict>(config)
-                              ? parse_pointing_study(toml_text(toml_table_from_dict(config, "")), "<dict>",
-                                                     std::filesystem::current_path().string())
-                              : load_pointing_study(path_of(config));
+  PointingStudyConfig c;
+  if (py::isinstance<py::dict>(config)) {
+    const toml::table table = toml_table_from_dict(config, "");
+    c = parse_pointing_study(table, toml_text(table), "<dict>", std::filesystem::current_path().string());
+  } else {
+    c = load_pointing_study(path_of(config));
+  }
   if (out) c.output_dir = *out;
   PointingStudyResult r;
   {

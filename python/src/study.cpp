@@ -18,9 +18,10 @@ namespace wristlab::python {
 namespace {
 
 StudyConfig study_config(const py::handle& config) {
-  if (py::isinstance<py::dict>(config))
-    return parse_study_config(toml_text(toml_table_from_dict(config, "")), "<dict>",
-                              std::filesystem::current_path().string());
+  if (py::isinstance<py::dict>(config)) {
+    const toml::table table = toml_table_from_dict(config, "");
+    return parse_study_config(table, toml_text(table), "<dict>", std::filesystem::current_path().string());
+  }
   return load_study_config(py::str(py::module_::import("os").attr("fspath")(config)).cast<std::string>());
 }
 
@@ -38,7 +39,8 @@ py::dict run(const py::handle& config_in, const std::optional<std::string>& out,
   std::atomic<bool> stop{false};
   std::optional<py::error_already_set> interrupted;
   StudyRunOptions ro;
-  ro.threads = threads.value_or(0);
+  if (threads) config.threads = *threads;
+  ro.threads = config.threads;
   ro.stop_requested = [&stop] { return stop.load(); };
   ro.on_progress = [&](const StudyProgress& p) {
     py::gil_scoped_acquire gil;

@@ -31,7 +31,8 @@ void run(const Options& o) {
     if (o.out.empty()) throw InputError("--recording needs --out DIR");
     c = torque_study_of_recording(o.recording, o.params, o.degrees, o.opensim_coordinates);
   }
-  const std::string dir = o.out.empty() ? (std::filesystem::path("results") / c.name).string() : o.out;
+  if (!o.out.empty()) c.output_dir = o.out;
+  const std::string& dir = c.output_dir;
   const TorqueStudyResult r = run_torque_study(c);
   write_torque_study(c, r, dir);
   std::cout << "analyze-torques: " << r.movements.size() << " movements of " << c.subjects.size()

@@ -27,7 +27,7 @@ namespace {
 struct Options {
   std::string config;
   std::string out;
-  int threads = 0;
+  int threads = -1;  // -1: the config's `threads`
   int processes = 0;
   bool no_plots = false;
   bool resume = false;
@@ -103,14 +103,15 @@ void plots(const StudyConfig& config, const Options& o) {
 
 void run(const Options& o) {
   // Everything that can be wrong with the input is found here, before anything is written.
-  if (o.threads < 0) throw InputError("--threads must be >= 0 (0: one per hardware thread)");
+  if (o.threads < -1) throw InputError("--threads must be >= 0 (0: one per hardware thread)");
   if (o.processes < 0) throw InputError("--processes must be >= 0 (0: automatic)");
   MpiContext mpi(nullptr, nullptr);
   StudyConfig config = load_study_config(o.config);
   if (!o.out.empty()) config.output_dir = o.out;
+  if (o.threads >= 0) config.threads = o.threads;
 
   StudyExecutionOptions eo;
-  eo.threads = o.threads;
+  eo.threads = config.threads;
   eo.processes = o.processes;
   eo.resume = o.resume;
   if (!o.shard.empty()) {
@@ -145,10 +146,11 @@ void run(const Options& o) {
 }
 
 void merge(const Options& o) {
-  if (o.threads < 0) throw InputError("--threads must be >= 0 (0: one per hardware thread)");
+  if (o.threads < -1) throw InputError("--threads must be >= 0 (0: one per hardware thread)");
   StudyConfig config = load_study_config(o.config);
   if (!o.out.empty()) config.output_dir = o.out;
-  const StudyResult r = merge_study_shards(config, o.threads);
+  if (o.threads >= 0) config.threads = o.threads;
+  const StudyResult r = merge_study_shards(config, config.threads);
   report(config, r, "merge");
   plots(config, o);
 }
@@ -162,7 +164,7 @@ void add_run_command(CLI::App& app) {
              "report, plots. Under mpirun the work is spread over the ranks.");
   sub->add_option("config", o->config, "study config (TOML), e.g. configs/thesis-chapter3.toml")->required();
   sub->add_option("--out", o->out, "output folder (default: the config's output, else results/<study>)");
-  sub->add_option("--threads", o->threads, "worker threads (0: one per hardware thread)")->capture_default_str();
+  sub->add_option("--threads", o->threads, "worker threads (0: one per hardware thread; default: the config's threads)");
   sub->add_option("--processes", o->processes,
                   "worker processes (0: one per thread when a hypothesis solves with Ipopt, whose "
                   "solver serialises threads; 1: none)")

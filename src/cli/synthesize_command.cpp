@@ -18,7 +18,7 @@ void run(const Options& o) {
   const std::string dir =
       o.out.empty() ? (std::filesystem::path("results") / c.name / "recordings").string() : o.out;
   const auto written = write_synthetic_recordings(c, dir);
-  std::cout << "synthesize: " << written.size() << " recordings (" << c.synthetic_format << ") -> "
+  std::cout << "synthesize: " << written.size() << " recordings (" << spelling(c.synthetic_format) << ") -> "
             << dir << "\n";
 }
 

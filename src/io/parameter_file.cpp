@@ -214,4 +214,19 @@ Parameters resolve_parameters(const std::string& preset_or_file) {
                    "': not a preset (male, female, mean) nor a TOML file");
 }
 
+toml::table parameters_table(const Parameters& p) {
+  toml::table out;
+  for (const ParameterField* f : fields_in_use(p)) {
+    const std::size_t dot = f->name.find('.');
+    if (dot == std::string::npos) {
+      out.insert_or_assign(f->name, f->get(p));
+      continue;
+    }
+    const std::string table = f->name.substr(0, dot);
+    if (!out.contains(table)) out.insert(table, toml::table{});
+    out.get(table)->as_table()->insert_or_assign(f->name.substr(dot + 1), f->get(p));
+  }
+  return out;
+}
+
 }  // namespace wristlab

@@ -41,4 +41,10 @@ std::string resolve_config_path(const std::string& p, const std::string& base_di
   return (std::filesystem::path(base_dir) / path).lexically_normal().string();
 }
 
+std::string json_text(const toml::table& table) {
+  std::ostringstream os;
+  os << toml::json_formatter(table);
+  return os.str();
+}
+
 }  // namespace wristlab

@@ -22,6 +22,10 @@ std::string TomlOptions::where(const std::string& key) const {
   return source_ + ": key '" + full_key(key) + "'";
 }
 
+std::string TomlOptions::location() const {
+  return table_ ? toml_location(source_, *table_) : source_;
+}
+
 bool TomlOptions::has(const std::string& key) const { return table_ && table_->get(key); }
 
 const toml::node* TomlOptions::get(const std::string& key) {

@@ -127,7 +127,7 @@ struct Simulator::Impl {
     check(CVodeSStolerances(mem, o.relative_tolerance, o.absolute_tolerance), "CVodeSStolerances");
     check(CVodeSetMaxNumSteps(mem, o.max_steps), "CVodeSetMaxNumSteps");
     check(CVodeSetMaxStep(mem, o.max_step), "CVodeSetMaxStep");
-    check(CVodeSetJacFn(mem, o.exact_jacobian ? jacobian : nullptr), "CVodeSetJacFn");
+    check(CVodeSetJacFn(mem, o.jacobian == NewtonMatrix::kExact ? jacobian : nullptr), "CVodeSetJacFn");
   }
 };
 

@@ -11,7 +11,7 @@
 namespace wristlab {
 
 const char* to_string(Transcription t) {
-  return t == Transcription::kHermiteSimpson ? "hermite-simpson" : "trapezoidal";
+  return spelling(t).data();
 }
 
 std::string validate(const CollocationOptions& o) {

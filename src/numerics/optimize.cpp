@@ -47,7 +47,7 @@ const char* to_string(SolverStatus s) {
   return "failed";
 }
 
-const char* to_string(NlpSolver s) { return s == NlpSolver::kSlsqp ? "slsqp" : "ipopt"; }
+const char* to_string(NlpSolver s) { return spelling(s).data(); }
 
 std::string validate(const ScanOptions& o) {
   std::ostringstream os;

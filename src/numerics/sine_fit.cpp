@@ -133,9 +133,10 @@ class Fitter {
 std::string SineFitOptions::validate() const {
   std::ostringstream os;
   if (!(min_frequency > 0.0 && std::isfinite(min_frequency)))
-    os << "min_frequency = " << min_frequency << " must be > 0";
+    os << "min_frequency_cycles_per_rev = " << min_frequency << " must be > 0";
   else if (!(max_frequency > min_frequency && std::isfinite(max_frequency)))
-    os << "max_frequency = " << max_frequency << " must be > min_frequency = " << min_frequency;
+    os << "max_frequency_cycles_per_rev = " << max_frequency << " must be > min_frequency_cycles_per_rev = "
+       << min_frequency;
   else if (scan_points < 3)
     os << "scan_points = " << scan_points << " must be >= 3";
   else if (!(frequency_tolerance > 0.0))

@@ -21,7 +21,7 @@ const std::vector<SparseEntry>& SparseNlp::hessian_structure() const {
 void SparseNlp::hessian_values(const Eigen::VectorXd&, double, const Eigen::VectorXd&, double*) {}
 
 const char* to_string(HessianMode m) {
-  return m == HessianMode::kExact ? "exact" : "limited-memory";
+  return spelling(m).data();
 }
 
 std::string validate(const SparseNlpOptions& o) {

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "wristlab/common/error.hpp"
+#include "wristlab/common/units.hpp"
 #include "wristlab/model/kinematics.hpp"
 #include "wristlab/numerics/signal.hpp"
 
@@ -26,8 +27,8 @@ std::string SignalOptions::validate() const {
     return "cutoff_hz must be positive (got " + num(cutoff_hz) + ")";
   if (!(segment_fraction > 0.0 && segment_fraction < 1.0))
     return "segment_fraction must lie in (0, 1) (got " + num(segment_fraction) + ")";
-  if (!(min_peak_speed > 0.0) || !std::isfinite(min_peak_speed))
-    return "min_peak_speed must be positive (got " + num(min_peak_speed) + ")";
+  if (!(min_peak_speed_deg_s > 0.0) || !std::isfinite(min_peak_speed_deg_s))
+    return "min_peak_speed_deg_s must be positive (got " + num(min_peak_speed_deg_s) + ")";
   if (!(still_factor >= 1.0) || !std::isfinite(still_factor))
     return "still_factor must be >= 1 (got " + num(still_factor) + ")";
   if (!(min_duration_s >= 0.0) || !std::isfinite(min_duration_s))
@@ -103,7 +104,7 @@ std::vector<MovementSegment> detect_movements(const std::vector<double>& time,
   sorted.assign(speed.begin(), speed.end());
   auto q25 = sorted.begin() + static_cast<std::ptrdiff_t>(n / 4);
   std::nth_element(sorted.begin(), q25, sorted.end());
-  const double threshold = std::max(o.min_peak_speed, o.still_factor * *q25);
+  const double threshold = std::max(kDeg * o.min_peak_speed_deg_s, o.still_factor * *q25);
   // Candidate peaks: local maxima above the threshold, highest first.
   std::vector<std::size_t> peaks;
   for (std::size_t i = 1; i + 1 < n; ++i)

@@ -23,9 +23,14 @@
 #include "wristlab/common/parallel_for.hpp"
 #include "wristlab/io/atomic_file.hpp"
 #include "wristlab/io/parameter_file.hpp"
+#include "wristlab/io/options_toml.hpp"
+#include "wristlab/io/share_dir.hpp"
+#include "wristlab/io/toml.hpp"
 #include "wristlab/io/toml_options.hpp"
 #include "wristlab/model/subject_sampling.hpp"
 #include "wristlab/recordings/synthetic_protocol.hpp"
+#include "wristlab/study/experiment.hpp"
+#include "wristlab/study/study_header.hpp"
 
 namespace wristlab {
 namespace fs = std::filesystem;
@@ -63,6 +68,41 @@ nlohmann::json dependence_json(const AmplitudeDependence& d) {
   return j;
 }
 
+// What the thesis reports of the pointing experiment, from the project's data/ (Table 3-1's
+// listed mean and SD rows; the mean curve's fit and the two dependences of Section 3.3.1).
+struct PointingReference {
+  SubjectFit mean, sd, mean_curve;
+  bool depends_on_radius = false, depends_on_speed = false;
+};
+
+PointingReference pointing_reference() {
+  const std::string data = share_dir() + "/data/";
+  const ExperimentalFits fits = load_experimental_fits(data + "table-3-1-experimental-fits.csv");
+  const ThesisReference thesis = load_thesis_reference(data + "thesis-chapter3.toml");
+  const ThesisReference findings = load_thesis_reference(data + "thesis-pointing.toml");
+  if (!fits.listed_mean || !fits.listed_sd)
+    throw InputError(fits.source + ": the pointing report needs the mean and sd rows of Table 3-1");
+  const auto number = [](const ThesisReference& from, const std::string& key) {
+    const auto it = from.numbers.find(key);
+    if (it == from.numbers.end()) throw InputError(from.source + ": missing number '" + key + "'");
+    return it->second;
+  };
+  PointingReference r;
+  r.mean = *fits.listed_mean;
+  r.sd = *fits.listed_sd;
+  r.mean_curve = {"mean curve", number(thesis, "experiment_mean_curve_amplitude_deg"),
+                  number(thesis, "experiment_mean_curve_frequency_cycles_per_rev"),
+                  number(thesis, "experiment_mean_curve_phase_deg"), 0.0};
+  r.depends_on_radius = number(findings, "amplitude_depends_on_radius") != 0.0;
+  r.depends_on_speed = number(findings, "amplitude_depends_on_speed") != 0.0;
+  return r;
+}
+
+// Whether subject j's synthetic recordings are written ([synthetic] write_recordings).
+bool writes_recordings(const PointingStudyConfig& c, std::size_t j) {
+  return c.write_recordings == WriteRecordings::kAll || (c.write_recordings == WriteRecordings::kFirst && j == 0);
+}
+
 // The Table 3-1 statistics of a set of fits.
 nlohmann::json fits_statistics(const std::vector<SubjectPointingFit>& fits) {
   std::vector<double> a, b, c;
@@ -79,119 +119,57 @@ nlohmann::json fits_statistics(const std::vector<SubjectPointingFit>& fits) {
 // ---------------------------------------------------------------------------------------------
 // Config
 
+std::string SpreadOptions::validate() const {
+  const std::vector<std::string> presets = preset_names();
+  if (std::find(presets.begin(), presets.end(), base) == presets.end()) {
+    std::string names;
+    for (const std::string& n : presets) names += (names.empty() ? "" : ", ") + n;
+    return "base = \"" + base + "\" is not a preset (" + names + ")";
+  }
+  for (const std::string& k : keys)
+    if (!find_parameter_field(k)) return "keys: '" + k + "' is not a parameter (see parameter_fields())";
+  return "";
+}
+
 PointingStudyConfig parse_pointing_study(const std::string& text, const std::string& source,
                                          const std::string& base_dir) {
-  const toml::table root = parse_toml(text, source);
+  return parse_pointing_study(parse_toml(text, source), text, source, base_dir);
+}
+
+PointingStudyConfig parse_pointing_study(const toml::table& root, const std::string& text,
+                                         const std::string& source, const std::string& base_dir) {
   PointingStudyConfig c;
   c.source = source;
   c.text = text;
   TomlOptions top(&root, source, "");
-  if (!top.has("study")) throw InputError(source + ": key 'study' is required");
-  c.name = top.string("study", "");
-  if (!is_valid_study_name(c.name))
-    throw InputError(top.where("study") + " must be letters, digits, '.', '_' or '-'");
-  c.description = top.string("description", "");
-  const std::string output = top.string("output", "");
-  c.output_dir = output.empty() ? (fs::path("results") / c.name).string() : resolve_config_path(output, base_dir);
-  c.threads = static_cast<int>(top.integer("threads", 0, 0, 1024));
+  const StudyHeader header = read_study_header(top);
+  c.name = header.name;
+  c.description = header.description;
+  c.threads = header.threads;
+  c.output_dir = output_folder(read_options<OutputFolder>(top.table("output"), source, "output", base_dir), c.name);
 
-  {
-    TomlOptions a(top.table("analysis"), source, "analysis");
-    PointingOptions& o = c.analysis;
-    o.center_tolerance_deg = a.number("center_tolerance_deg", o.center_tolerance_deg, 1e-6, 30.0);
-    o.outlier_sd = a.number("outlier_sd", o.outlier_sd, 1e-6, 10.0);
-    o.remove_bias = a.boolean("remove_bias", o.remove_bias);
-    o.drift_correction = a.boolean("drift_correction", o.drift_correction);
-    o.mean_curve_bins = static_cast<int>(a.integer("mean_curve_bins", o.mean_curve_bins, 4, 360));
-    o.significance = a.number("significance", o.significance, 1e-9, 0.5);
-    c.closed_loop_sigmas = a.number("closed_loop_sigmas", c.closed_loop_sigmas, 1e-6, 100.0);
-    a.finish();
-  }
-  {
-    TomlOptions s(top.table("signal"), source, "signal");
-    SignalOptions& o = c.analysis.signal;
-    o.filter_order = static_cast<int>(s.integer("filter_order", o.filter_order, 2, 8));
-    o.cutoff_hz = s.number("cutoff_hz", o.cutoff_hz, 1e-6, 1e5);
-    o.segment_fraction = s.number("segment_fraction", o.segment_fraction, 1e-6, 0.999);
-    o.min_peak_speed = kDeg * s.number("min_peak_speed_deg_s", o.min_peak_speed / kDeg, 1e-6, 1e5);
-    o.still_factor = s.number("still_factor", o.still_factor, 1.0, 1e6);
-    o.min_duration_s = s.number("min_duration_s", o.min_duration_s, 0.0, 100.0);
-    s.finish();
-    if (const std::string e = o.validate(); !e.empty()) throw InputError(source + ": [signal] " + e);
-  }
-  {
-    TomlOptions f(top.table("fit"), source, "fit");
-    SineFitOptions& o = c.analysis.fit;
-    o.fit_offset = f.boolean("offset", o.fit_offset);
-    o.min_frequency = f.number("min_frequency_cycles_per_rev", o.min_frequency, 1e-6, 100.0);
-    o.max_frequency = f.number("max_frequency_cycles_per_rev", o.max_frequency, 1e-6, 100.0);
-    o.scan_points = static_cast<int>(f.integer("scan_points", o.scan_points, 3, 1000000));
-    f.finish();
-    if (const std::string e = o.validate(); !e.empty()) throw InputError(source + ": [fit] " + e);
-  }
-  {
-    TomlOptions r(top.table("recordings"), source, "recordings");
-    c.recording.angle_unit = r.string("angle_unit", "radians", {"radians", "degrees"}) == "degrees"
-                                 ? AngleUnit::kDegrees
-                                 : AngleUnit::kRadians;
-    c.recording.max_gap_factor = r.number("max_gap_factor", c.recording.max_gap_factor, 1.0 + 1e-9, 1e6);
-    c.recording.calibration_s = r.number("calibration_s", c.recording.calibration_s, 0.0, 1e4);
-    r.finish();
-  }
+  c.analysis = read_options<PointingOptions>(top.table("analysis"), source, "analysis");
+  c.analysis.signal = read_options<SignalOptions>(top.table("signal"), source, "signal");
+  c.analysis.fit = read_options<SineFitOptions>(top.table("fit"), source, "fit");
+  c.recording = read_options<RecordingOptions>(top.table("recordings"), source, "recordings");
   if (const std::string e = c.analysis.validate(); !e.empty()) throw InputError(source + ": " + e);
 
   c.synthetic = top.has("synthetic");
   if (c.synthetic) {
     TomlOptions s(top.table("synthetic"), source, "synthetic");
-    SyntheticPointingOptions& o = c.synth;
-    o.sample_rate_hz = s.number("sample_rate_hz", o.sample_rate_hz, 1e-6, 10000.0);
-    o.target_count = static_cast<int>(s.integer("target_count", o.target_count, 3, 360));
-    if (const toml::node* n = s.node("radii_deg")) {
-      const toml::array* arr = n->as_array();
-      o.radii_deg.clear();
-      if (arr)
-        for (const toml::node& v : *arr)
-          if (auto d = v.value<double>()) o.radii_deg.push_back(*d);
-      if (!arr || arr->empty() || o.radii_deg.size() != arr->size())
-        throw InputError(s.where("radii_deg") + " must be a non-empty array of numbers");
-    }
-    if (const toml::node* n = s.node("repetitions")) {
-      const toml::array* arr = n->as_array();
-      o.repetitions.clear();
-      if (arr)
-        for (const toml::node& v : *arr)
-          if (auto d = v.value<int64_t>()) o.repetitions.push_back(static_cast<int>(*d));
-      if (!arr || arr->empty() || o.repetitions.size() != arr->size())
-        throw InputError(s.where("repetitions") + " must be a non-empty array of integers");
-    }
-    o.comfortable_duration_s = s.number("comfortable_duration_s", o.comfortable_duration_s, 1e-3, 10.0);
-    o.fast_duration_s = s.number("fast_duration_s", o.fast_duration_s, 1e-3, 10.0);
-    o.duration_jitter = s.number("duration_jitter", o.duration_jitter, 0.0, 0.9);
-    o.still_s = s.number("still_s", o.still_s, 1e-3, 10.0);
-    o.still_jitter = s.number("still_jitter", o.still_jitter, 0.0, 0.9);
-    o.ps_variability_deg = s.number("ps_variability_deg", o.ps_variability_deg, 0.0, 30.0);
-    o.endpoint_scatter_deg = s.number("endpoint_scatter_deg", o.endpoint_scatter_deg, 0.0, 5.0);
-    o.drift_start_sd_deg = s.number("drift_start_sd_deg", o.drift_start_sd_deg, 0.0, 45.0);
-    o.drift_sd_deg = s.number("drift_sd_deg", o.drift_sd_deg, 0.0, 45.0);
-    o.drift_wobble_deg = s.number("drift_wobble_deg", o.drift_wobble_deg, 0.0, 45.0);
-    o.drift_period_s = s.number("drift_period_s", o.drift_period_s, 1e-3, 1e5);
-    o.noise_deg = s.number("noise_deg", o.noise_deg, 0.0, 5.0);
-    o.prediction_points = static_cast<int>(s.integer("prediction_points", o.prediction_points, 8, 3600));
-    o.seed = static_cast<std::uint64_t>(s.integer("seed", static_cast<long>(o.seed), 0, 1L << 62));
-    c.format = s.string("format", c.format, {"joint-angles", "orientations"});
-    c.write_recordings = s.string("write_recordings", c.write_recordings, {"none", "first", "all"});
-    c.hypothesis_name = s.string("hypothesis", c.hypothesis_name);
-    const toml::table* ho = s.table("hypothesis_options");
-    {
-      std::ostringstream js;
-      if (ho) js << toml::json_formatter(*ho);
-      else js << "{}";
-      c.hypothesis_options_json = js.str();
-    }
-    TomlOptions hopts(ho, source, "synthetic.hypothesis_options");
-    c.hypothesis = make_hypothesis(c.hypothesis_name, hopts);
+    PointingSyntheticOptions o;
+    OptionReader reader(s, base_dir);
+    o.fields(reader);
+    TomlOptions hopts(s.table("hypothesis_options"), source, "synthetic.hypothesis_options");
     s.finish();
-    if (const std::string e = o.validate(); !e.empty()) throw InputError(source + ": [synthetic] " + e);
+    check_options(o.experiment, s);
+    c.synth = o.experiment;
+    c.hypothesis_name = o.hypothesis;
+    c.format = o.format;
+    c.write_recordings = o.write_recordings;
+    BuiltHypothesis built = build_hypothesis(c.hypothesis_name, hopts);
+    c.hypothesis = std::move(built.hypothesis);
+    c.hypothesis_options = std::move(built.options);
   }
 
   // Subjects: explicit ones, then a seeded spread.
@@ -241,33 +219,19 @@ PointingStudyConfig parse_pointing_study(const std::string& text, const std::str
       c.subjects.push_back(std::move(s));
     }
   }
-  if (const toml::table* sp = top.table("spread")) {
+  if (top.has("spread")) {
     if (!c.synthetic) throw InputError(top.where("spread") + ": a spread of subjects needs [synthetic]");
-    TomlOptions so(sp, source, "spread");
+    const SpreadOptions sp = read_options<SpreadOptions>(top.table("spread"), source, "spread");
+    c.spread = sp;
     MonteCarloDesign d;
-    d.samples = static_cast<std::size_t>(so.integer("count", 10, 1, 10000));
-    d.seed = static_cast<std::uint64_t>(so.integer("seed", 1, 0, 1L << 62));
-    d.between_presets = so.boolean("between_presets", true);
-    const std::string base_name = so.string("base", "mean", preset_names());
-    const double scale_sd = so.number("scale_sd", 0.15, 0.0, 2.0);
-    std::vector<std::string> keys = {"m", "l", "K_aa", "K_bb", "K_gg", "B_aa", "B_bb", "B_gg"};
-    if (const toml::node* kn = so.node("keys")) {
-      const toml::array* arr = kn->as_array();
-      if (!arr) throw InputError(so.where("keys") + " must be an array of parameter names");
-      keys.clear();
-      for (const toml::node& v : *arr) {
-        const auto k = v.value<std::string>();
-        if (!k || !find_parameter_field(*k))
-          throw InputError(toml_location(source, v) + ": key 'spread.keys': unknown parameter (see parameter_fields())");
-        keys.push_back(*k);
-      }
-    }
-    so.finish();
-    if (scale_sd > 0.0)
-      for (const std::string& k : keys)
-        d.draws.push_back({k + "_scale", ParameterDraw::Kind::kLognormal, 1.0, scale_sd});
+    d.samples = static_cast<std::size_t>(sp.count);
+    d.seed = sp.seed;
+    d.between_presets = sp.between_presets;
+    if (sp.scale_sd > 0.0)
+      for (const std::string& k : sp.keys)
+        d.draws.push_back({k + "_scale", ParameterDraw::Kind::kLognormal, 1.0, sp.scale_sd});
     if (const std::string e = validate(d); !e.empty()) throw InputError(top.where("spread") + ": " + e);
-    const std::vector<Parameters> drawn = sample_subjects(preset_parameters(base_name), d);
+    const std::vector<Parameters> drawn = sample_subjects(preset_parameters(sp.base), d);
     for (std::size_t k = 0; k < drawn.size(); ++k) {
       char buf[32];
       std::snprintf(buf, sizeof buf, "S%02u", static_cast<unsigned>((k + 1) % 100000));
@@ -275,8 +239,8 @@ PointingStudyConfig parse_pointing_study(const std::string& text, const std::str
       for (const PointingSubjectSpec& other : c.subjects)
         if (other.name == name) throw InputError(top.where("spread") + ": subject name '" + name + "' already used");
       std::ostringstream src;
-      src << "spread sample " << k << " (seed " << d.seed << ", base " << base_name
-          << (d.between_presets ? ", between presets" : "") << ", scale_sd " << scale_sd << ")";
+      src << "spread sample " << k << " (seed " << d.seed << ", base " << sp.base
+          << (d.between_presets ? ", between presets" : "") << ", scale_sd " << sp.scale_sd << ")";
       c.subjects.push_back({name, drawn[k], src.str(), {}});
     }
   }
@@ -295,69 +259,44 @@ PointingStudyConfig load_pointing_study(const std::string& path) {
 }
 
 std::string PointingStudyConfig::resolved_toml() const {
-  toml::table out;
-  out.insert("study", name);
-  if (!description.empty()) out.insert("description", description);
-  out.insert("output", fs::absolute(output_dir).lexically_normal().string());
-  out.insert("threads", threads);
-  const PointingOptions& a = analysis;
-  out.insert("analysis", toml::table{{"center_tolerance_deg", a.center_tolerance_deg},
-                                     {"outlier_sd", a.outlier_sd},
-                                     {"remove_bias", a.remove_bias},
-                                     {"drift_correction", a.drift_correction},
-                                     {"mean_curve_bins", a.mean_curve_bins},
-                                     {"significance", a.significance},
-                                     {"closed_loop_sigmas", closed_loop_sigmas}});
-  out.insert("signal", toml::table{{"filter_order", a.signal.filter_order},
-                                   {"cutoff_hz", a.signal.cutoff_hz},
-                                   {"segment_fraction", a.signal.segment_fraction},
-                                   {"min_peak_speed_deg_s", a.signal.min_peak_speed / kDeg},
-                                   {"still_factor", a.signal.still_factor},
-                                   {"min_duration_s", a.signal.min_duration_s}});
-  out.insert("fit", toml::table{{"offset", a.fit.fit_offset},
-                                {"min_frequency_cycles_per_rev", a.fit.min_frequency},
-                                {"max_frequency_cycles_per_rev", a.fit.max_frequency},
-                                {"scan_points", a.fit.scan_points}});
-  out.insert("recordings",
-             toml::table{{"angle_unit", recording.angle_unit == AngleUnit::kDegrees ? "degrees" : "radians"},
-                         {"max_gap_factor", recording.max_gap_factor},
-                         {"calibration_s", recording.calibration_s}});
+  toml::table out = options_table(StudyHeader{name, description, threads});
+  OutputFolder folder;
+  folder.folder = output_dir;
+  out.insert("output", options_table(folder));
+  out.insert("analysis", options_table(analysis));
+  out.insert("signal", options_table(analysis.signal));
+  out.insert("fit", options_table(analysis.fit));
+  out.insert("recordings", options_table(recording));
   if (synthetic) {
-    const SyntheticPointingOptions& o = synth;
-    toml::array radii, reps;
-    for (double r : o.radii_deg) radii.push_back(r);
-    for (int n : o.repetitions) reps.push_back(n);
-    toml::table s{{"sample_rate_hz", o.sample_rate_hz}, {"target_count", o.target_count},
-                  {"radii_deg", radii}, {"repetitions", reps},
-                  {"comfortable_duration_s", o.comfortable_duration_s},
-                  {"fast_duration_s", o.fast_duration_s}, {"duration_jitter", o.duration_jitter},
-                  {"still_s", o.still_s}, {"still_jitter", o.still_jitter},
-                  {"ps_variability_deg", o.ps_variability_deg},
-                  {"endpoint_scatter_deg", o.endpoint_scatter_deg},
-                  {"drift_start_sd_deg", o.drift_start_sd_deg}, {"drift_sd_deg", o.drift_sd_deg},
-                  {"drift_wobble_deg", o.drift_wobble_deg}, {"drift_period_s", o.drift_period_s},
-                  {"noise_deg", o.noise_deg}, {"prediction_points", o.prediction_points},
-                  {"seed", static_cast<int64_t>(o.seed)}, {"format", format},
-                  {"write_recordings", write_recordings}, {"hypothesis", hypothesis_name}};
-    toml::table root = toml::parse(text, source);
-    if (const toml::table* h = root["synthetic"]["hypothesis_options"].as_table()) s.insert("hypothesis_options", *h);
-    out.insert("synthetic", s);
-    if (const toml::table* sp = root["spread"].as_table()) out.insert("spread", *sp);
+    toml::table s = options_table(PointingSyntheticOptions{synth, hypothesis_name, format, write_recordings});
+    s.insert("hypothesis_options", hypothesis_options);
+    out.insert("synthetic", std::move(s));
   }
-  {
-    toml::table root = toml::parse(text, source);
-    if (const toml::array* subj = root["subjects"].as_array()) out.insert("subjects", *subj);
+  if (spread) out.insert("spread", options_table(*spread));
+  // The subjects the config lists (those of [spread] follow from it), parameters written out.
+  toml::array listed;
+  for (const PointingSubjectSpec& s : subjects) {
+    if (s.parameters_source.rfind("spread sample ", 0) == 0) continue;
+    toml::table t{{"name", s.name}, {"parameters", parameters_table(s.parameters)}};
+    if (!synthetic) {
+      toml::array sessions;
+      for (const PointingSessionSpec& p : s.sessions) {
+        toml::table st{{"recording", fs::absolute(p.recording).lexically_normal().string()},
+                       {"targets", fs::absolute(p.targets).lexically_normal().string()},
+                       {"speed", p.speed},
+                       {"label", p.label}};
+        if (!p.trials.empty()) st.insert("trials", fs::absolute(p.trials).lexically_normal().string());
+        sessions.push_back(std::move(st));
+      }
+      t.insert("sessions", std::move(sessions));
+    }
+    listed.push_back(std::move(t));
   }
+  if (!listed.empty()) out.insert("subjects", std::move(listed));
   std::ostringstream os;
-  os << "# Resolved config of pointing study '" << name << "': defaults written out, paths absolute.\n"
+  os << "# Resolved config of pointing study '" << name << "': every value used, defaults included,\n"
+     << "# paths absolute. `wristlab analyze-pointing` on this file reproduces the analysis.\n"
      << out << '\n';
-  for (const PointingSubjectSpec& s : this->subjects) {
-    os << "\n# subject " << s.name << ": " << s.parameters_source << '\n';
-    for (const PointingSessionSpec& p : s.sessions)
-      os << "#   session " << p.label << ": " << fs::absolute(p.recording).lexically_normal().string()
-         << " (targets " << fs::absolute(p.targets).lexically_normal().string() << ", trials "
-         << (p.trials.empty() ? "none" : fs::absolute(p.trials).lexically_normal().string()) << ")\n";
-  }
   return os.str();
 }
 
@@ -434,8 +373,7 @@ SyntheticExperiment synthesize_experiment(const PointingStudyConfig& c) {
       x.curves[j] = predict_curves(*c.hypothesis, c.subjects[j].parameters, c.synth);
       x.sessions[j] = synthesize_pointing_subject(x.curves[j], c.synth,
                                                   synthetic_subject_seed(c.synth.seed, j));
-      const bool keep_true = c.format == "orientations" &&
-                             (c.write_recordings == "all" || (c.write_recordings == "first" && j == 0));
+      const bool keep_true = c.format == RecordingFormat::kOrientations && writes_recordings(c, j);
       if (!keep_true)
         for (SyntheticPointingSession& s : x.sessions[j])
           for (auto& v : s.q_true) std::vector<double>().swap(v);
@@ -449,10 +387,10 @@ SyntheticExperiment synthesize_experiment(const PointingStudyConfig& c) {
 }
 
 std::string write_synthetic_pointing_session(const SyntheticPointingSession& s, const std::string& dir,
-                                             const std::string& stem, const std::string& format,
+                                             const std::string& stem, RecordingFormat format,
                                              double noise_deg, std::uint64_t seed) {
   const std::string rec = (fs::path(dir) / (stem + ".csv")).string();
-  if (format == "orientations") {
+  if (format == RecordingFormat::kOrientations) {
     if (s.q_true[0].size() != s.session.recording.size())
       throw InputError(rec + ": the noise-free angles were not kept for an orientation recording");
     SyntheticSession ss;
@@ -490,7 +428,7 @@ PointingStudyResult run_pointing_study(const PointingStudyConfig& c) {
     x = synthesize_experiment(c);
     r.synthesis_seconds = seconds_since(t0);
     for (std::size_t j = 0; j < c.subjects.size(); ++j) {
-      if (c.write_recordings == "all" || (c.write_recordings == "first" && j == 0))
+      if (writes_recordings(c, j))
         for (std::size_t k = 0; k < x.sessions[j].size(); ++k)
           write_synthetic_pointing_session(x.sessions[j][k], (fs::path(c.output_dir) / "recordings").string(),
                                            names[j] + "-" + x.sessions[j][k].session.label, c.format,
@@ -539,7 +477,7 @@ PointingStudyResult run_pointing_study(const PointingStudyConfig& c) {
       sine_fit_standard_errors(k.sigma_deg, k.n, k.reference.amplitude, k.se_amplitude_deg,
                                k.se_frequency, k.se_phase_deg);
       k.se_phase_deg /= kDeg;
-      const double m = c.closed_loop_sigmas;
+      const double m = c.analysis.closed_loop_sigmas;
       k.amplitude_ok = std::abs(k.recovered.amplitude - k.reference.amplitude) <= m * k.se_amplitude_deg;
       k.frequency_ok = std::abs(k.recovered.frequency - k.reference.frequency) <= m * k.se_frequency;
       k.phase_ok = std::abs(std::remainder(k.recovered.phase - k.reference.phase, 2.0 * kPi)) / kDeg <=
@@ -558,7 +496,7 @@ PointingStudyResult run_pointing_study(const PointingStudyConfig& c) {
   s["version"] = WRISTLAB_VERSION;
   s["synthetic"] = c.synthetic;
   if (c.synthetic) {
-    s["hypothesis"] = {{"name", c.hypothesis_name}, {"options", nlohmann::json::parse(c.hypothesis_options_json)}};
+    s["hypothesis"] = {{"name", c.hypothesis_name}, {"options", nlohmann::json::parse(json_text(c.hypothesis_options))}};
   }
   s["movement_count"] = a.movements.size();
   nlohmann::json subj = nlohmann::json::array();
@@ -592,15 +530,20 @@ PointingStudyResult run_pointing_study(const PointingStudyConfig& c) {
       cl.push_back({{"subject", k.subject}, {"reference", fit_json(k.reference)},
                     {"recovered", fit_json(k.recovered)}, {"sigma_deg", k.sigma_deg}, {"n", k.n},
                     {"se_amplitude_deg", k.se_amplitude_deg}, {"se_frequency", k.se_frequency},
-                    {"se_phase_deg", k.se_phase_deg}, {"allowance_sigmas", c.closed_loop_sigmas},
+                    {"se_phase_deg", k.se_phase_deg}, {"allowance_sigmas", c.analysis.closed_loop_sigmas},
                     {"amplitude_ok", k.amplitude_ok}, {"frequency_ok", k.frequency_ok},
                     {"phase_ok", k.phase_ok}, {"hypothesis_curves", curves}});
     }
     s["closed_loop"] = cl;
   }
-  s["thesis"] = {{"mean_of_subject_fits", {{"amplitude_deg", 1.71}, {"frequency_cycles_per_rev", 1.12}, {"phase_deg", 115}}},
-                 {"mean_curve_fit", {{"amplitude_deg", 0.77}, {"frequency_cycles_per_rev", 1.08}, {"phase_deg", 105}}},
-                 {"amplitude_depends_on_radius", true}, {"amplitude_depends_on_speed", false},
+  const PointingReference ref = pointing_reference();
+  const auto fit_of = [](const SubjectFit& f) {
+    return nlohmann::json{{"amplitude_deg", f.amplitude_deg}, {"frequency_cycles_per_rev", f.frequency_cycles_per_rev},
+                          {"phase_deg", f.phase_deg}};
+  };
+  s["thesis"] = {{"mean_of_subject_fits", fit_of(ref.mean)}, {"mean_curve_fit", fit_of(ref.mean_curve)},
+                 {"amplitude_depends_on_radius", ref.depends_on_radius},
+                 {"amplitude_depends_on_speed", ref.depends_on_speed},
                  {"source", "Peaden 2013, Section 3.3.1, Table 3-1, Figure 3-5"}};
   s["timing"] = {{"synthesis_seconds", r.synthesis_seconds}, {"analysis_seconds", r.analysis_seconds}};
   return r;
@@ -626,6 +569,7 @@ std::string fit_cells(const SineFit& f) {
 
 std::string pointing_report(const PointingStudyConfig& c, const PointingStudyResult& r) {
   const PointingAnalysis& a = r.analysis;
+  const PointingReference ref = pointing_reference();
   std::ostringstream o;
   o << "# Pointing experiment: " << c.name << "\n\n";
   if (!c.description.empty()) o << c.description << "\n\n";
@@ -654,8 +598,11 @@ std::string pointing_report(const PointingStudyConfig& c, const PointingStudyRes
     << fixed(mu["frequency_cycles_per_rev"]["mean"], 3) << " | " << fixed(mu["phase_deg"]["mean"], 0) << " |\n"
     << "| fit of the mean curve (Figure 3-5) " << fit_cells(a.mean.fit) << "\n"
     << "| same without drift correction " << fit_cells(a.mean_uncorrected.fit) << "\n"
-    << "| thesis: mean of subject fits | 1.71 +- 0.58 | 1.12 +- 0.34 | 115 +- 58 |\n"
-    << "| thesis: fit of the mean curve | 0.77 | 1.08 | 105 |\n\n";
+    << "| thesis: mean of subject fits | " << fixed(ref.mean.amplitude_deg, 2) << " +- " << fixed(ref.sd.amplitude_deg, 2)
+    << " | " << fixed(ref.mean.frequency_cycles_per_rev, 2) << " +- " << fixed(ref.sd.frequency_cycles_per_rev, 2)
+    << " | " << fixed(ref.mean.phase_deg, 0) << " +- " << fixed(ref.sd.phase_deg, 0) << " |\n"
+    << "| thesis: fit of the mean curve | " << fixed(ref.mean_curve.amplitude_deg, 2) << " | "
+    << fixed(ref.mean_curve.frequency_cycles_per_rev, 2) << " | " << fixed(ref.mean_curve.phase_deg, 0) << " |\n\n";
   o << "## Does the amplitude depend on radius or speed?\n\n";
   for (const AmplitudeDependence* d : {&a.radius, &a.speed}) {
     o << "- " << d->factor << ": ";
@@ -673,7 +620,7 @@ std::string pointing_report(const PointingStudyConfig& c, const PointingStudyRes
   if (c.synthetic) {
     o << "## Closed loop (synthetic): recovered fit vs. the generating hypothesis\n\n"
       << "Reference: the same pipeline on the noise-free generating Delta-PS at the true intrinsic angles. "
-      << "Allowance: " << c.closed_loop_sigmas << " standard errors (sigma = recovered RMS residual; "
+      << "Allowance: " << c.analysis.closed_loop_sigmas << " standard errors (sigma = recovered RMS residual; "
       << "SE_A = sigma sqrt(2/n), SE_B = sigma sqrt(6)/(pi A sqrt n), SE_C = sigma sqrt(8/n)/A).\n\n"
       << "| subject | reference A, B, C | recovered A, B, C | SE A, B, C | within | hypothesis fit per radius (A, B, C) |\n"
       << "|---|---|---|---|---|---|\n";
@@ -732,7 +679,7 @@ void write_pointing_study(const PointingStudyConfig& c, const PointingStudyResul
   });
   write_file_atomically(path("summary.json"), [&](std::ostream& o) { o << r.summary.dump(2) << '\n'; });
   write_file_atomically(path("report.md"), [&](std::ostream& o) { o << pointing_report(c, r); });
-  write_file_atomically(path("config.resolved.toml"), [&](std::ostream& o) { o << c.resolved_toml(); });
+  write_file_atomically(path("config.toml"), [&](std::ostream& o) { o << c.resolved_toml(); });
 }
 
 }  // namespace wristlab

@@ -17,8 +17,11 @@
 #include "wristlab/common/error.hpp"
 #include "wristlab/io/atomic_file.hpp"
 #include "wristlab/io/parameter_file.hpp"
+#include "wristlab/io/options_toml.hpp"
+#include "wristlab/io/toml.hpp"
 #include "wristlab/io/toml_options.hpp"
 #include "wristlab/numerics/statistics.hpp"
+#include "wristlab/study/study_header.hpp"
 
 namespace wristlab {
 namespace fs = std::filesystem;
@@ -196,9 +199,6 @@ nlohmann::json anova_json(const std::vector<MovementRecord>& ms,
   return out;
 }
 
-TomlOptions sub_options(TomlOptions& parent, const std::string& key) {
-  return TomlOptions(parent.table(key), parent.source(), parent.full_key(key));
-}
 
 }  // namespace
 
@@ -218,6 +218,7 @@ TorqueStudyConfig torque_study_of_recording(const std::string& recording, const 
                                             bool degrees, bool opensim_coordinates) {
   TorqueStudyConfig c;
   c.name = fs::path(recording).stem().string();
+  c.output_dir = (fs::path("results") / c.name).string();
   c.source = recording;
   c.text = "# wristlab analyze-torques --recording " + recording + " --params " + params +
            (degrees ? " --degrees" : "") + (opensim_coordinates ? " --opensim-coordinates" : "") + "\n";
@@ -234,60 +235,32 @@ TorqueStudyConfig torque_study_of_recording(const std::string& recording, const 
 
 TorqueStudyConfig parse_torque_study(const std::string& text, const std::string& path,
                                      const std::string& base_dir) {
+  return parse_torque_study(parse_toml(text, path), text, path, base_dir);
+}
+
+TorqueStudyConfig parse_torque_study(const toml::table& root, const std::string& text, const std::string& path,
+                                     const std::string& base_dir) {
   TorqueStudyConfig c;
   c.source = path;
   c.text = text;
-  const toml::table root = parse_toml(c.text, path);
   const fs::path base(base_dir);
   TomlOptions top(&root, path, "");
+  if (top.has("protocol"))
+    throw InputError(top.where("protocol") + ": the synthetic protocol is the table [synthetic] (its keys "
+                     "unchanged, format included)");
 
-  TomlOptions study = sub_options(top, "study");
-  c.name = study.string("name", fs::path(path).stem().string());
-  if (c.name.empty() || c.name.find_first_of("/\\") != std::string::npos || c.name == "." || c.name == "..")
-    throw InputError(study.where("name") + " must be a plain folder name");
-  c.threads = static_cast<int>(study.integer("threads", 0, 0, 256));
-  study.finish();
-
-  TomlOptions sig = sub_options(top, "signal");
-  c.signal.filter_order = static_cast<int>(sig.integer("filter_order", c.signal.filter_order, 2, 8));
-  if (c.signal.filter_order % 2) throw InputError(sig.where("filter_order") + " must be even");
-  c.signal.cutoff_hz = sig.number("cutoff_hz", c.signal.cutoff_hz, 1e-6, 1e6);
-  c.signal.segment_fraction = sig.number("segment_fraction", c.signal.segment_fraction, 1e-6, 0.999);
-  c.signal.min_peak_speed =
-      kDeg * sig.number("min_peak_speed_deg_s", c.signal.min_peak_speed / kDeg, 1e-6, 1e5);
-  c.signal.still_factor = sig.number("still_factor", c.signal.still_factor, 1.0, 1e6);
-  c.signal.min_duration_s = sig.number("min_duration_s", c.signal.min_duration_s, 0.0, 100.0);
-  sig.finish();
-
-  TomlOptions rec = sub_options(top, "recordings");
-  c.recording.angle_unit = rec.string("angle_unit", "radians", {"radians", "degrees"}) == "degrees"
-                               ? AngleUnit::kDegrees
-                               : AngleUnit::kRadians;
-  c.recording.max_gap_factor = rec.number("max_gap_factor", c.recording.max_gap_factor, 1.000001, 1e6);
-  c.recording.calibration_s = rec.number("calibration_s", c.recording.calibration_s, 0.0, 1e6);
-  c.recording.opensim_coordinates = rec.boolean("opensim_coordinates", c.recording.opensim_coordinates);
-  rec.finish();
-
-  c.synthetic = top.has("protocol");
+  const StudyHeader header = read_study_header(top);
+  c.name = header.name;
+  c.description = header.description;
+  c.threads = header.threads;
+  c.output_dir = output_folder(read_options<OutputFolder>(top.table("output"), path, "output", base_dir), c.name);
+  c.signal = read_options<SignalOptions>(top.table("signal"), path, "signal");
+  c.recording = read_options<RecordingOptions>(top.table("recordings"), path, "recordings");
+  c.synthetic = top.has("synthetic");
   if (c.synthetic) {
-    TomlOptions pr = sub_options(top, "protocol");
-    ProtocolOptions& o = c.protocol;
-    o.sample_rate_hz = pr.number("sample_rate_hz", o.sample_rate_hz, 1e-6, 10000.0);
-    o.rotation_deg = pr.number("rotation_deg", o.rotation_deg, 1e-6, 89.999);
-    o.repetitions = static_cast<int>(pr.integer("repetitions", o.repetitions, 1, 1000));
-    o.comfortable_duration_s = pr.number("comfortable_duration_s", o.comfortable_duration_s, 1e-3, 10.0);
-    o.fast_duration_s = pr.number("fast_duration_s", o.fast_duration_s, 1e-3, 10.0);
-    o.duration_jitter = pr.number("duration_jitter", o.duration_jitter, 0.0, 0.9);
-    o.still_s = pr.number("still_s", o.still_s, 1e-3, 10.0);
-    o.still_jitter = pr.number("still_jitter", o.still_jitter, 0.0, 0.9);
-    o.noise_deg = pr.number("noise_deg", o.noise_deg, 0.0, 5.0);
-    o.seed = static_cast<std::uint64_t>(pr.integer("seed", static_cast<long>(o.seed), 0, 1L << 62));
-    o.profile = pr.string("profile", "fixed-axis", {"fixed-axis", "joint-space"}) == "joint-space"
-                    ? MovementProfile::kJointSpace
-                    : MovementProfile::kFixedAxis;
-    c.synthetic_format = pr.string("format", c.synthetic_format, {"joint-angles", "orientations"});
-    pr.finish();
-    if (const std::string e = o.validate(); !e.empty()) throw InputError(path + ": [protocol] " + e);
+    const auto s = read_options<TorqueSyntheticOptions>(top.table("synthetic"), path, "synthetic");
+    c.protocol = s.protocol;
+    c.synthetic_format = s.format;
   }
 
   const toml::node* subjects = top.node("subjects");
@@ -311,9 +284,9 @@ TorqueStudyConfig parse_torque_study(const std::string& text, const std::string&
     s.parameters_source = cp.description;
     const toml::node* rn = so.node("recordings");
     if (c.synthetic && rn)
-      throw InputError(so.where("recordings") + ": not allowed with [protocol] (recordings are synthesized)");
+      throw InputError(so.where("recordings") + ": not allowed with [synthetic] (recordings are synthesized)");
     if (!c.synthetic) {
-      if (!rn) throw InputError(so.where("recordings") + " is required without [protocol]");
+      if (!rn) throw InputError(so.where("recordings") + " is required without [synthetic]");
       s.recordings = recordings_from_node(*rn, so.where("recordings"), base);
     }
     so.finish();
@@ -321,6 +294,33 @@ TorqueStudyConfig parse_torque_study(const std::string& text, const std::string&
   }
   top.finish();
   return c;
+}
+
+std::string TorqueStudyConfig::resolved_toml() const {
+  toml::table out = options_table(StudyHeader{name, description, threads});
+  OutputFolder folder;
+  folder.folder = output_dir;
+  out.insert("output", options_table(folder));
+  out.insert("signal", options_table(signal));
+  out.insert("recordings", options_table(recording));
+  if (synthetic) out.insert("synthetic", options_table(TorqueSyntheticOptions{protocol, synthetic_format}));
+  toml::array subject_tables;
+  for (const SubjectSpec& s : subjects) {
+    toml::table t{{"name", s.name}, {"sex", s.sex}, {"parameters", parameters_table(s.parameters)}};
+    if (!synthetic) {
+      toml::array files;
+      for (const std::string& f : s.recordings) files.push_back(fs::absolute(f).lexically_normal().string());
+      t.insert("recordings", std::move(files));
+    }
+    subject_tables.push_back(std::move(t));
+  }
+  out.insert("subjects", std::move(subject_tables));
+  std::ostringstream os;
+  os << "# Resolved config of torque study '" << name << "': every value used, defaults included, paths\n"
+     << "# absolute, each subject's parameters written out. `wristlab analyze-torques` on this file\n"
+     << "# reproduces the analysis.\n"
+     << out << '\n';
+  return os.str();
 }
 
 std::vector<SyntheticSession> synthesize_subject(const TorqueStudyConfig& c, std::size_t index) {
@@ -409,26 +409,8 @@ TorqueStudyResult run_torque_study(const TorqueStudyConfig& c) {
   r.summary["version"] = WRISTLAB_VERSION;
   r.summary["config"] = fs::path(c.source).filename().string();
   r.summary["synthetic"] = c.synthetic;
-  r.summary["signal"] = {{"filter_order", c.signal.filter_order},
-                         {"cutoff_hz", c.signal.cutoff_hz},
-                         {"segment_fraction", c.signal.segment_fraction},
-                         {"min_peak_speed_deg_s", c.signal.min_peak_speed / kDeg},
-                         {"still_factor", c.signal.still_factor},
-                         {"min_duration_s", c.signal.min_duration_s}};
-  if (c.synthetic) {
-    const ProtocolOptions& o = c.protocol;
-    r.summary["protocol"] = {{"sample_rate_hz", o.sample_rate_hz},
-                             {"rotation_deg", o.rotation_deg},
-                             {"repetitions", o.repetitions},
-                             {"comfortable_duration_s", o.comfortable_duration_s},
-                             {"fast_duration_s", o.fast_duration_s},
-                             {"duration_jitter", o.duration_jitter},
-                             {"still_s", o.still_s},
-                             {"still_jitter", o.still_jitter},
-                             {"noise_deg", o.noise_deg},
-                             {"seed", o.seed},
-                             {"profile", o.profile == MovementProfile::kFixedAxis ? "fixed-axis" : "joint-space"}};
-  }
+  r.summary["signal"] = nlohmann::json::parse(json_text(options_table(c.signal)));
+  if (c.synthetic) r.summary["protocol"] = nlohmann::json::parse(json_text(options_table(c.protocol)));
   nlohmann::json subjects = nlohmann::json::array();
   for (const SubjectSpec& s : c.subjects)
     subjects.push_back({{"name", s.name}, {"sex", s.sex}, {"parameters_source", s.parameters_source},
@@ -633,18 +615,18 @@ void write_torque_study(const TorqueStudyConfig& c, const TorqueStudyResult& r, 
   write_file_atomically((d / "movements.csv").string(), [&](std::ostream& o) { o << csv.str(); });
   write_file_atomically((d / "summary.json").string(), [&](std::ostream& o) { o << json; });
   write_file_atomically((d / "report.md").string(), [&](std::ostream& o) { o << report; });
-  write_file_atomically((d / "config.resolved.toml").string(), [&](std::ostream& o) { o << c.text; });
+  write_file_atomically((d / "config.toml").string(), [&](std::ostream& o) { o << c.resolved_toml(); });
 }
 
 std::vector<std::string> write_synthetic_recordings(const TorqueStudyConfig& c, const std::string& dir) {
-  if (!c.synthetic) throw InputError(c.source + ": no [protocol] table: nothing to synthesize");
+  if (!c.synthetic) throw InputError(c.source + ": no [synthetic] table: nothing to synthesize");
   std::vector<std::string> written;
   for (std::size_t i = 0; i < c.subjects.size(); ++i) {
     int k = 0;
     for (const SyntheticSession& s : synthesize_subject(c, i)) {
       const std::string path = (fs::path(dir) / (c.subjects[i].name + "-" + s.speed + ".csv")).string();
       write_file_atomically(path, [&](std::ostream& o) {
-        if (c.synthetic_format == "orientations")
+        if (c.synthetic_format == RecordingFormat::kOrientations)
           write_orientation_recording(o, orientations_for_session(s, c.protocol, session_seed(c.protocol.seed + 1, i, k)));
         else
           write_joint_recording(o, s.recording, AngleUnit::kRadians);

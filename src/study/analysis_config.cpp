@@ -7,58 +7,35 @@
 #include <sstream>
 
 #include "wristlab/common/error.hpp"
+#include "wristlab/io/options_toml.hpp"
 #include "wristlab/io/toml.hpp"
 
 namespace wristlab {
 
-const char* to_string(FitQuantity q) {
-  switch (q) {
-    case FitQuantity::kAmplitude: return "amplitude";
-    case FitQuantity::kFrequency: return "frequency";
-    case FitQuantity::kPhase: return "phase";
-    case FitQuantity::kPeak: return "peak";
-  }
-  return "?";
+const char* to_string(FitQuantity q) { return spelling(q).data(); }
+const char* to_string(EstimateAgainst a) { return spelling(a).data(); }
+
+std::vector<std::string> SensitivitySpec::default_parameters() {
+  std::vector<std::string> names;
+  for (const ParameterField& f : parameter_fields())
+    if (f.name != "g") names.push_back(f.name);
+  return names;
 }
 
-const char* to_string(EstimateAgainst a) {
-  switch (a) {
-    case EstimateAgainst::kMeanSubjectFit: return "mean-subject-fit";
-    case EstimateAgainst::kEachSubject: return "each-subject";
-    case EstimateAgainst::kMeanCurve: return "mean-curve";
-  }
-  return "?";
+std::string SensitivitySpec::validate() const {
+  if (parameters.empty()) return "parameters must not be empty";
+  for (const std::string& p : parameters)
+    if (!find_parameter_field(p)) {
+      std::string names;
+      for (const ParameterField& f : parameter_fields()) names += (names.empty() ? "" : ", ") + f.name;
+      return "parameters: '" + p + "' is not a parameter (" + names + ")";
+    }
+  if (quantities.empty()) return "quantities must not be empty";
+  return "";
 }
 
 namespace detail {
 namespace {
-
-const FitQuantity kAllQuantities[] = {FitQuantity::kAmplitude, FitQuantity::kFrequency, FitQuantity::kPhase,
-                                      FitQuantity::kPeak};
-
-std::string quantity_names() { return "amplitude, frequency, phase, peak"; }
-
-// A non-empty array of distinct quantity names; `fallback` when the key is absent.
-std::vector<FitQuantity> read_quantities(TomlOptions& t, const std::vector<FitQuantity>& fallback) {
-  const toml::node* n = t.node("quantities");
-  if (!n) return fallback;
-  const toml::array* arr = n->as_array();
-  if (!arr || arr->empty())
-    throw InputError(t.where("quantities") + " must be a non-empty array of names (" + quantity_names() + ")");
-  std::vector<FitQuantity> out;
-  for (const toml::node& v : *arr) {
-    const auto s = v.value<std::string>();
-    const std::string where = toml_location(t.source(), v) + ": key '" + t.full_key("quantities") + "'";
-    const auto q = std::find_if(std::begin(kAllQuantities), std::end(kAllQuantities),
-                                [&](FitQuantity x) { return s && v.is_string() && *s == to_string(x); });
-    if (q == std::end(kAllQuantities))
-      throw InputError(where + ": every entry must be one of " + quantity_names());
-    if (std::find(out.begin(), out.end(), *q) != out.end())
-      throw InputError(where + ": '" + *s + "' is listed twice");
-    out.push_back(*q);
-  }
-  return out;
-}
 
 std::string field_names(bool with_g) {
   std::string s;
@@ -84,28 +61,7 @@ void read_sensitivity(TomlOptions& top, const toml::table& root, StudyConfig& c)
   refuse_with_sweep(c.source, root, "sensitivity");
   TomlOptions t(table, c.source, "sensitivity");
   SensitivitySpec spec;
-  const ElasticityOptions d;
-  spec.options.relative_step = t.number("relative_step", d.relative_step, 1e-8, 0.5);
-  if (const toml::node* n = t.node("parameters")) {
-    const toml::array* arr = n->as_array();
-    if (!arr || arr->empty())
-      throw InputError(t.where("parameters") + " must be a non-empty array of parameter names (" +
-                       field_names(true) + ")");
-    for (const toml::node& v : *arr) {
-      const auto s = v.value<std::string>();
-      const std::string where = toml_location(c.source, v) + ": key 'sensitivity.parameters'";
-      if (!s || !v.is_string() || !find_parameter_field(*s))
-        throw InputError(where + ": every entry must be a parameter name (" + field_names(true) + ")");
-      if (std::find(spec.parameters.begin(), spec.parameters.end(), *s) != spec.parameters.end())
-        throw InputError(where + ": '" + *s + "' is listed twice");
-      spec.parameters.push_back(*s);
-    }
-  } else {
-    for (const ParameterField& f : parameter_fields())
-      if (f.name != "g") spec.parameters.push_back(f.name);
-  }
-  spec.quantities = read_quantities(t, std::vector<FitQuantity>(std::begin(kAllQuantities), std::end(kAllQuantities)));
-  t.finish();
+  read_options(t, spec);
 
   // The sweep: the base, then each parameter at p (1 + h) and p (1 - h), applied as a *_scale
   // factor on the base value (the arithmetic of elasticities() in sensitivity.hpp).
@@ -135,10 +91,21 @@ void read_estimate(TomlOptions& top, const toml::table& root, StudyConfig& c) {
   TomlOptions t(table, c.source, "estimate");
   EstimateSpec spec;
   const Parameters base = c.sweep.at(0).parameters;
+  const ExperimentalFits& e = c.experiment;
+  // The misfit scales default to the subjects' SDs of A, B and C.
+  spec.amplitude_scale_deg = e.amplitude_deg.sd;
+  spec.frequency_scale_cycles_per_rev = e.frequency_cycles_per_rev.sd;
+  spec.phase_scale_deg = e.phase_deg.sd;
+  for (const char* key : {"amplitude_scale_deg", "frequency_scale_cycles_per_rev", "phase_scale_deg"})
+    if (!t.has(key) && !(std::string(key) == "amplitude_scale_deg"       ? e.amplitude_deg.sd > 0
+                         : std::string(key) == "phase_scale_deg"         ? e.phase_deg.sd > 0
+                                                                         : e.frequency_cycles_per_rev.sd > 0))
+      throw InputError(t.where(key) + " is needed: the subjects' SD in " + e.source + " is 0");
+  if (!t.has("hypothesis")) throw InputError(t.where("hypothesis") + " is missing (one of hypotheses.run)");
+  OptionReader reader(t, "");
+  spec.fields(reader);
 
   // The hypothesis: one of hypotheses.run.
-  if (!t.has("hypothesis")) throw InputError(t.where("hypothesis") + " is missing (one of hypotheses.run)");
-  spec.hypothesis = t.string("hypothesis", "");
   const auto h = std::find_if(c.hypotheses.begin(), c.hypotheses.end(),
                               [&](const HypothesisRun& r) { return r.name == spec.hypothesis; });
   if (h == c.hypotheses.end()) {
@@ -209,31 +176,11 @@ void read_estimate(TomlOptions& top, const toml::table& root, StudyConfig& c) {
     }
   }
 
-  // What to fit against, and with which quantities and scales.
-  const std::string against = t.string("against", "mean-subject-fit", {"mean-subject-fit", "each-subject", "mean-curve"});
-  spec.against = against == "each-subject" ? EstimateAgainst::kEachSubject
-               : against == "mean-curve"   ? EstimateAgainst::kMeanCurve
-                                           : EstimateAgainst::kMeanSubjectFit;
-  spec.quantities = read_quantities(t, spec.quantities);
-  const ExperimentalFits& e = c.experiment;
-  auto scale = [&](const char* key, double sd) {
-    if (!t.has(key) && !(sd > 0))
-      throw InputError(t.where(key) + " is needed: the subjects' SD in " + e.source + " is 0");
-    return t.number(key, sd, 1e-9, 1e9);
-  };
-  spec.amplitude_scale_deg = scale("amplitude_scale_deg", e.amplitude_deg.sd);
-  spec.frequency_scale_cycles_per_rev = scale("frequency_scale_cycles_per_rev", e.frequency_cycles_per_rev.sd);
-  spec.phase_scale_deg = scale("phase_scale_deg", e.phase_deg.sd);
-  const ParameterFitOptions d;
-  spec.options.relative_tolerance = t.number("relative_tolerance", d.relative_tolerance, 1e-12, 0.1);
-  spec.options.max_evaluations = static_cast<int>(t.integer("max_evaluations", d.max_evaluations, 1, 100000));
-  spec.options.profile_points = static_cast<int>(t.integer("profile_points", d.profile_points, 3, 1001));
-  spec.options.profile_relative_halfwidth =
-      t.number("profile_relative_halfwidth", d.profile_relative_halfwidth, 1e-6, 10.0);
+  if (spec.quantities.empty()) throw InputError(t.where("quantities") + " must not be empty");
 
   switch (spec.against) {
     case EstimateAgainst::kMeanSubjectFit:
-      spec.targets.push_back({"mean-subject-fit", e.amplitude_deg.mean, e.frequency_cycles_per_rev.mean, e.phase_deg.mean});
+      spec.targets.push_back({"mean_subject_fit", e.amplitude_deg.mean, e.frequency_cycles_per_rev.mean, e.phase_deg.mean});
       break;
     case EstimateAgainst::kEachSubject:
       for (const SubjectFit& s : e.subjects)
@@ -246,12 +193,12 @@ void read_estimate(TomlOptions& top, const toml::table& root, StudyConfig& c) {
       const std::map<std::string, double>* numbers = c.thesis ? &c.thesis->numbers : nullptr;
       for (int k = 0; k < 3; ++k) {
         if (!numbers || !numbers->count(keys[k]))
-          throw InputError(t.where("against") + ": 'mean-curve' needs the number '" + keys[k] +
+          throw InputError(t.where("against") + ": 'mean_curve' needs the number '" + keys[k] +
                            "' in the thesis reference (comparison.thesis" +
-                           (c.thesis ? " = " + c.thesis->source : std::string(" is \"\"")) + ")");
+                           (c.thesis ? " = " + c.thesis->source : std::string(" is \"none\"")) + ")");
         v[k] = numbers->at(keys[k]);
       }
-      spec.targets.push_back({"mean-curve", v[0], v[1], v[2]});
+      spec.targets.push_back({"mean_curve", v[0], v[1], v[2]});
       break;
     }
   }
@@ -267,33 +214,14 @@ void read_study_analyses(TomlOptions& top, const toml::table& root, StudyConfig&
 }
 
 void write_study_analyses_toml(const StudyConfig& c, toml::table& out) {
-  auto names = [](const std::vector<FitQuantity>& qs) {
-    toml::array a;
-    for (FitQuantity q : qs) a.push_back(std::string(to_string(q)));
-    return a;
-  };
-  if (const auto& s = c.sensitivity) {
-    toml::array params;
-    for (const std::string& p : s->parameters) params.push_back(p);
-    out.insert("sensitivity", toml::table{{"parameters", params},
-                                          {"relative_step", s->options.relative_step},
-                                          {"quantities", names(s->quantities)}});
-  }
+  if (c.sensitivity) out.insert("sensitivity", options_table(*c.sensitivity));
   if (const auto& e = c.estimate) {
+    toml::table t = options_table(*e);
     toml::array params;
     for (const FittedParameter& f : e->parameters)
       params.push_back(toml::table{{"key", f.key}, {"initial", f.initial}, {"lower", f.lower}, {"upper", f.upper}});
-    out.insert("estimate", toml::table{{"hypothesis", e->hypothesis},
-                                       {"against", std::string(to_string(e->against))},
-                                       {"parameters", params},
-                                       {"quantities", names(e->quantities)},
-                                       {"amplitude_scale_deg", e->amplitude_scale_deg},
-                                       {"frequency_scale_cycles_per_rev", e->frequency_scale_cycles_per_rev},
-                                       {"phase_scale_deg", e->phase_scale_deg},
-                                       {"relative_tolerance", e->options.relative_tolerance},
-                                       {"max_evaluations", e->options.max_evaluations},
-                                       {"profile_points", e->options.profile_points},
-                                       {"profile_relative_halfwidth", e->options.profile_relative_halfwidth}});
+    t.insert("parameters", params);
+    out.insert("estimate", std::move(t));
   }
 }
 

@@ -204,39 +204,6 @@ FreeTrajectoryOptions free_trajectory_defaults(FreeTrajectoryCost cost) {
   return o;
 }
 
-FreeTrajectoryOptions read_free_trajectory_options(TomlOptions& t, FreeTrajectoryCost cost) {
-  FreeTrajectoryOptions o = free_trajectory_defaults(cost);
-  o.duration_s = t.number("duration_s", o.duration_s, 1e-3, 100.0);
-  o.intervals = static_cast<int>(t.integer("intervals", o.intervals, 4, 5000));
-  o.transcription = t.string("transcription", "hermite-simpson", {"hermite-simpson", "trapezoidal"}) ==
-                            "trapezoidal"
-                        ? Transcription::kTrapezoidal
-                        : Transcription::kHermiteSimpson;
-  o.grading = t.number("grading", o.grading, 0.0, 0.95);
-  o.plan = t.string("plan", "three_dof", {"three_dof", "two_dof"}) == "two_dof" ? FreeTrajectoryPlan::kTwoDof
-                                                                              : FreeTrajectoryPlan::kThreeDof;
-  if (cost == FreeTrajectoryCost::kTorque)
-    o.zero_end_acceleration = t.boolean("zero_end_acceleration", o.zero_end_acceleration);
-  o.fe_limit_deg = t.number("fe_limit_deg", o.fe_limit_deg, 1.0, 89.0);
-  o.rud_limit_deg = t.number("rud_limit_deg", o.rud_limit_deg, 1.0, 89.0);
-  o.ps_limit_deg = t.number("ps_limit_deg", o.ps_limit_deg, 1.0, 89.0);
-  o.hessian = t.string("hessian", "exact", {"exact", "limited-memory"}) == "exact" ? HessianMode::kExact
-                                                                               : HessianMode::kLimitedMemory;
-  o.nlp.tolerance = t.number("tolerance", o.nlp.tolerance, 1e-14, 1e-2);
-  o.nlp.constraint_tolerance = t.number("constraint_tolerance", o.nlp.constraint_tolerance, 1e-14, 1e-2);
-  o.nlp.max_iterations = static_cast<int>(t.integer("max_iterations", o.nlp.max_iterations, 1, 100000));
-  o.settle_speed_deg_s = t.number("settle_speed_deg_s", o.settle_speed_deg_s, 1e-12, 10.0);
-  o.settle_hold_s = t.number("settle_hold_s", o.settle_hold_s, 0.0, 10.0);
-  o.settle_max_s = t.number("settle_max_s", o.settle_max_s, 0.01, 1000.0);
-  // CVODE settings of the interaction hypothesis (Delta-PS within 1e-6 deg of tight tolerances).
-  o.simulator.relative_tolerance = t.number("relative_tolerance", 1e-7, 1e-14, 1e-2);
-  o.simulator.absolute_tolerance = t.number("absolute_tolerance", 1e-9, 1e-16, 1e-2);
-  o.simulator.output_dt = t.number("output_dt_s", 0.01, 1e-5, 1.0);
-  o.simulator.method = t.string("method", "bdf", {"bdf", "adams"}) == "adams" ? IntegrationMethod::kAdams
-                                                                               : IntegrationMethod::kBdf;
-  return o;
-}
-
 std::optional<Eigen::Vector3d> nearest_pointing_posture(const Target& target) {
   const auto norm2 = [&](double alpha) {
     const auto q = posture_for_screen_point(alpha, target.screen);
@@ -421,14 +388,7 @@ Prediction predict_free_trajectory(const Parameters& p, const Target& target, Fr
   const double T = o.duration_s;
   Eigen::Vector3d hold = static_torque(p, q_end);
   hold[0] = ps_baseline_torque(p);
-  SimulatorOptions so = o.simulator;
-  so.t_start = 0.0;
-  so.t_end = T + o.settle_max_s;
-  so.breakpoints = {T};
-  so.settling.enabled = true;
-  so.settling.speed_threshold = o.settle_speed_deg_s * kDeg;
-  so.settling.hold_s = o.settle_hold_s;
-  so.settling.not_before_s = T;
+  const SimulatorOptions so = o.settle.simulation(T, hold);
   const TorqueLaw law = [&](double t, const Eigen::Vector3d&, const Eigen::Vector3d&) {
     return t < T ? tr.torque(p, t) : hold;
   };

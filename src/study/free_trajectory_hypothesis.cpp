@@ -47,10 +47,21 @@ class MinimumJerkCounterpart final : public MinimumJerkPathHypothesis {
 
 }  // namespace
 
-std::unique_ptr<Hypothesis> make_free_trajectory_hypothesis(TomlOptions& t, FreeTrajectoryCost cost) {
-  if (t.string("path", "free", {"free", "minimum_jerk"}) == "minimum_jerk")
-    return std::make_unique<MinimumJerkCounterpart>(cost, read_minimum_jerk_counterpart_options(t));
-  return std::make_unique<FreeTrajectoryHypothesis>(cost, read_free_trajectory_options(t, cost));
+FreeTrajectoryHypothesisOptions FreeTrajectoryHypothesisOptions::defaults(FreeTrajectoryCost cost) {
+  FreeTrajectoryHypothesisOptions o;
+  o.cost = cost;
+  o.free = free_trajectory_defaults(cost);
+  return o;
+}
+
+HypothesisInfo free_trajectory_hypothesis(std::string name, std::string description, FreeTrajectoryCost cost) {
+  return declared_hypothesis<FreeTrajectoryHypothesisOptions>(
+      std::move(name), std::move(description), FreeTrajectoryHypothesisOptions::defaults(cost),
+      [](const FreeTrajectoryHypothesisOptions& o) -> std::unique_ptr<Hypothesis> {
+        if (o.path == MovementPath::kMinimumJerk)
+          return std::make_unique<MinimumJerkCounterpart>(o.cost, o.counterpart.solve);
+        return std::make_unique<FreeTrajectoryHypothesis>(o.cost, o.free);
+      });
 }
 
 }  // namespace wristlab

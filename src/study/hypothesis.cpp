@@ -60,19 +60,19 @@ const char* to_string(PredictionStatus s) {
   return "failed";
 }
 
-RegisterHypothesis::RegisterHypothesis(std::string name, std::string description,
-                                       HypothesisFactory factory) {
+RegisterHypothesis::RegisterHypothesis(HypothesisInfo info) {
   std::lock_guard<std::mutex> lock(registry_mutex());
-  if (find_entry(name)) {
-    std::fprintf(stderr, "wristlab: hypothesis '%s' is registered twice\n", name.c_str());
+  if (find_entry(info.name)) {
+    std::fprintf(stderr, "wristlab: hypothesis '%s' is registered twice\n", info.name.c_str());
     std::abort();
   }
-  registry().push_back({{std::move(name), std::move(description), std::move(factory)}, false});
+  registry().push_back({std::move(info), false});
 }
 
 void register_hypothesis(HypothesisInfo info, bool replace) {
   if (info.name.empty()) throw InputError("a hypothesis needs a name");
-  if (!info.factory) throw InputError("hypothesis '" + info.name + "' needs a factory");
+  if (!info.build) throw InputError("hypothesis '" + info.name + "' needs a builder");
+  if (!info.option_rows) info.option_rows = [] { return std::vector<OptionRow>{}; };
   std::lock_guard<std::mutex> lock(registry_mutex());
   Entry* e = find_entry(info.name);
   if (!e) {
@@ -90,21 +90,25 @@ std::vector<HypothesisInfo> registered_hypotheses() {
   return sorted_infos();
 }
 
-std::unique_ptr<Hypothesis> make_hypothesis(const std::string& name, TomlOptions& options) {
-  HypothesisFactory factory;
+BuiltHypothesis build_hypothesis(const std::string& name, TomlOptions& options) {
+  HypothesisBuilder build;
   std::string valid;
   {
     std::lock_guard<std::mutex> lock(registry_mutex());
     if (const Entry* e = find_entry(name)) {
-      factory = e->info.factory;
+      build = e->info.build;
     } else {
       for (const HypothesisInfo& h : sorted_infos()) valid += (valid.empty() ? "" : ", ") + h.name;
     }
   }
-  if (!factory) throw InputError("unknown hypothesis '" + name + "' (registered: " + valid + ")");
-  std::unique_ptr<Hypothesis> made = factory(options);
+  if (!build) throw InputError("unknown hypothesis '" + name + "' (registered: " + valid + ")");
+  BuiltHypothesis built = build(options);
   options.finish();
-  return made;
+  return built;
+}
+
+std::unique_ptr<Hypothesis> make_hypothesis(const std::string& name, TomlOptions& options) {
+  return build_hypothesis(name, options).hypothesis;
 }
 
 std::unique_ptr<Hypothesis> make_hypothesis(const std::string& name) {

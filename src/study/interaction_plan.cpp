@@ -1,5 +1,7 @@
 #include "wristlab/study/interaction_plan.hpp"
 
+#include "wristlab/common/units.hpp"
+
 #include "wristlab/common/error.hpp"
 #include "wristlab/model/dynamics.hpp"
 #include "wristlab/model/kinematics.hpp"
@@ -9,6 +11,20 @@ namespace wristlab {
 
 double ps_baseline_torque(const Parameters& p) {
   return static_torque(p, Eigen::Vector3d::Zero())[0];
+}
+
+SimulatorOptions SettleOptions::simulation(double duration_s, const Eigen::Vector3d& held) const {
+  SimulatorOptions so = simulator;
+  so.t_start = 0.0;
+  so.t_end = duration_s + max_s;
+  so.breakpoints = {duration_s};
+  so.settling.enabled = true;
+  so.settling.speed_threshold = speed_deg_s * kDeg;
+  so.settling.hold_s = hold_s;
+  so.settling.not_before_s = duration_s;
+  so.settling.held_torque = held;
+  so.settling.linear_radius = linear_radius_deg * kDeg;
+  return so;
 }
 
 Prediction settled_prediction(const SimulationResult& r, const Target& target, Prediction pred) {

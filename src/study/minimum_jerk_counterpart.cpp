@@ -52,22 +52,6 @@ double minimum_jerk_path_cost(const DynamicsModel& m, FreeTrajectoryCost cost,
   return sum;
 }
 
-MovementSolveOptions read_minimum_jerk_counterpart_options(TomlOptions& t) {
-  for (const char* key : {"quadrature", "step_s", "gradient"})
-    if (t.has(key))
-      throw InputError(t.where(key) + " is not an option of path = \"minimum_jerk\" (the integrals are "
-                       "Gauss-Legendre on one panel, the gradients central differences)");
-  const bool tolerance_given = t.has("pointing_tolerance_deg");
-  const bool starts_given = t.has("starts");
-  MovementSolveOptions o = read_movement_solve_options(t);
-  o.cost.quadrature = MovementQuadrature::kGaussLegendre;
-  o.exact_gradient = false;
-  if (!tolerance_given) o.pointing_tolerance_deg = 1e-6;
-  // Torque-type costs have several local minima along the pointing curve.
-  if (!starts_given) o.starts = 3;
-  return o;
-}
-
 Prediction predict_minimum_jerk_counterpart(const Parameters& p, const Target& target,
                                             FreeTrajectoryCost cost, const MovementSolveOptions& o) {
   const DynamicsModel model(p);

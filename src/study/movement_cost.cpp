@@ -175,35 +175,6 @@ namespace {
 constexpr double kDegree = std::numbers::pi / 180.0;
 }  // namespace
 
-MovementSolveOptions read_movement_solve_options(TomlOptions& t) {
-  MovementSolveOptions o;
-  o.cost.duration_s = t.number("duration_s", o.cost.duration_s, 1e-3, 100.0);
-  const std::string quad = t.string("quadrature", "gauss-legendre-1ms",
-                                    {"gauss-legendre-1ms", "gauss-legendre", "thesis-1ms"});
-  o.cost.quadrature = quad == "thesis-1ms"       ? MovementQuadrature::kThesis1ms
-                      : quad == "gauss-legendre" ? MovementQuadrature::kGaussLegendre
-                                                 : MovementQuadrature::kGaussLegendre1ms;
-  o.cost.gauss_nodes = static_cast<int>(t.integer("gauss_nodes", o.cost.gauss_nodes, 2, 200));
-  o.cost.step_s = t.number("step_s", o.cost.step_s, 1e-6, 1.0);
-  if (o.cost.step_s > o.cost.duration_s)
-    throw InputError(t.where("step_s") + " must not exceed duration_s");
-  o.pointing_tolerance_deg =
-      t.number("pointing_tolerance_deg", o.pointing_tolerance_deg, 1e-6, 10.0);
-  o.fe_limit_deg = t.number("fe_limit_deg", o.fe_limit_deg, 1.0, 89.0);
-  o.rud_limit_deg = t.number("rud_limit_deg", o.rud_limit_deg, 1.0, 89.0);
-  o.ps_limit_deg = t.number("ps_limit_deg", o.ps_limit_deg, 1.0, 89.0);
-  o.seed_scan_points = static_cast<int>(t.integer("seed_scan_points", o.seed_scan_points, 3, 10000));
-  o.starts = static_cast<int>(t.integer("starts", o.starts, 1, 20));
-  o.solver = t.string("solver", "slsqp", {"slsqp", "ipopt"}) == "ipopt" ? NlpSolver::kIpopt
-                                                                         : NlpSolver::kSlsqp;
-  o.cross_check = t.boolean("cross_check", o.cross_check);
-  o.exact_gradient =
-      t.string("gradient", "exact", {"exact", "central-differences"}) == "exact";
-  o.agreement_tolerance_deg =
-      t.number("agreement_tolerance_deg", o.agreement_tolerance_deg, 0.0, 90.0);
-  return o;
-}
-
 NlpProblem movement_nlp(const FinalPostureCost& cost, const Target& target,
                         const MovementSolveOptions& o) {
   NlpProblem p;

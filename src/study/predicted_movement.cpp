@@ -9,7 +9,7 @@
 namespace wristlab {
 
 const char* to_string(MovementPath path) {
-  return path == MovementPath::kFree ? "free" : "minimum_jerk";
+  return spelling(path).data();
 }
 
 PredictedMovement minimum_jerk_movement_to(const Parameters& p, const Eigen::Vector3d& q_final,

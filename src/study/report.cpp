@@ -11,6 +11,7 @@
 #include "wristlab/io/json_writer.hpp"
 #include "wristlab/model/kinematics.hpp"
 #include "wristlab/study/analysis.hpp"
+#include "wristlab/io/toml.hpp"
 #include "wristlab/study/path_comparison.hpp"
 
 namespace wristlab {
@@ -212,7 +213,7 @@ std::string summary_json_text(const StudyConfig& c, const StudyResult& r) {
   j["targets"] = {{"count", c.targets.count}, {"radius_deg", c.targets.radius_deg}};
   json hyps = json::array();
   for (const HypothesisRun& h : c.hypotheses)
-    hyps.push_back({{"name", h.name}, {"description", h.description}, {"options", json::parse(h.options_json)}});
+    hyps.push_back({{"name", h.name}, {"description", h.description}, {"options", json::parse(json_text(h.options))}});
   j["hypotheses"] = hyps;
   j["fit_options"] = {{"offset", c.fit.fit_offset},
                       {"min_frequency_cycles_per_rev", c.fit.min_frequency},

@@ -15,19 +15,9 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 
 }  // namespace
 
-StaticPostureOptions read_static_posture_options(TomlOptions& t) {
-  StaticPostureOptions o;
-  o.alpha_min_deg = t.number("alpha_min_deg", o.alpha_min_deg, -90.0, 0.0);
-  o.alpha_max_deg = t.number("alpha_max_deg", o.alpha_max_deg, 0.0, 90.0);
-  o.scan_points = static_cast<int>(t.integer("scan_points", o.scan_points, 3, 100000));
-  o.alpha_tolerance_deg = t.number("alpha_tolerance_deg", o.alpha_tolerance_deg, 1e-14, 1.0);
-  o.cross_check = t.boolean("cross_check", o.cross_check);
-  o.nlp_starts = static_cast<int>(t.integer("nlp_starts", o.nlp_starts, 1, 20));
-  o.agreement_tolerance_deg =
-      t.number("agreement_tolerance_deg", o.agreement_tolerance_deg, 0.0, 90.0);
-  if (!(o.alpha_min_deg < o.alpha_max_deg))
-    throw InputError(t.where("alpha_max_deg") + " must be greater than alpha_min_deg");
-  return o;
+std::string PsScanOptions::validate() const {
+  if (!(alpha_min_deg < alpha_max_deg)) return "alpha_max_deg must be greater than alpha_min_deg";
+  return "";
 }
 
 std::optional<Eigen::Vector3d> pointing_curve_posture(double alpha, const Target& target) {
@@ -85,10 +75,10 @@ Prediction minimize_static_posture_cost(const PostureCost& cost, const Target& t
     return q ? cost(*q) : kInf;
   };
   ScanOptions scan;
-  scan.scan_points = o.scan_points;
-  scan.x_tolerance = o.alpha_tolerance_deg * kDeg;
+  scan.scan_points = o.scan.scan_points;
+  scan.x_tolerance = o.scan.alpha_tolerance_deg * kDeg;
   const ScalarMinimum m =
-      minimize_scalar_global(on_curve, o.alpha_min_deg * kDeg, o.alpha_max_deg * kDeg, scan);
+      minimize_scalar_global(on_curve, o.scan.alpha_min_deg * kDeg, o.scan.alpha_max_deg * kDeg, scan);
   const auto q = pointing_curve_posture(m.x, target);
   if (m.summary.status == SolverStatus::kFailed || !q) {
     pred.status = PredictionStatus::kFailed;

@@ -35,6 +35,10 @@ struct ConfiguredParameters {
 ConfiguredParameters parameters_from_node(const toml::node* node, const std::string& source,
                                           const std::string& key, const std::string& base_dir);
 
+/// Every field of p (fields_in_use(): Table 2-3, g, and the tool's and the orthosis's when it
+/// has them) as a parameter table: parameters_from_toml() of it gives p again.
+toml::table parameters_table(const Parameters& p);
+
 /// "male", "female", "mean" or a path to a TOML file (as load_parameters_file()).
 Parameters resolve_parameters(const std::string& preset_or_file);
 

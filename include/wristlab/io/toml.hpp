@@ -15,6 +15,9 @@ toml::table parse_toml_file(const std::string& path, const std::string& what);
 /// "file:line:column" for a TOML node (or just "file" when the node has no source position).
 std::string toml_location(const std::string& source, const toml::node& node);
 
+/// A table as JSON text (for the records in summary.json).
+std::string json_text(const toml::table& table);
+
 /// A path as a config gives it: absolute as it is, relative to the config's folder `base_dir`.
 std::string resolve_config_path(const std::string& path, const std::string& base_dir);
 

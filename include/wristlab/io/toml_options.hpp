@@ -40,7 +40,14 @@ class TomlOptions {
 
   /// "file:line:col: key 'a.b'" for a key of this table (position of the table if absent).
   std::string where(const std::string& key) const;
+  /// "file:line:col" of the table itself (the file name alone when it has no position).
+  std::string location() const;
   const std::string& source() const { return source_; }
+  /// Whether the table was given at all, and the table itself (null when not).
+  bool present() const { return table_ != nullptr; }
+  const toml::table* raw() const { return table_; }
+  /// The dotted path of this table ("" at the top).
+  const std::string& key_path() const { return key_path_; }
   std::string full_key(const std::string& key) const;
 
  private:

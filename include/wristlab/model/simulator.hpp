@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "wristlab/common/options.hpp"
 #include "wristlab/model/parameters.hpp"
 
 namespace wristlab {
@@ -24,6 +25,21 @@ enum class IntegrationMethod {
   kBdf,    ///< BDF with a dense Newton solver (stiff-safe; the default)
   kAdams,  ///< Adams-Moulton with a dense Newton solver
 };
+constexpr std::array<Spelling<IntegrationMethod>, 2> option_spellings(IntegrationMethod) {
+  return {{{IntegrationMethod::kBdf, "bdf", "BDF (stiff-safe)"}, {IntegrationMethod::kAdams, "adams", "Adams-Moulton"}}};
+}
+
+/// Where CVODE's Newton matrix comes from.
+enum class NewtonMatrix {
+  kFiniteDifferences,  ///< CVODE's difference quotients
+  /// The model's exact Jacobian (forward_acceleration_jacobian()). Only for torque laws of time
+  /// alone: the law's own dependence on the state is not in it.
+  kExact,
+};
+constexpr std::array<Spelling<NewtonMatrix>, 2> option_spellings(NewtonMatrix) {
+  return {{{NewtonMatrix::kFiniteDifferences, "finite_differences", "CVODE's difference quotients"},
+           {NewtonMatrix::kExact, "exact", "the model's exact Jacobian (torque laws of time alone)"}}};
+}
 
 /// Stop once the movement has come to rest.
 struct SettlingOptions {
@@ -49,14 +65,22 @@ struct SimulatorOptions {
   double max_step = 0.0;        ///< largest internal step [s]; 0: no limit
   long max_steps = 100000;      ///< internal steps allowed between two samples
   IntegrationMethod method = IntegrationMethod::kBdf;
-  /// CVODE's Newton matrix from the model's exact Jacobian (forward_acceleration_jacobian())
-  /// instead of CVODE's finite differences. Only for torque laws of time alone: the law's own
-  /// dependence on the state is not in it.
-  bool exact_jacobian = false;
+  NewtonMatrix jacobian = NewtonMatrix::kFiniteDifferences;  ///< CVODE's Newton matrix
   /// Times where the torque law changes its form (e.g. the end of a planned movement): the
   /// integrator stops there and restarts, instead of stepping over a kink.
   std::vector<double> breakpoints;
   SettlingOptions settling;
+
+  /// The keys a config sets (in the table of the hypothesis that simulates); the rest is set by
+  /// the algorithm that runs the simulation.
+  template <class Fields>
+  void fields(Fields& f) {
+    f("relative_tolerance", relative_tolerance, Range{1e-14, 1e-2}, "", "CVODE's relative tolerance");
+    f("absolute_tolerance", absolute_tolerance, Range{1e-16, 1e-2}, "rad, rad/s", "CVODE's absolute tolerance");
+    f("output_dt_s", output_dt, Range{1e-5, 1.0}, "s", "spacing of the recorded samples");
+    f("method", method, "CVODE's integration method");
+    f("jacobian", jacobian, "CVODE's Newton matrix");
+  }
 };
 
 /// "" when valid, else what is wrong (option name, value, rule).

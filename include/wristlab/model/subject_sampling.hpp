@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "wristlab/model/parameters.hpp"
+#include "wristlab/common/options.hpp"
 
 namespace wristlab {
 
@@ -36,6 +37,15 @@ struct MonteCarloDesign {
   /// A drawn set that fails validate() (e.g. K not positive definite) is drawn again, at most
   /// this many times, then the design is refused.
   int max_redraws = 100;
+
+  /// The keys of [sweep] kind = "monte_carlo" ([sweep.draws] is read beside them).
+  template <class Fields>
+  void fields(Fields& f) {
+    f("samples", samples, Range{1, 1000000}, "", "subjects to draw");
+    f("seed", seed, Range{0, 4611686018427387904.0}, "", "the whole sample follows from it");
+    f("between_presets", between_presets, "place each subject between the male and female presets first");
+    f("max_redraws", max_redraws, Range{0, 100000}, "", "redraws of an invalid parameter set before the design is refused");
+  }
 };
 
 /// "" when valid, else what is wrong (key, value, rule).

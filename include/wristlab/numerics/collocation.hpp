@@ -28,6 +28,7 @@
 
 #include "wristlab/numerics/local_function.hpp"
 #include "wristlab/numerics/sparse_nlp.hpp"
+#include "wristlab/common/options.hpp"
 
 namespace wristlab {
 
@@ -51,6 +52,10 @@ enum class Transcription {
   kHermiteSimpson,  ///< "hermite-simpson": fourth order (default)
   kTrapezoidal,     ///< "trapezoidal": second order
 };
+constexpr std::array<Spelling<Transcription>, 2> option_spellings(Transcription) {
+  return {{{Transcription::kHermiteSimpson, "hermite_simpson", "fourth order"},
+           {Transcription::kTrapezoidal, "trapezoidal", "second order"}}};
+}
 /// "hermite-simpson", "trapezoidal".
 const char* to_string(Transcription t);
 

@@ -15,6 +15,8 @@
 #include <string>
 #include <vector>
 
+#include "wristlab/common/options.hpp"
+
 namespace wristlab {
 
 /// How a solver ended.
@@ -143,6 +145,9 @@ struct NlpResult {
 
 /// The NLP back-ends.
 enum class NlpSolver { kSlsqp, kIpopt };
+constexpr std::array<Spelling<NlpSolver>, 2> option_spellings(NlpSolver) {
+  return {{{NlpSolver::kSlsqp, "slsqp", "NLopt's SLSQP"}, {NlpSolver::kIpopt, "ipopt", "Ipopt's interior point"}}};
+}
 /// "slsqp", "ipopt".
 const char* to_string(NlpSolver s);
 

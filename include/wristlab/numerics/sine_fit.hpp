@@ -13,15 +13,28 @@
 #include <string>
 #include <vector>
 
+#include "wristlab/common/options.hpp"
+
 namespace wristlab {
 
-/// Options of fit_sine(). Defaults in code only; docs/study.md points here.
+/// Options of fit_sine(), the [fit] table of every study (docs/options.md).
 struct SineFitOptions {
   bool fit_offset = false;       ///< also fit the offset D (otherwise D = 0)
   double min_frequency = 0.25;   ///< lowest B scanned [cycles/rev], > 0
   double max_frequency = 4.0;    ///< highest B scanned [cycles/rev], > min_frequency
   int scan_points = 376;         ///< grid points over [min, max] (0.01 cycles/rev apart), >= 3
   double frequency_tolerance = 1e-9;  ///< refinement stops when the bracket is this narrow [cycles/rev]
+
+  template <class Fields>
+  void fields(Fields& f) {
+    f("offset", fit_offset, "also fit the offset D (otherwise D = 0)");
+    f("min_frequency_cycles_per_rev", min_frequency, Range{1e-6, 100.0}, "cycles/rev", "lowest frequency B scanned");
+    f("max_frequency_cycles_per_rev", max_frequency, Range{1e-6, 100.0}, "cycles/rev",
+      "highest frequency B scanned, above the lowest");
+    f("scan_points", scan_points, Range{3, 1000000}, "", "grid points of the frequency scan (376: 0.01 cycles/rev apart)");
+    f("frequency_tolerance", frequency_tolerance, Range{1e-15, 1.0}, "cycles/rev",
+      "the golden-section refinement stops at a bracket this narrow");
+  }
 
   /// Empty when valid, otherwise a message naming the option, its value and the rule.
   std::string validate() const;

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "wristlab/numerics/optimize.hpp"
+#include "wristlab/common/options.hpp"
 
 namespace wristlab {
 
@@ -53,6 +54,10 @@ enum class HessianMode {
   kExact,          ///< "exact": the problem's hessian_values()
   kLimitedMemory,  ///< "limited-memory": Ipopt's L-BFGS approximation
 };
+constexpr std::array<Spelling<HessianMode>, 2> option_spellings(HessianMode) {
+  return {{{HessianMode::kExact, "exact", "the problem's exact Hessian"},
+           {HessianMode::kLimitedMemory, "limited_memory", "Ipopt's L-BFGS approximation"}}};
+}
 /// "exact", "limited-memory".
 const char* to_string(HessianMode m);
 
@@ -62,6 +67,14 @@ struct SparseNlpOptions {
   double constraint_tolerance = 1e-10;  ///< Ipopt constr_viol_tol, and the violation accepted here
   int max_iterations = 500;             ///< Ipopt max_iter; >= 1
   HessianMode hessian = HessianMode::kExact;  ///< falls back to limited memory without has_hessian()
+
+  /// The Ipopt keys of a config (the Hessian is chosen by the problem's owner).
+  template <class Fields>
+  void fields(Fields& f) {
+    f("tolerance", tolerance, Range{1e-14, 1e-2}, "", "Ipopt's tol (scaled KKT error)");
+    f("constraint_tolerance", constraint_tolerance, Range{1e-14, 1e-2}, "", "Ipopt's constr_viol_tol");
+    f("max_iterations", max_iterations, Range{1, 100000}, "", "Ipopt's max_iter");
+  }
 };
 /// "" when valid, else the option, its value and the rule it broke.
 std::string validate(const SparseNlpOptions& o);

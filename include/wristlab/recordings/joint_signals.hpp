@@ -10,19 +10,36 @@
 #include <string>
 #include <vector>
 
+#include "wristlab/common/options.hpp"
+
 namespace wristlab {
 
-/// Options of the processing chain (Section 2.2.1).
+/// Options of the processing chain (Section 2.2.1): the [signal] table of the torque and the
+/// pointing analyses.
 struct SignalOptions {
   int filter_order = 4;           ///< Butterworth order per pass; even, 2..8 (Section 2.2.1: 4)
   double cutoff_hz = 20.0;        ///< low-pass cut-off [Hz], (0, fs/2) (Section 2.2.1: 20 Hz)
   double segment_fraction = 0.05; ///< segment ends where speed first drops below this fraction
                                   ///< of the peak, (0, 1) (Section 2.2.1: 5 %)
-  double min_peak_speed = 0.2;    ///< smallest peak speed that counts as a movement [rad/s]
-                                  ///< (about 11 deg/s; a 15 deg movement of 1.5 s peaks at 19)
+  /// smallest peak speed that counts as a movement [deg/s] (0.2 rad/s; a 15 deg movement of
+  /// 1.5 s peaks at 19 deg/s)
+  double min_peak_speed_deg_s = 11.459155902616464;
   double still_factor = 5.0;      ///< a peak must also exceed this multiple of the still-period
                                   ///< speed level (the 25th percentile of speed), >= 1
   double min_duration_s = 0.05;   ///< shorter segments are noise, not movements [s], >= 0
+
+  template <class Fields>
+  void fields(Fields& f) {
+    f("filter_order", filter_order, Range{2, 8}, "", "Butterworth order per pass, even (Section 2.2.1: 4)");
+    f("cutoff_hz", cutoff_hz, Range{1e-6, 1e5}, "Hz", "low-pass cut-off, below half the sample rate (Section 2.2.1: 20 Hz)");
+    f("segment_fraction", segment_fraction, Range{1e-6, 0.999}, "",
+      "a movement ends where its speed first drops below this fraction of its peak (Section 2.2.1: 5 %)");
+    f("min_peak_speed_deg_s", min_peak_speed_deg_s, Range{1e-6, 1e5}, "deg/s",
+      "smallest peak speed that counts as a movement");
+    f("still_factor", still_factor, Range{1.0, 1e6}, "",
+      "a peak must also exceed this multiple of the still-period speed (the 25th percentile)");
+    f("min_duration_s", min_duration_s, Range{0.0, 100.0}, "s", "shorter segments are noise, not movements");
+  }
   /// Empty string when valid, otherwise names the option, its value and the rule.
   std::string validate() const;
 };

@@ -105,6 +105,23 @@ struct PointingOptions {
   int mean_curve_bins = 16;
   SineFitOptions fit;                 ///< the study's sine fit (numerics/sine_fit.hpp)
   double significance = 0.05;         ///< level of the radius and speed tests, (0, 0.5]
+  /// Closed loop: a recovered fit matches the generating one when each of A, B, C lies within
+  /// this many standard errors (docs/pointing.md derives them), (0, 100].
+  double closed_loop_sigmas = 4.0;
+
+  /// The [analysis] table; [signal] and [fit] are tables of their own.
+  template <class Fields>
+  void fields(Fields& f) {
+    f("center_tolerance_deg", center_tolerance_deg, Range{1e-6, 30.0}, "deg",
+      "a movement is outbound when it starts within this angle of the centre target");
+    f("outlier_sd", outlier_sd, Range{1e-6, 10.0}, "", "points farther than this many SD from the subject's mean are outliers (Section 3.2.1: 2)");
+    f("remove_bias", remove_bias, "subtract the mean of the kept points (Section 3.2.1)");
+    f("drift_correction", drift_correction, "fit against the drift-corrected target angle (Figure 3-2)");
+    f("mean_curve_bins", mean_curve_bins, Range{4, 360}, "", "bins of the across-subject mean curve (Figure 3-5; 16: one per target)");
+    f("significance", significance, Range{1e-9, 0.5}, "", "level of the radius and speed tests");
+    f("closed_loop_sigmas", closed_loop_sigmas, Range{1e-6, 100.0}, "",
+      "a recovered fit matches the generating one within this many standard errors of each of A, B, C");
+  }
   /// Empty when valid, otherwise names the option, its value and the rule.
   std::string validate() const;
 };

@@ -4,28 +4,24 @@
 /// the synthetic experiment of synthetic_pointing.hpp), the analysis of pointing_analysis.hpp,
 /// and its outputs in results/<study>/: movements.csv, subject_fits.csv (the columns of
 /// table-3-1-experimental-fits.csv, so `wristlab run` can compare predictions with it),
-/// subject_fits_uncorrected.csv, mean_curve.csv, summary.json, report.md,
-/// config.resolved.toml. docs/pointing.md is the reference for the config:
+/// subject_fits_uncorrected.csv, mean_curve.csv, summary.json, report.md, config.toml (every
+/// value used). docs/pointing.md describes the config, docs/options.md lists every key:
 ///
-///     study = "pointing-experiment"      # required: letters, digits, '.', '_', '-'
-///     description = "...", output = "...", threads = 0
-///     [analysis]   center_tolerance_deg, outlier_sd, remove_bias, drift_correction,
-///                  mean_curve_bins, significance, closed_loop_sigmas
-///     [signal]     filter_order, cutoff_hz, segment_fraction, min_peak_speed_deg_s,
-///                  still_factor, min_duration_s
-///     [fit]        min_frequency, max_frequency, scan_points
-///     [recordings] angle_unit = "radians" | "degrees", max_gap_factor, calibration_s
-///     [synthetic]  present: the synthetic experiment (SyntheticPointingOptions keys,
-///                  hypothesis = "interaction", hypothesis_options = {...},
-///                  format = "joint-angles" | "orientations", write_recordings = "none" |
-///                  "first" | "all")
-///     [spread]     synthetic subjects drawn around a preset: count, seed, base,
-///                  between_presets, scale_sd, keys
+///     study = "pointing-experiment"      # required; description, threads (study/study_header.hpp)
+///     [output]     folder
+///     [analysis]   PointingOptions
+///     [signal]     SignalOptions
+///     [fit]        SineFitOptions
+///     [recordings] RecordingOptions
+///     [synthetic]  present: the synthetic experiment (PointingSyntheticOptions), and
+///                  [synthetic.hypothesis_options] the hypothesis's own options
+///     [spread]     synthetic subjects drawn around a preset (SpreadOptions)
 ///     [[subjects]] name, parameters (preset, file or table); with recorded data
 ///                  sessions = [{recording, targets, trials (optional), speed, label}]
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -56,24 +52,69 @@ struct PointingSubjectSpec {
   std::vector<PointingSessionSpec> sessions;  ///< empty for synthetic subjects
 };
 
+/// Which subjects' synthetic recordings are written to results/<study>/recordings/.
+enum class WriteRecordings { kNone, kFirst, kAll };
+constexpr std::array<Spelling<WriteRecordings>, 3> option_spellings(WriteRecordings) {
+  return {{{WriteRecordings::kNone, "none", "none"},
+           {WriteRecordings::kFirst, "first", "the first subject's (about 30 MB)"},
+           {WriteRecordings::kAll, "all", "every subject's"}}};
+}
+
+/// The [synthetic] table: the experiment, the hypothesis it follows and what is written.
+struct PointingSyntheticOptions {
+  SyntheticPointingOptions experiment;
+  std::string hypothesis = "interaction";   ///< a registered hypothesis
+  RecordingFormat format = RecordingFormat::kJointAngles;
+  WriteRecordings write_recordings = WriteRecordings::kNone;
+
+  template <class Fields>
+  void fields(Fields& f) {
+    f("", experiment, "");
+    f("hypothesis", hypothesis, "the registered hypothesis the synthetic subjects follow");
+    f("format", format, "the synthetic recordings' format on disk");
+    f("write_recordings", write_recordings, "which subjects' recordings are written to recordings/");
+  }
+};
+
+/// The [spread] table: synthetic subjects drawn around a preset, each parameter of `keys`
+/// scaled by a lognormal factor of median 1 (model/subject_sampling.hpp).
+struct SpreadOptions {
+  int count = 10;                ///< subjects drawn
+  std::uint64_t seed = 1;
+  bool between_presets = true;   ///< first placed between the male and female presets
+  std::string base = "mean";     ///< the preset drawn around
+  double scale_sd = 0.15;        ///< SD of the log of each factor
+  std::vector<std::string> keys{"m", "l", "K_aa", "K_bb", "K_gg", "B_aa", "B_bb", "B_gg"};
+
+  template <class Fields>
+  void fields(Fields& f) {
+    f("count", count, Range{1, 10000}, "", "subjects drawn");
+    f("seed", seed, Range{0, 4611686018427387904.0}, "", "the whole spread follows from it");
+    f("between_presets", between_presets, "place each subject between the male and female presets first");
+    f("base", base, "the preset drawn around (male, female, mean)");
+    f("scale_sd", scale_sd, Range{0.0, 2.0}, "", "SD of the log of each parameter's factor");
+    f("keys", keys, "the Table 2-3 parameters scaled");
+  }
+  std::string validate() const;
+};
+
 /// A study as configured and checked.
 struct PointingStudyConfig {
   std::string source, text, name, description, output_dir;
   int threads = 0;                          ///< workers over subjects; 0: all cores
   PointingOptions analysis;
-  /// Closed loop: a recovered fit matches the generating one when each of A, B, C lies within
-  /// this many standard errors (docs/pointing.md derives them), (0, 100].
-  double closed_loop_sigmas = 4.0;
   RecordingOptions recording;
   bool synthetic = false;
   SyntheticPointingOptions synth;
   std::string hypothesis_name = "interaction";
-  std::string hypothesis_options_json = "{}";
+  toml::table hypothesis_options;           ///< every option of the hypothesis with its value
   std::shared_ptr<const Hypothesis> hypothesis;  ///< built strictly from its options
-  std::string format = "joint-angles";      ///< synthetic recordings' format on disk
-  std::string write_recordings = "none";    ///< "none", "first" or "all" subjects
+  RecordingFormat format = RecordingFormat::kJointAngles;  ///< synthetic recordings' format on disk
+  WriteRecordings write_recordings = WriteRecordings::kNone;
+  std::optional<SpreadOptions> spread;      ///< [spread], if given
   std::vector<PointingSubjectSpec> subjects;
-  /// The config with every default written out (hypothesis options as given).
+  /// The config with every value used, defaults included (the hypothesis's options too),
+  /// paths absolute: analysing it again gives the same results.
   std::string resolved_toml() const;
 };
 
@@ -81,6 +122,9 @@ struct PointingStudyConfig {
 /// file:line:column and the key.
 PointingStudyConfig parse_pointing_study(const std::string& text, const std::string& source,
                                          const std::string& base_dir);
+/// The same from a parsed table (a Python dict's, say); `text` is what the record keeps.
+PointingStudyConfig parse_pointing_study(const toml::table& root, const std::string& text,
+                                         const std::string& source, const std::string& base_dir);
 /// parse_pointing_study() of a file.
 PointingStudyConfig load_pointing_study(const std::string& path);
 
@@ -152,7 +196,7 @@ void write_pointing_movements_csv(std::ostream& out, const std::vector<PointingM
 /// Writes one session as <stem>.csv (recording, in `format`), <stem>-targets.csv and
 /// <stem>-trials.csv in `dir`; returns the recording's path.
 std::string write_synthetic_pointing_session(const SyntheticPointingSession& s, const std::string& dir,
-                                             const std::string& stem, const std::string& format,
+                                             const std::string& stem, RecordingFormat format,
                                              double noise_deg, std::uint64_t seed);
 
 /// Writes every output into `dir`, each atomically.

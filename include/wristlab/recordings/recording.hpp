@@ -28,14 +28,29 @@
 #include <string>
 #include <vector>
 
+#include "wristlab/common/options.hpp"
 #include "wristlab/io/csv.hpp"
 
 namespace wristlab {
 
 /// Unit of angle columns without a unit suffix.
 enum class AngleUnit { kRadians, kDegrees };
+constexpr std::array<Spelling<AngleUnit>, 2> option_spellings(AngleUnit) {
+  return {{{AngleUnit::kRadians, "radians", ""}, {AngleUnit::kDegrees, "degrees", ""}}};
+}
 
-/// Checks applied when reading any recording.
+/// What a synthetic recording is written as.
+enum class RecordingFormat {
+  kJointAngles,   ///< time, alpha, beta, gamma
+  kOrientations,  ///< two sensors' orientations (the forearm's and the hand's)
+};
+constexpr std::array<Spelling<RecordingFormat>, 2> option_spellings(RecordingFormat) {
+  return {{{RecordingFormat::kJointAngles, "joint_angles", "time, alpha, beta, gamma"},
+           {RecordingFormat::kOrientations, "orientations", "two sensors' orientations"}}};
+}
+
+/// Checks applied when reading any recording: the [recordings] table of the torque and the
+/// pointing analyses.
 struct RecordingOptions {
   AngleUnit angle_unit = AngleUnit::kRadians;  ///< for columns alpha, beta, gamma (no suffix)
   double max_gap_factor = 1.5;  ///< a time step above this multiple of the median step is a
@@ -50,6 +65,18 @@ struct RecordingOptions {
   /// OpenSim Storage recordings: read the wrist coordinates pro_sup, flexion, deviation as
   /// alpha, beta, gamma (StorageReadOptions::opensim_coordinates).
   bool opensim_coordinates = false;
+
+  template <class Fields>
+  void fields(Fields& f) {
+    f("angle_unit", angle_unit, "unit of the angle columns alpha, beta, gamma without a unit suffix");
+    f("max_gap_factor", max_gap_factor, Range{1.000001, 1e6}, "",
+      "a time step above this multiple of the median step is a gap, and the recording is refused");
+    f("min_samples", min_samples, Range{3, 1e9}, "", "shorter recordings are too short to filter");
+    f("calibration_s", calibration_s, Range{0.0, 1e4}, "s",
+      "orientation recordings: the calibration pose is the mean over this first stretch (0: the first sample)");
+    f("opensim_coordinates", opensim_coordinates,
+      "Storage files: read OpenSim's wrist coordinates pro_sup, flexion, deviation as alpha, beta, gamma");
+  }
 };
 
 /// Joint angles over time, the input of the analysis.

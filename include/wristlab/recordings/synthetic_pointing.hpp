@@ -29,6 +29,7 @@
 #include "wristlab/numerics/sine_fit.hpp"
 #include "wristlab/recordings/pointing_analysis.hpp"
 #include "wristlab/study/hypothesis.hpp"
+#include "wristlab/common/options.hpp"
 
 namespace wristlab {
 
@@ -54,6 +55,28 @@ struct SyntheticPointingOptions {
                                         ///< (Section 3.2.1: resolution 0.1 deg)
   int prediction_points = 72;           ///< hypothesis predictions per radius, [8, 3600] (Section 3.2.2: 72)
   std::uint64_t seed = 1;               ///< random seed of the whole experiment
+
+  template <class Fields>
+  void fields(Fields& f) {
+    f("sample_rate_hz", sample_rate_hz, Range{1e-6, 10000.0}, "Hz", "tracker sample rate (Section 3.2.1: about 300 Hz)");
+    f("target_count", target_count, Range{3, 360}, "", "peripheral targets (Figure 3-1: 16)");
+    f("radii_deg", radii_deg, Range{1e-6, 45.0}, "deg", "target radius of each session (Section 3.2.1: 15, 22.5)");
+    f("repetitions", repetitions, Range{1, 1e6}, "", "movements per target and speed, one number per radius");
+    f("comfortable_duration_s", comfortable_duration_s, Range{1e-3, 10.0}, "s", "nominal minimum-jerk duration at comfortable speed");
+    f("fast_duration_s", fast_duration_s, Range{1e-3, 10.0}, "s", "nominal duration \"as fast as possible\"");
+    f("duration_jitter", duration_jitter, Range{0.0, 0.9}, "", "each duration scaled by U(1-j, 1+j)");
+    f("still_s", still_s, Range{1e-3, 10.0}, "s", "still period before every movement");
+    f("still_jitter", still_jitter, Range{0.0, 0.9}, "", "still periods scaled by U(1-j, 1+j)");
+    f("ps_variability_deg", ps_variability_deg, Range{0.0, 30.0}, "deg", "SD of the final PS about the prediction");
+    f("endpoint_scatter_deg", endpoint_scatter_deg, Range{0.0, 5.0}, "deg", "SD of the cursor's end point on each screen axis");
+    f("drift_start_sd_deg", drift_start_sd_deg, Range{0.0, 45.0}, "deg", "SD of the PS offset at a recording's start");
+    f("drift_sd_deg", drift_sd_deg, Range{0.0, 45.0}, "deg", "SD of the PS change from start to end of a recording");
+    f("drift_wobble_deg", drift_wobble_deg, Range{0.0, 45.0}, "deg", "amplitude of the slow oscillation of the drift");
+    f("drift_period_s", drift_period_s, Range{1e-3, 1e5}, "s", "period of that oscillation");
+    f("noise_deg", noise_deg, Range{0.0, 5.0}, "deg", "SD of white sensor noise per angle (Section 3.2.1: resolution 0.1 deg)");
+    f("prediction_points", prediction_points, Range{8, 3600}, "", "hypothesis predictions per radius (Section 3.2.2: 72)");
+    f("seed", seed, Range{0, 4611686018427387904.0}, "", "random seed of the whole experiment");
+  }
   /// Empty when valid, else names the option, its value and the rule.
   std::string validate() const;
 };

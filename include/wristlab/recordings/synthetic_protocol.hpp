@@ -20,6 +20,8 @@
 
 #include "wristlab/recordings/recording.hpp"
 
+#include "wristlab/common/options.hpp"
+
 namespace wristlab {
 
 /// One of the 26 star targets.
@@ -39,6 +41,10 @@ enum class MovementProfile {
   kFixedAxis,   ///< minimum jerk in the rotation angle about the target's fixed axis
   kJointSpace,  ///< minimum jerk in each joint angle (straight line in joint space)
 };
+constexpr std::array<Spelling<MovementProfile>, 2> option_spellings(MovementProfile) {
+  return {{{MovementProfile::kFixedAxis, "fixed_axis", "minimum jerk in the rotation angle about the target's axis"},
+           {MovementProfile::kJointSpace, "joint_space", "minimum jerk in each joint angle"}}};
+}
 
 /// Protocol settings; defaults are the ones configs/chapter2-torques.toml uses.
 struct ProtocolOptions {
@@ -54,6 +60,21 @@ struct ProtocolOptions {
                                          ///< [deg], >= 0 (tracker resolution 0.1 deg)
   std::uint64_t seed = 1;                ///< random seed (order, durations, noise)
   MovementProfile profile = MovementProfile::kFixedAxis;
+
+  template <class Fields>
+  void fields(Fields& f) {
+    f("sample_rate_hz", sample_rate_hz, Range{1e-6, 10000.0}, "Hz", "tracker sample rate (Section 2.2.1: about 300 Hz)");
+    f("rotation_deg", rotation_deg, Range{1e-6, 89.999}, "deg", "rotation about the target's axis (Section 2.2.1: 15 deg)");
+    f("repetitions", repetitions, Range{1, 1000}, "", "movements to each target per session");
+    f("comfortable_duration_s", comfortable_duration_s, Range{1e-3, 10.0}, "s", "nominal minimum-jerk duration at comfortable speed");
+    f("fast_duration_s", fast_duration_s, Range{1e-3, 10.0}, "s", "nominal duration \"as fast as possible\"");
+    f("duration_jitter", duration_jitter, Range{0.0, 0.9}, "", "each duration is scaled by U(1-j, 1+j)");
+    f("still_s", still_s, Range{1e-3, 10.0}, "s", "still period before every movement");
+    f("still_jitter", still_jitter, Range{0.0, 0.9}, "", "still periods scaled by U(1-j, 1+j)");
+    f("noise_deg", noise_deg, Range{0.0, 5.0}, "deg", "SD of white noise on each angle (tracker resolution 0.1 deg)");
+    f("seed", seed, Range{0, 4611686018427387904.0}, "", "random seed of the order, durations and noise");
+    f("profile", profile, "path shape of each movement");
+  }
   /// Empty when valid, else names the option, its value and the rule.
   std::string validate() const;
 };

@@ -3,22 +3,21 @@
 /// The Chapter 2 study: subjects, their recordings (files, or the synthetic protocol), the
 /// Section 2.2.1 processing, the per-movement torque analysis and the aggregates of Section
 /// 2.3 (by target category and movement duration, with the two-way mixed ANOVA), written to
-/// results/<study>/ as movements.csv, summary.json, report.md and config.resolved.toml.
+/// results/<study>/ as movements.csv, summary.json, report.md and config.toml (every value
+/// used). docs/options.md lists every key.
 ///
 /// Config (TOML), every key optional unless marked:
 ///
-///     [study]      name = "chapter2-torques", threads = 0 (0: all cores)
-///     [signal]     filter_order, cutoff_hz, segment_fraction, min_peak_speed_deg_s,
-///                  still_factor, min_duration_s                       (SignalOptions)
-///     [recordings] angle_unit = "radians" | "degrees" (CSV), max_gap_factor, calibration_s,
-///                  opensim_coordinates = false (RecordingOptions)
-///     [protocol]   present: the synthetic protocol (ProtocolOptions keys, profile =
-///                  "fixed-axis" | "joint-space", format = "joint-angles" | "orientations"
-///                  for `wristlab synthesize`)
+///     study = "chapter2-torques"   (required), description, threads (study/study_header.hpp)
+///     [output]     folder
+///     [signal]     the Section 2.2.1 chain (SignalOptions)
+///     [recordings] what any recording must satisfy (RecordingOptions)
+///     [synthetic]  present: the synthetic protocol (ProtocolOptions keys, and format =
+///                  "joint_angles" | "orientations" for `wristlab synthesize`)
 ///     [[subjects]] name (required), sex = "male" | "female" | "", parameters = a preset name,
 ///                  a TOML file, or an inline table (preset + overrides + *_scale),
 ///                  recordings = a file, a folder (its *.csv, *.sto, *.mot) or a list (required without
-///                  [protocol], refused with it)
+///                  [synthetic], refused with it)
 
 #include <cstdint>
 #include <string>
@@ -43,23 +42,43 @@ struct SubjectSpec {
   std::vector<std::string> recordings;  ///< file paths (empty for the synthetic protocol)
 };
 
+/// The [synthetic] table: the protocol and what `wristlab synthesize` writes.
+struct TorqueSyntheticOptions {
+  ProtocolOptions protocol;
+  RecordingFormat format = RecordingFormat::kJointAngles;
+
+  template <class Fields>
+  void fields(Fields& f) {
+    f("", protocol, "");
+    f("format", format, "what `wristlab synthesize` writes");
+  }
+};
+
 /// A study as configured.
 struct TorqueStudyConfig {
   std::string name = "chapter2-torques";
+  std::string description;
   std::string source;                   ///< config file, for messages and provenance
-  std::string text;                     ///< the config's text, copied next to the results
+  std::string text;                     ///< the config's text as read
   int threads = 0;                      ///< worker threads over subjects; 0: all cores
+  std::string output_dir;               ///< [output] folder, resolved (default results/<study>)
   SignalOptions signal;
   RecordingOptions recording;
-  bool synthetic = false;               ///< [protocol] present
+  bool synthetic = false;               ///< [synthetic] present
   ProtocolOptions protocol;
-  std::string synthetic_format = "joint-angles";  ///< "joint-angles" or "orientations"
+  RecordingFormat synthetic_format = RecordingFormat::kJointAngles;
   std::vector<SubjectSpec> subjects;
+  /// The config with every value used, defaults included, paths absolute and each subject's
+  /// parameters written out: analysing it again gives the same results.
+  std::string resolved_toml() const;
 };
 
-/// Reads and checks a config from text; relative paths are relative to `base_dir`, the default
-/// study name is the stem of `source`. Throws InputError naming source:line:column and the key.
+/// Reads and checks a config from text; relative paths are relative to `base_dir`. Throws
+/// InputError naming source:line:column and the key.
 TorqueStudyConfig parse_torque_study(const std::string& text, const std::string& source,
+                                     const std::string& base_dir);
+/// The same from a parsed table (a Python dict's, say); `text` is what the record keeps.
+TorqueStudyConfig parse_torque_study(const toml::table& root, const std::string& text, const std::string& source,
                                      const std::string& base_dir);
 /// parse_torque_study() of a file (relative paths relative to its folder).
 TorqueStudyConfig load_torque_study(const std::string& path);

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "wristlab/numerics/sine_fit.hpp"
+#include "wristlab/common/options.hpp"
 
 namespace wristlab {
 
@@ -66,6 +67,14 @@ struct ComparisonOptions {
   /// Phase is only comparable for sinusoidal curves (Section 3.3.2, Table 3-2 caption).
   /// Range [0, 1].
   double phase_min_r_squared = 0.9;
+
+  template <class Fields>
+  void fields(Fields& f) {
+    f("frequency_sd_factor", frequency_sd_factor, Range{1e-3, 10.0}, "", "frequency matches within this many SD of the subjects' B");
+    f("amplitude_ratio", amplitude_ratio, Range{1.0, 100.0}, "", "amplitude matches within [mean A / ratio, mean A * ratio]");
+    f("phase_sd_factor", phase_sd_factor, Range{1e-3, 10.0}, "", "phase matches within this many SD of the subjects' C");
+    f("phase_min_r_squared", phase_min_r_squared, Range{0.0, 1.0}, "", "phase is compared only for fits with R^2 at least this");
+  }
 
   /// Empty when valid, otherwise a message naming the option, its value and the rule.
   std::string validate() const;

@@ -33,12 +33,12 @@
 #include <string>
 #include <vector>
 
-#include "wristlab/io/toml_options.hpp"
 #include "wristlab/model/dynamics_kernel.hpp"
 #include "wristlab/model/parameters.hpp"
 #include "wristlab/model/simulator.hpp"
 #include "wristlab/numerics/collocation.hpp"
 #include "wristlab/study/hypothesis.hpp"
+#include "wristlab/study/interaction_plan.hpp"
 #include "wristlab/study/predicted_movement.hpp"
 #include "wristlab/study/targets.hpp"
 
@@ -56,6 +56,10 @@ enum class FreeTrajectoryPlan {
   kThreeDof,  ///< "three_dof": the full model; Delta-PS is alpha(T) (default)
   kTwoDof,    ///< "two_dof": FE/RUD only, then the 3-DOF model simulated (see the file comment)
 };
+constexpr std::array<Spelling<FreeTrajectoryPlan>, 2> option_spellings(FreeTrajectoryPlan) {
+  return {{{FreeTrajectoryPlan::kThreeDof, "three_dof", "the full model; Delta-PS is alpha(T)"},
+           {FreeTrajectoryPlan::kTwoDof, "two_dof", "FE/RUD only, then the 3-DOF model simulated to rest"}}};
+}
 
 /// Options of the free-trajectory hypotheses (TOML keys in brackets).
 struct FreeTrajectoryOptions {
@@ -80,19 +84,40 @@ struct FreeTrajectoryOptions {
   /// [hessian] "exact" (AD) or "limited-memory" (L-BFGS: 30-60 times more iterations, tested).
   HessianMode hessian = HessianMode::kExact;
   SparseNlpOptions nlp;         ///< [tolerance, constraint_tolerance, max_iterations]
-  // two_dof: the settling simulation, as the interaction hypothesis's.
-  double settle_speed_deg_s = 1e-5;  ///< [settle_speed_deg_s] Eq. 2-1 speed of rest [deg/s]
-  double settle_hold_s = 0.02;       ///< [settle_hold_s] held below it this long [s]
-  double settle_max_s = 10.0;        ///< [settle_max_s] longest simulated time after T [s]
-  SimulatorOptions simulator;        ///< [relative_tolerance, absolute_tolerance, output_dt_s, method]
+  /// two_dof: the settling simulation, as the interaction hypothesis's; CVODE at 1e-7 / 1e-9
+  /// (Delta-PS within 1e-6 deg of tight tolerances), samples 10 ms apart.
+  SettleOptions settle = default_settle();
+
+  /// The keys of every free-trajectory cost (min_torque adds zero_end_acceleration).
+  template <class Fields>
+  void fields(Fields& f) {
+    f("duration_s", duration_s, Range{1e-3, 100.0}, "s", "movement duration T (Section 3.2.2: 0.5 s)");
+    f("intervals", intervals, Range{4, 5000}, "", "collocation intervals N (defaults from the convergence test)");
+    f("transcription", transcription, "the collocation scheme");
+    f("grading", grading, Range{0.0, 0.95}, "", "node spacing towards the ends (0: even)");
+    f("plan", plan, "which model the trajectory is optimised on");
+    f("fe_limit_deg", fe_limit_deg, Range{1.0, 89.0}, "deg", "|beta| bound along the path (Section 3.2.2)");
+    f("rud_limit_deg", rud_limit_deg, Range{1.0, 89.0}, "deg", "|gamma| bound along the path (Section 3.2.2)");
+    f("ps_limit_deg", ps_limit_deg, Range{1.0, 89.0}, "deg", "|alpha| bound along the path (Section 3.2.2)");
+    f("hessian", hessian, "the Lagrangian's Hessian given to Ipopt");
+    f("", nlp, "");
+    f("", settle, "");
+  }
+
+ private:
+  static SettleOptions default_settle() {
+    SettleOptions s;
+    s.simulator.relative_tolerance = 1e-7;
+    s.simulator.absolute_tolerance = 1e-9;
+    s.simulator.output_dt = 0.01;
+    return s;
+  }
 };
 
 /// The defaults of a cost: torque N = 50 with grading 0.5 (its qddot boundary layers), torque
 /// change N = 30, jerk N = 20 (its Delta-PS does not depend on N).
 FreeTrajectoryOptions free_trajectory_defaults(FreeTrajectoryCost cost);
 
-/// Reads the options for a cost (strict ranges, file:line errors; finish() is the caller's).
-FreeTrajectoryOptions read_free_trajectory_options(TomlOptions& t, FreeTrajectoryCost cost);
 
 /// The pointing posture nearest neutral in the Euclidean norm of q (min |q|^2 on the exact
 /// pointing curve of Eq. 3-7/3-8, scan + Brent); nothing if no posture reaches the target.

@@ -8,13 +8,37 @@
 
 #include <memory>
 
-#include "wristlab/io/toml_options.hpp"
 #include "wristlab/study/free_trajectory.hpp"
 #include "wristlab/study/hypothesis.hpp"
+#include "wristlab/study/minimum_jerk_counterpart.hpp"
 
 namespace wristlab {
 
-/// Reads `path` and the options of that path (strict; finish() is the caller's).
-std::unique_ptr<Hypothesis> make_free_trajectory_hypothesis(TomlOptions& options, FreeTrajectoryCost cost);
+/// The options of a free-trajectory hypothesis: `path`, then the keys of that path.
+struct FreeTrajectoryHypothesisOptions {
+  FreeTrajectoryCost cost = FreeTrajectoryCost::kTorque;  ///< set by the hypothesis, not a key
+  MovementPath path = MovementPath::kFree;
+  FreeTrajectoryOptions free;                  ///< path = "free"
+  MinimumJerkCounterpartOptions counterpart;   ///< path = "minimum_jerk"
+
+  /// The defaults of a cost (free_trajectory_defaults()).
+  static FreeTrajectoryHypothesisOptions defaults(FreeTrajectoryCost cost);
+
+  template <class Fields>
+  void fields(Fields& f) {
+    f("path", path, "optimise the whole movement, or the cost on a minimum-jerk path");
+    if (path == MovementPath::kMinimumJerk) {
+      f("", counterpart, "");
+      return;
+    }
+    f("", free, "");
+    if (cost == FreeTrajectoryCost::kTorque)
+      f("zero_end_acceleration", free.zero_end_acceleration,
+        "also qddot(0) = qddot(T) = 0 (no minimiser: converges at first order to the free end; docs/hypotheses.md)");
+  }
+};
+
+/// The registry entry of a free-trajectory cost.
+HypothesisInfo free_trajectory_hypothesis(std::string name, std::string description, FreeTrajectoryCost cost);
 
 }  // namespace wristlab

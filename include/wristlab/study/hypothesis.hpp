@@ -13,6 +13,8 @@
 #include <string>
 #include <vector>
 
+#include "wristlab/io/options_doc.hpp"
+#include "wristlab/io/options_toml.hpp"
 #include "wristlab/io/toml_options.hpp"
 #include "wristlab/model/parameters.hpp"
 #include "wristlab/study/predicted_movement.hpp"
@@ -73,22 +75,57 @@ class Hypothesis {
   virtual Prediction predict_with_movement(const Parameters& params, const Target& target) const;
 };
 
-/// Builds a hypothesis from its options table (strict: unknown keys are errors via finish()).
-using HypothesisFactory = std::function<std::unique_ptr<Hypothesis>(TomlOptions& options)>;
+/// A hypothesis built from its options, with those options as used: every declared option
+/// with its value, defaults included (the resolved config's [hypotheses.<name>] table).
+struct BuiltHypothesis {
+  std::unique_ptr<Hypothesis> hypothesis;
+  toml::table options;
+};
 
-/// Name, one-line description and factory of a registered hypothesis.
+/// Reads a hypothesis's options from its table (strictly: unknown keys, types and ranges are
+/// refused; finish() is called) and builds it.
+using HypothesisBuilder = std::function<BuiltHypothesis(TomlOptions& options)>;
+
+/// Name, one-line description, builder and the documented options of a registered hypothesis.
 struct HypothesisInfo {
   std::string name;
   std::string description;
-  HypothesisFactory factory;
+  HypothesisBuilder build;
+  /// The option table's rows with their defaults, for docs/options.md and `wristlab options`.
+  std::function<std::vector<OptionRow>()> option_rows;
+};
+
+/// The registry entry of a hypothesis built from a declared options struct (common/options.hpp):
+/// its reader, its resolved table and its docs all come from `Options::fields`. `defaults` is
+/// the struct the reader starts from.
+template <DeclaresOptions Options>
+HypothesisInfo declared_hypothesis(std::string name, std::string description, Options defaults,
+                                   std::function<std::unique_ptr<Hypothesis>(const Options&)> make) {
+  HypothesisInfo info;
+  info.name = std::move(name);
+  info.description = std::move(description);
+  info.build = [defaults, make](TomlOptions& t) {
+    Options o = defaults;
+    read_options(t, o);
+    return BuiltHypothesis{make(o), options_table(o)};
+  };
+  info.option_rows = [defaults] { return wristlab::option_rows(defaults); };
+  return info;
+}
+
+/// The options of a hypothesis that has none.
+struct NoOptions {
+  template <class Fields>
+  void fields(Fields&) {}
 };
 
 /// All registered hypotheses, sorted by name.
 std::vector<HypothesisInfo> registered_hypotheses();
 
-/// Builds a hypothesis; throws InputError naming the valid ones for an unknown name.
-/// The options are checked strictly (finish() is called after the factory). The factory runs
-/// outside the registry's lock, so it may itself call into the registry.
+/// Builds a hypothesis from its options; throws InputError naming the valid ones for an unknown
+/// name. The builder runs outside the registry's lock, so it may itself call into the registry.
+BuiltHypothesis build_hypothesis(const std::string& name, TomlOptions& options);
+/// build_hypothesis()'s hypothesis alone.
 std::unique_ptr<Hypothesis> make_hypothesis(const std::string& name, TomlOptions& options);
 /// With default options.
 std::unique_ptr<Hypothesis> make_hypothesis(const std::string& name);
@@ -102,7 +139,7 @@ void register_hypothesis(HypothesisInfo info, bool replace = false);
 /// Registers a hypothesis at static-initialisation time; a duplicate name aborts the program
 /// at start-up with a message (it is a programming error, caught by any test run).
 struct RegisterHypothesis {
-  RegisterHypothesis(std::string name, std::string description, HypothesisFactory factory);
+  explicit RegisterHypothesis(HypothesisInfo info);
 };
 
 }  // namespace wristlab

@@ -33,8 +33,39 @@ Prediction settled_prediction(const SimulationResult& r, const Target& target, P
 
 /// Which model the 2-DOF plan uses for its FE and RUD torques.
 enum class PlanModel {
-  kWithGravity,     ///< "with-gravity": rows 2-3 of Eq. 2-2, gravity included (default)
-  kWithoutGravity,  ///< "without-gravity": the same without g(q); the hand sags under gravity
+  kWithGravity,     ///< rows 2-3 of Eq. 2-2, gravity included (default)
+  kWithoutGravity,  ///< the same without g(q); the hand sags under gravity
+};
+constexpr std::array<Spelling<PlanModel>, 2> option_spellings(PlanModel) {
+  return {{{PlanModel::kWithGravity, "with_gravity", "rows 2-3 of Eq. 2-2, gravity included"},
+           {PlanModel::kWithoutGravity, "without_gravity", "the same without g(q)"}}};
+}
+
+/// The settling of a planned movement under held torques, simulated until the hand is at rest:
+/// the interaction hypothesis's, and that of the two_dof free trajectories.
+struct SettleOptions {
+  double speed_deg_s = 1e-5;     ///< Eq. 2-1 speed below which the hand is at rest [deg/s]
+  double hold_s = 0.02;          ///< the speed must stay below it this long [s]
+  double max_s = 10.0;           ///< longest simulated time after the movement [s]
+  /// Once the linear motion about the equilibrium of the held torques stays within this of it,
+  /// the settling is that motion's in closed form (model/linear_settling.hpp) [deg]; 0: CVODE
+  /// to the end.
+  double linear_radius_deg = 0.0;
+  SimulatorOptions simulator;    ///< tolerances, method, Newton matrix, output spacing
+
+  template <class Fields>
+  void fields(Fields& f) {
+    f("settle_speed_deg_s", speed_deg_s, Range{1e-12, 10.0}, "deg/s", "Eq. 2-1 speed below which the hand is at rest");
+    f("settle_hold_s", hold_s, Range{0.0, 10.0}, "s", "the speed must stay below it this long");
+    f("settle_max_s", max_s, Range{0.01, 1000.0}, "s", "longest simulated time after the movement");
+    f("settle_linear_radius_deg", linear_radius_deg, Range{0.0, 10.0}, "deg",
+      "closed-form linear settling once within this of the held torques' equilibrium (0: CVODE to the end)");
+    f("", simulator, "");
+  }
+
+  /// The simulator's options for a movement of `duration_s` followed by this settling under
+  /// the constant torques `held`.
+  SimulatorOptions simulation(double duration_s, const Eigen::Vector3d& held) const;
 };
 
 /// The planned movement and its torques.

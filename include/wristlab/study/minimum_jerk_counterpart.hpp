@@ -16,7 +16,6 @@
 
 #include <Eigen/Core>
 
-#include "wristlab/io/toml_options.hpp"
 #include "wristlab/model/dynamics_kernel.hpp"
 #include "wristlab/model/parameters.hpp"
 #include "wristlab/study/free_trajectory.hpp"
@@ -28,11 +27,31 @@ namespace wristlab {
 double minimum_jerk_path_cost(const DynamicsModel& m, FreeTrajectoryCost cost,
                               const Eigen::Vector3d& q_final, const MovementQuadratureRule& rule);
 
-/// Reads the options of a minimum-jerk counterpart: those of work and effort
-/// (read_movement_solve_options) with pointing_tolerance_deg 1e-6 and 3 starts by default; the
-/// quadrature is always Gauss-Legendre (`quadrature`, `step_s` and `gradient` are refused: the
-/// gradients are central differences). finish() is the caller's.
-MovementSolveOptions read_minimum_jerk_counterpart_options(TomlOptions& t);
+/// The options of a minimum-jerk counterpart: those of work and effort with
+/// pointing_tolerance_deg 1e-6 and 3 starts by default (torque-type costs have several local
+/// minima along the pointing curve); the quadrature is always Gauss-Legendre on one panel and
+/// the gradients central differences, so `quadrature`, `step_s` and `gradient` are not keys.
+struct MinimumJerkCounterpartOptions {
+  MovementSolveOptions solve = defaults();
+
+  template <class Fields>
+  void fields(Fields& f) {
+    f("duration_s", solve.cost.duration_s, Range{1e-3, 100.0}, "s", "movement duration T (Section 3.2.2: 0.5 s)");
+    f("gauss_nodes", solve.cost.gauss_nodes, Range{2, 200}, "", "Gauss-Legendre nodes of the one panel");
+    solve.search_fields(f);
+  }
+  std::string validate() const { return wristlab::validate(solve.cost); }
+
+ private:
+  static MovementSolveOptions defaults() {
+    MovementSolveOptions o;
+    o.cost.quadrature = MovementQuadrature::kGaussLegendre;
+    o.gradient = CostGradient::kCentralDifferences;
+    o.pointing_tolerance_deg = 1e-6;
+    o.starts = 3;
+    return o;
+  }
+};
 
 /// The prediction: the posture minimising the cost subject to pointing and the joint bounds.
 Prediction predict_minimum_jerk_counterpart(const Parameters& p, const Target& target,

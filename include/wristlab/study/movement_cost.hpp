@@ -26,7 +26,6 @@
 #include <string>
 #include <vector>
 
-#include "wristlab/io/toml_options.hpp"
 #include "wristlab/model/dynamics_kernel.hpp"
 #include "wristlab/model/parameters.hpp"
 #include "wristlab/model/trajectory.hpp"
@@ -38,10 +37,15 @@ namespace wristlab {
 
 /// How the time integrals are evaluated.
 enum class MovementQuadrature {
-  kGaussLegendre1ms,  ///< "gauss-legendre-1ms": Gauss-Legendre + trapezoid endpoint term (default)
-  kGaussLegendre,     ///< "gauss-legendre": one panel, `gauss_nodes` nodes, the exact integral
-  kThesis1ms,         ///< "thesis-1ms": composite trapezoid on a `step_s` grid (Section 3.2.2)
+  kGaussLegendre1ms,  ///< Gauss-Legendre + trapezoid endpoint term (default)
+  kGaussLegendre,     ///< one panel, `gauss_nodes` nodes, the exact integral
+  kThesis1ms,         ///< composite trapezoid on a `step_s` grid (Section 3.2.2)
 };
+constexpr std::array<Spelling<MovementQuadrature>, 3> option_spellings(MovementQuadrature) {
+  return {{{MovementQuadrature::kGaussLegendre1ms, "gauss_legendre_1ms", "Gauss-Legendre plus the 1 ms rule's endpoint term"},
+           {MovementQuadrature::kGaussLegendre, "gauss_legendre", "Gauss-Legendre on one panel: the exact integral"},
+           {MovementQuadrature::kThesis1ms, "thesis_1ms", "composite trapezoid on a step_s grid (Section 3.2.2)"}}};
+}
 
 /// Options of the movement costs.
 struct MovementCostOptions {
@@ -51,6 +55,14 @@ struct MovementCostOptions {
   /// Step of the thesis rule [s] (also of the endpoint term); Section 3.2.2: 0.001 s. For the
   /// endpoint term to be exact to O(h^4), duration_s should be a multiple of it.
   double step_s = 1e-3;
+
+  template <class Fields>
+  void fields(Fields& f) {
+    f("duration_s", duration_s, Range{1e-3, 100.0}, "s", "movement duration T (Section 3.2.2: 0.5 s)");
+    f("quadrature", quadrature, "how the time integrals are evaluated");
+    f("gauss_nodes", gauss_nodes, Range{2, 200}, "", "Gauss-Legendre nodes (32 integrate effort to ~1e-10 relative)");
+    f("step_s", step_s, Range{1e-6, 1.0}, "s", "step of the thesis rule and of the endpoint term (Section 3.2.2: 1 ms), at most duration_s");
+  }
 };
 /// "" when valid, else the option, its value and the rule it broke.
 std::string validate(const MovementCostOptions& o);
@@ -110,6 +122,16 @@ double movement_dissipation(const Parameters& p, const Eigen::Vector3d& q_final,
 
 namespace wristlab {
 
+/// How a movement cost's gradient is taken.
+enum class CostGradient {
+  kExact,               ///< forward-mode differentiation of the cost
+  kCentralDifferences,  ///< six more cost evaluations per gradient
+};
+constexpr std::array<Spelling<CostGradient>, 2> option_spellings(CostGradient) {
+  return {{{CostGradient::kExact, "exact", "forward-mode differentiation of the cost"},
+           {CostGradient::kCentralDifferences, "central_differences", "six more cost evaluations per gradient"}}};
+}
+
 /// Options of the work and effort hypotheses (TOML keys in brackets).
 struct MovementSolveOptions {
   MovementCostOptions cost;  ///< [duration_s, quadrature, gauss_nodes, step_s]
@@ -121,17 +143,34 @@ struct MovementSolveOptions {
   int starts = 1;               ///< [starts] solver starts: the best scanned local minima first
   NlpSolver solver = NlpSolver::kSlsqp;  ///< [solver] "slsqp" or "ipopt"
   bool cross_check = false;     ///< [cross_check] also solve with the other solver
-  /// [gradient] "exact" (forward-mode differentiation of the cost) or "central-differences"
-  /// (six more cost evaluations per gradient, as before exact gradients existed)
-  bool exact_gradient = true;
+  CostGradient gradient = CostGradient::kExact;  ///< [gradient]
   /// [agreement_tolerance_deg] largest Delta-PS difference of the two solvers before a warning;
   /// effort's cost is so flat near its optimum that the solvers' stopping tests leave ~3e-4 deg.
   double agreement_tolerance_deg = 1e-3;
   NlpOptions nlp;               ///< solver tolerances (not configurable from TOML)
-};
 
-/// Reads the options above (strict ranges; finish() is the caller's).
-MovementSolveOptions read_movement_solve_options(TomlOptions& t);
+  template <class Fields>
+  void fields(Fields& f) {
+    f("", cost, "");
+    f("gradient", gradient, "how the cost's gradient is taken");
+    search_fields(f);
+  }
+  /// The keys of the search over the final posture (shared with the minimum-jerk counterparts).
+  template <class Fields>
+  void search_fields(Fields& f) {
+    f("pointing_tolerance_deg", pointing_tolerance_deg, Range{1e-6, 10.0}, "deg",
+      "largest angle between the final and the target pointing directions (Section 3.2.2: 0.057 deg)");
+    f("fe_limit_deg", fe_limit_deg, Range{1.0, 89.0}, "deg", "|beta| bound (Section 3.2.2)");
+    f("rud_limit_deg", rud_limit_deg, Range{1.0, 89.0}, "deg", "|gamma| bound (Section 3.2.2)");
+    f("ps_limit_deg", ps_limit_deg, Range{1.0, 89.0}, "deg", "|alpha| bound (Section 3.2.2)");
+    f("seed_scan_points", seed_scan_points, Range{3, 10000}, "", "coarse scan of the exact pointing curve for starts");
+    f("starts", starts, Range{1, 20}, "", "solver starts: the best scanned local minima first");
+    f("solver", solver, "the NLP solver");
+    f("cross_check", cross_check, "also solve with the other solver and compare");
+    f("agreement_tolerance_deg", agreement_tolerance_deg, Range{0.0, 90.0}, "deg",
+      "largest Delta-PS difference of the two solvers before a warning");
+  }
+};
 
 /// A cost of the final posture (through a movement to it).
 struct FinalPostureCost {

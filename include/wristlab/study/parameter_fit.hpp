@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "wristlab/model/parameters.hpp"
+#include "wristlab/common/options.hpp"
 
 namespace wristlab {
 
@@ -28,6 +29,14 @@ struct ParameterFitOptions {
   int max_evaluations = 300;         ///< misfit evaluations for the optimisation; >= 1
   int profile_points = 21;           ///< points of each profile (odd: the optimum is one); >= 3
   double profile_relative_halfwidth = 0.5;  ///< profile over best * (1 +- this), within bounds
+
+  template <class Fields>
+  void fields(Fields& f) {
+    f("relative_tolerance", relative_tolerance, Range{1e-12, 0.1}, "", "NLopt's xtol_rel on the parameters");
+    f("max_evaluations", max_evaluations, Range{1, 100000}, "", "misfit evaluations of the optimisation");
+    f("profile_points", profile_points, Range{3, 1001}, "", "points of each misfit profile");
+    f("profile_relative_halfwidth", profile_relative_halfwidth, Range{1e-6, 10.0}, "", "profiles over best * (1 +- this), within the bounds");
+  }
 };
 
 /// The misfit along one parameter with the others at their best values.

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "wristlab/model/parameters.hpp"
+#include "wristlab/common/options.hpp"
 
 namespace wristlab {
 
@@ -17,6 +18,10 @@ enum class MovementPath {
   kMinimumJerk,  ///< q(t) = s(t) q_f, the minimum-jerk profile in every joint (Section 3.2.2)
   kFree,         ///< optimal for a cost over the whole movement (study/free_trajectory.hpp)
 };
+constexpr std::array<Spelling<MovementPath>, 2> option_spellings(MovementPath) {
+  return {{{MovementPath::kMinimumJerk, "minimum_jerk", "the minimum-jerk profile in every joint"},
+           {MovementPath::kFree, "free", "optimal for the cost over the whole movement"}}};
+}
 const char* to_string(MovementPath path);  ///< "minimum_jerk", "free"
 
 /// A movement sampled at increasing times from 0 to its duration.

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "wristlab/model/parameters.hpp"
+#include "wristlab/common/options.hpp"
 
 namespace wristlab {
 
@@ -18,6 +19,11 @@ struct ElasticityOptions {
   /// central difference is O(h^2); 1e-2 keeps it ~1e-4 relative while staying well above the
   /// outputs' solver noise (~1e-8). (0, 0.5].
   double relative_step = 1e-2;
+
+  template <class Fields>
+  void fields(Fields& f) {
+    f("relative_step", relative_step, Range{1e-8, 0.5}, "", "relative step h of the central differences");
+  }
 };
 
 /// Elasticities of each output with respect to one parameter.

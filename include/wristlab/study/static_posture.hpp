@@ -18,7 +18,6 @@
 #include <functional>
 #include <optional>
 
-#include "wristlab/io/toml_options.hpp"
 #include "wristlab/numerics/optimize.hpp"
 #include "wristlab/study/hypothesis.hpp"
 #include "wristlab/study/targets.hpp"
@@ -28,22 +27,42 @@ namespace wristlab {
 /// A static cost of a final posture q = (alpha, beta, gamma) [rad]; any unit.
 using PostureCost = std::function<double(const Eigen::Vector3d& q)>;
 
+/// The scan of the exact pointing curve over PS (the static hypotheses, coupled interaction).
+struct PsScanOptions {
+  double alpha_min_deg = -90.0;  ///< lower end of the PS range; Section 3.2.2: -pi/2 .. pi/2
+  double alpha_max_deg = 90.0;   ///< upper end
+  int scan_points = 361;         ///< points of the dense scan (0.5 deg); >= 3
+  double alpha_tolerance_deg = 1e-9;  ///< Brent's absolute tolerance
+
+  template <class Fields>
+  void fields(Fields& f) {
+    f("alpha_min_deg", alpha_min_deg, Range{-90.0, 0.0}, "deg", "lower end of the PS range scanned (Section 3.2.2)");
+    f("alpha_max_deg", alpha_max_deg, Range{0.0, 90.0}, "deg", "upper end, above the lower");
+    f("scan_points", scan_points, Range{3, 100000}, "", "points of the scan along the pointing curve");
+    f("alpha_tolerance_deg", alpha_tolerance_deg, Range{1e-14, 1.0}, "deg", "absolute tolerance of the refinement");
+  }
+  std::string validate() const;
+};
+
 /// Options of a static hypothesis (TOML keys in brackets).
 struct StaticPostureOptions {
-  double alpha_min_deg = -90.0;  ///< [alpha_min_deg] lower end of the PS range; Section 3.2.2
-  double alpha_max_deg = 90.0;   ///< [alpha_max_deg] upper end; Section 3.2.2: -pi/2 .. pi/2
-  int scan_points = 361;         ///< [scan_points] points of the dense scan (0.5 deg); >= 3
-  double alpha_tolerance_deg = 1e-9;  ///< [alpha_tolerance_deg] Brent's absolute tolerance
+  PsScanOptions scan;            ///< [alpha_min_deg, alpha_max_deg, scan_points, alpha_tolerance_deg]
   bool cross_check = false;      ///< [cross_check] also solve the NLP by SLSQP and by Ipopt
   int nlp_starts = 3;            ///< [nlp_starts] starts of each NLP solver, spread over +-45 deg
   /// [agreement_tolerance_deg] largest |Delta-PS| spread of the three solutions before the
   /// prediction is a warning. The curve minimum is resolved from cost values (Brent, relative
   /// x-resolution sqrt(eps)), the NLPs from KKT conditions: 1e-5 deg covers both.
   double agreement_tolerance_deg = 1e-5;
-};
 
-/// Reads the options above from a hypothesis's table (strict ranges; finish() is the caller's).
-StaticPostureOptions read_static_posture_options(TomlOptions& t);
+  template <class Fields>
+  void fields(Fields& f) {
+    f("", scan, "");
+    f("cross_check", cross_check, "also solve the NLP by SLSQP and by Ipopt and compare");
+    f("nlp_starts", nlp_starts, Range{1, 20}, "", "starts of each NLP solver, spread over +-45 deg");
+    f("agreement_tolerance_deg", agreement_tolerance_deg, Range{0.0, 90.0}, "deg",
+      "largest Delta-PS spread of the three solutions before a warning");
+  }
+};
 
 /// The posture on the exact pointing curve of `target` at PS angle alpha (Eq. 3-7/3-8), or
 /// nothing where the curve does not exist.
