@@ -165,6 +165,8 @@ if(WRISTLAB_BUILD_TESTS)
     WRISTLAB_CLI_PATH="$<TARGET_FILE:wristlab>")
   add_dependencies(wristlab_tests wristlab)
   gtest_discover_tests(wristlab_tests DISCOVERY_TIMEOUT 60)
+  # docs/options.md is `wristlab options`: the documented option tables are the declarations.
+  add_test(NAME docs_options COMMAND wristlab options --check ${PROJECT_SOURCE_DIR}/docs/options.md)
 endif()
 
 if(WRISTLAB_BUILD_BENCH)

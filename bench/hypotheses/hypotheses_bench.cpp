@@ -42,6 +42,6 @@ WRISTLAB_HYPOTHESIS_BENCH(interaction);
 WRISTLAB_HYPOTHESIS_BENCH(coupled_interaction);
 // The interaction's former integrator settings (BDF, CVODE's finite-difference Newton matrix).
 BENCHMARK_CAPTURE(BM_Hypothesis, interaction_bdf_finite_differences, std::string("interaction"),
-                  std::string("method = \"bdf\"\njacobian = \"finite-differences\"\n"))
+                  std::string("method = \"bdf\"\njacobian = \"finite_differences\"\n"))
     ->Unit(benchmark::kMicrosecond)
     ->Iterations(72 * 4);

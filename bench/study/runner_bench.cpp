@@ -25,8 +25,9 @@ class Trivial : public Hypothesis {
     return p;
   }
 };
-const RegisterHypothesis kTrivial("bench_trivial", "a sinusoid (benchmark)",
-                                  [](TomlOptions&) { return std::make_unique<Trivial>(); });
+const RegisterHypothesis kTrivial(declared_hypothesis<NoOptions>(
+    "bench_trivial", "a sinusoid (benchmark)", NoOptions{},
+    [](const NoOptions&) -> std::unique_ptr<Hypothesis> { return std::make_unique<Trivial>(); }));
 
 const std::string kConfig = R"(study = "bench"
 [hypotheses]

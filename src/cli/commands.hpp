@@ -13,6 +13,7 @@ void add_analyze_torques_command(CLI::App& app);
 void add_synthesize_command(CLI::App& app);
 void add_run_command(CLI::App& app);
 void add_hypotheses_command(CLI::App& app);
+void add_options_command(CLI::App& app);
 void add_merge_command(CLI::App& app);
 void add_analyze_pointing_command(CLI::App& app);
 void add_modes_command(CLI::App& app);

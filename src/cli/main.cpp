@@ -15,6 +15,7 @@ int main(int argc, char** argv) {
   wristlab::cli::add_synthesize_command(app);
   wristlab::cli::add_run_command(app);
   wristlab::cli::add_hypotheses_command(app);
+  wristlab::cli::add_options_command(app);
   wristlab::cli::add_merge_command(app);
   wristlab::cli::add_analyze_pointing_command(app);
   wristlab::cli::add_modes_command(app);

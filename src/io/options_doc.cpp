@@ -91,12 +91,26 @@ std::string OptionDocWriter::sub_prefix(std::string_view key) const {
   return out;
 }
 
+namespace {
+
+// A table cell: '|' would end it.
+std::string cell(const std::string& text) {
+  std::string out;
+  for (char c : text) {
+    if (c == '|') out.push_back('\\');
+    out.push_back(c);
+  }
+  return out;
+}
+
+}  // namespace
+
 std::string options_markdown(const std::vector<OptionRow>& rows) {
   std::ostringstream os;
   os << "| key | default | allowed | unit | meaning |\n| --- | --- | --- | --- | --- |\n";
   for (const OptionRow& r : rows)
-    os << "| `" << r.key << "` | `" << r.value << "` | " << r.allowed << " | " << r.unit << " | " << r.doc
-       << " |\n";
+    os << "| `" << r.key << "` | `" << r.value << "` | " << cell(r.allowed) << " | " << cell(r.unit) << " | "
+       << cell(r.doc) << " |\n";
   return os.str();
 }
 

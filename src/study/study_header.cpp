@@ -32,7 +32,8 @@ StudyHeader read_study_header(TomlOptions& top) {
   StudyHeader h;
   OptionReader reader(top, "");
   h.fields(reader);
-  if (const std::string e = h.validate(); !e.empty()) throw InputError(top.where("study") + ": " + e);
+  if (!is_valid_study_name(h.name))
+    throw InputError(top.where("study") + " must be a name of letters, digits, '.', '_' or '-'");
   return h;
 }
 

@@ -80,7 +80,7 @@ TEST(StudyExecution, WorkerProcessesEqualOneProcess) {
   // and the journal is removed as after any complete run.
   const std::string text = R"(study = "workers"
 [output]
-trajectories = true
+trajectories = ["all"]
 [targets]
 count = 6
 [hypotheses]

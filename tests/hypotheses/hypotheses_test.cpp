@@ -246,7 +246,7 @@ TEST(MovementHypotheses, GaussLegendreMatchesTheThesisRule) {
   const Parameters p = mean_parameters();
   for (const char* name : {"work", "effort"}) {
     const auto gl = make_hypothesis(name);
-    const auto ms = make_hypothesis_with(name, "quadrature = \"thesis-1ms\"\n");
+    const auto ms = make_hypothesis_with(name, "quadrature = \"thesis_1ms\"\n");
     for (double th : {0.0, 100.0, 225.0, 315.0}) {
       const Target t = make_target(th, 15.0);
       const Prediction a = gl->predict(p, t), b = ms->predict(p, t);
@@ -358,7 +358,7 @@ TEST(Interaction, DefaultIntegratorSettingsMatchTightOnes) {
 TEST(Interaction, BdfWithFiniteDifferenceJacobianMatchesTightSettings) {
   const Parameters p = mean_parameters();
   const auto former =
-      make_hypothesis_with("interaction", "method = \"bdf\"\njacobian = \"finite-differences\"\n");
+      make_hypothesis_with("interaction", "method = \"bdf\"\njacobian = \"finite_differences\"\n");
   const auto tight =
       make_hypothesis_with("interaction", kTightBdf + "settle_speed_deg_s = 1e-9\noutput_dt_s = 0.001\n");
   for (const Target& t : every(45.0)) {
@@ -417,7 +417,7 @@ TEST(Interaction, RefusesANegativeLinearRadius) {
 TEST(Interaction, PlanWithoutGravityLetsTheHandSag) {
   const Parameters p = mean_parameters();
   const auto with = make_hypothesis("interaction");
-  const auto without = make_hypothesis_with("interaction", "plan_model = \"without-gravity\"\n");
+  const auto without = make_hypothesis_with("interaction", "plan_model = \"without_gravity\"\n");
   double err_with = 0, err_without = 0;
   for (const Target& t : every(30.0)) {
     err_with = std::max(err_with, with->predict(p, t).pointing_error / kDeg);

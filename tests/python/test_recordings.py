@@ -10,9 +10,8 @@ import pytest
 import wristlab
 from conftest import cli_error, read_columns, run_cli
 
-TORQUES = """[study]
-name = "small-torques"
-[protocol]
+TORQUES = """study = "small-torques"
+[synthetic]
 repetitions = 1
 seed = 5
 [[subjects]]

@@ -110,8 +110,10 @@ def test_bad_configs_raise_the_command_lines_message(tmp_path):
     with pytest.raises(ValueError) as e:
         wristlab.run_study(str(bad))
     assert str(e.value) == expected
-    with pytest.raises(ValueError, match=r"^<dict>:\d+:\d+: .*'targets.count'"):
+    # A dict is read as a table (no TOML text): the same message, with "<dict>" for the file.
+    with pytest.raises(ValueError) as e:
         wristlab.run_study({"study": "b", "targets": {"count": 0}, "hypotheses": {"run": ["work"]}})
+    assert str(e.value) == "<dict>: " + expected[expected.index("key 'targets.count'"):]
     with pytest.raises(ValueError, match="unknown hypothesis 'nope'"):
         wristlab.run_study({"study": "b", "hypotheses": {"run": ["nope"]}})
     with pytest.raises(ValueError, match="cannot be written in TOML"):

@@ -250,7 +250,7 @@ TEST(PointingFitsFormat, TableThreeOneRoundTripsAndGivesTheSameVerdicts) {
   const std::string written = dir.write("fits.csv", out.str());
   const auto verdicts = [&](const std::string& fits) {
     const std::string text = "study = \"t\"\n[targets]\ncount = 24\n[hypotheses]\nrun = [\"path_length\", \"interaction\"]\n"
-                             "[comparison]\nfits = \"" + fits + "\"\nthesis = \"\"\n";
+                             "[comparison]\nfits = \"" + fits + "\"\nthesis = \"none\"\n";
     const StudyConfig c = parse_study_config(text, "t.toml", dir.path().string());
     const StudyResult r = run_study(c);
     std::string s;

@@ -116,9 +116,10 @@ TEST(PointingSynthesis, RecordingsWrittenAndReadBackGiveTheSameMovements) {
   const auto sessions = synthesize_pointing_subject(predict_curves(*h, mean_parameters(), o), o, 9);
   test::TempDir dir;
   PointingOptions a;
-  for (const std::string format : {"joint-angles", "orientations"}) {
+  for (const RecordingFormat kind : {RecordingFormat::kJointAngles, RecordingFormat::kOrientations}) {
+    const std::string format(spelling(kind));
     const SyntheticPointingSession& s = sessions[1];
-    const std::string rec = write_synthetic_pointing_session(s, dir.path().string(), "s-" + format, format, 0.05, 1);
+    const std::string rec = write_synthetic_pointing_session(s, dir.path().string(), "s-" + format, kind, 0.05, 1);
     PointingSession back;
     back.label = s.session.label;
     back.recording = read_recording(rec);
@@ -130,7 +131,7 @@ TEST(PointingSynthesis, RecordingsWrittenAndReadBackGiveTheSameMovements) {
     // Joint angles round-trip to the writer's precision. The orientation file carries its own
     // noise realisation (0.05 deg per sensor axis, against 0.1 deg per angle in memory), which
     // also moves the 5 %-speed segment ends: 0.3 deg, three times the sensor noise.
-    const double tol_deg = format == "joint-angles" ? 1e-6 : 0.3;
+    const double tol_deg = format == "joint_angles" ? 1e-6 : 0.3;
     for (std::size_t i = 0; i < x.outbound.size(); ++i) {
       EXPECT_EQ(x.outbound[i].target, y.outbound[i].target);
       EXPECT_NEAR(x.outbound[i].measure.delta_ps / kDeg, y.outbound[i].measure.delta_ps / kDeg, tol_deg);
@@ -163,7 +164,7 @@ TEST(PointingCli, WritesFitsThatTheStudyReadsAndRefusesBadConfigs) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const ExperimentalFits f = load_experimental_fits(dir.file("out/subject_fits.csv"));
   EXPECT_EQ(f.subjects.size(), 2u);
-  for (const char* name : {"movements.csv", "summary.json", "report.md", "mean_curve.csv", "config.resolved.toml",
+  for (const char* name : {"movements.csv", "summary.json", "report.md", "mean_curve.csv", "config.toml",
                            "subject_fits_uncorrected.csv"})
     EXPECT_TRUE(std::filesystem::exists(dir.file(std::string("out/") + name))) << name;
   const std::string bad = dir.write("bad.toml", "study = \"x\"\n[analysis]\noutlier_sd = 0\n[synthetic]\n[spread]\n");

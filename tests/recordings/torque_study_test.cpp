@@ -25,10 +25,9 @@ fs::path temp_dir(const std::string& name) {
 void write(const fs::path& p, const std::string& text) { std::ofstream(p) << text; }
 
 const char* kSmall = R"(
-[study]
-name = "small"
+study = "small"
 threads = 1
-[protocol]
+[synthetic]
 repetitions = 1
 seed = 7
 [[subjects]]

@@ -41,8 +41,9 @@ class InverseStiffnessHypothesis : public Hypothesis {
     return out;
   }
 };
-const RegisterHypothesis kInverse("test_inverse_kaa", "amplitude 2 deg N m/rad / K_aa, phase 100 deg B_aa / mean (test)",
-                                  [](TomlOptions&) { return std::make_unique<InverseStiffnessHypothesis>(); });
+const RegisterHypothesis kInverse(declared_hypothesis<NoOptions>(
+    "test_inverse_kaa", "amplitude 2 deg N m/rad / K_aa, phase 100 deg B_aa / mean (test)", NoOptions{},
+    [](const NoOptions&) -> std::unique_ptr<Hypothesis> { return std::make_unique<InverseStiffnessHypothesis>(); }));
 
 class StudyAnalysisTest : public test::StudyConfigTest {
  protected:
@@ -178,7 +179,7 @@ std::string estimate_config(const std::string& against, const std::string& param
 TEST_F(StudyAnalysisTest, EstimateRecoversTheScaleThatMatchesTheMeanSubjectAmplitude) {
   // Subjects' mean amplitude 1.2 deg: c / (s K_aa) = 1.2 gives s = c / (1.2 K_aa).
   write("fits.csv", fits_csv({{1.0, 90}, {1.4, 110}}));
-  const StudyConfig c = load(estimate_config("mean-subject-fit", "{ key = \"K_aa_scale\", initial = 1, lower = 0.2, upper = 10 }",
+  const StudyConfig c = load(estimate_config("mean_subject_fit", "{ key = \"K_aa_scale\", initial = 1, lower = 0.2, upper = 10 }",
                                              "\"amplitude\""));
   const StudyResult r = run_study(c);
   ASSERT_TRUE(r.analyses && r.analyses->estimate);
@@ -206,7 +207,7 @@ TEST_F(StudyAnalysisTest, EstimatePerSubjectAndTwoParametersWithWrappedPhase) {
   // from the start, 340 deg, the wrapped difference is -25 deg and the fit goes up to
   // B_aa_scale = 3.65; an unwrapped difference (335 deg) would lead it down to the bound 2.
   write("fits.csv", fits_csv({{0.8, 300}, {2.5, 5}}));
-  const StudyConfig c = load(estimate_config("each-subject",
+  const StudyConfig c = load(estimate_config("each_subject",
                                              "{ key = \"K_aa_scale\", lower = 0.1, upper = 10 }, "
                                              "{ key = \"B_aa_scale\", initial = 3.4, lower = 2, upper = 4 }",
                                              "\"amplitude\", \"phase\""));
@@ -243,7 +244,7 @@ TEST_F(StudyAnalysisTest, MisfitIsTheSumOfScaledSquaresWithPhaseWrapped) {
 
 TEST_F(StudyAnalysisTest, MeanCurveTargetIsTheThesisFitOfTheMeanCurve) {
   const StudyConfig c = load("study = \"m\"\n[hypotheses]\nrun = [\"test_inverse_kaa\"]\n[estimate]\n"
-                             "hypothesis = \"test_inverse_kaa\"\nagainst = \"mean-curve\"\n"
+                             "hypothesis = \"test_inverse_kaa\"\nagainst = \"mean_curve\"\n"
                              "parameters = [{ key = \"K_aa_scale\" }]\n");
   ASSERT_EQ(c.estimate->targets.size(), 1u);
   EXPECT_EQ(c.estimate->targets[0].amplitude_deg, c.thesis->numbers.at("experiment_mean_curve_amplitude_deg"));
@@ -265,14 +266,14 @@ TEST_F(StudyAnalysisTest, ConfigErrorsNameFileLineAndKey) {
                             "[sweep]\nK_aa_scale = [1, 2]\n")
                 .substr(0, 69),
             "cfg.toml:4:1: key 'estimate' cannot be combined with [sweep] (line 7)");
-  EXPECT_EQ(error_of(kRun + "[sensitivity]\nparameters = [\"K_aa\", \"K_zz\"]\n").substr(0, 93),
-            "cfg.toml:5:23: key 'sensitivity.parameters': every entry must be a parameter name (m, l, I_Hx");
+  EXPECT_EQ(error_of(kRun + "[sensitivity]\nparameters = [\"K_aa\", \"K_zz\"]\n").substr(0, 82),
+            "cfg.toml:4:1: [sensitivity] parameters: 'K_zz' is not a parameter (m, l, I_Hx, I_H");
   EXPECT_EQ(error_of(kRun + "[sensitivity]\nparameters = [\"K_aa\", \"K_aa\"]\n"),
             "cfg.toml:5:23: key 'sensitivity.parameters': 'K_aa' is listed twice");
   EXPECT_EQ(error_of(kRun + "[sensitivity]\nrelative_step = 0.7\n"),
             "cfg.toml:5:17: key 'sensitivity.relative_step' must be a number in [1e-08, 0.5]");
   EXPECT_EQ(error_of(kRun + "[sensitivity]\nquantities = [\"amplitude\", \"gain\"]\n"),
-            "cfg.toml:5:28: key 'sensitivity.quantities': every entry must be one of amplitude, frequency, phase, peak");
+            "cfg.toml:5:28: key 'sensitivity.quantities': 'gain' is not one of amplitude, frequency, phase or peak");
   EXPECT_EQ(error_of(kRun + "[sensitivity]\nstep = 0.1\n").substr(0, 44), "cfg.toml:5:1: unknown key 'sensitivity.step'");
   const std::string est = kRun + "[estimate]\nhypothesis = \"test_inverse_kaa\"\n";  // lines 4-5
   EXPECT_EQ(error_of(kRun + "[estimate]\nhypothesis = \"interaction\"\n"),
@@ -290,10 +291,10 @@ TEST_F(StudyAnalysisTest, ConfigErrorsNameFileLineAndKey) {
   EXPECT_EQ(error_of(est + "parameters = [{ key = \"K_aa_scale\", start = 1 }]\n").substr(0, 62),
             "cfg.toml:6:37: unknown key 'estimate.parameters[0].start' (val");
   EXPECT_EQ(error_of(est + "parameters = [{ key = \"K_aa_scale\" }]\nagainst = \"median\"\n"),
-            "cfg.toml:7:11: key 'estimate.against': 'median' is not one of mean-subject-fit, each-subject, mean-curve");
-  EXPECT_EQ(error_of(est + "parameters = [{ key = \"K_aa_scale\" }]\nagainst = \"mean-curve\"\n[comparison]\nthesis = \"\"\n")
+            "cfg.toml:7:11: key 'estimate.against': 'median' is not one of mean_subject_fit, each_subject or mean_curve");
+  EXPECT_EQ(error_of(est + "parameters = [{ key = \"K_aa_scale\" }]\nagainst = \"mean_curve\"\n[comparison]\nthesis = \"none\"\n")
                 .substr(0, 112),
-            "cfg.toml:7:11: key 'estimate.against': 'mean-curve' needs the number 'experiment_mean_curve_amplitude_deg' "
+            "cfg.toml:7:11: key 'estimate.against': 'mean_curve' needs the number 'experiment_mean_curve_amplitude_deg' "
             "in th");
   EXPECT_EQ(error_of(est + "parameters = [{ key = \"K_aa_scale\" }]\nmax_evaluations = 0\n"),
             "cfg.toml:7:19: key 'estimate.max_evaluations' must be an integer in [1, 100000]");
@@ -304,7 +305,7 @@ TEST_F(StudyAnalysisTest, ConfigErrorsNameFileLineAndKey) {
 
 TEST_F(StudyAnalysisTest, OutputsCarryTheElasticitiesAndTheEstimate) {
   write("fits.csv", fits_csv({{1.0, 90}, {1.4, 110}}));
-  const StudyConfig c = load(estimate_config("mean-subject-fit", "{ key = \"K_aa_scale\", lower = 0.2, upper = 10 }",
+  const StudyConfig c = load(estimate_config("mean_subject_fit", "{ key = \"K_aa_scale\", lower = 0.2, upper = 10 }",
                                              "\"amplitude\"") +
                              "[sensitivity]\nparameters = [\"K_aa\", \"m\"]\nquantities = [\"amplitude\", \"phase\"]\n");
   // The resolved config reads back to the same analyses.

@@ -33,8 +33,9 @@ class ConstantHypothesis : public Hypothesis {
 };
 
 HypothesisInfo constant(const std::string& name, double value) {
-  return {name, "constant " + std::to_string(value) + " (test)",
-          [value](TomlOptions&) { return std::make_unique<ConstantHypothesis>(value); }};
+  return declared_hypothesis<NoOptions>(
+      name, "constant " + std::to_string(value) + " (test)", NoOptions{},
+      [value](const NoOptions&) -> std::unique_ptr<Hypothesis> { return std::make_unique<ConstantHypothesis>(value); });
 }
 
 double predicted_delta_ps(const std::string& name) {
@@ -84,8 +85,8 @@ TEST(HypothesisRegistry, DuplicateNamesAreRefusedUnlessReplacingARuntimeOne) {
   EXPECT_EQ(error_of([] { register_hypothesis(constant("potential_energy", 0.0), true); }),
             "hypothesis 'potential_energy' is already registered (a built-in one)");
   EXPECT_EQ(error_of([] { register_hypothesis(constant("", 0.0)); }), "a hypothesis needs a name");
-  EXPECT_EQ(error_of([] { register_hypothesis({"test_runtime_c", "no factory", nullptr}); }),
-            "hypothesis 'test_runtime_c' needs a factory");
+  EXPECT_EQ(error_of([] { register_hypothesis({"test_runtime_c", "no builder", nullptr, nullptr}); }),
+            "hypothesis 'test_runtime_c' needs a builder");
 }
 
 TEST(HypothesisRegistry, ConcurrentRegistrationsAndLookupsAllLand) {

@@ -138,8 +138,8 @@ TEST(MinimumJerkCounterpart, RefusesOptionsItDoesNotHave) {
   for (const Case& c : {
            Case{"path = \"straight\"\n", "inline.toml:1:8: key 'hypotheses.min_torque.path'"},
            Case{"path = \"minimum_jerk\"\nintervals = 40\n", "inline.toml:2:1: unknown key 'hypotheses.min_torque.intervals'"},
-           Case{"path = \"minimum_jerk\"\nquadrature = \"thesis-1ms\"\n", "inline.toml:2:14: key 'hypotheses.min_torque.quadrature' is not an option"},
-           Case{"path = \"minimum_jerk\"\ngradient = \"exact\"\n", "key 'hypotheses.min_torque.gradient' is not an option"},
+           Case{"path = \"minimum_jerk\"\nquadrature = \"thesis_1ms\"\n", "inline.toml:2:1: unknown key 'hypotheses.min_torque.quadrature'"},
+           Case{"path = \"minimum_jerk\"\ngradient = \"exact\"\n", "inline.toml:2:1: unknown key 'hypotheses.min_torque.gradient'"},
        }) {
     std::string e = "(no error)";
     try {
@@ -165,7 +165,7 @@ TEST(PathDistance, IsZeroForMinimumJerkAndLargeForMinimumTorque) {
 constexpr const char* kStudy = R"(
 study = "paths"
 [output]
-trajectories = true
+trajectories = ["all"]
 [targets]
 count = 4
 [hypotheses]
@@ -210,13 +210,13 @@ TEST(StudyConfig, RefusesBadVariantsAndTrajectoriesWithFileLineAndKey) {
            Case{head + "run = [\"mine\"]\n[hypotheses.mine]\nhypothesis = \"work\"\nintervals = 3\n",
                 "inline.toml:6:1: unknown key 'hypotheses.mine.intervals'"},
            Case{"study = \"x\"\n[output]\ntrajectories = [\"effort\"]\n[hypotheses]\nrun = [\"work\"]\n",
-                "inline.toml:3:17: key 'output.trajectories': every entry must be a name in hypotheses.run"},
+                "inline.toml:3:16: key 'output.trajectories': 'effort' is not in hypotheses.run"},
            Case{"study = \"x\"\n[output]\ntrajectories = [\"potential_energy\"]\n[hypotheses]\nrun = [\"potential_energy\"]\n",
-                "inline.toml:3:17: key 'output.trajectories': 'potential_energy' predicts a final posture only"},
-           Case{"study = \"x\"\n[output]\ntrajectories = true\n[hypotheses]\nrun = [\"potential_energy\"]\n",
+                "inline.toml:3:16: key 'output.trajectories': 'potential_energy' predicts a final posture only"},
+           Case{"study = \"x\"\n[output]\ntrajectories = [\"all\"]\n[hypotheses]\nrun = [\"potential_energy\"]\n",
                 "inline.toml:3:16: key 'output.trajectories': no hypothesis in hypotheses.run predicts a movement"},
            Case{"study = \"x\"\n[output]\ntrajectories = 3\n[hypotheses]\nrun = [\"work\"]\n",
-                "inline.toml:3:16: key 'output.trajectories' must be true, false or a list"},
+                "inline.toml:3:16: key 'output.trajectories' must be an array of strings"},
        }) {
     const std::string e = config_error(c.text);
     EXPECT_NE(e.find(c.expected), std::string::npos) << c.text << "\n-> " << e;
@@ -292,7 +292,7 @@ TEST(StudyMovements, GoToTrajectoriesCsvAndTheReportPairsThePaths) {
 
 TEST(StudyMovements, AreNotWrittenUnlessAsked) {
   std::string text = kStudy;
-  text.replace(text.find("trajectories = true"), 19, "trajectories = false");
+  text.replace(text.find("trajectories = [\"all\"]"), 22, "trajectories = []");
   const StudyConfig c = parse_study_config(text, "inline.toml", ".");
   EXPECT_TRUE(c.trajectories.empty());
   const StudyResult r = run_study(c);

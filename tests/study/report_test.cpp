@@ -40,8 +40,9 @@ class ReportHypothesis : public Hypothesis {
     return p;
   }
 };
-const RegisterHypothesis kReport("test_report", "3 sin(theta), failing at 90 deg (report test)",
-                                 [](TomlOptions&) { return std::make_unique<ReportHypothesis>(); });
+const RegisterHypothesis kReport(declared_hypothesis<NoOptions>(
+    "test_report", "3 sin(theta), failing at 90 deg (report test)", NoOptions{},
+    [](const NoOptions&) -> std::unique_ptr<Hypothesis> { return std::make_unique<ReportHypothesis>(); }));
 
 using ReportTest = test::StudyConfigTest;
 
@@ -144,19 +145,19 @@ TEST_F(ReportTest, ReportSaysWhichSummaryAndHowToGetTheOther) {
 
 TEST_F(ReportTest, BadOutputValuesAreRefusedWithFileLineAndKey) {
   EXPECT_EQ(error_of(kStudy + "[output]\nsummary = \"short\"\n"),
-            "cfg.toml:9:11: key 'output.summary': 'short' is not one of full, compact");
+            "cfg.toml:9:11: key 'output.summary': 'short' is not one of auto, full or compact");
   EXPECT_EQ(error_of(kStudy + "[output]\nsummary = true\n"),
-            "cfg.toml:9:11: key 'output.summary' must be a string (full, compact)");
+            "cfg.toml:9:11: key 'output.summary' must be a string: one of auto, full or compact");
   EXPECT_EQ(error_of(kStudy + "[output]\nsumary = \"full\"\n"),
             "cfg.toml:9:1: unknown key 'output.sumary' (valid: folder, summary, trajectories)");
   EXPECT_EQ(error_of("output = 3\n" + kStudy),
-            "cfg.toml:1:10: key 'output' must be a string (the output folder) or a table [output] (folder, summary, trajectories)");
+            "cfg.toml:1:10: key 'output' must be a table");
 }
 
 TEST_F(ReportTest, OutputTableGivesTheFolderAndTheResolvedConfigKeepsTheSummary) {
   const StudyConfig c = load(kStudy + "[output]\nfolder = \"out/here\"\nsummary = \"compact\"\n");
   EXPECT_EQ(fs::path(c.output_dir), dir_ / "out" / "here");
-  EXPECT_EQ(fs::path(load("output = \"there\"\n" + kStudy).output_dir), dir_ / "there");
+  EXPECT_EQ(fs::path(load("output = { folder = \"there\" }\n" + kStudy).output_dir), dir_ / "there");
   const StudyConfig back = parse_study_config(c.resolved_toml(), "resolved.toml", "");
   EXPECT_EQ(back.summary, SummaryMode::kCompact);
   EXPECT_EQ(back.output_dir, fs::absolute(c.output_dir).lexically_normal().string());

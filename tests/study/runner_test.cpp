@@ -47,11 +47,19 @@ class SineHypothesis : public Hypothesis {
  private:
   double a_, c_;
 };
-const RegisterHypothesis kSine("test_sine", "exact sinusoid (test)", [](TomlOptions& o) {
-  const double a = o.number("amplitude_deg", 5.9, 0.0, 90.0);
-  const double c = o.number("phase_deg", 131.0, 0.0, 360.0);
-  return std::make_unique<SineHypothesis>(a, c);
-});
+struct SineOptions {
+  double amplitude_deg = 5.9;
+  double phase_deg = 131.0;
+  template <class Fields>
+  void fields(Fields& f) {
+    f("amplitude_deg", amplitude_deg, Range{0.0, 90.0}, "deg", "amplitude");
+    f("phase_deg", phase_deg, Range{0.0, 360.0}, "deg", "phase");
+  }
+};
+const RegisterHypothesis kSine(declared_hypothesis<SineOptions>(
+    "test_sine", "exact sinusoid (test)", SineOptions{}, [](const SineOptions& o) -> std::unique_ptr<Hypothesis> {
+      return std::make_unique<SineHypothesis>(o.amplitude_deg, o.phase_deg);
+    }));
 
 // dPS = (1 deg N m/rad / K_aa) sin(2 theta): amplitude inversely proportional to K_aa.
 class StiffnessHypothesis : public Hypothesis {
@@ -62,8 +70,9 @@ class StiffnessHypothesis : public Hypothesis {
     return p;
   }
 };
-const RegisterHypothesis kStiffness("test_stiffness", "amplitude 1/K_aa deg at 2 cycles/rev (test)",
-                                    [](TomlOptions&) { return std::make_unique<StiffnessHypothesis>(); });
+const RegisterHypothesis kStiffness(declared_hypothesis<NoOptions>(
+    "test_stiffness", "amplitude 1/K_aa deg at 2 cycles/rev (test)", NoOptions{},
+    [](const NoOptions&) -> std::unique_ptr<Hypothesis> { return std::make_unique<StiffnessHypothesis>(); }));
 
 // Fails between 90 and 100 deg, throws at 180 deg, is NaN at 270 deg; otherwise 2 sin(theta).
 class FlakyHypothesis : public Hypothesis {
@@ -82,8 +91,9 @@ class FlakyHypothesis : public Hypothesis {
     return p;
   }
 };
-const RegisterHypothesis kFlaky("test_flaky", "fails on some targets (test)",
-                                [](TomlOptions&) { return std::make_unique<FlakyHypothesis>(); });
+const RegisterHypothesis kFlaky(declared_hypothesis<NoOptions>(
+    "test_flaky", "fails on some targets (test)", NoOptions{},
+    [](const NoOptions&) -> std::unique_ptr<Hypothesis> { return std::make_unique<FlakyHypothesis>(); }));
 
 using StudyTest = test::StudyConfigTest;
 
@@ -108,7 +118,7 @@ TEST_F(StudyTest, MinimalConfigGetsTheDefaults) {
 }
 
 TEST_F(StudyTest, ConfigErrorsNameFileLineColumnAndKey) {
-  EXPECT_EQ(error_of("colour = 3\n" + kMinimal), "cfg.toml:1:1: unknown key 'colour' (valid: comparison, description, estimate, fit, hypotheses, output, parameters, sensitivity, study, sweep, targets)");
+  EXPECT_EQ(error_of("colour = 3\n" + kMinimal), "cfg.toml:1:1: unknown key 'colour' (valid: comparison, description, estimate, fit, hypotheses, output, parameters, sensitivity, study, sweep, targets, threads)");
   EXPECT_EQ(error_of(kMinimal + "[targets]\ncount = \"72\"\n"),
             "cfg.toml:5:9: key 'targets.count' must be an integer in [1, 3600]");
   EXPECT_EQ(error_of(kMinimal + "[targets]\nradius_deg = 0\n"),
@@ -121,7 +131,7 @@ TEST_F(StudyTest, ConfigErrorsNameFileLineColumnAndKey) {
             "cfg.toml:3:21: key 'hypotheses.run': 'test_sine' is listed twice");
   EXPECT_EQ(error_of("study = \"t\"\n[hypotheses]\n"),
             "cfg.toml:2:1: key 'hypotheses.run' is missing (the list of hypotheses to run)");
-  EXPECT_EQ(error_of("[hypotheses]\nrun = [\"test_sine\"]\n"), "cfg.toml: missing key 'study' (the study's name)");
+  EXPECT_EQ(error_of("[hypotheses]\nrun = [\"test_sine\"]\n"), "cfg.toml:1:1: missing key 'study' (the study's name)");
   EXPECT_EQ(error_of("study = \"a/b\"\n" + kMinimal.substr(kMinimal.find('\n') + 1)),
             "cfg.toml:1:9: key 'study' must be a name of letters, digits, '.', '_' or '-'");
   // The hypothesis checks its own options table.
@@ -144,7 +154,7 @@ TEST_F(StudyTest, ConfigErrorsNameFileLineColumnAndKey) {
   EXPECT_EQ(error_of(kMinimal + "[sweep]\nK_aa_scale = [1, -2]\n"),
             "cfg.toml:5:18: sweep point {K_aa_scale = -2}: key 'parameters.K_aa_scale' must be a positive factor");
   EXPECT_EQ(error_of(kMinimal + "[sweep]\nkind = \"random\"\nK_aa = [1]\n"),
-            "cfg.toml:5:8: key 'sweep.kind': 'random' is not one of grid, zip, monte-carlo, files");
+            "cfg.toml:5:8: key 'sweep.kind': 'random' is not one of grid, zip, monte_carlo or files");
   EXPECT_EQ(error_of(kMinimal + "[sweep]\nkind = \"zip\"\nK_aa = [1, 2]\nK_bb = [1]\n"),
             "cfg.toml:5:8: key 'sweep.kind': kind 'zip' needs lists of one length; 'sweep.K_aa' has 2 values, 'sweep.K_bb' has 1");
   EXPECT_EQ(error_of(kMinimal + "[sweep]\npreset = [\"male\", 3]\n"),
@@ -152,7 +162,7 @@ TEST_F(StudyTest, ConfigErrorsNameFileLineColumnAndKey) {
   // Fit and comparison.
   EXPECT_EQ(error_of(kMinimal + "[fit]\noffset = 1\n"), "cfg.toml:5:10: key 'fit.offset' must be true or false");
   EXPECT_EQ(error_of(kMinimal + "[fit]\nmin_frequency_cycles_per_rev = 2\nmax_frequency_cycles_per_rev = 1\n"),
-            "cfg.toml:6:32: key 'fit.max_frequency_cycles_per_rev': max_frequency = 1 must be > min_frequency = 2");
+            "cfg.toml:4:1: [fit] max_frequency_cycles_per_rev = 1 must be > min_frequency_cycles_per_rev = 2");
   EXPECT_EQ(error_of(kMinimal + "[comparison]\namplitude_ratio = 0.5\n"),
             "cfg.toml:5:19: key 'comparison.amplitude_ratio' must be a number in [1, 100]");
   const std::string missing = error_of(kMinimal + "[comparison]\nfits = \"nowhere.csv\"\n");
@@ -225,7 +235,7 @@ TEST_F(StudyTest, ResolvedConfigReadsBackToTheSameStudy) {
   EXPECT_EQ(b.targets.count, 12);
   EXPECT_EQ(b.sweep.size(), 2u);
   EXPECT_EQ(b.sweep[1].label(), a.sweep[1].label());
-  EXPECT_EQ(b.hypotheses[0].options_json, a.hypotheses[0].options_json);
+  EXPECT_EQ(b.hypotheses[0].options, a.hypotheses[0].options);
   EXPECT_EQ(b.fits_path, fs::absolute(a.fits_path).lexically_normal().string());
   EXPECT_EQ(b.output_dir, fs::absolute(a.output_dir).lexically_normal().string());
 }
@@ -426,7 +436,7 @@ namespace {
 
 TEST_F(StudyTest, MonteCarloSweepDrawsReproducibleSubjects) {
   const std::string mc = kMinimal + R"([sweep]
-kind = "monte-carlo"
+kind = "monte_carlo"
 samples = 5
 seed = 11
 between_presets = true
@@ -447,9 +457,9 @@ K_aa_scale = { distribution = "lognormal", median = 2.0, log_sd = 0.1 }
     EXPECT_EQ(a.sweep[k].parameters.K, sample_subject(mean_parameters(), d, k).K);
     EXPECT_EQ(a.sweep[k].label(), "sample = " + std::to_string(k));
   }
-  EXPECT_EQ(error_of(kMinimal + "[sweep]\nkind = \"monte-carlo\"\n[sweep.draws]\nK_aa = { distribution = \"gamma\" }\n"),
+  EXPECT_EQ(error_of(kMinimal + "[sweep]\nkind = \"monte_carlo\"\n[sweep.draws]\nK_aa = { distribution = \"gamma\" }\n"),
             "cfg.toml:7:25: key 'sweep.draws.K_aa.distribution': 'gamma' is not one of normal, lognormal, uniform");
-  EXPECT_EQ(error_of(kMinimal + "[sweep]\nkind = \"monte-carlo\"\nsamples = 0\n"),
+  EXPECT_EQ(error_of(kMinimal + "[sweep]\nkind = \"monte_carlo\"\nsamples = 0\n"),
             "cfg.toml:6:11: key 'sweep.samples' must be an integer in [1, 1000000]");
 }
 
@@ -459,7 +469,7 @@ TEST_F(StudyTest, MonteCarloDrawsToolAndOrthosisEntries) {
   const StudyConfig a = load_study_config(write("mc.toml", kMinimal + R"([parameters.tool]
 com_m = [0, -0.1, 0]
 [sweep]
-kind = "monte-carlo"
+kind = "monte_carlo"
 samples = 4
 seed = 3
 [sweep.draws]

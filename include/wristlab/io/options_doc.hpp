@@ -99,13 +99,21 @@ class OptionDocWriter {
   std::string prefix_;
 };
 
-/// The rows of `T{}` (its defaults).
+/// The rows of a struct with the values of `defaults`.
 template <DeclaresOptions T>
-std::vector<OptionRow> option_rows(T defaults = T{}) {
+std::vector<OptionRow> option_rows(const T& defaults) {
   std::vector<OptionRow> rows;
   OptionDocWriter writer(rows);
-  defaults.fields(writer);
+  // The writer only reads the members; `fields` is one function for reading and writing.
+  const_cast<T&>(defaults).fields(writer);
   return rows;
+}
+
+/// The rows of `T`'s own defaults.
+template <DeclaresOptions T>
+std::vector<OptionRow> option_rows() {
+  static const T defaults;
+  return option_rows(defaults);
 }
 
 /// A Markdown table of rows: | key | default | allowed | unit | meaning |.

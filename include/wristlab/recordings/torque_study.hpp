@@ -24,6 +24,7 @@
 #include <vector>
 
 #include <nlohmann/json.hpp>
+#include <toml++/toml.h>
 
 #include "wristlab/model/parameters.hpp"
 #include "wristlab/recordings/joint_signals.hpp"
