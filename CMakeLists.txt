@@ -125,8 +125,8 @@ endif()
 list(TRANSFORM WRISTLAB_LIBRARY_MODULES PREPEND wristlab_ OUTPUT_VARIABLE WRISTLAB_MODULE_TARGETS)
 target_link_libraries(wristlab_core PUBLIC ${WRISTLAB_MODULE_TARGETS})
 
-# A program on the library with every hypothesis of hypotheses/. The hypotheses register
-# themselves when loaded, so their objects are linked whole (an archive would drop them).
+# A program on the library with every hypothesis of hypotheses/ (registered by its call of
+# register_builtin_hypotheses()).
 function(wristlab_link_program target)
   target_link_libraries(${target} PRIVATE wristlab_hypotheses wristlab_core)
 endfunction()

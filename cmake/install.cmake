@@ -9,9 +9,9 @@ include(CMakePackageConfigHelpers)
 
 set(WRISTLAB_CMAKE_INSTALL_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/wristlab)
 
-# The installed library: every module and every hypothesis in one archive, libwristlab.a. The
-# hypotheses register themselves when their objects are loaded, which an archive would drop, so
-# consumers link it through wristlab::wristlab, which takes the archive whole.
+# The installed library: every module and every hypothesis in one archive, libwristlab.a, linked
+# as a plain archive: a program registers the hypotheses by calling register_builtin_hypotheses()
+# (hypotheses/builtin.hpp), which pulls their objects in.
 set(WRISTLAB_ARCHIVE_OBJECTS)
 set(WRISTLAB_ARCHIVE_EXTERNALS)
 foreach(module IN LISTS WRISTLAB_LIBRARY_MODULES ITEMS hypotheses)
@@ -26,13 +26,12 @@ list(REMOVE_DUPLICATES WRISTLAB_ARCHIVE_EXTERNALS)
 add_library(wristlab_archive STATIC ${WRISTLAB_ARCHIVE_OBJECTS})
 set_target_properties(wristlab_archive PROPERTIES OUTPUT_NAME wristlab EXPORT_NAME archive)
 
-# wristlab::wristlab: the archive whole, then the libraries it needs, the headers and C++20.
-# (install(EXPORT) does not rename targets inside $<LINK_LIBRARY>, hence the two spellings.)
+# wristlab::wristlab: the archive, then the libraries it needs, the headers and C++20.
 add_library(wristlab_package INTERFACE)
 set_target_properties(wristlab_package PROPERTIES EXPORT_NAME wristlab)
 target_link_libraries(wristlab_package INTERFACE
-  "$<BUILD_INTERFACE:$<LINK_LIBRARY:WHOLE_ARCHIVE,wristlab_archive>>"
-  "$<INSTALL_INTERFACE:$<LINK_LIBRARY:WHOLE_ARCHIVE,wristlab::archive>>"
+  "$<BUILD_INTERFACE:wristlab_archive>"
+  "$<INSTALL_INTERFACE:wristlab::archive>"
   ${WRISTLAB_ARCHIVE_EXTERNALS})
 target_include_directories(wristlab_package INTERFACE
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)

@@ -8,6 +8,7 @@
 #include <memory>
 #include <numbers>
 
+#include "wristlab/hypotheses/builtin.hpp"
 #include "wristlab/model/dynamics.hpp"
 #include "wristlab/model/kinematics.hpp"
 #include "wristlab/numerics/optimize.hpp"
@@ -70,12 +71,15 @@ class CoupledInteraction final : public Hypothesis {
   PsScanOptions o_;
 };
 
-const RegisterHypothesis kRegistered(declared_hypothesis<PsScanOptions>(
+}  // namespace
+
+HypothesisInfo coupled_interaction_hypothesis() {
+  return declared_hypothesis<PsScanOptions>(
     "coupled_interaction",
     "static posture pointing exactly at the target with the PS torque at its baseline",
     coupled_scan(), [](const PsScanOptions& o) -> std::unique_ptr<Hypothesis> {
       return std::make_unique<CoupledInteraction>(o);
-    }));
+    });
+}
 
-}  // namespace
 }  // namespace wristlab

@@ -5,6 +5,7 @@
 
 #include <memory>
 
+#include "wristlab/hypotheses/builtin.hpp"
 #include "wristlab/study/movement_cost.hpp"
 
 namespace wristlab {
@@ -30,10 +31,13 @@ class Effort final : public MinimumJerkPathHypothesis {
   MovementQuadratureRule rule_;
 };
 
-const RegisterHypothesis kRegistered(declared_hypothesis<MovementSolveOptions>(
+}  // namespace
+
+HypothesisInfo effort_hypothesis() {
+  return declared_hypothesis<MovementSolveOptions>(
     "effort",
     "minimum integral of the torque magnitude over a 0.5 s minimum-jerk movement (Eq. 3-4)",
-    MovementSolveOptions{}, [](const MovementSolveOptions& o) -> std::unique_ptr<Hypothesis> { return std::make_unique<Effort>(o); }));
+    MovementSolveOptions{}, [](const MovementSolveOptions& o) -> std::unique_ptr<Hypothesis> { return std::make_unique<Effort>(o); });
+}
 
-}  // namespace
 }  // namespace wristlab

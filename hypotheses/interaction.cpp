@@ -7,6 +7,7 @@
 #include <memory>
 #include <numbers>
 
+#include "wristlab/hypotheses/builtin.hpp"
 #include "wristlab/common/error.hpp"
 #include "wristlab/model/kinematics.hpp"
 #include "wristlab/study/hypothesis.hpp"
@@ -81,12 +82,15 @@ class Interaction final : public Hypothesis {
   InteractionOptions o_;
 };
 
-const RegisterHypothesis kRegistered(declared_hypothesis<InteractionOptions>(
+}  // namespace
+
+HypothesisInfo interaction_hypothesis() {
+  return declared_hypothesis<InteractionOptions>(
     "interaction",
     "2-DOF plan in FE and RUD, PS torque at its baseline; Delta-PS is the settled PS angle",
     InteractionOptions{}, [](const InteractionOptions& o) -> std::unique_ptr<Hypothesis> {
       return std::make_unique<Interaction>(o);
-    }));
+    });
+}
 
-}  // namespace
 }  // namespace wristlab

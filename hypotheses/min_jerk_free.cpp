@@ -7,15 +7,14 @@
 
 #include <memory>
 
+#include "wristlab/hypotheses/builtin.hpp"
 #include "wristlab/study/free_trajectory_hypothesis.hpp"
 
 namespace wristlab {
-namespace {
-
-const RegisterHypothesis kRegistered(
-    free_trajectory_hypothesis("min_jerk_free",
+HypothesisInfo min_jerk_free_hypothesis() {
+  return free_trajectory_hypothesis("min_jerk_free",
                                "minimum integral of squared joint jerk over the whole free trajectory (closed-form check)",
-                               FreeTrajectoryCost::kJerk));
+                               FreeTrajectoryCost::kJerk);
+}
 
-}  // namespace
 }  // namespace wristlab

@@ -6,15 +6,14 @@
 
 #include <memory>
 
+#include "wristlab/hypotheses/builtin.hpp"
 #include "wristlab/study/free_trajectory_hypothesis.hpp"
 
 namespace wristlab {
-namespace {
-
-const RegisterHypothesis kRegistered(
-    free_trajectory_hypothesis("min_torque",
+HypothesisInfo min_torque_hypothesis() {
+  return free_trajectory_hypothesis("min_torque",
                                "minimum integral of tau^T tau over the whole free trajectory (full inverse dynamics, Ipopt collocation)",
-                               FreeTrajectoryCost::kTorque));
+                               FreeTrajectoryCost::kTorque);
+}
 
-}  // namespace
 }  // namespace wristlab

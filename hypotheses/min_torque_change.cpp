@@ -5,15 +5,14 @@
 
 #include <memory>
 
+#include "wristlab/hypotheses/builtin.hpp"
 #include "wristlab/study/free_trajectory_hypothesis.hpp"
 
 namespace wristlab {
-namespace {
-
-const RegisterHypothesis kRegistered(
-    free_trajectory_hypothesis("min_torque_change",
+HypothesisInfo min_torque_change_hypothesis() {
+  return free_trajectory_hypothesis("min_torque_change",
                                "minimum integral of taudot^T taudot over the whole free trajectory (Uno, Kawato and Suzuki 1989)",
-                               FreeTrajectoryCost::kTorqueChange));
+                               FreeTrajectoryCost::kTorqueChange);
+}
 
-}  // namespace
 }  // namespace wristlab

@@ -4,6 +4,7 @@
 
 #include <memory>
 
+#include "wristlab/hypotheses/builtin.hpp"
 #include "wristlab/model/kinematics.hpp"
 #include "wristlab/study/static_posture.hpp"
 
@@ -22,10 +23,13 @@ class PathLength final : public Hypothesis {
   StaticPostureOptions options_;
 };
 
-const RegisterHypothesis kRegistered(declared_hypothesis<StaticPostureOptions>(
+}  // namespace
+
+HypothesisInfo path_length_hypothesis() {
+  return declared_hypothesis<StaticPostureOptions>(
     "path_length",
     "minimum rotation angle of the hand frame from neutral (Eq. 3-9)",
-    StaticPostureOptions{}, [](const StaticPostureOptions& o) -> std::unique_ptr<Hypothesis> { return std::make_unique<PathLength>(o); }));
+    StaticPostureOptions{}, [](const StaticPostureOptions& o) -> std::unique_ptr<Hypothesis> { return std::make_unique<PathLength>(o); });
+}
 
-}  // namespace
 }  // namespace wristlab

@@ -5,6 +5,7 @@
 
 #include <memory>
 
+#include "wristlab/hypotheses/builtin.hpp"
 #include "wristlab/model/dynamics.hpp"
 #include "wristlab/model/kinematics.hpp"
 #include "wristlab/study/static_posture.hpp"
@@ -26,10 +27,13 @@ class PosturalEffort final : public Hypothesis {
   StaticPostureOptions options_;
 };
 
-const RegisterHypothesis kRegistered(declared_hypothesis<StaticPostureOptions>(
+}  // namespace
+
+HypothesisInfo postural_effort_hypothesis() {
+  return declared_hypothesis<StaticPostureOptions>(
     "postural_effort",
     "minimum magnitude of the static torque K q + g(q) holding the final posture (Eq. 3-5/3-6)",
-    StaticPostureOptions{}, [](const StaticPostureOptions& o) -> std::unique_ptr<Hypothesis> { return std::make_unique<PosturalEffort>(o); }));
+    StaticPostureOptions{}, [](const StaticPostureOptions& o) -> std::unique_ptr<Hypothesis> { return std::make_unique<PosturalEffort>(o); });
+}
 
-}  // namespace
 }  // namespace wristlab

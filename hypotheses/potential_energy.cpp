@@ -4,6 +4,7 @@
 
 #include <memory>
 
+#include "wristlab/hypotheses/builtin.hpp"
 #include "wristlab/model/dynamics.hpp"
 #include "wristlab/study/static_posture.hpp"
 
@@ -23,10 +24,13 @@ class PotentialEnergy final : public Hypothesis {
   StaticPostureOptions options_;
 };
 
-const RegisterHypothesis kRegistered(declared_hypothesis<StaticPostureOptions>(
+}  // namespace
+
+HypothesisInfo potential_energy_hypothesis() {
+  return declared_hypothesis<StaticPostureOptions>(
     "potential_energy",
     "minimum change in potential energy (elastic + gravitational) from neutral to the final posture",
-    StaticPostureOptions{}, [](const StaticPostureOptions& o) -> std::unique_ptr<Hypothesis> { return std::make_unique<PotentialEnergy>(o); }));
+    StaticPostureOptions{}, [](const StaticPostureOptions& o) -> std::unique_ptr<Hypothesis> { return std::make_unique<PotentialEnergy>(o); });
+}
 
-}  // namespace
 }  // namespace wristlab

@@ -5,6 +5,7 @@
 
 #include <memory>
 
+#include "wristlab/hypotheses/builtin.hpp"
 #include "wristlab/study/movement_cost.hpp"
 
 namespace wristlab {
@@ -30,10 +31,13 @@ class Work final : public MinimumJerkPathHypothesis {
   MovementQuadratureRule rule_;
 };
 
-const RegisterHypothesis kRegistered(declared_hypothesis<MovementSolveOptions>(
+}  // namespace
+
+HypothesisInfo work_hypothesis() {
+  return declared_hypothesis<MovementSolveOptions>(
     "work",
     "minimum mechanical work of a 0.5 s minimum-jerk movement to the final posture (Eq. 3-3)",
-    MovementSolveOptions{}, [](const MovementSolveOptions& o) -> std::unique_ptr<Hypothesis> { return std::make_unique<Work>(o); }));
+    MovementSolveOptions{}, [](const MovementSolveOptions& o) -> std::unique_ptr<Hypothesis> { return std::make_unique<Work>(o); });
+}
 
-}  // namespace
 }  // namespace wristlab

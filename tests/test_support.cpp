@@ -1,3 +1,4 @@
+#include "wristlab/hypotheses/builtin.hpp"
 #include "test_support.hpp"
 
 #include <sys/wait.h>
@@ -10,6 +11,14 @@
 #include <toml++/toml.h>
 
 namespace wristlab::test {
+namespace {
+
+// The test program names the project's hypotheses in configs, like the command line: they are
+// registered before any test runs (the tests' own ones register beside them).
+const bool kBuiltinHypotheses = (register_builtin_hypotheses(), true);
+
+}  // namespace
+
 
 TempDir::TempDir() {
   std::random_device rd;

@@ -4,6 +4,7 @@
 
 #include <benchmark/benchmark.h>
 
+#include "wristlab/hypotheses/builtin.hpp"
 #include "wristlab/io/toml.hpp"
 #include "wristlab/io/toml_options.hpp"
 #include "wristlab/model/parameters.hpp"
@@ -14,6 +15,7 @@ namespace {
 
 // `options`: the hypothesis's options as TOML text, to time a variant against the defaults.
 void BM_Hypothesis(benchmark::State& state, const std::string& name, const std::string& options = "") {
+  wristlab::register_builtin_hypotheses();
   const wristlab::Parameters p = wristlab::mean_parameters();
   const std::vector<wristlab::Target> targets = wristlab::make_targets(72, 15.0);
   const toml::table table = wristlab::parse_toml(options, "bench.toml");

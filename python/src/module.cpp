@@ -1,5 +1,6 @@
 // The extension module wristlab._wristlab: each concept binds itself (bindings.hpp); the
 // library's exceptions become Python's.
+#include "wristlab/hypotheses/builtin.hpp"
 #include "bindings.hpp"
 
 #include "wristlab/common/error.hpp"
@@ -8,6 +9,7 @@
 PYBIND11_MODULE(_wristlab, m) {
   m.doc() = "wristlab: dynamics and control of wrist and forearm movements (Peaden 2013), the C++ core";
   m.attr("__version__") = WRISTLAB_VERSION;
+  wristlab::register_builtin_hypotheses();
   // The configs, data and plot scripts (io/share_dir: WRISTLAB_DATA_DIR, the source tree from the
   // build folder, or the installation's share folder).
   m.def("_share_dir", &wristlab::share_dir);

@@ -4,8 +4,10 @@
 
 #include "commands.hpp"
 #include "wristlab/common/error.hpp"
+#include "wristlab/hypotheses/builtin.hpp"
 
 int main(int argc, char** argv) {
+  wristlab::register_builtin_hypotheses();
   CLI::App app{"wristlab: dynamics and control of wrist and forearm movements (Peaden 2013)"};
   app.set_version_flag("--version", wristlab::cli::version_text());
   app.require_subcommand(1);

@@ -20,7 +20,7 @@ state="alpha,beta,gamma,alpha_dot,beta_dot,gamma_dot,alpha_ddot,beta_ddot,gamma_
 0.1,0.2,-0.1,1,2,3,4,5,6"
 want=$(printf '%s\n' "$state" | "$build/wristlab" inverse-dynamics --params male |
   awk -F, 'NR == 2 { print $(NF-2), $(NF-1), $NF }')
-hypotheses=$(find "$source/hypotheses" -name '*.cpp' | wc -l)
+hypotheses=$(find "$source/hypotheses" -name '*.cpp' ! -name builtin.cpp | wc -l)
 expected="$want
 hypotheses $hypotheses"
 if [ "$got" != "$expected" ]; then
