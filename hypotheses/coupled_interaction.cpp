@@ -33,7 +33,7 @@ class CoupledInteraction final : public Hypothesis {
  public:
   explicit CoupledInteraction(const PsScanOptions& o) : o_(o) {}
 
-  Prediction predict(const Parameters& p, const Target& target) const override {
+  Prediction predict(const Parameters& p, const Target& target, const PredictionRequest&) const override {
     Prediction pred;
     const double baseline = ps_baseline_torque(p);
     const auto residual = [&](double alpha) {

@@ -15,7 +15,7 @@ class Effort final : public MinimumJerkPathHypothesis {
  public:
   explicit Effort(const MovementSolveOptions& o)
       : MinimumJerkPathHypothesis(o.cost.duration_s), options_(o), rule_(o.cost) {}
-  Prediction predict(const Parameters& p, const Target& target) const override {
+  Prediction predict_posture(const Parameters& p, const Target& target) const override {
     const DynamicsModel model(p);
     FinalPostureCost cost;
     cost.value = [&](const Eigen::Vector3d& q) { return movement_effort(model, q, rule_); };
@@ -37,7 +37,8 @@ HypothesisInfo effort_hypothesis() {
   return declared_hypothesis<MovementSolveOptions>(
     "effort",
     "minimum integral of the torque magnitude over a 0.5 s minimum-jerk movement (Eq. 3-4)",
-    MovementSolveOptions{}, [](const MovementSolveOptions& o) -> std::unique_ptr<Hypothesis> { return std::make_unique<Effort>(o); });
+    MovementSolveOptions{}, [](const MovementSolveOptions& o) -> std::unique_ptr<Hypothesis> { return std::make_unique<Effort>(o); },
+    [](const MovementSolveOptions&) { return MinimumJerkPathHypothesis::traits(); });
 }
 
 }  // namespace wristlab

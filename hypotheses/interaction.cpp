@@ -57,7 +57,7 @@ class Interaction final : public Hypothesis {
  public:
   explicit Interaction(const InteractionOptions& o) : o_(o) {}
 
-  Prediction predict(const Parameters& p, const Target& target) const override {
+  Prediction predict(const Parameters& p, const Target& target, const PredictionRequest&) const override {
     Prediction pred;
     const InteractionPlan plan(p, target, o_.duration_s, o_.plan_model);
     const SimulatorOptions so = o_.settle.simulation(o_.duration_s, plan.final_torque());

@@ -14,7 +14,7 @@ namespace {
 class PathLength final : public Hypothesis {
  public:
   explicit PathLength(const StaticPostureOptions& o) : options_(o) {}
-  Prediction predict(const Parameters&, const Target& target) const override {
+  Prediction predict(const Parameters&, const Target& target, const PredictionRequest&) const override {
     const auto cost = [](const Eigen::Vector3d& q) { return rotation_angle_from_neutral(q); };
     return minimize_static_posture_cost(cost, target, options_);
   }

@@ -16,7 +16,7 @@ namespace {
 class PosturalEffort final : public Hypothesis {
  public:
   explicit PosturalEffort(const StaticPostureOptions& o) : options_(o) {}
-  Prediction predict(const Parameters& p, const Target& target) const override {
+  Prediction predict(const Parameters& p, const Target& target, const PredictionRequest&) const override {
     const auto cost = [&p](const Eigen::Vector3d& q) {
       return joint_torque_magnitude(static_torque(p, q), q[1]);  // Eq. 3-5 with Eq. 3-6
     };

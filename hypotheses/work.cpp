@@ -15,7 +15,7 @@ class Work final : public MinimumJerkPathHypothesis {
  public:
   explicit Work(const MovementSolveOptions& o)
       : MinimumJerkPathHypothesis(o.cost.duration_s), options_(o), rule_(o.cost) {}
-  Prediction predict(const Parameters& p, const Target& target) const override {
+  Prediction predict_posture(const Parameters& p, const Target& target) const override {
     const DynamicsModel model(p);
     FinalPostureCost cost;
     cost.value = [&](const Eigen::Vector3d& q) { return movement_work(model, q, rule_); };
@@ -37,7 +37,8 @@ HypothesisInfo work_hypothesis() {
   return declared_hypothesis<MovementSolveOptions>(
     "work",
     "minimum mechanical work of a 0.5 s minimum-jerk movement to the final posture (Eq. 3-3)",
-    MovementSolveOptions{}, [](const MovementSolveOptions& o) -> std::unique_ptr<Hypothesis> { return std::make_unique<Work>(o); });
+    MovementSolveOptions{}, [](const MovementSolveOptions& o) -> std::unique_ptr<Hypothesis> { return std::make_unique<Work>(o); },
+    [](const MovementSolveOptions&) { return MinimumJerkPathHypothesis::traits(); });
 }
 
 }  // namespace wristlab

@@ -19,7 +19,7 @@ using namespace wristlab;
 
 class Trivial : public Hypothesis {
  public:
-  Prediction predict(const Parameters&, const Target& t) const override {
+  Prediction predict(const Parameters&, const Target& t, const PredictionRequest&) const override {
     Prediction p;
     p.delta_ps = 0.1 * std::sin(t.angle_deg * std::numbers::pi / 180.0 + 2.0);
     return p;

@@ -22,7 +22,7 @@ class PythonHypothesis : public Hypothesis {
  public:
   PythonHypothesis(std::string name, PyObject* predict) : name_(std::move(name)), predict_(predict) {}
 
-  Prediction predict(const Parameters& params, const Target& target) const override {
+  Prediction predict(const Parameters& params, const Target& target, const PredictionRequest&) const override {
     py::gil_scoped_acquire gil;
     std::string failure;
     try {

@@ -182,7 +182,7 @@ int worker_processes(const StudyConfig& c, const StudyExecutionOptions& o) {
   const unsigned hw = std::max(std::thread::hardware_concurrency(), 1u);
   const int threads = o.threads > 0 ? o.threads : static_cast<int>(hw);
   for (const HypothesisRun& h : c.hypotheses)
-    if (h.hypothesis->serialises()) return threads;
+    if (h.traits.serial_solver) return threads;
   return 1;
 }
 

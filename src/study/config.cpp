@@ -121,6 +121,7 @@ StudyConfig parse_study_config(const toml::table& root, const std::string& text,
       BuiltHypothesis built = build_hypothesis(base_name, o);
       hr.hypothesis = std::move(built.hypothesis);
       hr.options = std::move(built.options);
+      hr.traits = built.traits;
       c.hypotheses.push_back(std::move(hr));
     }
     if (const toml::table* ht = top.table("hypotheses")) {
@@ -143,7 +144,7 @@ StudyConfig parse_study_config(const toml::table& root, const std::string& text,
     if (name == "all") {
       if (output.trajectories.size() > 1) throw InputError(where + ": \"all\" stands alone");
       for (const HypothesisRun& h : c.hypotheses)
-        if (h.hypothesis->movement_path()) c.trajectories.push_back(h.name);
+        if (h.traits.movement) c.trajectories.push_back(h.name);
       if (c.trajectories.empty()) throw InputError(where + ": no hypothesis in hypotheses.run predicts a movement");
       break;
     }
@@ -151,7 +152,7 @@ StudyConfig parse_study_config(const toml::table& root, const std::string& text,
                                   [&](const HypothesisRun& h) { return h.name == name; });
     if (run == c.hypotheses.end())
       throw InputError(where + ": '" + name + "' is not in hypotheses.run (or write [\"all\"])");
-    if (!run->hypothesis->movement_path())
+    if (!run->traits.movement)
       throw InputError(where + ": '" + name + "' predicts a final posture only, not a movement");
     c.trajectories.push_back(name);
   }

@@ -8,18 +8,10 @@ namespace {
 class FreeTrajectoryHypothesis final : public Hypothesis {
  public:
   FreeTrajectoryHypothesis(FreeTrajectoryCost cost, const FreeTrajectoryOptions& o) : cost_(cost), o_(o) {}
-  Prediction predict(const Parameters& p, const Target& target) const override {
-    return predict_free_trajectory(p, target, cost_, o_);
-  }
-  bool serialises() const override { return true; }  // one Ipopt solve per target
-  std::optional<MovementPath> movement_path() const override { return MovementPath::kFree; }
-  std::optional<PredictedMovement> movement(const Parameters& p, const Target& target,
-                                            const Prediction&) const override {
-    const FreeTrajectory tr = solve_free_trajectory(p, target, cost_, o_);
-    if (!tr.summary.ok()) return std::nullopt;
-    return predicted_movement(tr);
-  }
-  Prediction predict_with_movement(const Parameters& p, const Target& target) const override {
+  using Hypothesis::predict;
+  Prediction predict(const Parameters& p, const Target& target, const PredictionRequest& request) const override {
+    if (!request.movement) return predict_free_trajectory(p, target, cost_, o_);
+    // The movement is a by-product of the solve.
     FreeTrajectory tr;
     Prediction pred = predict_free_trajectory(p, target, cost_, o_, &tr);
     if (pred.status != PredictionStatus::kFailed)
@@ -36,7 +28,7 @@ class MinimumJerkCounterpart final : public MinimumJerkPathHypothesis {
  public:
   MinimumJerkCounterpart(FreeTrajectoryCost cost, const MovementSolveOptions& o)
       : MinimumJerkPathHypothesis(o.cost.duration_s), cost_(cost), o_(o) {}
-  Prediction predict(const Parameters& p, const Target& target) const override {
+  Prediction predict_posture(const Parameters& p, const Target& target) const override {
     return predict_minimum_jerk_counterpart(p, target, cost_, o_);
   }
 
@@ -61,6 +53,11 @@ HypothesisInfo free_trajectory_hypothesis(std::string name, std::string descript
         if (o.path == MovementPath::kMinimumJerk)
           return std::make_unique<MinimumJerkCounterpart>(o.cost, o.counterpart.solve);
         return std::make_unique<FreeTrajectoryHypothesis>(o.cost, o.free);
+      },
+      [](const FreeTrajectoryHypothesisOptions& o) {
+        // A free trajectory is one Ipopt solve a target; its counterpart is SLSQP's.
+        return o.path == MovementPath::kMinimumJerk ? MinimumJerkPathHypothesis::traits()
+                                                   : HypothesisTraits{true, MovementPath::kFree};
       });
 }
 

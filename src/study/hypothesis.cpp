@@ -9,14 +9,6 @@
 
 namespace wristlab {
 
-Prediction Hypothesis::predict_with_movement(const Parameters& params, const Target& target) const {
-  Prediction p = predict(params, target);
-  if (p.status != PredictionStatus::kFailed)
-    if (std::optional<PredictedMovement> m = movement(params, target, p))
-      p.movement = std::make_shared<const PredictedMovement>(std::move(*m));
-  return p;
-}
-
 namespace {
 
 // A registered hypothesis, and whether it was registered while the program ran.

@@ -33,10 +33,10 @@ double median(std::vector<double> v) {
 std::vector<PathPair> path_pairs(const StudyConfig& c) {
   std::vector<PathPair> pairs;
   for (std::size_t f = 0; f < c.hypotheses.size(); ++f) {
-    if (c.hypotheses[f].hypothesis->movement_path() != MovementPath::kFree) continue;
+    if (c.hypotheses[f].traits.movement != MovementPath::kFree) continue;
     for (std::size_t m = 0; m < c.hypotheses.size(); ++m)
       if (c.hypotheses[m].hypothesis_name == c.hypotheses[f].hypothesis_name &&
-          c.hypotheses[m].hypothesis->movement_path() == MovementPath::kMinimumJerk) {
+          c.hypotheses[m].traits.movement == MovementPath::kMinimumJerk) {
         pairs.push_back({f, m});
         break;
       }

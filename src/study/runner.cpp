@@ -49,7 +49,7 @@ void summarise(HypothesisResult& h, const StudyConfig& c) {
 Prediction predict_target(const Hypothesis& h, const Parameters& p, const Target& t, bool with_movement) {
   Prediction pr;
   try {
-    pr = with_movement ? h.predict_with_movement(p, t) : h.predict(p, t);
+    pr = h.predict(p, t, PredictionRequest{with_movement});
   } catch (const std::exception& e) {
     pr = Prediction{};
     pr.status = PredictionStatus::kFailed;

@@ -34,7 +34,7 @@ constexpr double kPhaseAtMeanDeg = 100.0;
 // phase proportional to B_aa, so that fits have known optima.
 class InverseStiffnessHypothesis : public Hypothesis {
  public:
-  Prediction predict(const Parameters& p, const Target& t) const override {
+  Prediction predict(const Parameters& p, const Target& t, const PredictionRequest&) const override {
     Prediction out;
     const double phase = kPhaseAtMeanDeg * kDeg * p.B(0, 0) / mean_parameters().B(0, 0);
     out.delta_ps = kGain * kDeg / p.K(0, 0) * std::sin(t.angle_deg * kDeg + phase);

@@ -20,7 +20,7 @@ namespace {
 class ConstantHypothesis : public Hypothesis {
  public:
   explicit ConstantHypothesis(double delta_ps) : delta_ps_(delta_ps) {}
-  Prediction predict(const Parameters&, const Target&) const override {
+  Prediction predict(const Parameters&, const Target&, const PredictionRequest&) const override {
     if (std::isinf(delta_ps_)) throw NumericalError("infinite on purpose");
     Prediction p;
     p.delta_ps = delta_ps_;

@@ -181,8 +181,8 @@ TEST(StudyConfig, RunsNamedVariantsOfAHypothesis) {
   EXPECT_EQ(c.hypotheses[1].name, "torque_on_min_jerk");
   EXPECT_EQ(c.hypotheses[1].hypothesis_name, "min_torque");
   EXPECT_EQ(c.hypotheses[0].hypothesis_name, "min_torque");
-  EXPECT_EQ(c.hypotheses[1].hypothesis->movement_path(), MovementPath::kMinimumJerk);
-  EXPECT_EQ(c.hypotheses[0].hypothesis->movement_path(), MovementPath::kFree);
+  EXPECT_EQ(c.hypotheses[1].traits.movement, MovementPath::kMinimumJerk);
+  EXPECT_EQ(c.hypotheses[0].traits.movement, MovementPath::kFree);
   // `true`: every hypothesis that predicts a movement, in run order (not potential_energy).
   EXPECT_EQ(c.trajectories, (std::vector<std::string>{"min_torque", "torque_on_min_jerk", "work"}));
   const std::vector<PathPair> pairs = path_pairs(c);

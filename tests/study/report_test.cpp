@@ -25,7 +25,7 @@ constexpr double kDeg = std::numbers::pi / 180.0;
 // at 90 deg and warns at 180 deg.
 class ReportHypothesis : public Hypothesis {
  public:
-  Prediction predict(const Parameters& params, const Target& t) const override {
+  Prediction predict(const Parameters& params, const Target& t, const PredictionRequest&) const override {
     Prediction p;
     p.delta_ps = 3.0 * kDeg * std::sin(t.angle_deg * kDeg) * mean_parameters().K(0, 0) / params.K(0, 0);
     p.posture = Eigen::Vector3d(p.delta_ps, -t.screen.x(), -t.screen.y());

@@ -34,7 +34,7 @@ constexpr double kExactFitTol = 1e-6;
 class SineHypothesis : public Hypothesis {
  public:
   SineHypothesis(double a_deg, double c_deg) : a_(a_deg * kDeg), c_(c_deg * kDeg) {}
-  Prediction predict(const Parameters&, const Target& t) const override {
+  Prediction predict(const Parameters&, const Target& t, const PredictionRequest&) const override {
     Prediction p;
     p.delta_ps = a_ * std::sin(t.angle_deg * kDeg + c_);
     p.posture = Eigen::Vector3d(p.delta_ps, -t.screen.x(), -t.screen.y());
@@ -64,7 +64,7 @@ const RegisterHypothesis kSine(declared_hypothesis<SineOptions>(
 // dPS = (1 deg N m/rad / K_aa) sin(2 theta): amplitude inversely proportional to K_aa.
 class StiffnessHypothesis : public Hypothesis {
  public:
-  Prediction predict(const Parameters& params, const Target& t) const override {
+  Prediction predict(const Parameters& params, const Target& t, const PredictionRequest&) const override {
     Prediction p;
     p.delta_ps = kDeg / params.K(0, 0) * std::sin(2.0 * t.angle_deg * kDeg);
     return p;
@@ -77,7 +77,7 @@ const RegisterHypothesis kStiffness(declared_hypothesis<NoOptions>(
 // Fails between 90 and 100 deg, throws at 180 deg, is NaN at 270 deg; otherwise 2 sin(theta).
 class FlakyHypothesis : public Hypothesis {
  public:
-  Prediction predict(const Parameters&, const Target& t) const override {
+  Prediction predict(const Parameters&, const Target& t, const PredictionRequest&) const override {
     if (t.angle_deg == 180.0) throw NumericalError("integrator gave up");
     Prediction p;
     p.delta_ps = 2.0 * kDeg * std::sin(t.angle_deg * kDeg);

@@ -21,7 +21,7 @@ namespace wristlab {
 struct StudyExecutionOptions {
   int threads = 0;                 ///< worker threads per process (0: one per hardware thread)
   /// Worker processes of a single-process run (not with a shard or MPI): 0 chooses one per
-  /// thread (`threads`) when a hypothesis serialises (Hypothesis::serialises(), i.e. Ipopt
+  /// thread (`threads`) when a hypothesis serialises (HypothesisTraits::serial_solver, i.e. Ipopt
   /// solves), else none; 1 never forks; N > 1 forks N workers of one thread each. Item i goes
   /// to worker i mod N; the parent journals what they send and finishes any item they did not
   /// compute, so the outputs are those of a single-process run for any N.

@@ -112,6 +112,7 @@ struct HypothesisRun {
   std::string description;
   std::shared_ptr<const Hypothesis> hypothesis;
   toml::table options;  ///< every option with the value used, defaults included
+  HypothesisTraits traits;
 };
 
 /// A scalar of a hypothesis's curve that sensitivity and estimation work on.

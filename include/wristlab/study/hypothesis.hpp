@@ -42,37 +42,40 @@ struct Prediction {
   /// Solver diagnostics worth keeping per target, e.g. {"solver_spread_deg", 1e-7}.
   std::map<std::string, double> diagnostics;
   /// The movement behind the prediction, when the study asks for it ([output] trajectories;
-  /// Hypothesis::predict_with_movement); null otherwise.
+  /// PredictionRequest::movement); null otherwise.
   std::shared_ptr<const PredictedMovement> movement;
 };
 
-/// A hypothesis about how the neuromuscular system resolves the redundancy of pointing.
-/// predict() must be thread-safe (it is called concurrently for different targets).
+/// What a study asks of one prediction.
+struct PredictionRequest {
+  /// Also the movement behind the prediction (Prediction::movement), from a hypothesis that
+  /// predicts one (HypothesisTraits::movement): [output] trajectories.
+  bool movement = false;
+};
+
+/// A hypothesis about how the neuromuscular system resolves the redundancy of pointing: one
+/// call. predict() must be thread-safe (it is called concurrently for different targets) and
+/// deterministic (the same answer for the same arguments, whatever the thread or process).
 class Hypothesis {
  public:
   virtual ~Hypothesis() = default;
-  /// The final posture and Delta-PS for a movement from neutral to `target`.
-  virtual Prediction predict(const Parameters& params, const Target& target) const = 0;
-  /// True when predict() spends most of its time holding a process-wide lock (an Ipopt solve:
-  /// MUMPS in this Ipopt build is not safe for concurrent solves), so that threads gain
-  /// nothing; a study with such a hypothesis runs its items in worker processes instead
-  /// (execution/study_run.hpp).
-  virtual bool serialises() const { return false; }
-  /// The kind of path movement() gives (the movement hypotheses); nothing for the hypotheses
-  /// that predict a final posture only.
-  virtual std::optional<MovementPath> movement_path() const { return std::nullopt; }
-  /// The movement behind `prediction` (predict()'s answer for `target`), sampled in time; nothing
-  /// for the hypotheses that predict a final posture only. Deterministic, like predict(): a
-  /// free trajectory is solved again and gives the same movement.
-  virtual std::optional<PredictedMovement> movement(const Parameters& params, const Target& target,
-                                                    const Prediction& prediction) const {
-    (void)params, (void)target, (void)prediction;
-    return std::nullopt;
-  }
-  /// predict() with Prediction::movement set when it is usable: by default predict() and then
-  /// movement(); a hypothesis whose movement is a by-product of its solve (a free trajectory)
-  /// gives both from the one solve.
-  virtual Prediction predict_with_movement(const Parameters& params, const Target& target) const;
+  /// The final posture and Delta-PS for a movement from neutral to `target`, and the movement
+  /// itself when `request` asks for it and the hypothesis predicts one.
+  virtual Prediction predict(const Parameters& params, const Target& target,
+                             const PredictionRequest& request) const = 0;
+  /// predict() without the movement.
+  Prediction predict(const Parameters& params, const Target& target) const { return predict(params, target, {}); }
+};
+
+/// What a study needs to know of a hypothesis before it runs, given by its registry entry for
+/// the options it was built with.
+struct HypothesisTraits {
+  /// predict() spends most of its time under a process-wide lock (an Ipopt solve: MUMPS in this
+  /// Ipopt build is not safe for concurrent solves), so threads gain nothing: a study with such
+  /// a hypothesis runs its items in worker processes instead (execution/study_run.hpp).
+  bool serial_solver = false;
+  /// The kind of movement predict() gives when asked; nothing for a final posture only.
+  std::optional<MovementPath> movement;
 };
 
 /// A hypothesis built from its options, with those options as used: every declared option
@@ -80,6 +83,7 @@ class Hypothesis {
 struct BuiltHypothesis {
   std::unique_ptr<Hypothesis> hypothesis;
   toml::table options;
+  HypothesisTraits traits;
 };
 
 /// Reads a hypothesis's options from its table (strictly: unknown keys, types and ranges are
@@ -97,17 +101,19 @@ struct HypothesisInfo {
 
 /// The registry entry of a hypothesis built from a declared options struct (common/options.hpp):
 /// its reader, its resolved table and its docs all come from `Options::fields`. `defaults` is
-/// the struct the reader starts from.
+/// the struct the reader starts from; `traits` says what the hypothesis built from given options
+/// is (empty: a final posture only, no serial solver).
 template <DeclaresOptions Options>
 HypothesisInfo declared_hypothesis(std::string name, std::string description, Options defaults,
-                                   std::function<std::unique_ptr<Hypothesis>(const Options&)> make) {
+                                   std::function<std::unique_ptr<Hypothesis>(const Options&)> make,
+                                   std::function<HypothesisTraits(const Options&)> traits = {}) {
   HypothesisInfo info;
   info.name = std::move(name);
   info.description = std::move(description);
-  info.build = [defaults, make](TomlOptions& t) {
+  info.build = [defaults, make, traits](TomlOptions& t) {
     Options o = defaults;
     read_options(t, o);
-    return BuiltHypothesis{make(o), options_table(o)};
+    return BuiltHypothesis{make(o), options_table(o), traits ? traits(o) : HypothesisTraits{}};
   };
   info.option_rows = [defaults] { return wristlab::option_rows(defaults); };
   return info;

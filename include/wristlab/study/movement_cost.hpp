@@ -185,15 +185,23 @@ NlpProblem movement_nlp(const FinalPostureCost& cost, const Target& target,
                         const MovementSolveOptions& o);
 
 /// A hypothesis whose movement is the minimum-jerk path of duration_s to its predicted posture
-/// (work, effort, the minimum-jerk counterparts): its movement() from the prediction alone.
+/// (work, effort, the minimum-jerk counterparts): the movement follows from the posture alone.
 class MinimumJerkPathHypothesis : public Hypothesis {
  public:
   explicit MinimumJerkPathHypothesis(double duration_s) : duration_s_(duration_s) {}
-  std::optional<MovementPath> movement_path() const override { return MovementPath::kMinimumJerk; }
-  std::optional<PredictedMovement> movement(const Parameters& p, const Target&,
-                                            const Prediction& prediction) const override {
-    return minimum_jerk_movement_to(p, prediction.posture, duration_s_);
+  using Hypothesis::predict;
+  Prediction predict(const Parameters& p, const Target& target, const PredictionRequest& request) const final {
+    Prediction pred = predict_posture(p, target);
+    if (request.movement && pred.status != PredictionStatus::kFailed)
+      pred.movement = std::make_shared<const PredictedMovement>(minimum_jerk_movement_to(p, pred.posture, duration_s_));
+    return pred;
   }
+  /// Its traits: a minimum-jerk movement, solved by SLSQP (no serial solver).
+  static HypothesisTraits traits() { return {false, MovementPath::kMinimumJerk}; }
+
+ protected:
+  /// The prediction without its movement.
+  virtual Prediction predict_posture(const Parameters& p, const Target& target) const = 0;
 
  private:
   double duration_s_;

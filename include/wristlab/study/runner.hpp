@@ -56,7 +56,7 @@ std::size_t study_items(const StudyConfig& config);
 
 /// One target's prediction as a study records it: never throws; an exception (its message
 /// after "exception: ") or a non-finite answer becomes a failed status with the reason. With
-/// `with_movement`, Hypothesis::predict_with_movement (the movement behind it as well).
+/// `with_movement`, the movement behind it as well (PredictionRequest::movement).
 Prediction predict_target(const Hypothesis& hypothesis, const Parameters& params, const Target& target,
                           bool with_movement = false);
 
