@@ -142,11 +142,11 @@ PointingStudyConfig parse_pointing_study(const toml::table& root, const std::str
   c.source = source;
   c.text = text;
   TomlOptions top(&root, source, "");
-  const StudyHeader header = read_study_header(top);
-  c.name = header.name;
-  c.description = header.description;
-  c.threads = header.threads;
-  c.output_dir = output_folder(read_options<OutputFolder>(top.table("output"), source, "output", base_dir), c.name);
+  const StudyStart start = read_study_start(top, base_dir);
+  c.name = start.header.name;
+  c.description = start.header.description;
+  c.threads = start.header.threads;
+  c.output_dir = start.output_dir;
 
   c.analysis = read_options<PointingOptions>(top.table("analysis"), source, "analysis");
   c.analysis.signal = read_options<SignalOptions>(top.table("signal"), source, "signal");
@@ -259,10 +259,7 @@ PointingStudyConfig load_pointing_study(const std::string& path) {
 }
 
 std::string PointingStudyConfig::resolved_toml() const {
-  toml::table out = options_table(StudyHeader{name, description, threads});
-  OutputFolder folder;
-  folder.folder = output_dir;
-  out.insert("output", options_table(folder));
+  toml::table out = study_start_table(StudyHeader{name, description, threads}, output_dir);
   out.insert("analysis", options_table(analysis));
   out.insert("signal", options_table(analysis.signal));
   out.insert("fit", options_table(analysis.fit));

@@ -249,11 +249,11 @@ TorqueStudyConfig parse_torque_study(const toml::table& root, const std::string&
     throw InputError(top.where("protocol") + ": the synthetic protocol is the table [synthetic] (its keys "
                      "unchanged, format included)");
 
-  const StudyHeader header = read_study_header(top);
-  c.name = header.name;
-  c.description = header.description;
-  c.threads = header.threads;
-  c.output_dir = output_folder(read_options<OutputFolder>(top.table("output"), path, "output", base_dir), c.name);
+  const StudyStart start = read_study_start(top, base_dir);
+  c.name = start.header.name;
+  c.description = start.header.description;
+  c.threads = start.header.threads;
+  c.output_dir = start.output_dir;
   c.signal = read_options<SignalOptions>(top.table("signal"), path, "signal");
   c.recording = read_options<RecordingOptions>(top.table("recordings"), path, "recordings");
   c.synthetic = top.has("synthetic");
@@ -297,10 +297,7 @@ TorqueStudyConfig parse_torque_study(const toml::table& root, const std::string&
 }
 
 std::string TorqueStudyConfig::resolved_toml() const {
-  toml::table out = options_table(StudyHeader{name, description, threads});
-  OutputFolder folder;
-  folder.folder = output_dir;
-  out.insert("output", options_table(folder));
+  toml::table out = study_start_table(StudyHeader{name, description, threads}, output_dir);
   out.insert("signal", options_table(signal));
   out.insert("recordings", options_table(recording));
   if (synthetic) out.insert("synthetic", options_table(TorqueSyntheticOptions{protocol, synthetic_format}));

@@ -41,4 +41,20 @@ std::string output_folder(const OutputFolder& output, const std::string& name) {
   return output.folder.empty() ? (std::filesystem::path("results") / name).string() : output.folder;
 }
 
+StudyStart read_study_start(TomlOptions& top, const std::string& base_dir) {
+  StudyStart s;
+  s.header = read_study_header(top);
+  const auto output = read_options<OutputFolder>(top.table("output"), top.source(), "output", base_dir);
+  s.output_dir = output_folder(output, s.header.name);
+  return s;
+}
+
+toml::table study_start_table(const StudyHeader& header, const std::string& output_dir) {
+  toml::table out = options_table(header);
+  OutputFolder folder;
+  folder.folder = output_dir;
+  out.insert("output", options_table(folder));
+  return out;
+}
+
 }  // namespace wristlab

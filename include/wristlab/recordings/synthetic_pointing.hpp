@@ -28,6 +28,7 @@
 #include "wristlab/model/parameters.hpp"
 #include "wristlab/numerics/sine_fit.hpp"
 #include "wristlab/recordings/pointing_analysis.hpp"
+#include "wristlab/recordings/synthetic_protocol.hpp"
 #include "wristlab/study/hypothesis.hpp"
 #include "wristlab/common/options.hpp"
 
@@ -62,11 +63,7 @@ struct SyntheticPointingOptions {
     f("target_count", target_count, Range{3, 360}, "", "peripheral targets (Figure 3-1: 16)");
     f("radii_deg", radii_deg, Range{1e-6, 45.0}, "deg", "target radius of each session (Section 3.2.1: 15, 22.5)");
     f("repetitions", repetitions, Range{1, 1e6}, "", "movements per target and speed, one number per radius");
-    f("comfortable_duration_s", comfortable_duration_s, Range{1e-3, 10.0}, "s", "nominal minimum-jerk duration at comfortable speed");
-    f("fast_duration_s", fast_duration_s, Range{1e-3, 10.0}, "s", "nominal duration \"as fast as possible\"");
-    f("duration_jitter", duration_jitter, Range{0.0, 0.9}, "", "each duration scaled by U(1-j, 1+j)");
-    f("still_s", still_s, Range{1e-3, 10.0}, "s", "still period before every movement");
-    f("still_jitter", still_jitter, Range{0.0, 0.9}, "", "still periods scaled by U(1-j, 1+j)");
+    session_timing_fields(f, *this);
     f("ps_variability_deg", ps_variability_deg, Range{0.0, 30.0}, "deg", "SD of the final PS about the prediction");
     f("endpoint_scatter_deg", endpoint_scatter_deg, Range{0.0, 5.0}, "deg", "SD of the cursor's end point on each screen axis");
     f("drift_start_sd_deg", drift_start_sd_deg, Range{0.0, 45.0}, "deg", "SD of the PS offset at a recording's start");

@@ -46,6 +46,18 @@ constexpr std::array<Spelling<MovementProfile>, 2> option_spellings(MovementProf
            {MovementProfile::kJointSpace, "joint_space", "minimum jerk in each joint angle"}}};
 }
 
+/// The keys of a synthetic session's timing, the same in the torque protocol (ProtocolOptions)
+/// and the pointing experiment (SyntheticPointingOptions).
+template <class Fields, class Options>
+void session_timing_fields(Fields& f, Options& o) {
+  f("comfortable_duration_s", o.comfortable_duration_s, Range{1e-3, 10.0}, "s",
+    "nominal minimum-jerk duration at comfortable speed");
+  f("fast_duration_s", o.fast_duration_s, Range{1e-3, 10.0}, "s", "nominal duration \"as fast as possible\"");
+  f("duration_jitter", o.duration_jitter, Range{0.0, 0.9}, "", "each duration is scaled by U(1-j, 1+j)");
+  f("still_s", o.still_s, Range{1e-3, 10.0}, "s", "still period before every movement");
+  f("still_jitter", o.still_jitter, Range{0.0, 0.9}, "", "still periods scaled by U(1-j, 1+j)");
+}
+
 /// Protocol settings; defaults are the ones configs/chapter2-torques.toml uses.
 struct ProtocolOptions {
   double sample_rate_hz = 300.0;         ///< Section 2.2.1: about 300 Hz, (0, 10000]
@@ -66,11 +78,7 @@ struct ProtocolOptions {
     f("sample_rate_hz", sample_rate_hz, Range{1e-6, 10000.0}, "Hz", "tracker sample rate (Section 2.2.1: about 300 Hz)");
     f("rotation_deg", rotation_deg, Range{1e-6, 89.999}, "deg", "rotation about the target's axis (Section 2.2.1: 15 deg)");
     f("repetitions", repetitions, Range{1, 1000}, "", "movements to each target per session");
-    f("comfortable_duration_s", comfortable_duration_s, Range{1e-3, 10.0}, "s", "nominal minimum-jerk duration at comfortable speed");
-    f("fast_duration_s", fast_duration_s, Range{1e-3, 10.0}, "s", "nominal duration \"as fast as possible\"");
-    f("duration_jitter", duration_jitter, Range{0.0, 0.9}, "", "each duration is scaled by U(1-j, 1+j)");
-    f("still_s", still_s, Range{1e-3, 10.0}, "s", "still period before every movement");
-    f("still_jitter", still_jitter, Range{0.0, 0.9}, "", "still periods scaled by U(1-j, 1+j)");
+    session_timing_fields(f, *this);
     f("noise_deg", noise_deg, Range{0.0, 5.0}, "deg", "SD of white noise on each angle (tracker resolution 0.1 deg)");
     f("seed", seed, Range{0, 4611686018427387904.0}, "", "random seed of the order, durations and noise");
     f("profile", profile, "path shape of each movement");

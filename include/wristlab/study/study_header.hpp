@@ -56,4 +56,15 @@ StudyHeader read_study_header(TomlOptions& top);
 /// The output folder: `folder` when given, else results/<name>.
 std::string output_folder(const OutputFolder& output, const std::string& name);
 
+/// The header and the output folder of a torque or a pointing config (whose [output] is
+/// OutputFolder; the redundancy study's has more keys).
+struct StudyStart {
+  StudyHeader header;
+  std::string output_dir;
+};
+/// read_study_header(), then [output] (paths relative to `base_dir`).
+StudyStart read_study_start(TomlOptions& top, const std::string& base_dir);
+/// The resolved config's start: the header's keys and [output] folder.
+toml::table study_start_table(const StudyHeader& header, const std::string& output_dir);
+
 }  // namespace wristlab
