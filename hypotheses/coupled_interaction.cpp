@@ -6,8 +6,8 @@
 
 #include <cmath>
 #include <memory>
-#include <numbers>
 
+#include "wristlab/common/units.hpp"
 #include "wristlab/model/dynamics.hpp"
 #include "wristlab/model/kinematics.hpp"
 #include "wristlab/numerics/optimize.hpp"
@@ -16,8 +16,6 @@
 
 namespace wristlab {
 namespace {
-
-constexpr double kDeg = std::numbers::pi / 180.0;
 
 struct CoupledOptions {
   double alpha_min_deg = -90.0;  ///< PS range searched [deg]; Section 3.2.2

@@ -5,17 +5,15 @@
 
 #include <cmath>
 #include <memory>
-#include <numbers>
 
 #include "wristlab/common/error.hpp"
+#include "wristlab/common/units.hpp"
 #include "wristlab/model/kinematics.hpp"
 #include "wristlab/study/hypothesis.hpp"
 #include "wristlab/study/interaction_plan.hpp"
 
 namespace wristlab {
 namespace {
-
-constexpr double kDeg = std::numbers::pi / 180.0;
 
 struct InteractionOptions {
   double duration_s = 0.5;          ///< movement duration [s]; Section 3.2.2

@@ -4,10 +4,11 @@
 
 #include <cstdlib>
 #include <fstream>
-#include <numbers>
 #include <random>
 #include <sstream>
 #include <toml++/toml.h>
+
+#include "wristlab/common/units.hpp"
 
 namespace wristlab::test {
 
@@ -68,8 +69,7 @@ std::vector<std::string> project_hypotheses() {
 
 Eigen::Vector3d random_posture(unsigned seed) {
   std::mt19937 gen(seed);
-  constexpr double d = std::numbers::pi / 180.0;
-  std::uniform_real_distribution<double> ps(-90 * d, 90 * d), w(-40 * d, 40 * d);
+  std::uniform_real_distribution<double> ps(-90 * kDeg, 90 * kDeg), w(-40 * kDeg, 40 * kDeg);
   const double a = ps(gen), b = w(gen), g = w(gen);
   return {a, b, g};
 }

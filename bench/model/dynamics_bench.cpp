@@ -1,10 +1,10 @@
 // Per-state cost of the model and the cost of one simulated pointing movement.
 #include <benchmark/benchmark.h>
 
-#include <numbers>
 #include <random>
 #include <vector>
 
+#include "wristlab/common/units.hpp"
 #include "wristlab/model/dynamics.hpp"
 #include "wristlab/model/dynamics_kernel.hpp"
 #include "wristlab/model/simulator.hpp"
@@ -14,6 +14,7 @@ namespace {
 
 using wristlab::Parameters;
 using Vec = Eigen::Vector3d;
+using wristlab::kDeg;
 
 struct States {
   std::vector<Vec> q, qd, qdd;
@@ -135,8 +136,7 @@ BENCHMARK(BM_ForwardAcceleration);
 // A 0.5 s minimum-jerk movement's inverse-dynamics torques, then 1 s of settling.
 void simulate_movement(benchmark::State& state, wristlab::IntegrationMethod method, double rtol) {
   const Parameters p = wristlab::mean_parameters();
-  constexpr double d = std::numbers::pi / 180.0;
-  const wristlab::MinimumJerkMovement plan(Vec::Zero(), Vec(5 * d, -12 * d, 8 * d), 0.5);
+  const wristlab::MinimumJerkMovement plan(Vec::Zero(), Vec(5 * kDeg, -12 * kDeg, 8 * kDeg), 0.5);
   const wristlab::TorqueLaw law = [&](double t, const Vec&, const Vec&) {
     const wristlab::JointSample js = plan.sample(t);
     return wristlab::inverse_dynamics_total(p, js.q, js.qd, js.qdd);

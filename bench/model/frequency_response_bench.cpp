@@ -2,15 +2,14 @@
 // rest posture, linearisation included (what `wristlab modes` and `frequency-response` compute).
 #include <benchmark/benchmark.h>
 
-#include <numbers>
-
+#include "wristlab/common/units.hpp"
 #include "wristlab/model/frequency_response.hpp"
 #include "wristlab/model/modes.hpp"
 
 namespace {
 
 using Vec = Eigen::Vector3d;
-constexpr double kDeg = std::numbers::pi / 180.0;
+using wristlab::kDeg;
 
 void BM_Modes(benchmark::State& state) {
   const wristlab::Parameters p = wristlab::mean_parameters();

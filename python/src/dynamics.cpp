@@ -2,14 +2,13 @@
 // on NumPy arrays of joint states. The loops over states run without the GIL.
 #include "bindings.hpp"
 #include "wristlab/common/error.hpp"
+#include "wristlab/common/units.hpp"
 #include "wristlab/model/dynamics.hpp"
 #include "wristlab/model/movement_simulation.hpp"
 #include "wristlab/model/trajectory.hpp"
 
 namespace wristlab::python {
 namespace {
-
-constexpr double kDeg = 3.14159265358979323846 / 180.0;
 
 void require_same_shape(const std::vector<const JointArray*>& arrays, const char* names) {
   for (const JointArray* a : arrays)

@@ -2,14 +2,13 @@
 // modes, frequency-response and tremor commands compute them.
 #include "bindings.hpp"
 #include "wristlab/common/error.hpp"
+#include "wristlab/common/units.hpp"
 #include "wristlab/model/frequency_response.hpp"
 #include "wristlab/model/modes.hpp"
 #include "wristlab/model/tremor.hpp"
 
 namespace wristlab::python {
 namespace {
-
-constexpr double kDeg = 3.14159265358979323846 / 180.0;
 
 Eigen::Vector3d rest_posture(const py::handle& posture_deg) {
   return joint_vector(posture_deg, "posture_deg") * kDeg;

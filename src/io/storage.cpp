@@ -3,18 +3,16 @@
 #include <algorithm>
 #include <charconv>
 #include <istream>
-#include <numbers>
 #include <optional>
 #include <ostream>
 #include <utility>
 #include <vector>
 
 #include "wristlab/common/error.hpp"
+#include "wristlab/common/units.hpp"
 
 namespace wristlab {
 namespace {
-
-constexpr double kRadiansPerDegree = std::numbers::pi / 180.0;
 
 // The wrist coordinates of OpenSim's upper-extremity models and the joint angles they are read
 // as (StorageReadOptions::opensim_coordinates).
@@ -161,7 +159,7 @@ CsvTable read_storage(std::istream& in, const std::string& source, const Storage
     throw InputError(at_line(source, h.end_line) + ": the header (lines 1-" + std::to_string(h.end_line) +
                      ") has no inDegrees key and the table has angle column '" + t.header[angles.front()] +
                      "': say inDegrees=yes or inDegrees=no");
-  const double scale = degrees && degrees->value == "yes" ? kRadiansPerDegree : 1.0;
+  const double scale = degrees && degrees->value == "yes" ? kDeg : 1.0;
   for (std::size_t r = 0; r < t.rows.size(); ++r)
     for (std::size_t c : angles) {
       const double v = t.number(r, c);  // refuses a cell that is not a finite number
@@ -186,7 +184,7 @@ void write_storage(std::ostream& out, const CsvTable& t, const std::string& dest
       if (!parse_number(rows[r][c], v))
         throw InputError(destination + ": data row " + std::to_string(r + 1) + ", column '" + t.header[c] +
                          "': '" + rows[r][c] + "' is not a finite number (a Storage file holds numbers only)");
-      if (o.in_degrees && is_angle_column(t.header[c])) rows[r][c] = format_double(v / kRadiansPerDegree);
+      if (o.in_degrees && is_angle_column(t.header[c])) rows[r][c] = format_double(v / kDeg);
     }
   }
   out << o.name << "\nversion=1\nnRows=" << rows.size() << "\nnColumns=" << t.header.size()

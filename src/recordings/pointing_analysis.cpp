@@ -7,21 +7,18 @@
 #include <cmath>
 #include <fstream>
 #include <map>
-#include <numbers>
 #include <ostream>
 #include <set>
 #include <sstream>
 #include <tuple>
 
 #include "wristlab/common/error.hpp"
+#include "wristlab/common/units.hpp"
 #include "wristlab/model/kinematics.hpp"
 #include "wristlab/numerics/signal.hpp"
 
 namespace wristlab {
 namespace {
-
-constexpr double kPi = std::numbers::pi;
-constexpr double kDeg = kPi / 180.0;
 
 // Checks that the header holds exactly the expected columns (any order).
 void check_columns(const CsvTable& t, const std::vector<std::string>& expected) {

@@ -3,6 +3,7 @@
 
 #include "wristlab/recordings/pointing_study.hpp"
 
+#include "wristlab/common/units.hpp"
 #include "wristlab/study/config.hpp"
 
 
@@ -32,7 +33,6 @@ namespace fs = std::filesystem;
 namespace {
 
 constexpr double kPi = std::numbers::pi;
-constexpr double kDeg = kPi / 180.0;
 
 
 double seconds_since(std::chrono::steady_clock::time_point t0) {

@@ -9,13 +9,13 @@
 #include <sstream>
 
 #include "wristlab/common/error.hpp"
+#include "wristlab/common/units.hpp"
 #include "wristlab/io/table_file.hpp"
 #include "wristlab/model/kinematics.hpp"
 
 namespace wristlab {
 namespace {
 
-constexpr double kDeg = std::numbers::pi / 180.0;
 // A quaternion's norm may differ from 1 by rounding in the file; beyond this it is not a
 // rotation at all (the tracker writes 4+ significant digits).
 constexpr double kUnitTolerance = 1e-3;

@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "wristlab/common/error.hpp"
+#include "wristlab/common/units.hpp"
 #include "wristlab/model/kinematics.hpp"
 #include "wristlab/model/trajectory.hpp"
 
@@ -18,7 +19,6 @@ namespace wristlab {
 namespace {
 
 constexpr double kPi = std::numbers::pi;
-constexpr double kDeg = kPi / 180.0;
 
 // One planned piece of a session: a minimum-jerk movement from q0 to q1 starting at t0.
 struct Piece {

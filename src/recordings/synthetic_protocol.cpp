@@ -3,18 +3,16 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
-#include <numbers>
 #include <random>
 #include <sstream>
 
 #include "wristlab/common/error.hpp"
+#include "wristlab/common/units.hpp"
 #include "wristlab/model/kinematics.hpp"
 #include "wristlab/model/trajectory.hpp"
 
 namespace wristlab {
 namespace {
-
-constexpr double kDeg = std::numbers::pi / 180.0;
 
 std::string num(double v) {
   std::ostringstream o;

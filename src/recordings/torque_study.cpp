@@ -10,11 +10,11 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
-#include <numbers>
 #include <sstream>
 #include <thread>
 
 #include "wristlab/common/error.hpp"
+#include "wristlab/common/units.hpp"
 #include "wristlab/io/atomic_file.hpp"
 #include "wristlab/io/parameter_file.hpp"
 #include "wristlab/io/toml_options.hpp"
@@ -24,7 +24,6 @@ namespace wristlab {
 namespace fs = std::filesystem;
 namespace {
 
-constexpr double kDeg = std::numbers::pi / 180.0;
 constexpr double kFastDuration_s = 0.25;  // Section 2.3.1: "durations less than 250 ms"
 
 std::string read_text(const std::string& path) {

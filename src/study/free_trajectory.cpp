@@ -2,9 +2,9 @@
 
 #include <cmath>
 #include <memory>
-#include <numbers>
 
 #include "wristlab/common/error.hpp"
+#include "wristlab/common/units.hpp"
 #include "wristlab/model/dynamics.hpp"
 #include "wristlab/model/dynamics_kernel.hpp"
 #include "wristlab/model/kinematics.hpp"
@@ -17,7 +17,6 @@
 namespace wristlab {
 namespace {
 
-constexpr double kDeg = std::numbers::pi / 180.0;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
 template <int NIn, int NOut, bool SecondOrder = true, class F>

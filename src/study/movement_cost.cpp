@@ -1,11 +1,11 @@
 #include "wristlab/study/movement_cost.hpp"
 
 #include <cmath>
-#include <numbers>
 #include <sstream>
 
 #include "wristlab/common/error.hpp"
 #include "wristlab/common/hot_function.hpp"
+#include "wristlab/common/units.hpp"
 #include "wristlab/model/dynamics.hpp"
 #include "wristlab/model/kinematics.hpp"
 #include "wristlab/model/trajectory.hpp"
@@ -171,9 +171,6 @@ double movement_dissipation(const Parameters& p, const Eigen::Vector3d& qf,
 }  // namespace wristlab
 
 namespace wristlab {
-namespace {
-constexpr double kDegree = std::numbers::pi / 180.0;
-}  // namespace
 
 MovementSolveOptions read_movement_solve_options(TomlOptions& t) {
   MovementSolveOptions o;
@@ -208,7 +205,7 @@ NlpProblem movement_nlp(const FinalPostureCost& cost, const Target& target,
                         const MovementSolveOptions& o) {
   NlpProblem p;
   p.lower = NlpVector(3);
-  p.lower << -o.ps_limit_deg * kDegree, -o.fe_limit_deg * kDegree, -o.rud_limit_deg * kDegree;
+  p.lower << -o.ps_limit_deg * kDeg, -o.fe_limit_deg * kDeg, -o.rud_limit_deg * kDeg;
   p.upper = -p.lower;
   p.objective.value = [f = cost.value](const NlpVector& x) {
     return f(Eigen::Vector3d(x[0], x[1], x[2]));
@@ -220,7 +217,7 @@ NlpProblem movement_nlp(const FinalPostureCost& cost, const Target& target,
       return v.value;
     };
   }
-  const double r = 2.0 * std::sin(0.5 * o.pointing_tolerance_deg * kDegree);
+  const double r = 2.0 * std::sin(0.5 * o.pointing_tolerance_deg * kDeg);
   NlpFunction c;
   c.value = [r, d = target.direction](const NlpVector& x) {
     return ((pointing_direction(Eigen::Vector3d(x[0], x[1], x[2])) - d).squaredNorm() - r * r) /
@@ -271,7 +268,7 @@ Prediction minimize_movement_cost(const FinalPostureCost& cost, const Target& ta
   std::vector<double> values(static_cast<std::size_t>(n), std::numeric_limits<double>::infinity());
   std::vector<Eigen::Vector3d> qs(static_cast<std::size_t>(n), Eigen::Vector3d::Zero());
   for (int i = 0; i < n; ++i) {
-    const double alpha = (-o.ps_limit_deg + 2.0 * o.ps_limit_deg * i / (n - 1)) * kDegree;
+    const double alpha = (-o.ps_limit_deg + 2.0 * o.ps_limit_deg * i / (n - 1)) * kDeg;
     const auto q = posture_for_screen_point(alpha, target.screen);
     if (!q) continue;
     bool inside = true;
@@ -317,11 +314,11 @@ Prediction minimize_movement_cost(const FinalPostureCost& cost, const Target& ta
   const NlpSolver other = o.solver == NlpSolver::kSlsqp ? NlpSolver::kIpopt : NlpSolver::kSlsqp;
   const NlpResult c = best_of(other, problem, starts, o.nlp);
   const std::string other_name = to_string(other);
-  const double spread = std::abs(c.x[0] - r.x[0]) / kDegree;
+  const double spread = std::abs(c.x[0] - r.x[0]) / kDeg;
   double posture_spread = 0.0;
-  for (int k = 0; k < 3; ++k) posture_spread = std::max(posture_spread, std::abs(c.x[k] - r.x[k]) / kDegree);
-  pred.diagnostics[name + "_delta_ps_deg"] = r.x[0] / kDegree;
-  pred.diagnostics[other_name + "_delta_ps_deg"] = c.x[0] / kDegree;
+  for (int k = 0; k < 3; ++k) posture_spread = std::max(posture_spread, std::abs(c.x[k] - r.x[k]) / kDeg);
+  pred.diagnostics[name + "_delta_ps_deg"] = r.x[0] / kDeg;
+  pred.diagnostics[other_name + "_delta_ps_deg"] = c.x[0] / kDeg;
   pred.diagnostics[other_name + "_cost"] = c.value;
   pred.diagnostics["solver_spread_deg"] = spread;
   pred.diagnostics["solver_posture_spread_deg"] = posture_spread;
@@ -329,8 +326,8 @@ Prediction minimize_movement_cost(const FinalPostureCost& cost, const Target& ta
     std::ostringstream os;
     if (!c.summary.ok()) os << other_name << ": " << c.summary.message << "; ";
     if (spread > o.agreement_tolerance_deg)
-      os << "solvers disagree: Delta-PS " << r.x[0] / kDegree << " (" << name << ") vs "
-         << c.x[0] / kDegree << " (" << other_name << ") deg";
+      os << "solvers disagree: Delta-PS " << r.x[0] / kDeg << " (" << name << ") vs "
+         << c.x[0] / kDeg << " (" << other_name << ") deg";
     pred.status = PredictionStatus::kWarning;
     pred.reason = os.str();
   }

@@ -9,6 +9,7 @@
 #include <thread>
 
 #include "wristlab/common/parallel_for.hpp"
+#include "wristlab/common/units.hpp"
 #include "wristlab/study/analysis.hpp"
 
 namespace wristlab {
@@ -16,7 +17,6 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 constexpr double kRadToDeg = 180.0 / std::numbers::pi;
-constexpr double kDegToRad = std::numbers::pi / 180.0;
 
 double seconds_since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
@@ -32,7 +32,7 @@ void summarise(HypothesisResult& h, const StudyConfig& c) {
       continue;
     }
     ++h.usable_targets;
-    theta.push_back(t.target.angle_deg * kDegToRad);
+    theta.push_back(t.target.angle_deg * kDeg);
     y.push_back(t.prediction.delta_ps * kRadToDeg);
     const double e = t.prediction.pointing_error * kRadToDeg;
     err_sum += e;

@@ -1,16 +1,15 @@
 #include "wristlab/study/static_posture.hpp"
 
 #include <cmath>
-#include <numbers>
 #include <sstream>
 
 #include "wristlab/common/error.hpp"
+#include "wristlab/common/units.hpp"
 #include "wristlab/model/kinematics.hpp"
 
 namespace wristlab {
 namespace {
 
-constexpr double kDeg = std::numbers::pi / 180.0;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
 }  // namespace

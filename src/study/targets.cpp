@@ -1,9 +1,9 @@
 #include "wristlab/study/targets.hpp"
 
 #include <cmath>
-#include <numbers>
 
 #include "wristlab/common/error.hpp"
+#include "wristlab/common/units.hpp"
 #include "wristlab/model/kinematics.hpp"
 
 namespace wristlab {
@@ -11,7 +11,6 @@ namespace wristlab {
 Target make_target(double angle_deg, double radius_deg) {
   if (!(radius_deg > 0.0 && radius_deg < 90.0))
     throw InputError("target radius must be in (0, 90) deg, got " + std::to_string(radius_deg));
-  constexpr double kDeg = std::numbers::pi / 180.0;
   Target t;
   t.angle_deg = angle_deg;
   t.radius_deg = radius_deg;

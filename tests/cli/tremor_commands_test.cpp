@@ -4,10 +4,10 @@
 
 #include <cmath>
 #include <filesystem>
-#include <numbers>
 #include <sstream>
 
 #include "test_support.hpp"
+#include "wristlab/common/units.hpp"
 #include "wristlab/io/csv.hpp"
 #include "wristlab/io/parameter_file.hpp"
 #include "wristlab/model/dynamics.hpp"
@@ -20,7 +20,6 @@ namespace {
 using test::run_cli;
 using test::TempDir;
 using Vec = Eigen::Vector3d;
-constexpr double kDeg = std::numbers::pi / 180.0;
 
 const char* kToolFile = R"(preset = "male"
 [tool]

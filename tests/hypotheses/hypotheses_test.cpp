@@ -8,11 +8,11 @@
 #include <Eigen/LU>
 #include <cmath>
 #include <cstdio>
-#include <numbers>
 #include <thread>
 #include <toml++/toml.h>
 
 #include "wristlab/common/error.hpp"
+#include "wristlab/common/units.hpp"
 #include "wristlab/model/dynamics.hpp"
 #include "wristlab/model/dynamics_kernel.hpp"
 #include "wristlab/model/kinematics.hpp"
@@ -25,8 +25,6 @@
 
 namespace wristlab {
 namespace {
-
-constexpr double kDeg = std::numbers::pi / 180.0;
 
 using test::make_hypothesis_with;
 

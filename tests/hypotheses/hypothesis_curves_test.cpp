@@ -9,14 +9,13 @@
 #include <cstdio>
 #include <numbers>
 
+#include "wristlab/common/units.hpp"
 #include "wristlab/model/parameters.hpp"
 #include "wristlab/study/hypothesis.hpp"
 #include "wristlab/study/targets.hpp"
 
 namespace wristlab {
 namespace {
-
-constexpr double kDeg = std::numbers::pi / 180.0;
 
 // Harmonic k of a curve sampled evenly on the circle, as A sin(k theta + C) (C in degrees).
 void harmonic(const std::vector<double>& y, int k, double& A, double& C) {

@@ -4,9 +4,9 @@
 
 #include <Eigen/Geometry>
 #include <cmath>
-#include <numbers>
 
 #include "test_support.hpp"
+#include "wristlab/common/units.hpp"
 #include "wristlab/model/dynamics.hpp"
 #include "wristlab/model/kinematics.hpp"
 #include "wristlab/model/simulator.hpp"
@@ -17,7 +17,6 @@ namespace {
 using test::random_posture;
 using test::random_velocity;
 using Vec = Eigen::Vector3d;
-constexpr double kDeg = std::numbers::pi / 180.0;
 
 // A screwdriver-like tool: 0.25 kg, off the pointing axis, with products of inertia.
 Tool general_tool() {

@@ -4,10 +4,10 @@
 
 #include <Eigen/Eigenvalues>
 #include <cmath>
-#include <numbers>
 
 #include "test_support.hpp"
 #include "wristlab/common/error.hpp"
+#include "wristlab/common/units.hpp"
 #include "wristlab/model/kinematics.hpp"
 
 namespace wristlab {
@@ -121,12 +121,11 @@ TEST(Dynamics, MassMatrixDotMinusTwoCIsSkewSymmetric) {
 }
 
 TEST(Dynamics, MassMatrixSymmetricPositiveDefiniteOverTheJointRange) {
-  constexpr double d = std::numbers::pi / 180.0;
   for (const Parameters& p : {male_parameters(), female_parameters(), mean_parameters()}) {
     for (double a = -90; a <= 90; a += 15)
       for (double b = -40; b <= 40; b += 5)
         for (double g = -40; g <= 40; g += 5) {
-          const Eigen::Matrix3d M = mass_matrix(p, {a * d, b * d, g * d});
+          const Eigen::Matrix3d M = mass_matrix(p, {a * kDeg, b * kDeg, g * kDeg});
           EXPECT_EQ(M, M.transpose());
           const double lmin = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(M).eigenvalues().minCoeff();
           // Bounded below by the smallest of I_Ay and the hand's principal inertias' share.

@@ -7,6 +7,7 @@
 #include <numbers>
 
 #include "wristlab/common/error.hpp"
+#include "wristlab/common/units.hpp"
 #include "wristlab/model/dynamics.hpp"
 #include "wristlab/model/simulator.hpp"
 
@@ -14,7 +15,6 @@ namespace wristlab {
 namespace {
 
 using Vec = Eigen::Vector3d;
-constexpr double kDeg = std::numbers::pi / 180.0;
 constexpr double kTwoPi = 2.0 * std::numbers::pi;
 
 TEST(FrequencyResponse, AtZeroFrequencyIsTheStaticCompliance) {

@@ -8,12 +8,13 @@
 
 #include "test_support.hpp"
 
+#include "wristlab/common/units.hpp"
+
 namespace wristlab {
 namespace {
 
 using test::random_posture;
 using test::random_velocity;
-constexpr double kDeg = std::numbers::pi / 180.0;
 // Closed-form expressions evaluated two ways agree to a few ulps of O(1) numbers.
 constexpr double kRoundoff = 1e-13;
 // Central differences with step h: truncation ~h^2 * |third derivative| ~ 1e-10 here, plus

@@ -3,8 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <numbers>
 
+#include "wristlab/common/units.hpp"
 #include "wristlab/model/dynamics.hpp"
 #include "wristlab/model/simulator.hpp"
 
@@ -12,7 +12,6 @@ namespace wristlab {
 namespace {
 
 using Vec = Eigen::Vector3d;
-constexpr double kDeg = std::numbers::pi / 180.0;
 
 Parameters with_tool(double mass_kg) {
   Parameters p = mean_parameters();

@@ -3,9 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <numbers>
 
 #include "wristlab/common/error.hpp"
+#include "wristlab/common/units.hpp"
 #include "wristlab/model/dynamics.hpp"
 #include "wristlab/model/trajectory.hpp"
 
@@ -13,7 +13,6 @@ namespace wristlab {
 namespace {
 
 using Vec = Eigen::Vector3d;
-constexpr double kDeg = std::numbers::pi / 180.0;
 
 Vec zero_torque(double, const Vec&, const Vec&) { return Vec::Zero(); }
 

@@ -3,9 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
-#include <numbers>
 
 #include "wristlab/common/error.hpp"
+#include "wristlab/common/units.hpp"
 #include "wristlab/model/kinematics.hpp"
 #include "wristlab/study/targets.hpp"
 
@@ -13,7 +13,6 @@ namespace wristlab {
 namespace {
 
 using Vec = Eigen::Vector3d;
-constexpr double kDeg = std::numbers::pi / 180.0;
 // Central differences in time with h = 1e-6 s on signals of ~1 rad over 0.5 s.
 constexpr double kH = 1e-6;
 constexpr double kFdTol = 1e-6;

@@ -3,9 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <numbers>
 
 #include "wristlab/common/error.hpp"
+#include "wristlab/common/units.hpp"
 #include "wristlab/model/frequency_response.hpp"
 #include "wristlab/model/kinematics.hpp"
 
@@ -13,7 +13,6 @@ namespace wristlab {
 namespace {
 
 using Vec = Eigen::Vector3d;
-constexpr double kDeg = std::numbers::pi / 180.0;
 
 TEST(Tremor, SmallSinusoidAgreesWithTheLinearPrediction) {
   // 2e-3 N m at 6 Hz in FE and RUD together: the nonlinear steady state (after 3 s, the

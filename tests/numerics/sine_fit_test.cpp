@@ -6,11 +6,12 @@
 #include <numbers>
 #include <random>
 
+#include "wristlab/common/units.hpp"
+
 namespace wristlab {
 namespace {
 
 constexpr double kPi = std::numbers::pi;
-constexpr double kDeg = kPi / 180.0;
 // Exact data: the fit is a least-squares optimum refined to 1e-9 cycles/rev, so the parameters
 // come back to round-off scaled by the conditioning of a 72-sample fit.
 constexpr double kExactTol = 1e-6;

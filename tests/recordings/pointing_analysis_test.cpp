@@ -9,6 +9,7 @@
 
 #include "test_support.hpp"
 #include "wristlab/common/error.hpp"
+#include "wristlab/common/units.hpp"
 #include "wristlab/model/kinematics.hpp"
 #include "wristlab/model/trajectory.hpp"
 #include "wristlab/recordings/pointing_analysis.hpp"
@@ -19,7 +20,6 @@
 namespace wristlab {
 namespace {
 
-constexpr double kDeg = std::numbers::pi / 180.0;
 // Rotations and atan2 of unit vectors: a few ulps of pi.
 constexpr double kAngleTol = 1e-12;
 

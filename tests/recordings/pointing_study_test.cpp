@@ -8,14 +8,13 @@
 
 #include "test_support.hpp"
 #include "wristlab/common/error.hpp"
+#include "wristlab/common/units.hpp"
 #include "wristlab/model/kinematics.hpp"
 #include "wristlab/recordings/pointing_study.hpp"
 #include "wristlab/study/experiment.hpp"
 
 namespace wristlab {
 namespace {
-
-constexpr double kDeg = std::numbers::pi / 180.0;
 
 std::string config_text(int subjects, double drift_start_sd, double drift_sd, const std::string& extra = "") {
   return "study = \"closed-loop\"\n[synthetic]\nseed = 11\ndrift_start_sd_deg = " + std::to_string(drift_start_sd) +

@@ -5,16 +5,15 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
-#include <numbers>
 #include <set>
 
+#include "wristlab/common/units.hpp"
 #include "wristlab/model/kinematics.hpp"
 #include "wristlab/recordings/recording.hpp"
 
 namespace wristlab {
 namespace {
 
-constexpr double kDeg = std::numbers::pi / 180.0;
 // Rotations built and decomposed exactly: rounding only.
 constexpr double kExactTol = 1e-12;
 

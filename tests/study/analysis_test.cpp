@@ -6,12 +6,12 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
-#include <numbers>
 #include <sstream>
 #include <nlohmann/json.hpp>
 
 #include "study_fixture.hpp"
 #include "wristlab/common/error.hpp"
+#include "wristlab/common/units.hpp"
 #include "wristlab/io/csv.hpp"
 #include "wristlab/study/analysis.hpp"
 #include "wristlab/study/config.hpp"
@@ -24,7 +24,6 @@ namespace wristlab {
 namespace {
 
 namespace fs = std::filesystem;
-constexpr double kDeg = std::numbers::pi / 180.0;
 // c in dPS = (c / K_aa) sin(theta + C): [deg N m / rad].
 constexpr double kGain = 2.0;
 // The phase of the test hypothesis: 100 deg times B_aa over the mean preset's B_aa.

@@ -5,15 +5,14 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
-#include <numbers>
 #include <sstream>
 
 #include "wristlab/common/error.hpp"
+#include "wristlab/common/units.hpp"
 
 namespace wristlab {
 namespace {
 
-constexpr double kDeg = std::numbers::pi / 180.0;
 const std::string kFits = std::string(WRISTLAB_SOURCE_DIR) + "/data/table-3-1-experimental-fits.csv";
 const std::string kThesis = std::string(WRISTLAB_SOURCE_DIR) + "/data/thesis-chapter3.toml";
 

@@ -8,11 +8,11 @@
 
 #include <cmath>
 #include <cstdio>
-#include <numbers>
 #include <toml++/toml.h>
 #include <vector>
 
 #include "wristlab/common/error.hpp"
+#include "wristlab/common/units.hpp"
 #include "wristlab/model/dynamics.hpp"
 #include "wristlab/model/kinematics.hpp"
 #include "wristlab/model/parameters.hpp"
@@ -28,8 +28,6 @@
 
 namespace wristlab {
 namespace {
-
-constexpr double kDeg = std::numbers::pi / 180.0;
 
 using test::make_hypothesis_with;
 

@@ -9,11 +9,11 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
-#include <numbers>
 #include <sstream>
 #include <toml++/toml.h>
 
 #include "wristlab/common/error.hpp"
+#include "wristlab/common/units.hpp"
 #include "wristlab/model/dynamics.hpp"
 #include "wristlab/model/dynamics_kernel.hpp"
 #include "wristlab/model/parameters.hpp"
@@ -29,8 +29,6 @@
 
 namespace wristlab {
 namespace {
-
-constexpr double kDeg = std::numbers::pi / 180.0;
 
 using test::make_hypothesis_with;
 

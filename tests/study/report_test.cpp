@@ -7,10 +7,10 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
-#include <numbers>
 #include <nlohmann/json.hpp>
 
 #include "study_fixture.hpp"
+#include "wristlab/common/units.hpp"
 #include "wristlab/study/hypothesis.hpp"
 #include "wristlab/study/runner.hpp"
 
@@ -19,7 +19,6 @@ namespace {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
-constexpr double kDeg = std::numbers::pi / 180.0;
 
 // dPS = 3 sin(theta) deg, with a diagnostic; fails (with a reason that needs escaping in JSON)
 // at 90 deg and warns at 180 deg.

@@ -8,13 +8,13 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <numbers>
 #include <sstream>
 #include <thread>
 #include <nlohmann/json.hpp>
 
 #include "study_fixture.hpp"
 #include "wristlab/common/error.hpp"
+#include "wristlab/common/units.hpp"
 #include "wristlab/io/csv.hpp"
 #include "wristlab/model/subject_sampling.hpp"
 #include "wristlab/study/config.hpp"
@@ -26,7 +26,6 @@ namespace wristlab {
 namespace {
 
 namespace fs = std::filesystem;
-constexpr double kDeg = std::numbers::pi / 180.0;
 // Fits of exact sinusoids sampled without noise come back to round-off (see sine_fit_test).
 constexpr double kExactFitTol = 1e-6;
 

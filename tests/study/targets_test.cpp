@@ -2,15 +2,12 @@
 
 #include <gtest/gtest.h>
 
-#include <numbers>
-
 #include "wristlab/common/error.hpp"
+#include "wristlab/common/units.hpp"
 #include "wristlab/model/kinematics.hpp"
 
 namespace wristlab {
 namespace {
-
-constexpr double kDeg = std::numbers::pi / 180.0;
 
 TEST(Targets, AngleConventionOfFigure34) {
   // 0: radial deviation (gamma < 0), 90: extension (beta < 0), 180: ulnar, 270: flexion.
