@@ -4,6 +4,9 @@
 #include <algorithm>
 #include <cmath>
 
+#include "wristlab/model/dynamics_kernel.hpp"
+#include "wristlab/model/pointing_kernel.hpp"
+
 namespace wristlab {
 
 Eigen::Matrix3d rotation_alpha(double a) {
@@ -52,10 +55,7 @@ Eigen::Vector3d joint_angles(const Eigen::Matrix3d& R) {
 }
 
 Eigen::Vector3d pointing_direction(const Eigen::Vector3d& q) {
-  const double ca = std::cos(q[0]), sa = std::sin(q[0]);
-  const double sb = std::sin(q[1]), cb = std::cos(q[1]);
-  const double cg = std::cos(q[2]), sg = std::sin(q[2]);
-  return {-sa * sg + ca * sb * cg, -cb * cg, -ca * sg - sa * sb * cg};  // Eq. 3-12
+  return pointing_direction_of(q);  // Eq. 3-12, model/pointing_kernel.hpp
 }
 
 Eigen::Matrix3d pointing_jacobian(const Eigen::Vector3d& q) {
@@ -70,8 +70,7 @@ Eigen::Matrix3d pointing_jacobian(const Eigen::Vector3d& q) {
 }
 
 Eigen::Vector2d screen_coordinates(const Eigen::Vector3d& q) {
-  const Eigen::Vector3d p = pointing_direction(q);
-  return {-p[0], p[2]};  // Eq. 3-1, 3-2 (C = 1)
+  return screen_point_of(q);  // Eq. 3-1, 3-2 (C = 1), model/pointing_kernel.hpp
 }
 
 std::optional<Eigen::Vector3d> posture_for_screen_point(double alpha, const Eigen::Vector2d& xy) {
@@ -103,25 +102,13 @@ double angle_between(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
   return std::atan2(a.cross(b).norm(), a.dot(b));
 }
 
+// Eq. 2-29 and its time derivative are written once, in model/dynamics_kernel.hpp.
 Eigen::Matrix3d angular_velocity_jacobian(const Eigen::Vector3d& q) {
-  const double sb = std::sin(q[1]), cb = std::cos(q[1]);
-  const double sg = std::sin(q[2]), cg = std::cos(q[2]);
-  Eigen::Matrix3d J;
-  J << sb, 0, 1,  //
-      cb * cg, sg, 0,  //
-      -cb * sg, cg, 0;
-  return J;
+  return dynamics_kernel::jacobian(dynamics_kernel::Trig<double>(q));
 }
 
 Eigen::Matrix3d angular_velocity_jacobian_dot(const Eigen::Vector3d& q, const Eigen::Vector3d& qd) {
-  const double sb = std::sin(q[1]), cb = std::cos(q[1]);
-  const double sg = std::sin(q[2]), cg = std::cos(q[2]);
-  const double bd = qd[1], gd = qd[2];
-  Eigen::Matrix3d Jd;
-  Jd << cb * bd, 0, 0,  //
-      -sb * cg * bd - cb * sg * gd, cg * gd, 0,  //
-      sb * sg * bd - cb * cg * gd, -sg * gd, 0;
-  return Jd;
+  return dynamics_kernel::jacobian_dot(dynamics_kernel::Trig<double>(q), qd);
 }
 
 Eigen::Vector3d hand_angular_velocity(const Eigen::Vector3d& q, const Eigen::Vector3d& qd) {

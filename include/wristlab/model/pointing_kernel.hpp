@@ -2,8 +2,8 @@
 /// \file model/pointing_kernel.hpp
 /// The pointing direction and screen coordinates of model/kinematics.hpp (Eq. 3-12, 3-1/3-2)
 /// written once for any scalar type, so that a pointing constraint has exact derivatives by
-/// automatic differentiation (Eigen's AutoDiffScalar). For double the values equal
-/// pointing_direction() and screen_coordinates() (tested).
+/// automatic differentiation (Eigen's AutoDiffScalar). Written here only: pointing_direction()
+/// and screen_coordinates() evaluate these for double.
 
 #include <Eigen/Core>
 #include <cmath>
