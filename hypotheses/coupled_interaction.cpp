@@ -30,10 +30,11 @@ class CoupledInteraction final : public Hypothesis {
 
   Prediction predict(const Parameters& p, const Target& target) const override {
     Prediction pred;
-    const double baseline = ps_baseline_torque(p);
+    const DynamicsModel model(p);
+    const double baseline = ps_baseline_torque(model);
     const auto residual = [&](double alpha) {
       const auto q = posture_for_screen_point(alpha, target.screen);
-      return q ? static_torque(p, *q)[0] - baseline : std::nan("");
+      return q ? static_torque(model, *q)[0] - baseline : std::nan("");
     };
     ScanOptions scan;
     scan.scan_points = o_.scan_points;
@@ -50,7 +51,7 @@ class CoupledInteraction final : public Hypothesis {
       if (std::abs(r) < std::abs(alpha)) alpha = r;
     pred.posture = *posture_for_screen_point(alpha, target.screen);
     pred.delta_ps = alpha;
-    const Eigen::Vector3d tau = static_torque(p, pred.posture);
+    const Eigen::Vector3d tau = static_torque(model, pred.posture);
     pred.cost = tau[0] - baseline;  // the residual PS torque [N m]
     pred.diagnostics["fe_torque_nm"] = tau[1];
     pred.diagnostics["rud_torque_nm"] = tau[2];

@@ -16,8 +16,9 @@ class PosturalEffort final : public Hypothesis {
  public:
   explicit PosturalEffort(const StaticPostureOptions& o) : options_(o) {}
   Prediction predict(const Parameters& p, const Target& target) const override {
-    const auto cost = [&p](const Eigen::Vector3d& q) {
-      return joint_torque_magnitude(static_torque(p, q), q[1]);  // Eq. 3-5 with Eq. 3-6
+    const DynamicsModel model(p);
+    const auto cost = [&model](const Eigen::Vector3d& q) {
+      return joint_torque_magnitude(static_torque(model, q), q[1]);  // Eq. 3-5 with Eq. 3-6
     };
     return minimize_static_posture_cost(cost, target, options_);
   }

@@ -14,8 +14,9 @@ class PotentialEnergy final : public Hypothesis {
  public:
   explicit PotentialEnergy(const StaticPostureOptions& o) : options_(o) {}
   Prediction predict(const Parameters& p, const Target& target) const override {
-    const double v0 = potential_energy(p, Eigen::Vector3d::Zero());
-    const auto cost = [&p, v0](const Eigen::Vector3d& q) { return potential_energy(p, q) - v0; };
+    const DynamicsModel model(p);
+    const double v0 = potential_energy(model, Eigen::Vector3d::Zero());
+    const auto cost = [&model, v0](const Eigen::Vector3d& q) { return potential_energy(model, q) - v0; };
     return minimize_static_posture_cost(cost, target, options_);
   }
 

@@ -47,11 +47,11 @@ wristlab::Tool tool_off_axis() {
 }
 
 void BM_InverseDynamicsComponents(benchmark::State& state) {
-  const Parameters p = wristlab::mean_parameters();
+  const wristlab::DynamicsModel model(wristlab::mean_parameters());
   const States& s = states();
   std::size_t i = 0;
   for (auto _ : state) {
-    benchmark::DoNotOptimize(wristlab::inverse_dynamics(p, s.q[i], s.qd[i], s.qdd[i]));
+    benchmark::DoNotOptimize(wristlab::inverse_dynamics(model, s.q[i], s.qd[i], s.qdd[i]));
     i = (i + 1) & 1023;
   }
 }
@@ -60,7 +60,7 @@ BENCHMARK(BM_InverseDynamicsComponents);
 // The per-component inverse dynamics of N states read from and written to flat arrays, as the
 // Python package's inverse_dynamics does (the C++ loop its benchmark compares with).
 void BM_InverseDynamicsArrays(benchmark::State& state) {
-  const Parameters p = wristlab::mean_parameters();
+  const wristlab::DynamicsModel model(wristlab::mean_parameters());
   const auto n = static_cast<std::size_t>(state.range(0));
   std::mt19937 gen(42);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
@@ -71,7 +71,7 @@ void BM_InverseDynamicsArrays(benchmark::State& state) {
     for (std::size_t i = 0; i < n; ++i) {
       const std::size_t k = 3 * i;
       const wristlab::TorqueComponents t = wristlab::inverse_dynamics(
-          p, Vec(q[k], q[k + 1], q[k + 2]), Vec(qd[k], qd[k + 1], qd[k + 2]), Vec(qdd[k], qdd[k + 1], qdd[k + 2]));
+          model, Vec(q[k], q[k + 1], q[k + 2]), Vec(qd[k], qd[k + 1], qd[k + 2]), Vec(qdd[k], qdd[k + 1], qdd[k + 2]));
       const Vec* parts[6] = {&t.acceleration, &t.velocity_product, &t.damping, &t.stiffness, &t.gravity, &t.total};
       for (int c = 0; c < 6; ++c)
         for (int j = 0; j < 3; ++j) out[c][k + j] = (*parts[c])[j];
@@ -84,11 +84,11 @@ void BM_InverseDynamicsArrays(benchmark::State& state) {
 BENCHMARK(BM_InverseDynamicsArrays)->Arg(1000000)->Unit(benchmark::kMillisecond);
 
 void BM_InverseDynamicsTotal(benchmark::State& state) {
-  const Parameters p = wristlab::mean_parameters();
+  const wristlab::DynamicsModel model(wristlab::mean_parameters());
   const States& s = states();
   std::size_t i = 0;
   for (auto _ : state) {
-    benchmark::DoNotOptimize(wristlab::inverse_dynamics_total(p, s.q[i], s.qd[i], s.qdd[i]));
+    benchmark::DoNotOptimize(wristlab::inverse_dynamics_total(model, s.q[i], s.qd[i], s.qdd[i]));
     i = (i + 1) & 1023;
   }
 }
@@ -98,10 +98,11 @@ BENCHMARK(BM_InverseDynamicsTotal);
 void BM_InverseDynamicsTotalWithTool(benchmark::State& state) {
   Parameters p = wristlab::mean_parameters();
   p.tool = tool_off_axis();
+  const wristlab::DynamicsModel model(p);
   const States& s = states();
   std::size_t i = 0;
   for (auto _ : state) {
-    benchmark::DoNotOptimize(wristlab::inverse_dynamics_total(p, s.q[i], s.qd[i], s.qdd[i]));
+    benchmark::DoNotOptimize(wristlab::inverse_dynamics_total(model, s.q[i], s.qd[i], s.qdd[i]));
     i = (i + 1) & 1023;
   }
 }
@@ -123,11 +124,11 @@ void BM_InverseDynamicsKernel(benchmark::State& state) {
 BENCHMARK(BM_InverseDynamicsKernel)->ArgName("tool")->Arg(0)->Arg(1);
 
 void BM_ForwardAcceleration(benchmark::State& state) {
-  const Parameters p = wristlab::mean_parameters();
+  const wristlab::DynamicsModel model(wristlab::mean_parameters());
   const States& s = states();
   std::size_t i = 0;
   for (auto _ : state) {
-    benchmark::DoNotOptimize(wristlab::forward_acceleration(p, s.q[i], s.qd[i], s.qdd[i] * 0.01));
+    benchmark::DoNotOptimize(wristlab::forward_acceleration(model, s.q[i], s.qd[i], s.qdd[i] * 0.01));
     i = (i + 1) & 1023;
   }
 }
@@ -136,10 +137,11 @@ BENCHMARK(BM_ForwardAcceleration);
 // A 0.5 s minimum-jerk movement's inverse-dynamics torques, then 1 s of settling.
 void simulate_movement(benchmark::State& state, wristlab::IntegrationMethod method, double rtol) {
   const Parameters p = wristlab::mean_parameters();
+  const wristlab::DynamicsModel model(p);
   const wristlab::MinimumJerkMovement plan(Vec::Zero(), Vec(5 * kDeg, -12 * kDeg, 8 * kDeg), 0.5);
   const wristlab::TorqueLaw law = [&](double t, const Vec&, const Vec&) {
     const wristlab::JointSample js = plan.sample(t);
-    return wristlab::inverse_dynamics_total(p, js.q, js.qd, js.qdd);
+    return wristlab::inverse_dynamics_total(model, js.q, js.qd, js.qdd);
   };
   wristlab::SimulatorOptions o;
   o.t_end = 1.5;

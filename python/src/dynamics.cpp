@@ -24,7 +24,7 @@ void store(double* out, std::size_t i, const Eigen::Vector3d& v) {
 
 py::dict inverse_dynamics_arrays(const py::object& params, const py::handle& q_in, const py::handle& qd_in,
                                  const py::handle& qdd_in, const std::string& approximation) {
-  const Parameters p = parameters_argument(params);
+  const DynamicsModel model(parameters_argument(params));
   const Approximation a = approximation_from_string(approximation);
   const JointArray q(q_in, "q"), qd(qd_in, "qd"), qdd(qdd_in, "qdd");
   require_same_shape({&q, &qd, &qdd}, "q, qd and qdd");
@@ -39,7 +39,7 @@ py::dict inverse_dynamics_arrays(const py::object& params, const py::handle& q_i
   {
     py::gil_scoped_release nogil;
     for (std::size_t i = 0; i < n; ++i) {
-      const TorqueComponents t = inverse_dynamics(p, q.row(i), qd.row(i), qdd.row(i), a);
+      const TorqueComponents t = inverse_dynamics(model, q.row(i), qd.row(i), qdd.row(i), a);
       store(d[0], i, t.acceleration);
       store(d[1], i, t.velocity_product);
       store(d[2], i, t.damping);
@@ -55,19 +55,19 @@ py::dict inverse_dynamics_arrays(const py::object& params, const py::handle& q_i
 
 py::array_t<double> forward_acceleration_array(const py::object& params, const py::handle& q_in,
                                                const py::handle& qd_in, const py::handle& tau_in) {
-  const Parameters p = parameters_argument(params);
+  const DynamicsModel model(parameters_argument(params));
   const JointArray q(q_in, "q"), qd(qd_in, "qd"), tau(tau_in, "tau");
   require_same_shape({&q, &qd, &tau}, "q, qd and tau");
   py::array_t<double> out = joint_output(q.rows(), q.single());
   double* d = out.mutable_data();
   py::gil_scoped_release nogil;
-  for (std::size_t i = 0; i < q.rows(); ++i) store(d, i, forward_acceleration(p, q.row(i), qd.row(i), tau.row(i)));
+  for (std::size_t i = 0; i < q.rows(); ++i) store(d, i, forward_acceleration(model, q.row(i), qd.row(i), tau.row(i)));
   return out;
 }
 
 py::array_t<double> mass_matrix_array(const py::object& params, const py::handle& q_in,
                                       const std::string& approximation) {
-  const Parameters p = parameters_argument(params);
+  const DynamicsModel model(parameters_argument(params));
   const Approximation a = approximation_from_string(approximation);
   const JointArray q(q_in, "q");
   const auto n = static_cast<py::ssize_t>(q.rows());
@@ -76,7 +76,7 @@ py::array_t<double> mass_matrix_array(const py::object& params, const py::handle
   double* d = out.mutable_data();
   py::gil_scoped_release nogil;
   for (std::size_t i = 0; i < q.rows(); ++i) {
-    const Eigen::Matrix3d M = mass_matrix(p, q.row(i), a);
+    const Eigen::Matrix3d M = mass_matrix(model, q.row(i), a);
     for (int r = 0; r < 3; ++r)
       for (int c = 0; c < 3; ++c) d[9 * i + 3 * r + c] = M(r, c);
   }

@@ -15,7 +15,7 @@ Eigen::Vector3d rest_posture(const py::handle& posture_deg) {
 }
 
 py::dict modes_dict(const py::object& params, const py::handle& posture_deg) {
-  const ModalAnalysis a = modal_analysis(linearize_at_rest(parameters_argument(params), rest_posture(posture_deg)));
+  const ModalAnalysis a = modal_analysis(linearize_at_rest(DynamicsModel(parameters_argument(params)), rest_posture(posture_deg)));
   py::list kind;
   std::vector<double> fn, zeta, fd, fu;
   py::array_t<double> shapes({static_cast<py::ssize_t>(a.modes.size()), py::ssize_t{3}});
@@ -54,7 +54,7 @@ py::dict frequency_response_dict(const py::object& params, const py::handle& pos
   std::vector<FrequencyResponsePoint> r;
   {
     py::gil_scoped_release nogil;
-    r = frequency_response(linearize_at_rest(p, q0), freqs);
+    r = frequency_response(linearize_at_rest(DynamicsModel(p), q0), freqs);
   }
   const auto n = static_cast<py::ssize_t>(r.size());
   py::array_t<std::complex<double>> H({n, py::ssize_t{3}, py::ssize_t{3}});

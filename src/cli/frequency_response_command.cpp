@@ -42,7 +42,7 @@ void run(const Options& o) {
   } catch (const InputError& e) {
     throw InputError(std::string("--from-hz, --to-hz, --points: ") + e.what());
   }
-  const std::vector<FrequencyResponsePoint> response = frequency_response(linearize_at_rest(p, q0), f);
+  const std::vector<FrequencyResponsePoint> response = frequency_response(linearize_at_rest(DynamicsModel(p), q0), f);
 
   const char* joints[3] = {"alpha", "beta", "gamma"};
   std::ostringstream csv;

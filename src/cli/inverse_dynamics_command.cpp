@@ -37,11 +37,12 @@ void run(const Options& o) {
   out.header = table.header;
   for (const char* comp : kComponents)
     for (const char* j : {"alpha", "beta", "gamma"}) out.header.push_back(std::string(comp) + '_' + j);
+  const DynamicsModel model(p);
   for (std::size_t r = 0; r < table.rows.size(); ++r) {
     double v[9];
     for (int i = 0; i < 9; ++i) v[i] = table.number(r, col[i]);
     const Eigen::Vector3d q(v[0], v[1], v[2]), qd(v[3], v[4], v[5]), qdd(v[6], v[7], v[8]);
-    const TorqueComponents t = inverse_dynamics(p, q, qd, qdd, approx);
+    const TorqueComponents t = inverse_dynamics(model, q, qd, qdd, approx);
     std::vector<std::string> row = table.rows[r];
     for (const Eigen::Vector3d* comp : {&t.acceleration, &t.velocity_product, &t.damping,
                                         &t.stiffness, &t.gravity, &t.total})

@@ -21,7 +21,7 @@ struct Options {
 void run(const Options& o) {
   const Parameters p = resolve_parameters(o.rest.params);
   const Eigen::Vector3d q0 = o.rest.posture();
-  const ModalAnalysis a = modal_analysis(linearize_at_rest(p, q0));
+  const ModalAnalysis a = modal_analysis(linearize_at_rest(DynamicsModel(p), q0));
 
   std::ostringstream csv;
   csv << "mode,natural_frequency_hz,damping_ratio,damped_frequency_hz,undamped_frequency_hz,"

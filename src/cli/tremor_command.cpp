@@ -60,7 +60,7 @@ void run(const Options& o) {
   const SimulationResult& r = s.simulation;
   if (!o.output.empty()) {
     const TremorTorque tremor(in);
-    const Eigen::Vector3d hold = static_torque(p, q0);
+    const Eigen::Vector3d hold = static_torque(DynamicsModel(p), q0);
     CsvTable table;
     table.header = {"time",     "alpha",     "beta",      "gamma",    "alpha_dot",
                     "beta_dot", "gamma_dot", "tau_alpha", "tau_beta", "tau_gamma"};
@@ -85,7 +85,7 @@ void run(const Options& o) {
   double linear_pointing = 0.0;
   if (!in.band()) {
     // To first order the joints move as H u, the pointing direction on the ellipse dp/dq H u.
-    const LinearizedModel lin = linearize_at_rest(p, q0);
+    const LinearizedModel lin = linearize_at_rest(DynamicsModel(p), q0);
     const Eigen::Vector3cd x = joint_receptance(lin, in.frequency_hz) * in.amplitude_nm.cast<std::complex<double>>();
     linear_joint = x.cwiseAbs();
     linear_pointing = peak_excursion(lin.pointing.cast<std::complex<double>>() * x);

@@ -8,7 +8,6 @@
 #include "wristlab/common/error.hpp"
 #include "wristlab/model/distal_body.hpp"
 #include "wristlab/model/dynamics_kernel.hpp"
-#include "wristlab/model/kinematics.hpp"
 
 namespace wristlab {
 namespace {
@@ -52,13 +51,17 @@ DynamicsModel::DynamicsModel(const Parameters& p)
       gravity(p.g),
       hand_weight_moment(p.g * p.l * p.m),
       stiffness(joint_stiffness(p)),
-      damping(joint_damping(p)) {
-  // Table 2-3's hand needs no tensor (its terms are written out); spare the per-state callers
-  // of the Parameters overloads the parallel-axis sum.
+      damping(joint_damping(p)),
+      lumped_inertia(hand_inertia),
+      lumped_weight_moment(hand_weight_moment) {
+  // Table 2-3's hand needs no tensor (its terms are written out), and is its own lumped hand.
   if (!tool) return;
   const DistalBody body = distal_body(p);
   body_inertia = body.inertia;
   first_moment = body.first_moment;
+  const Parameters lumped = lumped_hand(p);
+  lumped_inertia = Eigen::Vector3d(lumped.I_Hx, lumped.I_Hy, lumped.I_Hz);
+  lumped_weight_moment = lumped.g * lumped.l * lumped.m;
 }
 
 std::string_view to_string(Approximation a) {
@@ -83,68 +86,62 @@ Approximation approximation_from_string(std::string_view name) {
                    "' (valid: full, no-velocity, linearized, decoupled)");
 }
 
-Eigen::Matrix3d mass_matrix(const Parameters& p, const Eigen::Vector3d& q, Approximation a) {
-  if (a != Approximation::kFull && a != Approximation::kNoVelocity && has_tool(p))
-    return mass_matrix(lumped_hand(p), q, a);
+Eigen::Matrix3d dynamics_detail::approximate_mass_matrix(const DynamicsModel& m, const Eigen::Vector3d& q,
+                                                         Approximation a) {
   Eigen::Matrix3d M = Eigen::Matrix3d::Zero();
+  // The approximations on the lumped hand (lumped_hand(): the hand's own without a tool).
+  const Eigen::Vector3d& I = m.lumped_inertia;
   switch (a) {
     case Approximation::kFull:
-    case Approximation::kNoVelocity: {
-      return mass_matrix(DynamicsModel(p), q);
-    }
+    case Approximation::kNoVelocity: return mass_matrix(m, q);
     case Approximation::kLinearized: {  // Eq. 2-6
-      const double b = q[1] * p.I_Hx, c = q[2] * (p.I_Hy - p.I_Hz);
-      M << p.I_Hy + p.I_Ay, c, b,  //
-          c, p.I_Hz, 0.0,          //
-          b, 0.0, p.I_Hx;
+      const double b = q[1] * I[0], c = q[2] * (I[1] - I[2]);
+      M << I[1] + m.forearm_inertia, c, b,  //
+          c, I[2], 0.0,                     //
+          b, 0.0, I[0];
       return M;
     }
     case Approximation::kDecoupled:  // Eq. 2-7
-      M.diagonal() << p.I_Hy + p.I_Ay, p.I_Hz, p.I_Hx;
+      M.diagonal() << I[1] + m.forearm_inertia, I[2], I[0];
       return M;
   }
   return M;
 }
 
-Eigen::Vector3d velocity_product(const Parameters& p, const Eigen::Vector3d& q,
+Eigen::Vector3d velocity_product(const DynamicsModel& m, const Eigen::Vector3d& q,
                                  const Eigen::Vector3d& qd, Approximation a) {
   if (a != Approximation::kFull) return Eigen::Vector3d::Zero();
   // Euler's equations about the fixed wrist centre, mapped to the joint axes by J^T.
   const Trig t(q);
   const Eigen::Matrix3d J = jacobian(t);
-  return J.transpose() * body_velocity_torque(DynamicsModel(p), t, J, qd);
+  return J.transpose() * body_velocity_torque(m, t, J, qd);
 }
 
-Eigen::Vector3d damping_torque(const Parameters& p, const Eigen::Vector3d& qd, Approximation a) {
-  return maybe_diagonal(joint_damping(p), a) * qd;
+Eigen::Vector3d damping_torque(const DynamicsModel& m, const Eigen::Vector3d& qd, Approximation a) {
+  return maybe_diagonal(m.damping, a) * qd;
 }
 
-Eigen::Vector3d stiffness_torque(const Parameters& p, const Eigen::Vector3d& q, Approximation a) {
-  return maybe_diagonal(joint_stiffness(p), a) * q;
+Eigen::Vector3d stiffness_torque(const DynamicsModel& m, const Eigen::Vector3d& q, Approximation a) {
+  return maybe_diagonal(m.stiffness, a) * q;
 }
 
-Eigen::Vector3d gravity_torque(const Parameters& p, const Eigen::Vector3d& q, Approximation a) {
-  if (a != Approximation::kFull && a != Approximation::kNoVelocity && has_tool(p))
-    return gravity_torque(lumped_hand(p), q, a);
-  const double glm = p.g * p.l * p.m;
+Eigen::Vector3d gravity_torque(const DynamicsModel& m, const Eigen::Vector3d& q, Approximation a) {
+  const double glm = m.lumped_weight_moment;
   switch (a) {
     case Approximation::kFull:
-    case Approximation::kNoVelocity: {
-      const Trig t(q);
-      return full_gravity_torque(DynamicsModel(p), t);
-    }
+    case Approximation::kNoVelocity: return full_gravity_torque(m, Trig(q));
     case Approximation::kLinearized: return glm * Eigen::Vector3d(-q[1], -q[0], -1.0);
     case Approximation::kDecoupled: return Eigen::Vector3d(0.0, 0.0, -glm);
   }
   return Eigen::Vector3d::Zero();
 }
 
-Eigen::Matrix3d gravity_stiffness(const Parameters& p, const Eigen::Vector3d& q) {
-  // Second derivatives of the third row r of hand_orientation(): V = g r(q) . h.
+Eigen::Matrix3d gravity_stiffness(const DynamicsModel& m, const Eigen::Vector3d& q) {
+  // Second derivatives of world_vertical(), the third row of hand_orientation(): V = g z(q) . h.
   const Trig t(q);
-  const DistalBody body = distal_body(p);
-  const Eigen::Vector3d& h = body.first_moment;
-  const double r1 = t.sb * t.sa * t.cg + t.sg * t.ca, r2 = t.cg * t.ca - t.sb * t.sg * t.sa;
+  const Eigen::Vector3d& h = m.first_moment;
+  const Eigen::Vector3d z = dynamics_kernel::world_vertical(t);
+  const double r1 = z[1], r2 = z[2];
   Eigen::Matrix3d H;
   H(0, 0) = h[0] * t.cb * t.sa - h[1] * r1 - h[2] * r2;
   H(0, 1) = h[0] * t.sb * t.ca + h[1] * t.cb * t.ca * t.cg - h[2] * t.cb * t.sg * t.ca;
@@ -155,16 +152,7 @@ Eigen::Matrix3d gravity_stiffness(const Parameters& p, const Eigen::Vector3d& q)
   H(1, 0) = H(0, 1);
   H(2, 0) = H(0, 2);
   H(2, 1) = H(1, 2);
-  return p.g * H;
-}
-
-Eigen::Vector3d static_torque(const Parameters& p, const Eigen::Vector3d& q, Approximation a) {
-  return stiffness_torque(p, q, a) + gravity_torque(p, q, a);
-}
-
-StateDynamics full_dynamics(const Parameters& p, const Eigen::Vector3d& q,
-                            const Eigen::Vector3d& qd, const Eigen::Vector3d& qdd) {
-  return full_dynamics(DynamicsModel(p), q, qd, qdd);
+  return m.gravity * H;
 }
 
 StateDynamics full_dynamics(const DynamicsModel& m, const Eigen::Vector3d& q,
@@ -183,28 +171,18 @@ StateDynamics full_dynamics(const DynamicsModel& m, const Eigen::Vector3d& q,
   return d;
 }
 
-TorqueComponents inverse_dynamics(const Parameters& p, const Eigen::Vector3d& q,
+TorqueComponents inverse_dynamics(const DynamicsModel& m, const Eigen::Vector3d& q,
                                   const Eigen::Vector3d& qd, const Eigen::Vector3d& qdd,
                                   Approximation a) {
-  if (a == Approximation::kFull) return full_dynamics(p, q, qd, qdd).torques;
+  if (a == Approximation::kFull) return full_dynamics(m, q, qd, qdd).torques;
   TorqueComponents t;
-  t.acceleration = mass_matrix(p, q, a) * qdd;
-  t.velocity_product = velocity_product(p, q, qd, a);
-  t.damping = damping_torque(p, qd, a);
-  t.stiffness = stiffness_torque(p, q, a);
-  t.gravity = gravity_torque(p, q, a);
+  t.acceleration = mass_matrix(m, q, a) * qdd;
+  t.velocity_product = velocity_product(m, q, qd, a);
+  t.damping = damping_torque(m, qd, a);
+  t.stiffness = stiffness_torque(m, q, a);
+  t.gravity = gravity_torque(m, q, a);
   t.total = t.acceleration + t.velocity_product + t.damping + t.stiffness + t.gravity;
   return t;
-}
-
-Eigen::Vector3d inverse_dynamics_total(const Parameters& p, const Eigen::Vector3d& q,
-                                       const Eigen::Vector3d& qd, const Eigen::Vector3d& qdd) {
-  return inverse_dynamics_total(DynamicsModel(p), q, qd, qdd);
-}
-
-Eigen::Vector3d forward_acceleration(const Parameters& p, const Eigen::Vector3d& q,
-                                     const Eigen::Vector3d& qd, const Eigen::Vector3d& tau) {
-  return forward_acceleration(DynamicsModel(p), q, qd, tau);
 }
 
 Eigen::Vector3d forward_acceleration(const DynamicsModel& m, const Eigen::Vector3d& q,
@@ -233,26 +211,13 @@ Eigen::Matrix<double, 3, 6> forward_acceleration_jacobian(const DynamicsModel& m
   return -llt.solve(did);
 }
 
-double kinetic_energy(const Parameters& p, const Eigen::Vector3d& q, const Eigen::Vector3d& qd) {
-  const Eigen::Vector3d w = angular_velocity_jacobian(q) * qd;
-  return 0.5 * (w.dot(inertia_times(DynamicsModel(p), w)) + p.I_Ay * qd[0] * qd[0]);
+double kinetic_energy(const DynamicsModel& m, const Eigen::Vector3d& q, const Eigen::Vector3d& qd) {
+  const Eigen::Vector3d w = jacobian(Trig(q)) * qd;
+  return 0.5 * (w.dot(inertia_times(m, w)) + m.forearm_inertia * qd[0] * qd[0]);
 }
 
-double elastic_potential(const Parameters& p, const Eigen::Vector3d& q) {
-  return 0.5 * q.dot(joint_stiffness(p) * q);
-}
-
-double gravitational_potential(const Parameters& p, const Eigen::Vector3d& q) {
-  const double sa = std::sin(q[0]), ca = std::cos(q[0]);
-  const double sb = std::sin(q[1]);
-  const double sg = std::sin(q[2]), cg = std::cos(q[2]);
-  double v = -p.g * p.m * p.l * (ca * sg + sa * sb * cg);  // Eq. 2-35, last term
-  if (has_tool(p)) v += p.g * p.tool.mass_kg * hand_orientation(q).row(2).dot(p.tool.com_m);
-  return v;
-}
-
-double potential_energy(const Parameters& p, const Eigen::Vector3d& q) {
-  return elastic_potential(p, q) + gravitational_potential(p, q);
+double elastic_potential(const DynamicsModel& m, const Eigen::Vector3d& q) {
+  return 0.5 * q.dot(m.stiffness * q);
 }
 
 }  // namespace wristlab

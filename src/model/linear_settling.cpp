@@ -43,7 +43,7 @@ void LinearSettling::advance(Eigen::Vector3d& q, Eigen::Vector3d& qd, double h) 
   qd = x.tail<3>();
 }
 
-std::optional<LinearSettling> linear_settling(const Parameters& p, const Eigen::Vector3d& held_torque,
+std::optional<LinearSettling> linear_settling(const DynamicsModel& m, const Eigen::Vector3d& held_torque,
                                               const Eigen::Vector3d& q_guess, double dt) {
   if (!held_torque.allFinite() || !q_guess.allFinite() || !(dt > 0.0)) return std::nullopt;
   // Newton on K q + g(q) = tau; its Jacobian is Kt(q). From a guess a degree or so away it
@@ -52,15 +52,15 @@ std::optional<LinearSettling> linear_settling(const Parameters& p, const Eigen::
   bool converged = false;
   for (int it = 0; it < 30 && !converged; ++it) {
     if (!validate_rest_posture(q).empty()) return std::nullopt;
-    const Eigen::Matrix3d Kt = joint_stiffness(p) + gravity_stiffness(p, q);
-    const Eigen::Vector3d dq = Kt.partialPivLu().solve(static_torque(p, q) - held_torque);
+    const Eigen::Matrix3d Kt = m.stiffness + gravity_stiffness(m, q);
+    const Eigen::Vector3d dq = Kt.partialPivLu().solve(static_torque(m, q) - held_torque);
     if (!dq.allFinite()) return std::nullopt;
     q -= dq;
     converged = dq.lpNorm<Eigen::Infinity>() <= 1e-15 * (1.0 + q.lpNorm<Eigen::Infinity>());
   }
   if (!converged || !validate_rest_posture(q).empty()) return std::nullopt;
 
-  const LinearizedModel lin = linearize_at_rest(p, q);
+  const LinearizedModel lin = linearize_at_rest(m, q);
   const Eigen::Matrix3d K = 0.5 * (lin.K + lin.K.transpose());  // symmetric up to rounding
   const double k_min = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(K, Eigen::EigenvaluesOnly)
                            .eigenvalues()

@@ -28,14 +28,14 @@ std::string validate_rest_posture(const Eigen::Vector3d& q0) {
   return {};
 }
 
-LinearizedModel linearize_at_rest(const Parameters& p, const Eigen::Vector3d& q0) {
+LinearizedModel linearize_at_rest(const DynamicsModel& m, const Eigen::Vector3d& q0) {
   if (const std::string problem = validate_rest_posture(q0); !problem.empty()) throw InputError(problem);
   LinearizedModel lin;
   lin.posture = q0;
-  lin.holding_torque = static_torque(p, q0);
-  lin.M = mass_matrix(p, q0);
-  lin.B = joint_damping(p);
-  lin.K = joint_stiffness(p) + gravity_stiffness(p, q0);
+  lin.holding_torque = static_torque(m, q0);
+  lin.M = mass_matrix(m, q0);
+  lin.B = m.damping;
+  lin.K = m.stiffness + gravity_stiffness(m, q0);
   lin.pointing = pointing_jacobian(q0);
   return lin;
 }

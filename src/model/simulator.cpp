@@ -246,7 +246,7 @@ SimulationResult Simulator::run(const Parameters& p, const Eigen::Vector3d& q0,
     if (o.settling.enabled && tout >= o.settling.not_before_s) {
       if (may_linearize && !linear_on) {
         if (!linear_tried) {
-          linear = linear_settling(p, *o.settling.held_torque, r.q.back(), o.output_dt);
+          linear = linear_settling(model, *o.settling.held_torque, r.q.back(), o.output_dt);
           linear_tried = true;
         }
         if (linear && linear->reach(r.q.back(), r.qd.back()) <= o.settling.linear_radius) {

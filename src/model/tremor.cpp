@@ -97,7 +97,7 @@ TremorSimulation simulate_tremor(const Parameters& p, const Eigen::Vector3d& q0,
   if (!std::isfinite(transient_s) || transient_s < 0.0)
     throw InputError("tremor transient must not be negative (s)");
   const TremorTorque tremor(in);
-  const Eigen::Vector3d hold = static_torque(p, q0);
+  const Eigen::Vector3d hold = static_torque(DynamicsModel(p), q0);
   const double f_max = in.band() ? in.band_high_hz : in.frequency_hz;
   SimulatorOptions o;
   o.t_end = transient_s + duration_s;

@@ -39,11 +39,11 @@ const char* approximation_name(int i) {
   return (i >= 0 && i < kApproximationCount) ? names[i] : "?";
 }
 
-SampleTorques sample_torques(const Parameters& p, const Eigen::Vector3d& q,
+SampleTorques sample_torques(const DynamicsModel& m, const Eigen::Vector3d& q,
                              const Eigen::Vector3d& qd, const Eigen::Vector3d& qdd) {
   SampleTorques out;
   out.sin_beta = std::sin(q[1]);
-  const StateDynamics d = full_dynamics(p, q, qd, qdd);
+  const StateDynamics d = full_dynamics(m, q, qd, qdd);
   const Eigen::Matrix3d& M = d.mass_matrix;
   const TorqueComponents& f = out.full = d.torques;
   out.main_inertia = diagonal_times(M, qdd);
@@ -51,13 +51,13 @@ SampleTorques sample_torques(const Parameters& p, const Eigen::Vector3d& q,
   // Approximation 1 differs from the full model by c alone (same M, B, K, g).
   out.approximation_total[0] = f.total - f.velocity_product;
   // Approximation 2 (Eq. 2-6): linearised M and g, the full B and K.
-  out.approximation_total[1] = mass_matrix(p, q, Approximation::kLinearized) * qdd + f.damping +
-                               f.stiffness + gravity_torque(p, q, Approximation::kLinearized);
+  out.approximation_total[1] = mass_matrix(m, q, Approximation::kLinearized) * qdd + f.damping +
+                               f.stiffness + gravity_torque(m, q, Approximation::kLinearized);
   // Approximation 3 (Eq. 2-7): diagonal M, B, K and constant g.
   out.approximation_total[2] =
-      diagonal_times(mass_matrix(p, q, Approximation::kDecoupled), qdd) +
-      diagonal_times(joint_damping(p), qd) + diagonal_times(joint_stiffness(p), q) +
-      gravity_torque(p, q, Approximation::kDecoupled);
+      diagonal_times(mass_matrix(m, q, Approximation::kDecoupled), qdd) +
+      diagonal_times(m.damping, qd) + diagonal_times(m.stiffness, q) +
+      gravity_torque(m, q, Approximation::kDecoupled);
   return out;
 }
 
@@ -66,6 +66,7 @@ MovementTorques analyze_movement(const Parameters& p, const ProcessedSignals& s,
   if (seg.end > s.size() || seg.begin + 2 > seg.end || seg.peak < seg.begin || seg.peak >= seg.end)
     throw InputError("torque analysis: segment [" + std::to_string(seg.begin) + ", " +
                      std::to_string(seg.end) + ") is not a movement inside the recording");
+  const DynamicsModel model(p);  // once per movement, shared by its samples
   MovementTorques out;
   out.start_s = s.time[seg.begin];
   out.duration_s = s.time[seg.end - 1] - s.time[seg.begin];
@@ -82,7 +83,7 @@ MovementTorques analyze_movement(const Parameters& p, const ProcessedSignals& s,
     const Eigen::Vector3d q(s.q[0][i], s.q[1][i], s.q[2][i]);
     const Eigen::Vector3d qd(s.qd[0][i], s.qd[1][i], s.qd[2][i]);
     const Eigen::Vector3d qdd(s.qdd[0][i], s.qdd[1][i], s.qdd[2][i]);
-    const SampleTorques st = sample_torques(p, q, qd, qdd);
+    const SampleTorques st = sample_torques(model, q, qd, qdd);
     const TorqueComponents& full = st.full;
     // joint_torque_magnitude() (Eq. 2-3) with sin(beta) evaluated once per sample.
     const double sin_beta = st.sin_beta;
@@ -102,8 +103,8 @@ MovementTorques analyze_movement(const Parameters& p, const ProcessedSignals& s,
 
     // Main (diagonal) and interaction (off-diagonal, plus c) torques, Eq. 2-4 and 2-5.
     const Eigen::Vector3d& main_i = st.main_inertia;
-    const Eigen::Vector3d main_d = diagonal_times(joint_damping(p), qd);
-    const Eigen::Vector3d main_k = diagonal_times(joint_stiffness(p), q);
+    const Eigen::Vector3d main_d = diagonal_times(model.damping, qd);
+    const Eigen::Vector3d main_k = diagonal_times(model.stiffness, q);
     const Eigen::Vector3d inter_i = inertia - main_i;
     const Eigen::Vector3d inter_d = full.damping - main_d;
     const Eigen::Vector3d inter_k = full.stiffness - main_k;

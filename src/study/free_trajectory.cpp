@@ -249,7 +249,7 @@ std::optional<Eigen::Vector3d> nearest_pointing_posture(const Target& target) {
   return posture_for_screen_point(m.x, target.screen);
 }
 
-void FreeTrajectory::sample(const Parameters& p, double time, Eigen::Vector3d& q, Eigen::Vector3d& qd,
+void FreeTrajectory::sample(const DynamicsModel& m, double time, Eigen::Vector3d& q, Eigen::Vector3d& qd,
                             Eigen::Vector3d& qdd) const {
   const Eigen::VectorXd x = solution.state(time);
   q = x.segment<3>(0);
@@ -259,22 +259,22 @@ void FreeTrajectory::sample(const Parameters& p, double time, Eigen::Vector3d& q
     case FreeTrajectoryCost::kJerk: qdd = x.segment<3>(6); break;
     case FreeTrajectoryCost::kTorqueChange: {
       const Eigen::Vector3d tau = x.segment<3>(6);
-      qdd = plan_acceleration(DynamicsModel(p), q, qd, tau, plan == FreeTrajectoryPlan::kTwoDof);
+      qdd = plan_acceleration(m, q, qd, tau, plan == FreeTrajectoryPlan::kTwoDof);
       break;
     }
   }
 }
 
-Eigen::Vector3d FreeTrajectory::torque(const Parameters& p, double time) const {
+Eigen::Vector3d FreeTrajectory::torque(const DynamicsModel& m, double time) const {
   Eigen::Vector3d tau;
   if (cost_kind == FreeTrajectoryCost::kTorqueChange) {
     tau = solution.state(time).segment<3>(6);
   } else {
     Eigen::Vector3d q, qd, qdd;
-    sample(p, time, q, qd, qdd);
-    tau = inverse_dynamics_total(p, q, qd, qdd);
+    sample(m, time, q, qd, qdd);
+    tau = inverse_dynamics_total(m, q, qd, qdd);
   }
-  if (plan == FreeTrajectoryPlan::kTwoDof) tau[0] = ps_baseline_torque(p);
+  if (plan == FreeTrajectoryPlan::kTwoDof) tau[0] = ps_baseline_torque(m);
   return tau;
 }
 
@@ -328,7 +328,7 @@ FreeTrajectoryProblem free_trajectory_problem(const Parameters& p, const Target&
     fix(ocp.final_lower, ocp.final_upper, 6, zero);
   }
   if (cost == FreeTrajectoryCost::kTorqueChange) {
-    Eigen::Vector3d tau0 = static_torque(p, zero);
+    Eigen::Vector3d tau0 = static_torque(model, zero);
     if (two_dof) tau0[0] = 0.0;
     fix(ocp.initial_lower, ocp.initial_upper, 6, tau0);
   }
@@ -363,6 +363,7 @@ FreeTrajectoryProblem free_trajectory_problem(const Parameters& p, const Target&
 FreeTrajectory solve_free_trajectory(const Parameters& p, const Target& target, FreeTrajectoryCost cost,
                                      const FreeTrajectoryOptions& o) {
   const FreeTrajectoryProblem fp = free_trajectory_problem(p, target, cost, o);
+  const DynamicsModel& model = *fp.model;
   CollocationOptions co;
   co.intervals = o.intervals;
   co.transcription = o.transcription;
@@ -380,12 +381,12 @@ FreeTrajectory solve_free_trajectory(const Parameters& p, const Target& target, 
   tr.max_violation = r.max_violation;
   for (double t : r.trajectory.t) {
     Eigen::Vector3d q, qd, qdd;
-    tr.sample(p, t, q, qd, qdd);
+    tr.sample(model, t, q, qd, qdd);
     tr.t.push_back(t);
     tr.q.push_back(q);
     tr.qd.push_back(qd);
     tr.qdd.push_back(qdd);
-    tr.tau.push_back(tr.torque(p, t));
+    tr.tau.push_back(tr.torque(model, t));
   }
   return tr;
 }
@@ -418,8 +419,9 @@ Prediction predict_free_trajectory(const Parameters& p, const Target& target, Fr
   // two_dof: the 3-DOF model under the planned FE/RUD torques, PS at its baseline, the planned
   // final posture's static torques held after T until the hand settles.
   const double T = o.duration_s;
-  Eigen::Vector3d hold = static_torque(p, q_end);
-  hold[0] = ps_baseline_torque(p);
+  const DynamicsModel model(p);
+  Eigen::Vector3d hold = static_torque(model, q_end);
+  hold[0] = ps_baseline_torque(model);
   SimulatorOptions so = o.simulator;
   so.t_start = 0.0;
   so.t_end = T + o.settle_max_s;
@@ -429,7 +431,7 @@ Prediction predict_free_trajectory(const Parameters& p, const Target& target, Fr
   so.settling.hold_s = o.settle_hold_s;
   so.settling.not_before_s = T;
   const TorqueLaw law = [&](double t, const Eigen::Vector3d&, const Eigen::Vector3d&) {
-    return t < T ? tr.torque(p, t) : hold;
+    return t < T ? tr.torque(model, t) : hold;
   };
   thread_local Simulator simulator;
   const SimulationResult s = simulator.run(p, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), law, so);

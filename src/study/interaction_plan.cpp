@@ -7,8 +7,8 @@
 
 namespace wristlab {
 
-double ps_baseline_torque(const Parameters& p) {
-  return static_torque(p, Eigen::Vector3d::Zero())[0];
+double ps_baseline_torque(const DynamicsModel& m) {
+  return static_torque(m, Eigen::Vector3d::Zero())[0];
 }
 
 Prediction settled_prediction(const SimulationResult& r, const Target& target, Prediction pred) {
@@ -29,7 +29,7 @@ Prediction settled_prediction(const SimulationResult& r, const Target& target, P
 
 InteractionPlan::InteractionPlan(const Parameters& p, const Target& target, double duration_s,
                                  PlanModel model)
-    : p_(&p), dynamics_(p), duration_(duration_s), baseline_(ps_baseline_torque(p)), model_(model) {
+    : dynamics_(p), duration_(duration_s), baseline_(ps_baseline_torque(dynamics_)), model_(model) {
   if (!(duration_s > 0.0)) throw InputError("interaction plan: duration must be positive");
   const auto q = posture_for_screen_point(0.0, target.screen);
   if (!q) throw InputError("interaction plan: the target cannot be reached with PS at 0");
@@ -41,7 +41,7 @@ Eigen::Vector3d InteractionPlan::torque(double t) const {
   const MinimumJerkProfile s = minimum_jerk_profile(std::min(t, duration_), duration_);
   const Eigen::Vector3d q = s.s * q_plan_, qd = s.sd * q_plan_, qdd = s.sdd * q_plan_;
   Eigen::Vector3d tau = inverse_dynamics_total(dynamics_, q, qd, qdd);
-  if (model_ == PlanModel::kWithoutGravity) tau -= gravity_torque(*p_, q);
+  if (model_ == PlanModel::kWithoutGravity) tau -= gravity_torque(dynamics_, q);
   tau[0] = baseline_;
   return tau;
 }

@@ -38,7 +38,7 @@ TEST(CliInverseDynamics, WritesInputColumnsThenComponentsAtFullPrecision) {
   EXPECT_EQ(t.header[10], "acceleration_alpha");
   EXPECT_EQ(t.header.back(), "total_gamma");
   EXPECT_EQ(t.rows[0][0], "a");
-  const TorqueComponents expect = inverse_dynamics(male_parameters(), {0.1, 0.2, -0.1}, {1, 2, 3}, {4, 5, 6});
+  const TorqueComponents expect = inverse_dynamics(DynamicsModel(male_parameters()), {0.1, 0.2, -0.1}, {1, 2, 3}, {4, 5, 6});
   // 17 significant digits round-trip exactly.
   EXPECT_EQ(t.number(0, t.column("total_alpha")), expect.total[0]);
   EXPECT_EQ(t.number(0, t.column("gravity_gamma")), expect.gravity[2]);
@@ -120,7 +120,7 @@ TEST(CliSimulate, TorqueFileHoldsTheHandAtItsStaticTorque) {
   TempDir dir;
   const Parameters p = mean_parameters();
   const Eigen::Vector3d q(0.1, -0.2, 0.15);
-  const Eigen::Vector3d tau = static_torque(p, q);
+  const Eigen::Vector3d tau = static_torque(DynamicsModel(p), q);
   std::ostringstream f;
   f.precision(17);
   f << "time,tau_alpha,tau_beta,tau_gamma\n0," << tau[0] << ',' << tau[1] << ',' << tau[2] << "\n1,"

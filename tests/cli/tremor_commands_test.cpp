@@ -46,7 +46,7 @@ TEST(CliModes, WritesTheLibrarysModesSortedByFrequency) {
   EXPECT_EQ(t.header, (std::vector<std::string>{"mode", "natural_frequency_hz", "damping_ratio",
                                                 "damped_frequency_hz", "undamped_frequency_hz", "shape_alpha",
                                                 "shape_beta", "shape_gamma", "kind"}));
-  const ModalAnalysis a = modal_analysis(linearize_at_rest(female_parameters(), Vec(30, -20, 10) * kDeg));
+  const ModalAnalysis a = modal_analysis(linearize_at_rest(DynamicsModel(female_parameters()), Vec(30, -20, 10) * kDeg));
   ASSERT_EQ(t.rows.size(), a.modes.size());
   for (std::size_t i = 0; i < t.rows.size(); ++i) {
     EXPECT_EQ(t.number(i, t.column("natural_frequency_hz")), a.modes[i].natural_frequency_hz);
@@ -74,7 +74,7 @@ TEST(CliFrequencyResponse, RowsPerFrequencyInputAndOutputWithTheLibrarysNumbers)
   const CsvTable t = read_csv_file(out);
   EXPECT_EQ(t.header, (std::vector<std::string>{"frequency_hz", "input", "output", "magnitude_deg_per_nm", "phase_deg"}));
   ASSERT_EQ(t.rows.size(), 7u * 3u * 4u);
-  const LinearizedModel lin = linearize_at_rest(mean_parameters(), Vec(10, 0, -5) * kDeg);
+  const LinearizedModel lin = linearize_at_rest(DynamicsModel(mean_parameters()), Vec(10, 0, -5) * kDeg);
   const Eigen::Matrix3cd H = joint_receptance(lin, 10.0);
   // The last frequency, input gamma: rows gamma->alpha, ->beta, ->gamma, ->pointing.
   const std::size_t last = t.rows.size() - 4;
@@ -143,9 +143,9 @@ TEST(CliTool, InverseDynamicsAndSimulateUseTheToolAndOrthosis) {
   ASSERT_EQ(run_cli("inverse-dynamics --params '" + params + "' --input '" + in + "' --output '" + out + "'").exit_code, 0);
   const CsvTable t = read_csv_file(out);
   const Parameters p = load_parameters_file(params);
-  const Vec tau = inverse_dynamics_total(p, {0.2, -0.1, 0.15}, {1, -2, 0.5}, {10, -5, 8});
+  const Vec tau = inverse_dynamics_total(DynamicsModel(p), {0.2, -0.1, 0.15}, {1, -2, 0.5}, {10, -5, 8});
   EXPECT_EQ(t.number(0, t.column("total_beta")), tau[1]);
-  EXPECT_NE(tau[1], inverse_dynamics_total(male_parameters(), {0.2, -0.1, 0.15}, {1, -2, 0.5}, {10, -5, 8})[1]);
+  EXPECT_NE(tau[1], inverse_dynamics_total(DynamicsModel(male_parameters()), {0.2, -0.1, 0.15}, {1, -2, 0.5}, {10, -5, 8})[1]);
   // A simulation with the tool rests at the start posture: its holding torque includes the tool.
   const std::string sim = dir.file("sim.csv");
   ASSERT_EQ(run_cli("simulate --params '" + params + "' --start-deg 10,-5,5 --end-deg 10,-5,5 --duration 0.2 --settle 0.2 --output '" + sim + "'").exit_code, 0);

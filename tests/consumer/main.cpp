@@ -7,7 +7,7 @@
 
 int main() {
   const Eigen::Vector3d q(0.1, 0.2, -0.1), qd(1, 2, 3), qdd(4, 5, 6);
-  const Eigen::Vector3d tau = wristlab::inverse_dynamics(wristlab::male_parameters(), q, qd, qdd).total;
+  const Eigen::Vector3d tau = wristlab::inverse_dynamics(wristlab::DynamicsModel(wristlab::male_parameters()), q, qd, qdd).total;
   std::printf("%.17g %.17g %.17g\n", tau[0], tau[1], tau[2]);
   std::printf("hypotheses %zu\n", wristlab::registered_hypotheses().size());
   return 0;

@@ -121,7 +121,7 @@ TEST(MovementCost, WorkIsPotentialEnergyPlusDissipation) {
   const MovementQuadratureRule rule_gl(gl), rule_ms(ms);
   for (const Eigen::Vector3d& qf : {Eigen::Vector3d(0.3, -0.2, 0.25), Eigen::Vector3d(-0.6, 0.1, -0.3),
                                    Eigen::Vector3d(1.0, 0.4, 0.4)}) {
-    const double dV = potential_energy(p, qf) - potential_energy(p, Eigen::Vector3d::Zero());
+    const double dV = potential_energy(DynamicsModel(p), qf) - potential_energy(DynamicsModel(p), Eigen::Vector3d::Zero());
     const double diss = movement_dissipation(p, qf, rule_gl);
     EXPECT_NEAR(diss, 10.0 / (7.0 * gl.duration_s) * qf.dot(p.B * qf), 1e-15);
     // Gauss-Legendre integrates these smooth integrands to rounding error.
@@ -297,20 +297,20 @@ TEST(MovementHypotheses, RespectTheJointBounds) {
 
 TEST(Interaction, BaselineIsThePsRowOfTheNeutralStaticTorque) {
   const Parameters p = mean_parameters();
-  EXPECT_EQ(ps_baseline_torque(p), 0.0);  // g(0) = (0, 0, -g l m), K 0 = 0
-  EXPECT_NEAR(static_torque(p, Eigen::Vector3d::Zero())[2], -p.g * p.l * p.m, 1e-15);
+  EXPECT_EQ(ps_baseline_torque(DynamicsModel(p)), 0.0);  // g(0) = (0, 0, -g l m), K 0 = 0
+  EXPECT_NEAR(static_torque(DynamicsModel(p), Eigen::Vector3d::Zero())[2], -p.g * p.l * p.m, 1e-15);
 }
 
 // Newton on K q + g(q) = tau with a central-difference Jacobian, independent of the simulator.
 Eigen::Vector3d static_equilibrium(const Parameters& p, const Eigen::Vector3d& tau,
                                    Eigen::Vector3d q) {
   for (int it = 0; it < 50; ++it) {
-    const Eigen::Vector3d r = static_torque(p, q) - tau;
+    const Eigen::Vector3d r = static_torque(DynamicsModel(p), q) - tau;
     Eigen::Matrix3d J;
     for (int k = 0; k < 3; ++k) {
       Eigen::Vector3d h = Eigen::Vector3d::Zero();
       h[k] = 1e-6;
-      J.col(k) = (static_torque(p, q + h) - static_torque(p, q - h)) / 2e-6;
+      J.col(k) = (static_torque(DynamicsModel(p), q + h) - static_torque(DynamicsModel(p), q - h)) / 2e-6;
     }
     const Eigen::Vector3d dq = J.fullPivLu().solve(r);
     q -= dq;
@@ -328,7 +328,7 @@ TEST(Interaction, SettlesAtTheStaticEquilibriumOfTheHeldTorques) {
   for (const Target& t : every(30.0)) {
     const Prediction pr = h->predict(p, t);
     ASSERT_EQ(pr.status, PredictionStatus::kOk) << pr.reason;
-    const Eigen::Vector3d tau(ps_baseline_torque(p), pr.diagnostics.at("fe_torque_nm"),
+    const Eigen::Vector3d tau(ps_baseline_torque(DynamicsModel(p)), pr.diagnostics.at("fe_torque_nm"),
                               pr.diagnostics.at("rud_torque_nm"));
     const Eigen::Vector3d q_eq = static_equilibrium(p, tau, Eigen::Vector3d::Zero());
     for (int k = 0; k < 3; ++k) EXPECT_NEAR(pr.posture[k] / kDeg, q_eq[k] / kDeg, kEquilibriumDeg);
@@ -432,7 +432,7 @@ TEST(CoupledInteraction, PointsExactlyWithThePsTorqueAtBaseline) {
   for (const Target& t : every(30.0)) {
     const Prediction pr = h->predict(p, t);
     ASSERT_EQ(pr.status, PredictionStatus::kOk) << pr.reason;
-    EXPECT_NEAR(static_torque(p, pr.posture)[0], ps_baseline_torque(p), 1e-12);
+    EXPECT_NEAR(static_torque(DynamicsModel(p), pr.posture)[0], ps_baseline_torque(DynamicsModel(p)), 1e-12);
     EXPECT_LT(pr.pointing_error, 1e-12);
   }
 }

@@ -53,9 +53,9 @@ TEST(Tool, InverseDynamicsEqualsTheToolsNewtonEulerAddedToTheHands) {
   with.tool = general_tool();
   for (unsigned seed = 1; seed <= 50; ++seed) {
     const Vec q = random_posture(seed), qd = random_velocity(seed + 100), qdd = 20.0 * random_velocity(seed + 200);
-    const Vec expected = inverse_dynamics(hand, q, qd, qdd).total + tool_newton_euler(with, q, qd, qdd);
-    EXPECT_LT((inverse_dynamics(with, q, qd, qdd).total - expected).norm(), 1e-10) << seed;
-    EXPECT_LT((inverse_dynamics_total(with, q, qd, qdd) - expected).norm(), 1e-10) << seed;
+    const Vec expected = inverse_dynamics(DynamicsModel(hand), q, qd, qdd).total + tool_newton_euler(with, q, qd, qdd);
+    EXPECT_LT((inverse_dynamics(DynamicsModel(with), q, qd, qdd).total - expected).norm(), 1e-10) << seed;
+    EXPECT_LT((inverse_dynamics_total(DynamicsModel(with), q, qd, qdd) - expected).norm(), 1e-10) << seed;
   }
 }
 
@@ -76,9 +76,9 @@ TEST(Tool, OnAxisPrincipalToolEqualsALumpedHand) {
   lumped.I_Hz = hand.I_Hz + Itz + mt * d * d;
   for (unsigned seed = 1; seed <= 50; ++seed) {
     const Vec q = random_posture(seed), qd = random_velocity(seed + 100), qdd = 20.0 * random_velocity(seed + 200);
-    EXPECT_LT((inverse_dynamics_total(with, q, qd, qdd) - inverse_dynamics_total(lumped, q, qd, qdd)).norm(), 1e-12);
-    EXPECT_LT((gravity_torque(with, q) - gravity_torque(lumped, q)).norm(), 1e-12);
-    EXPECT_NEAR(kinetic_energy(with, q, qd), kinetic_energy(lumped, q, qd), 1e-12);
+    EXPECT_LT((inverse_dynamics_total(DynamicsModel(with), q, qd, qdd) - inverse_dynamics_total(DynamicsModel(lumped), q, qd, qdd)).norm(), 1e-12);
+    EXPECT_LT((gravity_torque(DynamicsModel(with), q) - gravity_torque(DynamicsModel(lumped), q)).norm(), 1e-12);
+    EXPECT_NEAR(kinetic_energy(DynamicsModel(with), q, qd), kinetic_energy(DynamicsModel(lumped), q, qd), 1e-12);
   }
   // lumped_hand() is the same fold.
   const Parameters folded = lumped_hand(with);
@@ -100,8 +100,8 @@ TEST(Tool, GravityTorqueIsTheGradientOfThePotentialWithTheTool) {
     for (int i = 0; i < 3; ++i) {
       Vec e = Vec::Zero();
       e[i] = h;
-      const double fd = (gravitational_potential(p, q + e) - gravitational_potential(p, q - e)) / (2 * h);
-      EXPECT_NEAR(gravity_torque(p, q)[i], fd, 1e-8) << seed << " joint " << i;
+      const double fd = (gravitational_potential(DynamicsModel(p), q + e) - gravitational_potential(DynamicsModel(p), q - e)) / (2 * h);
+      EXPECT_NEAR(gravity_torque(DynamicsModel(p), q)[i], fd, 1e-8) << seed << " joint " << i;
     }
   }
 }
@@ -114,11 +114,11 @@ TEST(Tool, GravityStiffnessIsTheJacobianOfTheGravityTorque) {
     const double h = 1e-6;
     for (unsigned seed = 1; seed <= 20; ++seed) {
       const Vec q = random_posture(seed);
-      const Eigen::Matrix3d G = gravity_stiffness(p, q);
+      const Eigen::Matrix3d G = gravity_stiffness(DynamicsModel(p), q);
       for (int j = 0; j < 3; ++j) {
         Vec e = Vec::Zero();
         e[j] = h;
-        const Vec fd = (gravity_torque(p, q + e) - gravity_torque(p, q - e)) / (2 * h);
+        const Vec fd = (gravity_torque(DynamicsModel(p), q + e) - gravity_torque(DynamicsModel(p), q - e)) / (2 * h);
         EXPECT_LT((G.col(j) - fd).norm(), 1e-8) << "tool " << tool << " seed " << seed;
       }
       EXPECT_EQ(G, G.transpose());
@@ -140,10 +140,10 @@ TEST(Tool, EnergyIsConservedWithoutDamping) {
     const Vec q0(20 * kDeg, -15 * kDeg, 10 * kDeg), qd0(1.0, -0.5, 2.0);
     const SimulationResult r = simulate(p, q0, qd0, [](double, const Vec&, const Vec&) { return Vec::Zero().eval(); }, o);
     EXPECT_TRUE(r.ok()) << r.message;
-    const double e0 = kinetic_energy(p, q0, qd0) + potential_energy(p, q0);
+    const double e0 = kinetic_energy(DynamicsModel(p), q0, qd0) + potential_energy(DynamicsModel(p), q0);
     double worst = 0.0;
     for (std::size_t k = 0; k < r.t.size(); ++k)
-      worst = std::max(worst, std::abs(kinetic_energy(p, r.q[k], r.qd[k]) + potential_energy(p, r.q[k]) - e0));
+      worst = std::max(worst, std::abs(kinetic_energy(DynamicsModel(p), r.q[k], r.qd[k]) + potential_energy(DynamicsModel(p), r.q[k]) - e0));
     return worst;
   };
   const double loose = drift(1e-6), tight = drift(1e-10);
@@ -157,8 +157,8 @@ TEST(Tool, ForwardDynamicsInvertsInverseDynamicsWithTheTool) {
   p.tool = general_tool();
   for (unsigned seed = 1; seed <= 20; ++seed) {
     const Vec q = random_posture(seed), qd = random_velocity(seed + 1), qdd = 20.0 * random_velocity(seed + 2);
-    const Vec tau = inverse_dynamics_total(p, q, qd, qdd);
-    EXPECT_LT((forward_acceleration(p, q, qd, tau) - qdd).norm(), 1e-10) << seed;
+    const Vec tau = inverse_dynamics_total(DynamicsModel(p), q, qd, qdd);
+    EXPECT_LT((forward_acceleration(DynamicsModel(p), q, qd, tau) - qdd).norm(), 1e-10) << seed;
   }
 }
 
@@ -207,10 +207,10 @@ TEST(Orthosis, AddsItsImpedanceWhereverKAndBAct) {
   stiffer.B += braced.orthosis.B;
   for (unsigned seed = 1; seed <= 10; ++seed) {
     const Vec q = random_posture(seed), qd = random_velocity(seed + 1), qdd = random_velocity(seed + 2);
-    EXPECT_EQ(inverse_dynamics_total(braced, q, qd, qdd), inverse_dynamics_total(stiffer, q, qd, qdd));
-    EXPECT_EQ(inverse_dynamics(braced, q, qd, qdd).stiffness, stiffer.K * q);
-    EXPECT_EQ(static_torque(braced, q), static_torque(stiffer, q));
-    EXPECT_EQ(elastic_potential(braced, q), elastic_potential(stiffer, q));
+    EXPECT_EQ(inverse_dynamics_total(DynamicsModel(braced), q, qd, qdd), inverse_dynamics_total(DynamicsModel(stiffer), q, qd, qdd));
+    EXPECT_EQ(inverse_dynamics(DynamicsModel(braced), q, qd, qdd).stiffness, stiffer.K * q);
+    EXPECT_EQ(static_torque(DynamicsModel(braced), q), static_torque(DynamicsModel(stiffer), q));
+    EXPECT_EQ(elastic_potential(DynamicsModel(braced), q), elastic_potential(DynamicsModel(stiffer), q));
   }
   EXPECT_EQ(validate(braced), "");
 }

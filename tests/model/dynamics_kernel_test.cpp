@@ -59,7 +59,7 @@ TEST_P(DynamicsKernel, ValuesEqualTheParametersOverloadAndTheDualNumbersValues) 
   for (unsigned s = 0; s < 50; ++s) {
     const Vec q = random_posture(s), qd = random_velocity(s + 100), qdd = 10 * random_velocity(s + 200);
     const Vec tau = inverse_dynamics_total(m, q, qd, qdd);
-    EXPECT_EQ(tau, inverse_dynamics_total(p, q, qd, qdd));
+    EXPECT_EQ(tau, inverse_dynamics_total(DynamicsModel(p), q, qd, qdd));
     EXPECT_LT((tau - differentiate(m, q, qd, qdd).tau).cwiseAbs().maxCoeff(), 1e-14);
   }
 }
@@ -72,7 +72,7 @@ TEST_P(DynamicsKernel, EqualsTheMassMatrixForm) {
   const DynamicsModel m(p);
   for (unsigned s = 0; s < 50; ++s) {
     const Vec q = random_posture(s), qd = random_velocity(s + 100), qdd = 10 * random_velocity(s + 200);
-    EXPECT_LT((inverse_dynamics_total(m, q, qd, qdd) - full_dynamics(p, q, qd, qdd).torques.total)
+    EXPECT_LT((inverse_dynamics_total(m, q, qd, qdd) - full_dynamics(DynamicsModel(p), q, qd, qdd).torques.total)
                   .cwiseAbs()
                   .maxCoeff(),
               1e-13);
@@ -88,10 +88,10 @@ TEST_P(DynamicsKernel, DerivativesEqualTheClosedForms) {
   for (unsigned s = 0; s < 20; ++s) {
     const Vec q = random_posture(s), qd = random_velocity(s + 100), qdd = 10 * random_velocity(s + 200);
     const Linearised moving = differentiate(m, q, qd, qdd);
-    EXPECT_LT((moving.jacobian.rightCols<3>() - mass_matrix(p, q)).cwiseAbs().maxCoeff(), 1e-13);
+    EXPECT_LT((moving.jacobian.rightCols<3>() - mass_matrix(DynamicsModel(p), q)).cwiseAbs().maxCoeff(), 1e-13);
     const Linearised rest = differentiate(m, q, Vec::Zero(), Vec::Zero());
     EXPECT_LT((rest.jacobian.middleCols<3>(3) - joint_damping(p)).cwiseAbs().maxCoeff(), 1e-13);
-    const Eigen::Matrix3d stiffness = joint_stiffness(p) + gravity_stiffness(p, q);
+    const Eigen::Matrix3d stiffness = joint_stiffness(p) + gravity_stiffness(DynamicsModel(p), q);
     EXPECT_LT((rest.jacobian.leftCols<3>() - stiffness).cwiseAbs().maxCoeff(), 1e-13);
   }
 }

@@ -73,7 +73,7 @@ TEST(Dynamics, MassMatrixEqualsTable21) {
   const Parameters p = mean_parameters();
   for (unsigned s = 0; s < 100; ++s) {
     const Vec q = random_posture(s);
-    EXPECT_LT((mass_matrix(p, q) - table21_mass(p, q)).cwiseAbs().maxCoeff(), kExact);
+    EXPECT_LT((mass_matrix(DynamicsModel(p), q) - table21_mass(p, q)).cwiseAbs().maxCoeff(), kExact);
   }
 }
 
@@ -81,7 +81,7 @@ TEST(Dynamics, VelocityProductEqualsPrintedTable21) {
   for (const Parameters& p : {male_parameters(), female_parameters()}) {
     for (unsigned s = 0; s < 100; ++s) {
       const Vec q = random_posture(s), qd = random_velocity(s);
-      EXPECT_LT((velocity_product(p, q, qd) - table21_velocity_product(p, q, qd)).cwiseAbs().maxCoeff(),
+      EXPECT_LT((velocity_product(DynamicsModel(p), q, qd) - table21_velocity_product(p, q, qd)).cwiseAbs().maxCoeff(),
                 kExact)
           << "q = " << q.transpose() << " qd = " << qd.transpose();
     }
@@ -98,14 +98,14 @@ TEST(Dynamics, VelocityProductEqualsChristoffelFormOfMassMatrix) {
     for (int k = 0; k < 3; ++k) {
       Vec h = Vec::Zero();
       h[k] = kFdStep;
-      dM[k] = (mass_matrix(p, q + h) - mass_matrix(p, q - h)) / (2 * kFdStep);
+      dM[k] = (mass_matrix(DynamicsModel(p), q + h) - mass_matrix(DynamicsModel(p), q - h)) / (2 * kFdStep);
     }
     Vec c = Vec::Zero();
     for (int i = 0; i < 3; ++i)
       for (int j = 0; j < 3; ++j)
         for (int k = 0; k < 3; ++k)
           c[i] += 0.5 * (dM[k](i, j) + dM[j](i, k) - dM[i](j, k)) * qd[j] * qd[k];
-    EXPECT_LT((velocity_product(p, q, qd) - c).cwiseAbs().maxCoeff(), kFdTol * qd.squaredNorm());
+    EXPECT_LT((velocity_product(DynamicsModel(p), q, qd) - c).cwiseAbs().maxCoeff(), kFdTol * qd.squaredNorm());
   }
 }
 
@@ -115,8 +115,8 @@ TEST(Dynamics, MassMatrixDotMinusTwoCIsSkewSymmetric) {
   for (unsigned s = 0; s < 30; ++s) {
     const Vec q = random_posture(s), qd = random_velocity(s);
     const Eigen::Matrix3d Mdot =
-        (mass_matrix(p, q + kFdStep * qd) - mass_matrix(p, q - kFdStep * qd)) / (2 * kFdStep);
-    EXPECT_NEAR(qd.dot(velocity_product(p, q, qd)), 0.5 * qd.dot(Mdot * qd), kFdTol * qd.squaredNorm());
+        (mass_matrix(DynamicsModel(p), q + kFdStep * qd) - mass_matrix(DynamicsModel(p), q - kFdStep * qd)) / (2 * kFdStep);
+    EXPECT_NEAR(qd.dot(velocity_product(DynamicsModel(p), q, qd)), 0.5 * qd.dot(Mdot * qd), kFdTol * qd.squaredNorm());
   }
 }
 
@@ -125,7 +125,7 @@ TEST(Dynamics, MassMatrixSymmetricPositiveDefiniteOverTheJointRange) {
     for (double a = -90; a <= 90; a += 15)
       for (double b = -40; b <= 40; b += 5)
         for (double g = -40; g <= 40; g += 5) {
-          const Eigen::Matrix3d M = mass_matrix(p, {a * kDeg, b * kDeg, g * kDeg});
+          const Eigen::Matrix3d M = mass_matrix(DynamicsModel(p), {a * kDeg, b * kDeg, g * kDeg});
           EXPECT_EQ(M, M.transpose());
           const double lmin = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(M).eigenvalues().minCoeff();
           // Bounded below by the smallest of I_Ay and the hand's principal inertias' share.
@@ -138,8 +138,8 @@ TEST(Dynamics, KineticEnergyEqualsCorrectedEq232) {
   const Parameters p = male_parameters();
   for (unsigned s = 0; s < 50; ++s) {
     const Vec q = random_posture(s), qd = random_velocity(s);
-    EXPECT_NEAR(kinetic_energy(p, q, qd), eq232_kinetic_energy(p, q, qd), 1e-15);
-    EXPECT_NEAR(kinetic_energy(p, q, qd), 0.5 * qd.dot(mass_matrix(p, q) * qd), 1e-15);
+    EXPECT_NEAR(kinetic_energy(DynamicsModel(p), q, qd), eq232_kinetic_energy(p, q, qd), 1e-15);
+    EXPECT_NEAR(kinetic_energy(DynamicsModel(p), q, qd), 0.5 * qd.dot(mass_matrix(DynamicsModel(p), q) * qd), 1e-15);
   }
 }
 
@@ -151,12 +151,12 @@ TEST(Dynamics, GravityTorqueIsTheGradientOfThePotential) {
     for (int k = 0; k < 3; ++k) {
       Vec h = Vec::Zero();
       h[k] = kFdStep;
-      grad[k] = (gravitational_potential(p, q + h) - gravitational_potential(p, q - h)) / (2 * kFdStep);
+      grad[k] = (gravitational_potential(DynamicsModel(p), q + h) - gravitational_potential(DynamicsModel(p), q - h)) / (2 * kFdStep);
     }
-    EXPECT_LT((gravity_torque(p, q) - grad).cwiseAbs().maxCoeff(), kFdTol);
+    EXPECT_LT((gravity_torque(DynamicsModel(p), q) - grad).cwiseAbs().maxCoeff(), kFdTol);
   }
   // At neutral the hand needs -g l m in RUD and nothing in PS or FE (DESIGN.md).
-  const Vec g0 = gravity_torque(p, Vec::Zero());
+  const Vec g0 = gravity_torque(DynamicsModel(p), Vec::Zero());
   EXPECT_EQ(g0[0], 0.0);
   EXPECT_EQ(g0[1], 0.0);
   EXPECT_DOUBLE_EQ(g0[2], -p.g * p.l * p.m);
@@ -170,9 +170,9 @@ TEST(Dynamics, StiffnessTorqueIsTheGradientOfTheElasticEnergyWithOneHalf) {
   for (int k = 0; k < 3; ++k) {
     Vec h = Vec::Zero();
     h[k] = kFdStep;
-    grad[k] = (elastic_potential(p, q + h) - elastic_potential(p, q - h)) / (2 * kFdStep);
+    grad[k] = (elastic_potential(DynamicsModel(p), q + h) - elastic_potential(DynamicsModel(p), q - h)) / (2 * kFdStep);
   }
-  EXPECT_LT((stiffness_torque(p, q) - grad).cwiseAbs().maxCoeff(), kFdTol);
+  EXPECT_LT((stiffness_torque(DynamicsModel(p), q) - grad).cwiseAbs().maxCoeff(), kFdTol);
 }
 
 TEST(Dynamics, GravityPotentialIsHeightOfTheHandCentreOfMass) {
@@ -181,7 +181,7 @@ TEST(Dynamics, GravityPotentialIsHeightOfTheHandCentreOfMass) {
   for (unsigned s = 0; s < 20; ++s) {
     const Vec q = random_posture(s);
     const double z = (hand_orientation(q) * Vec(0, -p.l, 0))[2];
-    EXPECT_NEAR(gravitational_potential(p, q), p.g * p.m * z, 1e-15);
+    EXPECT_NEAR(gravitational_potential(DynamicsModel(p), q), p.g * p.m * z, 1e-15);
   }
 }
 
@@ -189,13 +189,13 @@ TEST(Dynamics, InverseDynamicsComponentsSumAndMatchFastPath) {
   const Parameters p = mean_parameters();
   for (unsigned s = 0; s < 50; ++s) {
     const Vec q = random_posture(s), qd = random_velocity(s), qdd = random_velocity(s + 999, 40.0);
-    const TorqueComponents t = inverse_dynamics(p, q, qd, qdd);
-    EXPECT_LT((t.acceleration - mass_matrix(p, q) * qdd).norm(), kExact);
+    const TorqueComponents t = inverse_dynamics(DynamicsModel(p), q, qd, qdd);
+    EXPECT_LT((t.acceleration - mass_matrix(DynamicsModel(p), q) * qdd).norm(), kExact);
     EXPECT_LT((t.damping - p.B * qd).norm(), kExact);
     EXPECT_LT((t.stiffness - p.K * q).norm(), kExact);
     EXPECT_LT((t.total - (t.acceleration + t.velocity_product + t.damping + t.stiffness + t.gravity)).norm(),
               kExact);
-    EXPECT_LT((inverse_dynamics_total(p, q, qd, qdd) - t.total).norm(), 1e-13);
+    EXPECT_LT((inverse_dynamics_total(DynamicsModel(p), q, qd, qdd) - t.total).norm(), 1e-13);
   }
 }
 
@@ -203,9 +203,9 @@ TEST(Dynamics, ForwardAccelerationInvertsInverseDynamics) {
   const Parameters p = female_parameters();
   for (unsigned s = 0; s < 50; ++s) {
     const Vec q = random_posture(s), qd = random_velocity(s), qdd = random_velocity(s + 5, 40.0);
-    const Vec tau = inverse_dynamics(p, q, qd, qdd).total;
+    const Vec tau = inverse_dynamics(DynamicsModel(p), q, qd, qdd).total;
     // Condition number of M is ~10, so qdd ~ 40 rad/s^2 comes back to ~1e-12.
-    EXPECT_LT((forward_acceleration(p, q, qd, tau) - qdd).norm(), 1e-11);
+    EXPECT_LT((forward_acceleration(DynamicsModel(p), q, qd, tau) - qdd).norm(), 1e-11);
   }
 }
 
@@ -213,19 +213,19 @@ TEST(Approximations, CoincideWithTheFullModelAtNeutralAndRest) {
   // At q = 0, qd = 0, M(0) is diagonal and gravity is (0, 0, -g l m) in all four forms.
   const Parameters p = mean_parameters();
   const Vec qdd(3.0, -2.0, 5.0);
-  const Vec full = inverse_dynamics(p, Vec::Zero(), Vec::Zero(), qdd).total;
+  const Vec full = inverse_dynamics(DynamicsModel(p), Vec::Zero(), Vec::Zero(), qdd).total;
   for (Approximation a : all_approximations())
-    EXPECT_LT((inverse_dynamics(p, Vec::Zero(), Vec::Zero(), qdd, a).total - full).norm(), kExact)
+    EXPECT_LT((inverse_dynamics(DynamicsModel(p), Vec::Zero(), Vec::Zero(), qdd, a).total - full).norm(), kExact)
         << to_string(a);
 }
 
 TEST(Approximations, DifferElsewhereAsEachDropsItsTerms) {
   const Parameters p = mean_parameters();
   const Vec q(0.2, 0.15, -0.1), qd(2.0, -1.5, 1.0), qdd(10.0, 5.0, -8.0);
-  const TorqueComponents full = inverse_dynamics(p, q, qd, qdd);
-  const TorqueComponents nv = inverse_dynamics(p, q, qd, qdd, Approximation::kNoVelocity);
-  const TorqueComponents lin = inverse_dynamics(p, q, qd, qdd, Approximation::kLinearized);
-  const TorqueComponents dec = inverse_dynamics(p, q, qd, qdd, Approximation::kDecoupled);
+  const TorqueComponents full = inverse_dynamics(DynamicsModel(p), q, qd, qdd);
+  const TorqueComponents nv = inverse_dynamics(DynamicsModel(p), q, qd, qdd, Approximation::kNoVelocity);
+  const TorqueComponents lin = inverse_dynamics(DynamicsModel(p), q, qd, qdd, Approximation::kLinearized);
+  const TorqueComponents dec = inverse_dynamics(DynamicsModel(p), q, qd, qdd, Approximation::kDecoupled);
   // No-velocity drops exactly G, H, I.
   EXPECT_LT((full.total - nv.total - full.velocity_product).norm(), kExact);
   EXPECT_GT(full.velocity_product.norm(), 1e-4);
@@ -248,8 +248,8 @@ TEST(Approximations, LinearizedIsTheFirstOrderExpansionAboutNeutral) {
   const Vec dir(0.3, -0.2, 0.25), qdd(8.0, -6.0, 4.0);
   auto err = [&](double eps) {
     const Vec q = eps * dir;
-    return (inverse_dynamics(p, q, Vec::Zero(), qdd, Approximation::kNoVelocity).total -
-            inverse_dynamics(p, q, Vec::Zero(), qdd, Approximation::kLinearized).total)
+    return (inverse_dynamics(DynamicsModel(p), q, Vec::Zero(), qdd, Approximation::kNoVelocity).total -
+            inverse_dynamics(DynamicsModel(p), q, Vec::Zero(), qdd, Approximation::kLinearized).total)
         .norm();
   };
   const double r1 = err(0.1) / err(0.05), r2 = err(0.05) / err(0.025);

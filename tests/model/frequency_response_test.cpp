@@ -24,21 +24,21 @@ TEST(FrequencyResponse, AtZeroFrequencyIsTheStaticCompliance) {
   // relative to a deflection ~1e-4 rad.
   const Parameters p = male_parameters();
   const Vec q0 = Vec(20, -10, 15) * kDeg;
-  const LinearizedModel lin = linearize_at_rest(p, q0);
+  const LinearizedModel lin = linearize_at_rest(DynamicsModel(p), q0);
   const Eigen::Matrix3cd H = joint_receptance(lin, 0.0);
   for (int i = 0; i < 3; ++i) {
     Vec u = Vec::Zero();
     u[i] = 1e-4;
-    const Vec target = static_torque(p, q0) + u;
+    const Vec target = static_torque(DynamicsModel(p), q0) + u;
     Vec q = q0;
     for (int it = 0; it < 20; ++it) {
       Eigen::Matrix3d Jn;
       for (int j = 0; j < 3; ++j) {
         Vec e = Vec::Zero();
         e[j] = 1e-6;
-        Jn.col(j) = (static_torque(p, q + e) - static_torque(p, q - e)) / 2e-6;
+        Jn.col(j) = (static_torque(DynamicsModel(p), q + e) - static_torque(DynamicsModel(p), q - e)) / 2e-6;
       }
-      q -= Jn.partialPivLu().solve(static_torque(p, q) - target);
+      q -= Jn.partialPivLu().solve(static_torque(DynamicsModel(p), q) - target);
     }
     const Vec linear = H.col(i).real() * u[i];
     EXPECT_LT(H.col(i).imag().norm(), 1e-15);
@@ -71,8 +71,8 @@ TEST(FrequencyResponse, EqualsTheSteadyStateOfTheNonlinearModel) {
   // deflection ~1e-3 rad, so amplitude and phase agree to ~0.1 %: the issue asks 1 % and 1 deg.
   const Parameters p = mean_parameters();
   const Vec q0 = Vec(25, -15, 10) * kDeg;
-  const LinearizedModel lin = linearize_at_rest(p, q0);
-  const Vec hold = static_torque(p, q0);
+  const LinearizedModel lin = linearize_at_rest(DynamicsModel(p), q0);
+  const Vec hold = static_torque(DynamicsModel(p), q0);
   for (double f : {2.0, 6.0, 10.0}) {
     const double w = kTwoPi * f;
     const Eigen::Matrix3cd H = joint_receptance(lin, f);
@@ -125,7 +125,7 @@ TEST(FrequencyResponse, PointingExcursionIsTheEllipsesSemiMajorAxis) {
 TEST(FrequencyResponse, PointingRowFollowsTheJointResponse) {
   // The pointing column is dp/dq H e_i's ellipse; at neutral dp/dq maps beta and gamma to the
   // two screen axes with unit gain and alpha to nothing, so it is at most the joints' norm.
-  const LinearizedModel lin = linearize_at_rest(mean_parameters(), Vec::Zero());
+  const LinearizedModel lin = linearize_at_rest(DynamicsModel(mean_parameters()), Vec::Zero());
   for (const FrequencyResponsePoint& r : frequency_response(lin, log_spaced_frequencies(0.5, 20, 50)))
     for (int i = 0; i < 3; ++i) {
       EXPECT_NEAR(r.pointing[i], peak_excursion(lin.pointing.cast<std::complex<double>>() * r.joint.col(i)), 0.0);

@@ -23,8 +23,8 @@ Parameters with_tool(double mass_kg) {
 // The largest distance, over samples every 0.01 s for 1 s, between the linear settling from
 // q* + offset at rest and CVODE's integration of the full model under the same held torque.
 double largest_deviation(const Parameters& p, const Vec& q_star, const Vec& offset) {
-  const Vec tau = static_torque(p, q_star);
-  const auto lin = linear_settling(p, tau, q_star + offset, 0.01);
+  const Vec tau = static_torque(DynamicsModel(p), q_star);
+  const auto lin = linear_settling(DynamicsModel(p), tau, q_star + offset, 0.01);
   EXPECT_TRUE(lin.has_value());
   if (!lin) return INFINITY;
   SimulatorOptions o;
@@ -47,7 +47,7 @@ double largest_deviation(const Parameters& p, const Vec& q_star, const Vec& offs
 TEST(LinearSettling, EquilibriumHoldsTheTorque) {
   for (const Parameters& p : {mean_parameters(), with_tool(0.5)}) {
     const Vec q_star(12 * kDeg, -20 * kDeg, 8 * kDeg);
-    const auto lin = linear_settling(p, static_torque(p, q_star), q_star + Vec(1, -1, 1) * kDeg, 0.01);
+    const auto lin = linear_settling(DynamicsModel(p), static_torque(DynamicsModel(p), q_star), q_star + Vec(1, -1, 1) * kDeg, 0.01);
     ASSERT_TRUE(lin.has_value());
     // Newton converges to rounding: angles of order 0.3 rad to a few ulp.
     EXPECT_LT((lin->equilibrium - q_star).lpNorm<Eigen::Infinity>(), 1e-13);
@@ -76,9 +76,9 @@ TEST(LinearSettling, MatchesTheIntegratedModelToSecondOrder) {
 // per cent at 1 deg, hence the 5 %).
 TEST(LinearSettling, ReachBoundsTheLaterDistance) {
   const Parameters p = mean_parameters();
-  const Vec q_star(0.0, 15 * kDeg, 5 * kDeg), tau = static_torque(p, q_star);
+  const Vec q_star(0.0, 15 * kDeg, 5 * kDeg), tau = static_torque(DynamicsModel(p), q_star);
   const Vec q0 = q_star + Vec(0.5, 0.3, -0.4) * kDeg, qd0(0.05, -0.1, 0.08);
-  const auto lin = linear_settling(p, tau, q0, 0.01);
+  const auto lin = linear_settling(DynamicsModel(p), tau, q0, 0.01);
   ASSERT_TRUE(lin.has_value());
   const double bound = lin->reach(q0, qd0);
   EXPECT_GE(bound, (q0 - q_star).norm());
@@ -101,7 +101,7 @@ TEST(LinearSettling, ReachBoundsTheLaterDistance) {
 TEST(LinearSettling, AdvanceComposes) {
   const Parameters p = mean_parameters();
   const Vec q_star(0.1, -0.2, 0.15);
-  const auto lin = linear_settling(p, static_torque(p, q_star), q_star, 0.01);
+  const auto lin = linear_settling(DynamicsModel(p), static_torque(DynamicsModel(p), q_star), q_star, 0.01);
   ASSERT_TRUE(lin.has_value());
   Vec q1 = q_star + Vec(0.01, -0.02, 0.005), qd1(0.03, 0.01, -0.02), q2 = q1, qd2 = qd1;
   lin->advance(q1, qd1, 0.01);
@@ -115,7 +115,7 @@ TEST(LinearSettling, AdvanceComposes) {
 // radius, not before: with a 0.5 kg tool the hand is still more than 1 deg out at T.
 TEST(LinearSettling, SimulatorSwitchesAtTheFirstSampleWithinTheRadius) {
   const Parameters p = with_tool(0.5);
-  const Vec q_star(10 * kDeg, -5 * kDeg, 8 * kDeg), tau = static_torque(p, q_star);
+  const Vec q_star(10 * kDeg, -5 * kDeg, 8 * kDeg), tau = static_torque(DynamicsModel(p), q_star);
   const Vec q0 = q_star + Vec(4, -3, 2) * kDeg;
   SimulatorOptions o;
   o.t_end = 10.0;
@@ -129,7 +129,7 @@ TEST(LinearSettling, SimulatorSwitchesAtTheFirstSampleWithinTheRadius) {
       simulate(p, q0, Vec::Zero(), [&tau](double, const Vec&, const Vec&) { return tau; }, o);
   ASSERT_EQ(r.status, SimulationStatus::kSettled) << r.message;
   ASSERT_TRUE(std::isfinite(r.linear_from));
-  const auto lin = linear_settling(p, tau, q0, 0.01);
+  const auto lin = linear_settling(DynamicsModel(p), tau, q0, 0.01);
   ASSERT_TRUE(lin.has_value());
   for (std::size_t k = 0; k < r.t.size() && r.t[k] <= r.linear_from; ++k) {
     const double reach = lin->reach(r.q[k], r.qd[k]);
@@ -143,11 +143,11 @@ TEST(LinearSettling, SimulatorSwitchesAtTheFirstSampleWithinTheRadius) {
 
 TEST(LinearSettling, RefusesWhatItCannotTrust) {
   const Parameters p = mean_parameters();
-  EXPECT_FALSE(linear_settling(p, Vec(NAN, 0, 0), Vec::Zero(), 0.01));
-  EXPECT_FALSE(linear_settling(p, Vec::Zero(), Vec::Zero(), 0.0));
+  EXPECT_FALSE(linear_settling(DynamicsModel(p), Vec(NAN, 0, 0), Vec::Zero(), 0.01));
+  EXPECT_FALSE(linear_settling(DynamicsModel(p), Vec::Zero(), Vec::Zero(), 0.0));
   Parameters unstable = p;
   unstable.K = -p.K;  // a pushing spring: no stable rest
-  EXPECT_FALSE(linear_settling(unstable, static_torque(unstable, Vec::Zero()), Vec::Zero(), 0.01));
+  EXPECT_FALSE(linear_settling(DynamicsModel(unstable), static_torque(DynamicsModel(unstable), Vec::Zero()), Vec::Zero(), 0.01));
 }
 
 }  // namespace

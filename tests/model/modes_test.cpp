@@ -28,7 +28,7 @@ Parameters decoupled() {
 TEST(Modes, DecoupledSystemEqualsTheClosedForm) {
   // omega_n = sqrt(k / m), zeta = b / (2 sqrt(k m)) per joint; eigen-solution roundoff ~1e-13.
   const Parameters p = decoupled();
-  const LinearizedModel lin = linearize_at_rest(p, Vec::Zero());
+  const LinearizedModel lin = linearize_at_rest(DynamicsModel(p), Vec::Zero());
   ASSERT_TRUE(lin.M.isDiagonal(0.0));
   const ModalAnalysis a = modal_analysis(lin);
   ASSERT_EQ(a.modes.size(), 3u);
@@ -57,7 +57,7 @@ TEST(Modes, DecoupledSystemEqualsTheClosedForm) {
 TEST(Modes, EigenSolutionsHaveTinyResidualsAndNormalisedShapes) {
   // Coupled, with gravity and at a posture away from neutral, for each preset.
   for (const std::string& preset : preset_names()) {
-    const LinearizedModel lin = linearize_at_rest(preset_parameters(preset), Vec(30, -20, 10) * kDeg);
+    const LinearizedModel lin = linearize_at_rest(DynamicsModel(preset_parameters(preset)), Vec(30, -20, 10) * kDeg);
     const ModalAnalysis a = modal_analysis(lin);
     EXPECT_LT(a.damped_residual, 1e-10) << preset;
     EXPECT_LT(a.undamped_residual, 1e-10) << preset;
@@ -78,7 +78,7 @@ TEST(Modes, HeavyDampingIsReportedOverdamped) {
   // row with damping ratio 1 (-Re / |lambda|) and no damped frequency.
   Parameters p = decoupled();
   p.B *= 100.0;
-  const ModalAnalysis a = modal_analysis(linearize_at_rest(p, Vec::Zero()));
+  const ModalAnalysis a = modal_analysis(linearize_at_rest(DynamicsModel(p), Vec::Zero()));
   ASSERT_EQ(a.modes.size(), 6u);
   for (const Mode& m : a.modes) {
     EXPECT_EQ(m.kind, ModeKind::kOverdamped);
@@ -91,7 +91,7 @@ TEST(Modes, TotalStiffnessIncludesGravity) {
   // Kt = K + dg/dq: at neutral, dg/dq has g m l in (alpha, beta) only (the Eq. 2-6 gravity
   // -g m l (beta, alpha, 1) differentiated, sign for the holding torque).
   const Parameters p = mean_parameters();
-  const LinearizedModel lin = linearize_at_rest(p, Vec::Zero());
+  const LinearizedModel lin = linearize_at_rest(DynamicsModel(p), Vec::Zero());
   Eigen::Matrix3d expected = p.K;
   expected(0, 1) -= p.g * p.m * p.l;
   expected(1, 0) -= p.g * p.m * p.l;
@@ -100,11 +100,11 @@ TEST(Modes, TotalStiffnessIncludesGravity) {
 
 TEST(Modes, PosturesOutsideTheRangeAreRefused) {
   const Parameters p = mean_parameters();
-  EXPECT_THROW(linearize_at_rest(p, Vec(0, 95 * kDeg, 0)), InputError);
-  EXPECT_THROW(linearize_at_rest(p, Vec(0, 0, -91 * kDeg)), InputError);
-  EXPECT_THROW(linearize_at_rest(p, Vec(181 * kDeg, 0, 0)), InputError);
-  EXPECT_THROW(linearize_at_rest(p, Vec(std::nan(""), 0, 0)), InputError);
-  EXPECT_NO_THROW(linearize_at_rest(p, Vec(180 * kDeg, 90 * kDeg, -90 * kDeg)));
+  EXPECT_THROW(linearize_at_rest(DynamicsModel(p), Vec(0, 95 * kDeg, 0)), InputError);
+  EXPECT_THROW(linearize_at_rest(DynamicsModel(p), Vec(0, 0, -91 * kDeg)), InputError);
+  EXPECT_THROW(linearize_at_rest(DynamicsModel(p), Vec(181 * kDeg, 0, 0)), InputError);
+  EXPECT_THROW(linearize_at_rest(DynamicsModel(p), Vec(std::nan(""), 0, 0)), InputError);
+  EXPECT_NO_THROW(linearize_at_rest(DynamicsModel(p), Vec(180 * kDeg, 90 * kDeg, -90 * kDeg)));
 }
 
 }  // namespace

@@ -42,12 +42,12 @@ TEST(MovementSimulation, PlannedMovementIsReproducedByItsInverseDynamicsTorques)
   // The recorded accelerations are the forward dynamics of the recorded torques: inverse
   // dynamics of the state gives those torques back to round-off.
   for (std::size_t k = 0; k < m.t.size(); k += 50)
-    EXPECT_LT((inverse_dynamics_total(p, m.q[k], m.qd[k], m.qdd[k]) - m.tau[k]).norm(), 1e-12);
+    EXPECT_LT((inverse_dynamics_total(DynamicsModel(p), m.q[k], m.qd[k], m.qdd[k]) - m.tau[k]).norm(), 1e-12);
 }
 
 TEST(MovementSimulation, HeldStaticTorqueKeepsTheHandStill) {
   const Parameters p = mean_parameters();
-  const Eigen::Vector3d q(0.1, -0.2, 0.15), tau = static_torque(p, q);
+  const Eigen::Vector3d q(0.1, -0.2, 0.15), tau = static_torque(DynamicsModel(p), q);
   MovementSimulationOptions o;
   o.settle_s = 0.5;
   const SimulatedMovement m = simulate_torque_series(p, q, TorqueSeries{{0.0, 0.5}, {tau, tau}}, o);

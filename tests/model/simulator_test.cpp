@@ -17,7 +17,7 @@ using Vec = Eigen::Vector3d;
 Vec zero_torque(double, const Vec&, const Vec&) { return Vec::Zero(); }
 
 double energy(const Parameters& p, const Vec& q, const Vec& qd) {
-  return kinetic_energy(p, q, qd) + potential_energy(p, q);
+  return kinetic_energy(DynamicsModel(p), q, qd) + potential_energy(DynamicsModel(p), q);
 }
 
 double max_energy_drift(double rtol) {
@@ -75,7 +75,7 @@ TEST(Simulator, InverseForwardRoundTripReproducesTheMovement) {
   const MinimumJerkMovement plan(Vec::Zero(), Vec(10 * kDeg, -15 * kDeg, 8 * kDeg), 0.5);
   const TorqueLaw law = [&](double t, const Vec&, const Vec&) {
     const JointSample s = plan.sample(t);
-    return inverse_dynamics(p, s.q, s.qd, s.qdd).total;
+    return inverse_dynamics(DynamicsModel(p), s.q, s.qd, s.qdd).total;
   };
   SimulatorOptions o;
   o.t_end = 1.5;
@@ -113,7 +113,7 @@ TEST(Simulator, SettlingStopsAtRestAtTheStaticEquilibrium) {
   EXPECT_EQ(r.status, SimulationStatus::kSettled);
   EXPECT_LT(r.t.back(), 5.0);
   // At rest, the stiffness and gravity torques balance: K q + g(q) = 0.
-  EXPECT_LT(static_torque(p, r.q.back()).norm(), 1e-4);
+  EXPECT_LT(static_torque(DynamicsModel(p), r.q.back()).norm(), 1e-4);
 }
 
 TEST(Simulator, FailureIsReportedWithWhatAndWhen) {

@@ -24,7 +24,7 @@ TEST(Tremor, SmallSinusoidAgreesWithTheLinearPrediction) {
   in.amplitude_nm = Vec(0.0, 2e-3, 2e-3);
   in.frequency_hz = 6.0;
   const TremorSimulation s = simulate_tremor(p, q0, in, 2.0, 3.0, 1.0 / 600.0);
-  const LinearizedModel lin = linearize_at_rest(p, q0);
+  const LinearizedModel lin = linearize_at_rest(DynamicsModel(p), q0);
   const Eigen::Vector3cd x = joint_receptance(lin, 6.0) * in.amplitude_nm.cast<std::complex<double>>();
   for (int j = 0; j < 3; ++j)
     EXPECT_NEAR(s.steady.joint_peak[j], std::abs(x[j]), 0.01 * std::abs(x[j])) << "joint " << j;

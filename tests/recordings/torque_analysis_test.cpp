@@ -102,8 +102,8 @@ TEST(TorqueAnalysis, NoVelocityShortcutEqualsTheApproximation) {
     const Eigen::Vector3d q(0.3 * std::sin(k), 0.2 * std::cos(1.3 * k), -0.25 * std::sin(0.7 * k));
     const Eigen::Vector3d qd(2 * std::cos(k), -1.5 * std::sin(2.1 * k), 3 * std::cos(0.4 * k));
     const Eigen::Vector3d qdd(20 * std::sin(3 * k), 10 * std::cos(k), -15 * std::sin(k));
-    const TorqueComponents full = inverse_dynamics(p, q, qd, qdd, Approximation::kFull);
-    const Eigen::Vector3d nov = inverse_dynamics(p, q, qd, qdd, Approximation::kNoVelocity).total;
+    const TorqueComponents full = inverse_dynamics(DynamicsModel(p), q, qd, qdd, Approximation::kFull);
+    const Eigen::Vector3d nov = inverse_dynamics(DynamicsModel(p), q, qd, qdd, Approximation::kNoVelocity).total;
     EXPECT_LT((full.total - full.velocity_product - nov).norm(), 1e-14);
   }
 }
@@ -118,7 +118,7 @@ TEST(TorqueAnalysis, VelocityProductsAreInertialInteraction) {
                          [](double) { return Eigen::Vector3d(2, 0, 0); },
                          [](double) { return Eigen::Vector3d::Zero(); });
   const MovementTorques t = analyze_movement(p, s, {0, 5, 2});
-  const Eigen::Vector3d c = velocity_product(p, {0, 0.3, 0}, {2, 0, 0});
+  const Eigen::Vector3d c = velocity_product(DynamicsModel(p), {0, 0.3, 0}, {2, 0, 0});
   const double c_mag = joint_torque_magnitude(c, 0.3);
   ASSERT_GT(c_mag, 0.0);
   EXPECT_NEAR(t.M[kInertia], c_mag, kExactTol);
@@ -137,21 +137,21 @@ TEST(TorqueAnalysis, SampleKernelEqualsInverseDynamicsOfEveryModel) {
       const Eigen::Vector3d q(0.9 * std::sin(k), 0.6 * std::cos(1.3 * k), -0.4 * std::sin(0.7 * k));
       const Eigen::Vector3d qd(4 * std::cos(k), -3 * std::sin(2.1 * k), 5 * std::cos(0.4 * k));
       const Eigen::Vector3d qdd(60 * std::sin(3 * k), 40 * std::cos(k), -50 * std::sin(k));
-      const SampleTorques st = sample_torques(p, q, qd, qdd);
-      const TorqueComponents full = inverse_dynamics(p, q, qd, qdd, Approximation::kFull);
+      const SampleTorques st = sample_torques(DynamicsModel(p), q, qd, qdd);
+      const TorqueComponents full = inverse_dynamics(DynamicsModel(p), q, qd, qdd, Approximation::kFull);
       EXPECT_LT((st.full.acceleration - full.acceleration).norm(), kKernelTol);
       EXPECT_LT((st.full.velocity_product - full.velocity_product).norm(), kKernelTol);
       EXPECT_LT((st.full.damping - full.damping).norm(), kKernelTol);
       EXPECT_LT((st.full.stiffness - full.stiffness).norm(), kKernelTol);
       EXPECT_LT((st.full.gravity - full.gravity).norm(), kKernelTol);
       EXPECT_LT((st.full.total - full.total).norm(), kKernelTol);
-      const Eigen::Vector3d main_i = mass_matrix(p, q).diagonal().cwiseProduct(qdd);
+      const Eigen::Vector3d main_i = mass_matrix(DynamicsModel(p), q).diagonal().cwiseProduct(qdd);
       EXPECT_LT((st.main_inertia - main_i).norm(), kKernelTol);
       EXPECT_EQ(st.sin_beta, std::sin(q[1]));
       const Approximation models[kApproximationCount] = {
           Approximation::kNoVelocity, Approximation::kLinearized, Approximation::kDecoupled};
       for (int a = 0; a < kApproximationCount; ++a) {
-        const Eigen::Vector3d expected = inverse_dynamics(p, q, qd, qdd, models[a]).total;
+        const Eigen::Vector3d expected = inverse_dynamics(DynamicsModel(p), q, qd, qdd, models[a]).total;
         EXPECT_LT((st.approximation_total[static_cast<std::size_t>(a)] - expected).norm(), kKernelTol)
             << approximation_name(a) << " at k = " << k;
         // The approximation really differs here, so the check can fail.

@@ -192,8 +192,9 @@ TEST(FreeTrajectory, ForwardSimulationLandsOnTheOptimalPosture) {
       so.output_dt = o.duration_s / 10;
       so.relative_tolerance = 1e-10;
       so.absolute_tolerance = 1e-12;
+      const DynamicsModel model(p);
       const TorqueLaw law = [&](double t, const Eigen::Vector3d&, const Eigen::Vector3d&) {
-        return tr.torque(p, t);
+        return tr.torque(model, t);
       };
       const SimulationResult r = simulate(p, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), law, so);
       ASSERT_TRUE(r.ok()) << r.message;

@@ -53,7 +53,7 @@ double simpson(F f, double T, int n) {
 // The torque along the minimum-jerk movement to q_f, by the Parameters overload of the model.
 Eigen::Vector3d torque_on_path(const Parameters& p, const MinimumJerkMovement& m, double t) {
   const JointSample s = m.sample(t);
-  return inverse_dynamics_total(p, s.q, s.qd, s.qdd);
+  return inverse_dynamics_total(DynamicsModel(p), s.q, s.qd, s.qdd);
 }
 
 TEST(MinimumJerkCounterpart, CostsAreTheIntegralsAlongThePath) {
@@ -247,7 +247,7 @@ TEST(StudyMovements, AreThePredictedPathsAndTheirTorques) {
     // zero there (minimum-jerk paths) or not (min_torque's free end, so only its velocity terms
     // vanish): compare the minimum-jerk ones, which must agree to rounding.
     if (mv.path == MovementPath::kMinimumJerk) {
-      EXPECT_LT((mv.tau.back() - static_torque(p, pred.posture)).norm(), 1e-12);
+      EXPECT_LT((mv.tau.back() - static_torque(DynamicsModel(p), pred.posture)).norm(), 1e-12);
     }
   }
 }

@@ -12,6 +12,12 @@
 /// J the Eq. 2-29 Jacobian and I_H = diag(I_Hx, I_Hy, I_Hz). Torques are the active torques
 /// about the joint axes [N m]; docs/model.md relates every term to the thesis.
 ///
+/// One API: every function takes a DynamicsModel (model/dynamics_kernel.hpp), the parameter
+/// set arranged once, and the approximation as an argument. Parameters are the input at the
+/// edges only: build `DynamicsModel model(p)` once where they come in and pass the model. The
+/// full model's equations are written once, in the kernel, for any scalar type; the functions
+/// here are their double API with the approximations of Section 2.3.3.
+///
 /// A hand-held tool (Parameters::tool) makes I_H the full inertia tensor of hand plus tool
 /// about the wrist centre and adds the tool's weight to g(q) (model/distal_body.hpp); an
 /// orthosis adds its K_o and B_o to K and B. The approximations use lumped_hand().
@@ -21,11 +27,10 @@
 #include <string_view>
 #include <vector>
 
+#include "wristlab/model/dynamics_kernel.hpp"
 #include "wristlab/model/parameters.hpp"
 
 namespace wristlab {
-
-struct DynamicsModel;
 
 /// The model and the simplifications of Section 2.3.3.
 enum class Approximation {
@@ -42,37 +47,53 @@ Approximation approximation_from_string(std::string_view name);
 /// All four, in the order above.
 std::vector<Approximation> all_approximations();
 
-/// Mass matrix [kg m^2] (Table 2-1: A..F; Eq. 2-6 and 2-7 for the approximations).
-Eigen::Matrix3d mass_matrix(const Parameters& p, const Eigen::Vector3d& q,
-                            Approximation a = Approximation::kFull);
+namespace dynamics_detail {
+/// Eq. 2-6 or 2-7 (a = kLinearized or kDecoupled); mass_matrix() is the entry point.
+Eigen::Matrix3d approximate_mass_matrix(const DynamicsModel& m, const Eigen::Vector3d& q, Approximation a);
+}  // namespace dynamics_detail
+
+// The functions that share a name with the kernel's are inline, so that the full model in a
+// hot loop is the kernel inlined, as before.
+
+/// Mass matrix [kg m^2] (Table 2-1: A..F, the kernel's mass_matrix(); Eq. 2-6 and 2-7 for the
+/// approximations, on the lumped hand's inertias).
+inline Eigen::Matrix3d mass_matrix(const DynamicsModel& m, const Eigen::Vector3d& q,
+                                   Approximation a = Approximation::kFull) {
+  if (a == Approximation::kFull || a == Approximation::kNoVelocity) return mass_matrix<double>(m, q);
+  return dynamics_detail::approximate_mass_matrix(m, q, a);
+}
 
 /// Velocity-product (Coriolis and centripetal) torques (G, H, I) of Table 2-1 [N m].
 /// Zero under every approximation.
-Eigen::Vector3d velocity_product(const Parameters& p, const Eigen::Vector3d& q,
+Eigen::Vector3d velocity_product(const DynamicsModel& m, const Eigen::Vector3d& q,
                                  const Eigen::Vector3d& qd, Approximation a = Approximation::kFull);
 
 /// Damping torque B qdot [N m]; diagonal of B only when decoupled.
-Eigen::Vector3d damping_torque(const Parameters& p, const Eigen::Vector3d& qd,
+Eigen::Vector3d damping_torque(const DynamicsModel& m, const Eigen::Vector3d& qd,
                                Approximation a = Approximation::kFull);
 
 /// Stiffness torque K q [N m]; diagonal of K only when decoupled.
-Eigen::Vector3d stiffness_torque(const Parameters& p, const Eigen::Vector3d& q,
+Eigen::Vector3d stiffness_torque(const DynamicsModel& m, const Eigen::Vector3d& q,
                                  Approximation a = Approximation::kFull);
 
 /// Torque that holds the hand against gravity, Eq. 2-2's last term [N m]:
 /// g l m (sin a sin g - cos a cos g sin b, -cos b cos g sin a, sin a sin b sin g - cos a cos g);
 /// g l m (-b, -a, -1) linearised (Eq. 2-6) and (0, 0, -1) g l m decoupled (Eq. 2-7).
 /// Equals the gradient of gravitational_potential().
-Eigen::Vector3d gravity_torque(const Parameters& p, const Eigen::Vector3d& q,
+Eigen::Vector3d gravity_torque(const DynamicsModel& m, const Eigen::Vector3d& q,
                                Approximation a = Approximation::kFull);
 
 /// Jacobian of the full gravity torque, dg/dq = the Hessian of gravitational_potential()
 /// [N m/rad]: the gravitational part of the stiffness felt at rest at q.
-Eigen::Matrix3d gravity_stiffness(const Parameters& p, const Eigen::Vector3d& q);
+Eigen::Matrix3d gravity_stiffness(const DynamicsModel& m, const Eigen::Vector3d& q);
 
-/// Static torque K q + g(q) that holds posture q [N m] (Eq. 3-6).
-Eigen::Vector3d static_torque(const Parameters& p, const Eigen::Vector3d& q,
-                              Approximation a = Approximation::kFull);
+/// Static torque K q + g(q) that holds posture q [N m] (Eq. 3-6; the kernel's static_torque()
+/// for the full model).
+inline Eigen::Vector3d static_torque(const DynamicsModel& m, const Eigen::Vector3d& q,
+                                     Approximation a = Approximation::kFull) {
+  if (a == Approximation::kFull || a == Approximation::kNoVelocity) return static_torque<double>(m, q);
+  return stiffness_torque(m, q, a) + gravity_torque(m, q, a);
+}
 
 /// The torque of inverse dynamics, split by the element that demands it [N m].
 struct TorqueComponents {
@@ -85,7 +106,7 @@ struct TorqueComponents {
 };
 
 /// Inverse dynamics, Eq. 2-2 (or an approximation): the active torque for (q, qdot, qddot).
-TorqueComponents inverse_dynamics(const Parameters& p, const Eigen::Vector3d& q,
+TorqueComponents inverse_dynamics(const DynamicsModel& m, const Eigen::Vector3d& q,
                                   const Eigen::Vector3d& qd, const Eigen::Vector3d& qdd,
                                   Approximation a = Approximation::kFull);
 
@@ -95,19 +116,17 @@ struct StateDynamics {
   Eigen::Matrix3d mass_matrix = Eigen::Matrix3d::Zero();  ///< M(q) [kg m^2]
   TorqueComponents torques;                               ///< Eq. 2-2 split by element [N m]
 };
-StateDynamics full_dynamics(const Parameters& p, const Eigen::Vector3d& q,
-                            const Eigen::Vector3d& qd, const Eigen::Vector3d& qdd);
-/// The same on a model built once (model/dynamics_kernel.hpp), for loops over states.
 StateDynamics full_dynamics(const DynamicsModel& m, const Eigen::Vector3d& q,
                             const Eigen::Vector3d& qd, const Eigen::Vector3d& qdd);
 
-/// Total inverse-dynamics torque of the full model, without the split (the fast path).
-Eigen::Vector3d inverse_dynamics_total(const Parameters& p, const Eigen::Vector3d& q,
-                                       const Eigen::Vector3d& qd, const Eigen::Vector3d& qdd);
+/// Total inverse-dynamics torque of the full model, without the split (the fast path): the
+/// kernel's inverse_dynamics_total() for double.
+inline Eigen::Vector3d inverse_dynamics_total(const DynamicsModel& m, const Eigen::Vector3d& q,
+                                              const Eigen::Vector3d& qd, const Eigen::Vector3d& qdd) {
+  return inverse_dynamics_total<double>(m, q, qd, qdd);
+}
 
 /// Forward dynamics of the full model: qddot = M^-1 (tau - c - B qdot - K q - g) [rad/s^2].
-Eigen::Vector3d forward_acceleration(const Parameters& p, const Eigen::Vector3d& q,
-                                     const Eigen::Vector3d& qd, const Eigen::Vector3d& tau);
 Eigen::Vector3d forward_acceleration(const DynamicsModel& m, const Eigen::Vector3d& q,
                                      const Eigen::Vector3d& qd, const Eigen::Vector3d& tau);
 /// Its Jacobian at fixed tau, d qddot / d(q, qdot) = -M^-1 d tau_ID / d(q, qdot) with tau_ID the
@@ -118,12 +137,17 @@ Eigen::Matrix<double, 3, 6> forward_acceleration_jacobian(const DynamicsModel& m
                                                           const Eigen::Vector3d& tau);
 
 /// Kinetic energy, Eq. 2-32 with its erratum fixed: 1/2 qdot^T M qdot [J].
-double kinetic_energy(const Parameters& p, const Eigen::Vector3d& q, const Eigen::Vector3d& qd);
+double kinetic_energy(const DynamicsModel& m, const Eigen::Vector3d& q, const Eigen::Vector3d& qd);
 /// Elastic energy 1/2 q^T K q [J] (Eq. 2-33; Eq. 2-35 lacks the 1/2).
-double elastic_potential(const Parameters& p, const Eigen::Vector3d& q);
-/// Gravitational energy -g m l (cos a sin g + sin a sin b cos g) [J], zero at neutral.
-double gravitational_potential(const Parameters& p, const Eigen::Vector3d& q);
-/// elastic_potential + gravitational_potential [J].
-double potential_energy(const Parameters& p, const Eigen::Vector3d& q);
+double elastic_potential(const DynamicsModel& m, const Eigen::Vector3d& q);
+/// Gravitational energy g z(q) . h [J] (the kernel's gravitational_potential()): for Table
+/// 2-3's hand -g m l (cos a sin g + sin a sin b cos g), zero at neutral.
+inline double gravitational_potential(const DynamicsModel& m, const Eigen::Vector3d& q) {
+  return gravitational_potential<double>(m, q);
+}
+/// elastic_potential + gravitational_potential [J] (the kernel's potential_energy()).
+inline double potential_energy(const DynamicsModel& m, const Eigen::Vector3d& q) {
+  return potential_energy<double>(m, q);
+}
 
 }  // namespace wristlab

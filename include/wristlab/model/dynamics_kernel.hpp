@@ -10,8 +10,11 @@
 ///
 ///     tau = J^T (I (J qdd + Jdot qd) + w x (I w)) + I_Ay qdd_a e1 + B qd + K q + g(q),  w = J qd
 ///
-/// For double and a hand without a tool the result is bit for bit that of
-/// inverse_dynamics_total(const Parameters&, ...) (model/dynamics.hpp), which calls it.
+/// This header is where the model's equations are written: Eq. 2-29's J and Jdot (which
+/// model/kinematics.hpp's angular_velocity_jacobian() and angular_velocity_jacobian_dot()
+/// evaluate), the mass matrix, the velocity products, the gravity torque and potential.
+/// model/dynamics.hpp is the double API on the same DynamicsModel, with the approximations of
+/// Section 2.3.3; its full model calls these functions.
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -21,8 +24,9 @@
 
 namespace wristlab {
 
-/// A parameter set arranged for evaluation. Build it once per Parameters and share it across
-/// states (it is immutable, so across threads too).
+/// A parameter set arranged for evaluation: the model every dynamics function takes. Build it
+/// once per Parameters and share it across states (it is immutable, so across threads too);
+/// Parameters are the input at the edges (files, configs, Python, the command line).
 struct DynamicsModel {
   explicit DynamicsModel(const Parameters& p);
 
@@ -35,6 +39,10 @@ struct DynamicsModel {
   double hand_weight_moment = 0.0; ///< g l m [N m]
   Eigen::Matrix3d stiffness;       ///< K + K_o [N m/rad]
   Eigen::Matrix3d damping;         ///< B + B_o [N m s/rad]
+  /// lumped_hand()'s (I_Hx, I_Hy, I_Hz), which the approximations of Section 2.3.3 use: the
+  /// hand's own without a tool, the diagonal of the body inertia with one [kg m^2].
+  Eigen::Vector3d lumped_inertia;
+  double lumped_weight_moment = 0.0;  ///< lumped_hand()'s g l m [N m]
 };
 
 namespace dynamics_kernel {
@@ -97,14 +105,20 @@ Vector3<S> hand_gravity_torque(double glm, const Trig<S>& t) {
                           t.sa * t.sb * t.sg - t.ca * t.cg);
 }
 
+/// The world's vertical in hand axes: the third row of hand_orientation() (Eq. 3-11).
+template <class S>
+Vector3<S> world_vertical(const Trig<S>& t) {
+  return Vector3<S>(-t.cb * t.sa, t.sb * t.sa * t.cg + t.sg * t.ca, t.cg * t.ca - t.sb * t.sg * t.sa);
+}
+
 /// A general body of first moment h: the gradient of V = g z . h, z the world's vertical in
-/// hand axes (the third row of hand_orientation()). z changes as -w x z, so dV/dt =
-/// g (h x z) . w and dV/dq = g J^T (h x z); J's zeros are written out.
+/// hand axes (world_vertical()). z changes as -w x z, so dV/dt = g (h x z) . w and
+/// dV/dq = g J^T (h x z); J's zeros are written out.
 template <class S>
 Vector3<S> body_gravity_torque(const DynamicsModel& m, const Trig<S>& t) {
   const Eigen::Vector3d& h = m.first_moment;
-  const S z0 = -t.cb * t.sa, z1 = t.sb * t.sa * t.cg + t.sg * t.ca,
-          z2 = t.cg * t.ca - t.sb * t.sg * t.sa;
+  const Vector3<S> z = world_vertical(t);
+  const S &z0 = z[0], &z1 = z[1], &z2 = z[2];
   const S v0 = h[1] * z2 - h[2] * z1, v1 = h[2] * z0 - h[0] * z2, v2 = h[0] * z1 - h[1] * z0;
   return m.gravity * Vector3<S>(t.sb * v0 + t.cb * (t.cg * v1 - t.sg * v2), t.sg * v1 + t.cg * v2, v0);
 }
@@ -149,16 +163,19 @@ Eigen::Matrix<S, 3, 1> static_torque(const DynamicsModel& m, const Eigen::Matrix
   return m.stiffness * q + gravity;
 }
 
-/// Potential energy 1/2 q^T (K + K_o) q + g z(q) . h [J]: elastic plus gravitational, z the
-/// world's vertical in hand axes and h the first moment (zero at neutral for Table 2-3's hand).
+/// Gravitational energy g z(q) . h [J], z the world's vertical in hand axes and h the first
+/// moment: for Table 2-3's hand -g m l (cos a sin g + sin a sin b cos g), zero at neutral.
+template <class S>
+S gravitational_potential(const DynamicsModel& m, const Eigen::Matrix<S, 3, 1>& q) {
+  const Eigen::Vector3d& h = m.first_moment;
+  const dynamics_kernel::Vector3<S> z = dynamics_kernel::world_vertical(dynamics_kernel::Trig<S>(q));
+  return m.gravity * (h[0] * z[0] + h[1] * z[1] + h[2] * z[2]);
+}
+
+/// Potential energy 1/2 q^T (K + K_o) q + g z(q) . h [J]: elastic plus gravitational_potential().
 template <class S>
 S potential_energy(const DynamicsModel& m, const Eigen::Matrix<S, 3, 1>& q) {
-  namespace k = dynamics_kernel;
-  const k::Trig<S> t(q);
-  const Eigen::Vector3d& h = m.first_moment;
-  const S gravitational = m.gravity * (h[0] * (-t.cb * t.sa) + h[1] * (t.sb * t.sa * t.cg + t.sg * t.ca) +
-                                       h[2] * (t.cg * t.ca - t.sb * t.sg * t.sa));
-  return S(0.5 * q.dot(m.stiffness * q)) + gravitational;
+  return S(0.5 * q.dot(m.stiffness * q)) + gravitational_potential(m, q);
 }
 
 /// Total inverse-dynamics torque of the full model at (q, qdot, qddot) [N m].

@@ -17,7 +17,7 @@
 #include <Eigen/Core>
 #include <optional>
 
-#include "wristlab/model/parameters.hpp"
+#include "wristlab/model/dynamics_kernel.hpp"
 
 namespace wristlab {
 
@@ -41,7 +41,7 @@ struct LinearSettling {
 /// Empty when there is none to trust: Newton does not converge, the equilibrium is not a rest
 /// posture (validate_rest_posture()), Kt is not positive definite or B + B_o not positive
 /// semi-definite (then the energy need not fall and reach() would not bound anything).
-std::optional<LinearSettling> linear_settling(const Parameters& p, const Eigen::Vector3d& held_torque,
+std::optional<LinearSettling> linear_settling(const DynamicsModel& m, const Eigen::Vector3d& held_torque,
                                               const Eigen::Vector3d& q_guess, double dt);
 
 }  // namespace wristlab

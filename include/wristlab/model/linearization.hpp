@@ -11,11 +11,11 @@
 #include <Eigen/Core>
 #include <string>
 
-#include "wristlab/model/parameters.hpp"
+#include "wristlab/model/dynamics_kernel.hpp"
 
 namespace wristlab {
 
-/// The linear model at a rest posture, with the tool and orthosis of the parameters.
+/// The linear model at a rest posture, with the tool and orthosis of the model.
 struct LinearizedModel {
   Eigen::Vector3d posture = Eigen::Vector3d::Zero();         ///< q0 [rad]
   Eigen::Vector3d holding_torque = Eigen::Vector3d::Zero();  ///< K q0 + g(q0) [N m]
@@ -29,7 +29,8 @@ struct LinearizedModel {
 /// |gamma| <= 90 deg; else the rule it breaks.
 std::string validate_rest_posture(const Eigen::Vector3d& q0);
 
-/// Linearises about q0. Throws InputError for a posture validate_rest_posture() refuses.
-LinearizedModel linearize_at_rest(const Parameters& p, const Eigen::Vector3d& q0);
+/// Linearises the model about q0. Throws InputError for a posture validate_rest_posture()
+/// refuses.
+LinearizedModel linearize_at_rest(const DynamicsModel& m, const Eigen::Vector3d& q0);
 
 }  // namespace wristlab

@@ -57,18 +57,19 @@ struct MovementTorques {
 /// evaluation of the trigonometry, the Eq. 2-29 Jacobian and the mass matrix for all four
 /// models; the per-sample kernel of the analysis, equal to the separate calls named below.
 struct SampleTorques {
-  TorqueComponents full;         ///< inverse_dynamics(p, q, qd, qdd, kFull)
-  Eigen::Vector3d main_inertia;  ///< diagonal of mass_matrix(p, q) times qddot
-  /// inverse_dynamics(p, q, qd, qdd, a).total for a = no-velocity, linearized, decoupled
+  TorqueComponents full;         ///< inverse_dynamics(m, q, qd, qdd, kFull)
+  Eigen::Vector3d main_inertia;  ///< diagonal of mass_matrix(m, q) times qddot
+  /// inverse_dynamics(m, q, qd, qdd, a).total for a = no-velocity, linearized, decoupled
   std::array<Eigen::Vector3d, kApproximationCount> approximation_total;
   double sin_beta = 0.0;         ///< sin(q[1]), for the Eq. 2-3 magnitudes
 };
 
-/// The per-sample kernel (see SampleTorques).
-SampleTorques sample_torques(const Parameters& p, const Eigen::Vector3d& q,
+/// The per-sample kernel (see SampleTorques), on a model built once.
+SampleTorques sample_torques(const DynamicsModel& m, const Eigen::Vector3d& q,
                              const Eigen::Vector3d& qd, const Eigen::Vector3d& qdd);
 
-/// Analyses samples [segment.begin, segment.end) of processed signals with parameters p.
+/// Analyses samples [segment.begin, segment.end) of processed signals with parameters p (its
+/// DynamicsModel built once for the segment).
 /// Time averages are trapezoidal integrals over the segment divided by its duration.
 /// Requires a segment of at least 2 samples inside the signals (throws InputError otherwise).
 MovementTorques analyze_movement(const Parameters& p, const ProcessedSignals& s,

@@ -112,11 +112,11 @@ struct FreeTrajectory {
   SolverSummary summary;              ///< Ipopt's
   double max_violation = 0.0;         ///< largest defect, bound or pointing violation
   /// q, qdot, qddot at any t in [0, T] from the interpolants [rad, rad/s, rad/s^2].
-  void sample(const Parameters& p, double time, Eigen::Vector3d& q, Eigen::Vector3d& qd,
+  void sample(const DynamicsModel& m, double time, Eigen::Vector3d& q, Eigen::Vector3d& qd,
               Eigen::Vector3d& qdd) const;
   /// The torque of the plan's model at t [N m]: inverse dynamics of the interpolants (torque,
   /// jerk) or the torque state (torque change); for two_dof PS at its baseline.
-  Eigen::Vector3d torque(const Parameters& p, double time) const;
+  Eigen::Vector3d torque(const DynamicsModel& m, double time) const;
 };
 
 /// The optimal control problem of one target and its warm start (the minimum-jerk path to the

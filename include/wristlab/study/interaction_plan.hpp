@@ -25,7 +25,7 @@
 namespace wristlab {
 
 /// The PS torque that "zero torque in PS" refers to: (K q + g(q))_alpha at q = 0 [N m] (= 0).
-double ps_baseline_torque(const Parameters& p);
+double ps_baseline_torque(const DynamicsModel& m);
 
 /// `pred` completed from a movement simulated until the hand settled: Delta-PS is the settled
 /// alpha; a failed simulation is a failed prediction, one that did not settle a warning.
@@ -51,8 +51,7 @@ class InteractionPlan {
   double duration() const { return duration_; }
 
  private:
-  const Parameters* p_;
-  DynamicsModel dynamics_;  // of *p_, built once
+  DynamicsModel dynamics_;  // of the parameters, built once
   Eigen::Vector3d q_plan_, final_torque_;
   double duration_, baseline_;
   PlanModel model_;
