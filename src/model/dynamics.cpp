@@ -53,7 +53,10 @@ DynamicsModel::DynamicsModel(const Parameters& p)
       stiffness(joint_stiffness(p)),
       damping(joint_damping(p)),
       lumped_inertia(hand_inertia),
-      lumped_weight_moment(hand_weight_moment) {
+      lumped_weight_moment(hand_weight_moment),
+      hand_potential_moment(-p.g * p.m * p.l),
+      tool_weight(p.g * p.tool.mass_kg),
+      tool_com(p.tool.com_m) {
   // Table 2-3's hand needs no tensor (its terms are written out), and is its own lumped hand.
   if (!tool) return;
   const DistalBody body = distal_body(p);
@@ -218,6 +221,21 @@ double kinetic_energy(const DynamicsModel& m, const Eigen::Vector3d& q, const Ei
 
 double elastic_potential(const DynamicsModel& m, const Eigen::Vector3d& q) {
   return 0.5 * q.dot(m.stiffness * q);
+}
+
+double gravitational_potential(const DynamicsModel& m, const Eigen::Vector3d& q) {
+  const Trig t(q);
+  double v = m.hand_potential_moment * (t.ca * t.sg + t.sa * t.sb * t.cg);  // Eq. 2-35, last term
+  if (m.tool) {
+    const Eigen::Vector3d z = dynamics_kernel::world_vertical(t);
+    const Eigen::Vector3d& c = m.tool_com;
+    v += m.tool_weight * (z[0] * c[0] + (z[1] * c[1] + z[2] * c[2]));  // as Eigen sums a row of three
+  }
+  return v;
+}
+
+double potential_energy(const DynamicsModel& m, const Eigen::Vector3d& q) {
+  return elastic_potential(m, q) + gravitational_potential(m, q);
 }
 
 }  // namespace wristlab

@@ -92,7 +92,7 @@ S work(const DynamicsModel& m, const Vector3<S>& qf, const MovementQuadratureRul
     // q_f^T B q_f integral s'(t)^2 dt = 10 / (7 T) q_f^T B q_f along s(t) q_f.
     const Vector3<S> neutral = Vector3<S>::Zero();
     const S dissipation = S(qf.dot(m.damping * qf)) * (10.0 / (7.0 * rule.duration()));
-    return potential_energy(m, qf) - potential_energy(m, neutral) + dissipation;
+    return dynamics_kernel::potential_energy(m, qf) - dynamics_kernel::potential_energy(m, neutral) + dissipation;
   }
   return integrate_minimum_jerk(S(0.0), qf, rule, [&m](const Vector3<S>& q, const Vector3<S>& qd,
                                                const Vector3<S>& qdd) {

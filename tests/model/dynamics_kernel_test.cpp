@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <unsupported/Eigen/AutoDiff>
 
 #include "test_support.hpp"
@@ -139,6 +140,19 @@ TEST_P(DynamicsKernel, ForwardAccelerationJacobianEqualsCentralDifferences) {
 
 // The Jacobian products with the zeros written out are Eigen's full products, bit for bit: each
 // row has at most two nonzero terms, whose sum has one order.
+// The potential's two forms (docs/model.md, One dynamics API): the kernel's g z . h of the
+// general body and the double API's hand written out plus the tool's term agree to roundoff.
+TEST_P(DynamicsKernel, PotentialEnergyEqualsTheDoubleApisToRoundoff) {
+  const DynamicsModel m(params());
+  for (unsigned s = 0; s < 50; ++s) {
+    const Vec q = random_posture(s);
+    const double v = potential_energy(m, q), vg = gravitational_potential(m, q);
+    const double roundoff = 2e-15 * (std::abs(v) + std::abs(vg));  // a few ulps of the terms
+    EXPECT_NEAR(dynamics_kernel::potential_energy(m, q), v, roundoff);
+    EXPECT_NEAR(dynamics_kernel::gravitational_potential(m, q), vg, roundoff);
+  }
+}
+
 TEST(DynamicsKernelProducts, JacobianTimesIsTheFullProduct) {
   namespace k = dynamics_kernel;
   for (unsigned s = 0; s < 50; ++s) {
@@ -186,7 +200,7 @@ TEST_P(DynamicsKernel, LightDualNumbersEqualAutoDiffScalarBitForBit) {
       for (int j = 0; j < 3; ++j) expect_same(mass_light(i, j), mass_eigen(i, j));
     }
     expect_same(joint_torque_magnitude(tau_light, light[1]), joint_torque_magnitude(tau_eigen, eigen[1]));
-    expect_same(potential_energy(m, light), potential_energy(m, eigen));
+    expect_same(dynamics_kernel::potential_energy(m, light), dynamics_kernel::potential_energy(m, eigen));
   }
 }
 

@@ -52,8 +52,8 @@ namespace dynamics_detail {
 Eigen::Matrix3d approximate_mass_matrix(const DynamicsModel& m, const Eigen::Vector3d& q, Approximation a);
 }  // namespace dynamics_detail
 
-// The functions that share a name with the kernel's are inline, so that the full model in a
-// hot loop is the kernel inlined, as before.
+// The functions that share a name with a kernel template are inline, so that the full model in
+// a hot loop is the kernel inlined, as before.
 
 /// Mass matrix [kg m^2] (Table 2-1: A..F, the kernel's mass_matrix(); Eq. 2-6 and 2-7 for the
 /// approximations, on the lumped hand's inertias).
@@ -140,14 +140,11 @@ Eigen::Matrix<double, 3, 6> forward_acceleration_jacobian(const DynamicsModel& m
 double kinetic_energy(const DynamicsModel& m, const Eigen::Vector3d& q, const Eigen::Vector3d& qd);
 /// Elastic energy 1/2 q^T K q [J] (Eq. 2-33; Eq. 2-35 lacks the 1/2).
 double elastic_potential(const DynamicsModel& m, const Eigen::Vector3d& q);
-/// Gravitational energy g z(q) . h [J] (the kernel's gravitational_potential()): for Table
-/// 2-3's hand -g m l (cos a sin g + sin a sin b cos g), zero at neutral.
-inline double gravitational_potential(const DynamicsModel& m, const Eigen::Vector3d& q) {
-  return gravitational_potential<double>(m, q);
-}
-/// elastic_potential + gravitational_potential [J] (the kernel's potential_energy()).
-inline double potential_energy(const DynamicsModel& m, const Eigen::Vector3d& q) {
-  return potential_energy<double>(m, q);
-}
+/// Gravitational energy -g m l (cos a sin g + sin a sin b cos g) [J], zero at neutral, plus a
+/// tool's g m_t z(q) . c (dynamics_kernel::gravitational_potential() is the same energy of the
+/// general body, to the last bit or two).
+double gravitational_potential(const DynamicsModel& m, const Eigen::Vector3d& q);
+/// elastic_potential + gravitational_potential [J].
+double potential_energy(const DynamicsModel& m, const Eigen::Vector3d& q);
 
 }  // namespace wristlab

@@ -43,6 +43,11 @@ struct DynamicsModel {
   /// hand's own without a tool, the diagonal of the body inertia with one [kg m^2].
   Eigen::Vector3d lumped_inertia;
   double lumped_weight_moment = 0.0;  ///< lumped_hand()'s g l m [N m]
+  /// For gravitational_potential() of model/dynamics.hpp: -g m l of Table 2-3's hand [N m],
+  /// and the tool's weight g m_t [N] and centre of mass [m] (hand axes).
+  double hand_potential_moment = 0.0;
+  double tool_weight = 0.0;
+  Eigen::Vector3d tool_com = Eigen::Vector3d::Zero();
 };
 
 namespace dynamics_kernel {
@@ -163,20 +168,29 @@ Eigen::Matrix<S, 3, 1> static_torque(const DynamicsModel& m, const Eigen::Matrix
   return m.stiffness * q + gravity;
 }
 
-/// Gravitational energy g z(q) . h [J], z the world's vertical in hand axes and h the first
-/// moment: for Table 2-3's hand -g m l (cos a sin g + sin a sin b cos g), zero at neutral.
+namespace dynamics_kernel {
+
+/// Gravitational energy g z(q) . h [J] of the general body, z the world's vertical in hand axes
+/// and h the first moment (zero at neutral for Table 2-3's hand).
 template <class S>
-S gravitational_potential(const DynamicsModel& m, const Eigen::Matrix<S, 3, 1>& q) {
+S gravitational_potential(const DynamicsModel& m, const Vector3<S>& q) {
   const Eigen::Vector3d& h = m.first_moment;
-  const dynamics_kernel::Vector3<S> z = dynamics_kernel::world_vertical(dynamics_kernel::Trig<S>(q));
+  const Vector3<S> z = world_vertical(Trig<S>(q));
   return m.gravity * (h[0] * z[0] + h[1] * z[1] + h[2] * z[2]);
 }
 
-/// Potential energy 1/2 q^T (K + K_o) q + g z(q) . h [J]: elastic plus gravitational_potential().
+/// Potential energy 1/2 q^T (K + K_o) q + g z(q) . h [J], for the movement costs (on dual
+/// numbers too). model/dynamics.hpp's potential_energy() is the same energy with Table 2-3's
+/// hand written out, -g m l (cos a sin g + sin a sin b cos g), as the potential-energy
+/// hypothesis has always evaluated it: the two differ in the last bit (1e-15 relative), which
+/// that hypothesis's optimiser would carry to 1e-6 deg in Delta-PS.
 template <class S>
-S potential_energy(const DynamicsModel& m, const Eigen::Matrix<S, 3, 1>& q) {
-  return S(0.5 * q.dot(m.stiffness * q)) + gravitational_potential(m, q);
+S potential_energy(const DynamicsModel& m, const Vector3<S>& q) {
+  // Qualified: argument-dependent lookup would find the double API's gravitational_potential().
+  return S(0.5 * q.dot(m.stiffness * q)) + dynamics_kernel::gravitational_potential(m, q);
 }
+
+}  // namespace dynamics_kernel
 
 /// Total inverse-dynamics torque of the full model at (q, qdot, qddot) [N m].
 template <class S>
