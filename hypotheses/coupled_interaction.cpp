@@ -6,8 +6,8 @@
 
 #include <cmath>
 #include <memory>
-#include <numbers>
 
+#include "wristlab/common/units.hpp"
 #include "wristlab/hypotheses/builtin.hpp"
 #include "wristlab/model/dynamics.hpp"
 #include "wristlab/model/kinematics.hpp"
@@ -18,8 +18,6 @@
 
 namespace wristlab {
 namespace {
-
-constexpr double kDeg = std::numbers::pi / 180.0;
 
 // A sign-change scan every 1 deg, roots refined to 1e-10 deg.
 PsScanOptions coupled_scan() {
@@ -35,10 +33,11 @@ class CoupledInteraction final : public Hypothesis {
 
   Prediction predict(const Parameters& p, const Target& target, const PredictionRequest&) const override {
     Prediction pred;
-    const double baseline = ps_baseline_torque(p);
+    const DynamicsModel model(p);
+    const double baseline = ps_baseline_torque(model);
     const auto residual = [&](double alpha) {
       const auto q = posture_for_screen_point(alpha, target.screen);
-      return q ? static_torque(p, *q)[0] - baseline : std::nan("");
+      return q ? static_torque(model, *q)[0] - baseline : std::nan("");
     };
     ScanOptions scan;
     scan.scan_points = o_.scan_points;
@@ -55,7 +54,7 @@ class CoupledInteraction final : public Hypothesis {
       if (std::abs(r) < std::abs(alpha)) alpha = r;
     pred.posture = *posture_for_screen_point(alpha, target.screen);
     pred.delta_ps = alpha;
-    const Eigen::Vector3d tau = static_torque(p, pred.posture);
+    const Eigen::Vector3d tau = static_torque(model, pred.posture);
     pred.cost = tau[0] - baseline;  // the residual PS torque [N m]
     pred.diagnostics["fe_torque_nm"] = tau[1];
     pred.diagnostics["rud_torque_nm"] = tau[2];

@@ -3,9 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <numbers>
 
 #include "wristlab/common/error.hpp"
+#include "wristlab/common/units.hpp"
 #include "wristlab/model/frequency_response.hpp"
 #include "wristlab/model/kinematics.hpp"
 
@@ -13,7 +13,6 @@ namespace wristlab {
 namespace {
 
 using Vec = Eigen::Vector3d;
-constexpr double kDeg = std::numbers::pi / 180.0;
 
 TEST(Tremor, SmallSinusoidAgreesWithTheLinearPrediction) {
   // 2e-3 N m at 6 Hz in FE and RUD together: the nonlinear steady state (after 3 s, the
@@ -25,7 +24,7 @@ TEST(Tremor, SmallSinusoidAgreesWithTheLinearPrediction) {
   in.amplitude_nm = Vec(0.0, 2e-3, 2e-3);
   in.frequency_hz = 6.0;
   const TremorSimulation s = simulate_tremor(p, q0, in, 2.0, 3.0, 1.0 / 600.0);
-  const LinearizedModel lin = linearize_at_rest(p, q0);
+  const LinearizedModel lin = linearize_at_rest(DynamicsModel(p), q0);
   const Eigen::Vector3cd x = joint_receptance(lin, 6.0) * in.amplitude_nm.cast<std::complex<double>>();
   for (int j = 0; j < 3; ++j)
     EXPECT_NEAR(s.steady.joint_peak[j], std::abs(x[j]), 0.01 * std::abs(x[j])) << "joint " << j;

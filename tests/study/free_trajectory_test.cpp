@@ -8,11 +8,11 @@
 
 #include <cmath>
 #include <cstdio>
-#include <numbers>
 #include <toml++/toml.h>
 #include <vector>
 
 #include "wristlab/common/error.hpp"
+#include "wristlab/common/units.hpp"
 #include "wristlab/model/dynamics.hpp"
 #include "wristlab/model/kinematics.hpp"
 #include "wristlab/model/parameters.hpp"
@@ -28,8 +28,6 @@
 
 namespace wristlab {
 namespace {
-
-constexpr double kDeg = std::numbers::pi / 180.0;
 
 using test::make_hypothesis_with;
 
@@ -194,8 +192,9 @@ TEST(FreeTrajectory, ForwardSimulationLandsOnTheOptimalPosture) {
       so.output_dt = o.duration_s / 10;
       so.relative_tolerance = 1e-10;
       so.absolute_tolerance = 1e-12;
+      const DynamicsModel model(p);
       const TorqueLaw law = [&](double t, const Eigen::Vector3d&, const Eigen::Vector3d&) {
-        return tr.torque(p, t);
+        return tr.torque(model, t);
       };
       const SimulationResult r = simulate(p, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), law, so);
       ASSERT_TRUE(r.ok()) << r.message;

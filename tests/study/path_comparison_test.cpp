@@ -9,11 +9,11 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
-#include <numbers>
 #include <sstream>
 #include <toml++/toml.h>
 
 #include "wristlab/common/error.hpp"
+#include "wristlab/common/units.hpp"
 #include "wristlab/model/dynamics.hpp"
 #include "wristlab/model/dynamics_kernel.hpp"
 #include "wristlab/model/parameters.hpp"
@@ -29,8 +29,6 @@
 
 namespace wristlab {
 namespace {
-
-constexpr double kDeg = std::numbers::pi / 180.0;
 
 using test::make_hypothesis_with;
 
@@ -55,7 +53,7 @@ double simpson(F f, double T, int n) {
 // The torque along the minimum-jerk movement to q_f, by the Parameters overload of the model.
 Eigen::Vector3d torque_on_path(const Parameters& p, const MinimumJerkMovement& m, double t) {
   const JointSample s = m.sample(t);
-  return inverse_dynamics_total(p, s.q, s.qd, s.qdd);
+  return inverse_dynamics_total(DynamicsModel(p), s.q, s.qd, s.qdd);
 }
 
 TEST(MinimumJerkCounterpart, CostsAreTheIntegralsAlongThePath) {
@@ -249,7 +247,7 @@ TEST(StudyMovements, AreThePredictedPathsAndTheirTorques) {
     // zero there (minimum-jerk paths) or not (min_torque's free end, so only its velocity terms
     // vanish): compare the minimum-jerk ones, which must agree to rounding.
     if (mv.path == MovementPath::kMinimumJerk) {
-      EXPECT_LT((mv.tau.back() - static_torque(p, pred.posture)).norm(), 1e-12);
+      EXPECT_LT((mv.tau.back() - static_torque(DynamicsModel(p), pred.posture)).norm(), 1e-12);
     }
   }
 }
