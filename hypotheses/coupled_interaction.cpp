@@ -11,7 +11,7 @@
 #include "wristlab/hypotheses/builtin.hpp"
 #include "wristlab/model/dynamics.hpp"
 #include "wristlab/model/kinematics.hpp"
-#include "wristlab/numerics/optimize.hpp"
+#include "wristlab/numerics/scalar_search.hpp"
 #include "wristlab/study/hypothesis.hpp"
 #include "wristlab/study/interaction_plan.hpp"
 #include "wristlab/study/static_posture.hpp"

@@ -90,4 +90,24 @@ Eigen::Vector3d random_velocity(unsigned seed, double scale) {
   return {a, b, g};
 }
 
+NlpProblem equality_problem(bool analytic) {
+  NlpProblem p;
+  p.lower = NlpVector::Constant(3, -10.0);
+  p.upper = NlpVector::Constant(3, 10.0);
+  p.objective.value = [](const NlpVector& x) {
+    return (x[0] - 1) * (x[0] - 1) + (x[1] - 2) * (x[1] - 2) + (x[2] + 1) * (x[2] + 1);
+  };
+  NlpFunction h;
+  h.value = [](const NlpVector& x) { return x[0] + x[1] + x[2] - 1.0; };
+  if (analytic) {
+    p.objective.gradient = [](const NlpVector& x, NlpVector& g) {
+      g.resize(3);
+      g << 2 * (x[0] - 1), 2 * (x[1] - 2), 2 * (x[2] + 1);
+    };
+    h.gradient = [](const NlpVector&, NlpVector& g) { g = NlpVector::Ones(3); };
+  }
+  p.equalities.push_back(h);
+  return p;
+}
+
 }  // namespace wristlab::test

@@ -6,6 +6,7 @@
 #include <memory>
 #include <vector>
 
+#include "wristlab/numerics/nlp.hpp"
 #include "wristlab/study/hypothesis.hpp"
 
 namespace wristlab::test {
@@ -58,5 +59,9 @@ std::vector<std::string> project_hypotheses();
 /// Angles in the wrist's range used by sampled tests: PS +-90 deg, FE and RUD +-40 deg.
 Eigen::Vector3d random_posture(unsigned seed);
 Eigen::Vector3d random_velocity(unsigned seed, double scale = 3.0);
+
+/// min (x - 1)^2 + (y - 2)^2 + (z + 1)^2  s.t.  x + y + z = 1 (a projection onto a plane), the
+/// NLP of the dense solvers' tests (tests/numerics/), with analytic gradients or none.
+NlpProblem equality_problem(bool analytic);
 
 }  // namespace wristlab::test

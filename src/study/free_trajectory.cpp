@@ -11,7 +11,7 @@
 #include "wristlab/model/pointing_kernel.hpp"
 #include "wristlab/model/trajectory.hpp"
 #include "wristlab/numerics/local_function.hpp"
-#include "wristlab/numerics/optimize.hpp"
+#include "wristlab/numerics/scalar_search.hpp"
 #include "wristlab/study/interaction_plan.hpp"
 
 namespace wristlab {

@@ -19,7 +19,7 @@
 #include "wristlab/model/simulator.hpp"
 #include "wristlab/model/trajectory.hpp"
 #include "wristlab/numerics/collocation.hpp"
-#include "wristlab/numerics/optimize.hpp"
+#include "wristlab/numerics/scalar_search.hpp"
 #include "wristlab/study/config.hpp"
 #include "wristlab/study/free_trajectory.hpp"
 #include "wristlab/study/hypothesis.hpp"

@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "wristlab/numerics/optimize.hpp"
+#include "wristlab/numerics/solver_summary.hpp"
 #include "wristlab/common/options.hpp"
 
 namespace wristlab {

@@ -29,7 +29,7 @@
 #include "wristlab/model/dynamics_kernel.hpp"
 #include "wristlab/model/parameters.hpp"
 #include "wristlab/model/trajectory.hpp"
-#include "wristlab/numerics/optimize.hpp"
+#include "wristlab/numerics/nlp.hpp"
 #include "wristlab/study/hypothesis.hpp"
 #include "wristlab/study/targets.hpp"
 

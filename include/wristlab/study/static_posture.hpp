@@ -18,7 +18,8 @@
 #include <functional>
 #include <optional>
 
-#include "wristlab/numerics/optimize.hpp"
+#include "wristlab/numerics/nlp.hpp"
+#include "wristlab/numerics/scalar_search.hpp"
 #include "wristlab/study/hypothesis.hpp"
 #include "wristlab/study/targets.hpp"
 
