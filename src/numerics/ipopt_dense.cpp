@@ -1,13 +1,10 @@
 #include "wristlab/numerics/ipopt_dense.hpp"
 
-#include <IpIpoptApplication.hpp>
-#include <IpSolveStatistics.hpp>
 #include <IpTNLP.hpp>
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <mutex>
 
 #include "ipopt_support.hpp"
 #include "nlp_support.hpp"
@@ -124,7 +121,6 @@ class DenseTnlp : public Ipopt::TNLP {
 
 using detail::check_problem;
 using detail::finish;
-using detail::ipopt_code;
 
 NlpResult solve_ipopt(const NlpProblem& p, const NlpVector& x0, const NlpOptions& o) {
   NlpResult r;
@@ -133,49 +129,18 @@ NlpResult solve_ipopt(const NlpProblem& p, const NlpVector& x0, const NlpOptions
     r.summary.message = "solve_ipopt: " + e;
     return r;
   }
-  std::lock_guard<std::mutex> lock(detail::ipopt_mutex());
-  Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
-  Ipopt::SmartPtr<Ipopt::OptionsList> opts = app->Options();
-  bool set = opts->SetIntegerValue("print_level", 0) && opts->SetStringValue("sb", "yes") &&
-             opts->SetNumericValue("tol", o.tolerance) &&
-             opts->SetNumericValue("constr_viol_tol", o.constraint_tolerance) &&
-             // Ipopt relaxes bounds (also of inequality constraints) by 1e-8 by default; keep
-             // the relaxation below the violation this wrapper accepts.
-             opts->SetNumericValue("bound_relax_factor", 0.1 * o.constraint_tolerance) &&
-             opts->SetIntegerValue("max_iter", o.max_iterations) &&
-             opts->SetStringValue("hessian_approximation", "limited-memory") &&
-             opts->SetStringValue("mu_strategy", "adaptive");
-  if (!set) {
-    r.summary.message = "solve_ipopt: setting an Ipopt option failed";
-    return r;
-  }
-  // An empty file name: no ipopt.opt is read from the working directory.
-  if (const auto init = app->Initialize(""); init != Ipopt::Solve_Succeeded) {
-    r.summary.message = "solve_ipopt: IpoptApplication::Initialize: " + ipopt_code(init);
-    return r;
-  }
   Ipopt::SmartPtr<DenseTnlp> tnlp = new DenseTnlp(p, x0, o.finite_difference_step);
-  Ipopt::ApplicationReturnStatus status;
-  try {
-    status = app->OptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(GetRawPtr(tnlp)));
-  } catch (const std::exception& e) {
-    r.summary.message = std::string("solve_ipopt: ") + e.what();
-    return r;
-  }
+  detail::IpoptSettings settings;
+  settings.tolerance = o.tolerance;
+  settings.constraint_tolerance = o.constraint_tolerance;
+  settings.max_iterations = o.max_iterations;
+  const detail::IpoptRun run =
+      detail::run_ipopt(Ipopt::SmartPtr<Ipopt::TNLP>(GetRawPtr(tnlp)), settings, "solve_ipopt");
+  r.summary = run.summary;
+  if (!run.optimized) return r;
   r.x = tnlp->x();
   r.value = p.objective.value(r.x);
   r.summary.evaluations = tnlp->evaluations() + 1;
-  if (Ipopt::SmartPtr<Ipopt::SolveStatistics> stats = app->Statistics(); Ipopt::IsValid(stats))
-    r.summary.iterations = stats->IterationCount();
-  r.summary.message = ipopt_code(status);
-  switch (status) {
-    case Ipopt::Solve_Succeeded:
-    case Ipopt::Solved_To_Acceptable_Level: r.summary.status = SolverStatus::kConverged; break;
-    case Ipopt::Infeasible_Problem_Detected: r.summary.status = SolverStatus::kInfeasible; break;
-    case Ipopt::Maximum_Iterations_Exceeded:
-    case Ipopt::Maximum_CpuTime_Exceeded: r.summary.status = SolverStatus::kMaxIterations; break;
-    default: r.summary.status = SolverStatus::kFailed; break;
-  }
   finish(p, o, r);
   return r;
 }

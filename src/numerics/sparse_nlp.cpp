@@ -1,7 +1,5 @@
 #include "wristlab/numerics/sparse_nlp.hpp"
 
-#include <IpIpoptApplication.hpp>
-#include <IpSolveStatistics.hpp>
 #include <IpTNLP.hpp>
 
 #include <algorithm>
@@ -161,57 +159,21 @@ SparseNlpResult solve_sparse_ipopt(SparseNlp& nlp, const Eigen::VectorXd& x0,
     return r;
   }
   const bool exact = o.hessian == HessianMode::kExact && nlp.has_hessian();
-  std::lock_guard<std::mutex> lock(detail::ipopt_mutex());
-  Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
-  Ipopt::SmartPtr<Ipopt::OptionsList> opts = app->Options();
-  const bool set =
-      opts->SetIntegerValue("print_level", 0) && opts->SetStringValue("sb", "yes") &&
-      opts->SetNumericValue("tol", o.tolerance) &&
-      opts->SetNumericValue("constr_viol_tol", o.constraint_tolerance) &&
-      // Ipopt relaxes bounds by 1e-8 by default; keep that below the violation accepted here.
-      opts->SetNumericValue("bound_relax_factor", 0.1 * o.constraint_tolerance) &&
-      opts->SetIntegerValue("max_iter", o.max_iterations) &&
-      opts->SetStringValue("hessian_approximation", exact ? "exact" : "limited-memory") &&
-      opts->SetStringValue("mu_strategy", "adaptive") &&
-      opts->SetStringValue("linear_solver", "mumps") &&
-      // Ipopt's default MUMPS workspace is 1000 % above MUMPS's estimate, allocated and cleared
-      // at every solve; for these banded KKT systems the estimate plus a margin suffices (Ipopt
-      // enlarges it and refactorises if MUMPS asks for more).
-      opts->SetIntegerValue("mumps_mem_percent", 50);
-  if (!set) {
-    r.summary.message = "solve_sparse_ipopt: setting an Ipopt option failed";
-    return r;
-  }
-  if (const auto init = app->Initialize(""); init != Ipopt::Solve_Succeeded) {
-    r.summary.message = "solve_sparse_ipopt: IpoptApplication::Initialize: " + detail::ipopt_code(init);
-    return r;
-  }
   Ipopt::SmartPtr<SparseTnlp> tnlp = new SparseTnlp(nlp, x0, exact);
-  Ipopt::ApplicationReturnStatus status;
-  try {
-    status = app->OptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(GetRawPtr(tnlp)));
-  } catch (const std::exception& e) {
-    r.summary.message = std::string("solve_sparse_ipopt: ") + e.what();
-    return r;
-  }
+  detail::IpoptSettings settings;
+  settings.tolerance = o.tolerance;
+  settings.constraint_tolerance = o.constraint_tolerance;
+  settings.max_iterations = o.max_iterations;
+  settings.exact_hessian = exact;
+  // Ipopt's default MUMPS workspace is 1000 % above MUMPS's estimate, allocated and cleared at
+  // every solve; for these banded KKT systems the estimate plus a margin suffices (Ipopt
+  // enlarges it and refactorises if MUMPS asks for more).
+  settings.mumps_mem_percent = 50;
+  const detail::IpoptRun run = detail::run_ipopt(Ipopt::SmartPtr<Ipopt::TNLP>(GetRawPtr(tnlp)),
+                                                 settings, "solve_sparse_ipopt");
+  r.summary = run.summary;
+  if (!run.optimized) return r;
   r.x = tnlp->x();
-  if (Ipopt::SmartPtr<Ipopt::SolveStatistics> stats = app->Statistics(); Ipopt::IsValid(stats)) {
-    r.summary.iterations = stats->IterationCount();
-    Index f = 0, grad = 0, g = 0, jac = 0, h = 0;
-    stats->NumberOfEvaluations(f, grad, g, jac, h);
-    r.summary.evaluations = f;
-  }
-  r.summary.message = detail::ipopt_code(status);
-  switch (status) {
-    case Ipopt::Solve_Succeeded: r.summary.status = SolverStatus::kConverged; break;
-    case Ipopt::Solved_To_Acceptable_Level:
-      r.summary.status = SolverStatus::kConverged;
-      break;
-    case Ipopt::Infeasible_Problem_Detected: r.summary.status = SolverStatus::kInfeasible; break;
-    case Ipopt::Maximum_Iterations_Exceeded:
-    case Ipopt::Maximum_CpuTime_Exceeded: r.summary.status = SolverStatus::kMaxIterations; break;
-    default: r.summary.status = SolverStatus::kFailed; break;
-  }
   if (!r.x.allFinite()) {
     r.summary.status = SolverStatus::kFailed;
     r.summary.message += " (non-finite result)";
