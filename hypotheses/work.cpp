@@ -6,6 +6,7 @@
 #include <memory>
 
 #include "wristlab/hypotheses/builtin.hpp"
+#include "wristlab/study/final_posture_search.hpp"
 #include "wristlab/study/movement_cost.hpp"
 
 namespace wristlab {

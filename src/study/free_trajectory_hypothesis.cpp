@@ -1,5 +1,6 @@
 #include "wristlab/study/free_trajectory_hypothesis.hpp"
 
+#include "wristlab/study/final_posture_search.hpp"
 #include "wristlab/study/minimum_jerk_counterpart.hpp"
 
 namespace wristlab {

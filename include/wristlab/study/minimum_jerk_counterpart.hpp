@@ -19,6 +19,7 @@
 #include "wristlab/model/dynamics_kernel.hpp"
 #include "wristlab/model/parameters.hpp"
 #include "wristlab/study/free_trajectory.hpp"
+#include "wristlab/study/final_posture_search.hpp"
 #include "wristlab/study/movement_cost.hpp"
 
 namespace wristlab {
