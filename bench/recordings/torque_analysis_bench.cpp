@@ -10,7 +10,7 @@
 #include <sstream>
 #include <thread>
 
-#include "wristlab/recordings/torque_study.hpp"
+#include "wristlab/recordings/torque_report.hpp"
 
 namespace {
 

@@ -87,6 +87,16 @@ py::dict prediction_dict(const Prediction& pr) {
   d["status"] = to_string(pr.status);
   d["reason"] = pr.reason;
   d["diagnostics"] = pr.diagnostics;
+  if (pr.solver) {
+    py::dict s;
+    s["status"] = to_string(pr.solver->status);
+    s["message"] = pr.solver->message;
+    s["iterations"] = pr.solver->iterations;
+    s["evaluations"] = pr.solver->evaluations;
+    d["solver"] = s;
+  } else {
+    d["solver"] = py::none();
+  }
   return d;
 }
 
@@ -122,7 +132,8 @@ name: a registered hypothesis; params: Parameters or a preset name; target: a Ta
 options: the hypothesis's option table of a study config ([hypotheses.NAME]), as a dict.
 Returns a dict: delta_ps_deg (the change in PS [deg]), posture (final alpha, beta, gamma
 [rad]), cost (NaN when the hypothesis has none), pointing_error_deg, status ("ok", "warning",
-"failed"), reason (why the status is not ok) and diagnostics (solver numbers by name).)");
+"failed"), reason (why the status is not ok), diagnostics (solver numbers by name) and solver
+(None, or how the solve behind the prediction ended: status, message, iterations, evaluations).)");
   m.def("register_hypothesis", &register_python_hypothesis, py::arg("name"), py::arg("description"),
         py::arg("predict"), py::arg("replace") = false,
         R"(Registers a hypothesis written in Python; it can then be named in any study config run from

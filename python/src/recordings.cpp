@@ -6,8 +6,8 @@
 
 #include "bindings.hpp"
 #include "wristlab/common/error.hpp"
-#include "wristlab/recordings/pointing_study.hpp"
-#include "wristlab/recordings/torque_study.hpp"
+#include "wristlab/recordings/pointing_report.hpp"
+#include "wristlab/recordings/torque_report.hpp"
 
 namespace wristlab::python {
 namespace {
@@ -36,7 +36,7 @@ py::dict analyze_torques(const py::handle& config, const std::string& params, bo
   std::ostringstream movements;
   write_movements_csv(movements, r.movements);
   py::dict d;
-  d["summary"] = from_json(r.summary);
+  d["summary"] = from_json(torque_summary_json(c, r));
   d["movements_csv"] = movements.str();
   return d;
 }
@@ -59,7 +59,7 @@ py::dict analyze_pointing(const py::handle& config, const std::optional<std::str
   std::ostringstream movements;
   write_pointing_movements_csv(movements, r.analysis.movements);
   py::dict d;
-  d["summary"] = from_json(r.summary);
+  d["summary"] = from_json(pointing_summary_json(c, r));
   d["movements_csv"] = movements.str();
   return d;
 }

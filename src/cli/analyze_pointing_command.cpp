@@ -5,7 +5,7 @@
 #include "commands.hpp"
 #include "plots.hpp"
 #include "wristlab/common/error.hpp"
-#include "wristlab/recordings/pointing_study.hpp"
+#include "wristlab/recordings/pointing_report.hpp"
 
 namespace wristlab::cli {
 namespace {

@@ -6,7 +6,7 @@
 #include "commands.hpp"
 #include "plots.hpp"
 #include "wristlab/common/error.hpp"
-#include "wristlab/recordings/torque_study.hpp"
+#include "wristlab/recordings/torque_report.hpp"
 
 namespace wristlab::cli {
 namespace {

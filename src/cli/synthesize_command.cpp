@@ -16,7 +16,7 @@ struct Options {
 void run(const Options& o) {
   const TorqueStudyConfig c = load_torque_study(o.config);
   const std::string dir =
-      o.out.empty() ? (std::filesystem::path("results") / c.name / "recordings").string() : o.out;
+      o.out.empty() ? (std::filesystem::path("results") / c.header.name / "recordings").string() : o.out;
   const auto written = write_synthetic_recordings(c, dir);
   std::cout << "synthesize: " << written.size() << " recordings (" << spelling(c.synthetic_format) << ") -> "
             << dir << "\n";

@@ -90,6 +90,12 @@ std::string serialize_prediction(const Prediction& p) {
     out += escape(k);
     num(v);
   }
+  // The solver's summary, when there is one: "solver <status> <iterations> <evaluations> <message>".
+  if (p.solver) {
+    out += " solver " + std::to_string(static_cast<int>(p.solver->status)) + ' ' +
+           std::to_string(p.solver->iterations) + ' ' + std::to_string(p.solver->evaluations) + ' ' +
+           escape(p.solver->message);
+  }
   // The movement, when there is one: "movement <path> <samples>" and per sample t, q, qdot, tau.
   if (const PredictedMovement* m = p.movement.get()) {
     out += " movement ";
@@ -128,7 +134,23 @@ Prediction parse_prediction(const std::string& line, const std::string& where) {
     p.diagnostics[key] = parse_number(next(), where);
   }
   tok.clear();  // a failed extraction leaves it as it was
-  if ((is >> tok) && tok == "movement") {
+  is >> tok;
+  if (tok == "solver") {
+    const auto integer = [&](double lo, double hi, const char* what) {
+      const double v = parse_number(next(), where);
+      if (!(v >= lo && v <= hi) || v != static_cast<int>(v)) throw InputError(where + ": bad solver " + what);
+      return static_cast<int>(v);
+    };
+    SolverSummary s;
+    s.status = static_cast<SolverStatus>(integer(0, 3, "status"));
+    s.iterations = integer(0, 2e9, "iterations");
+    s.evaluations = integer(0, 2e9, "evaluations");
+    s.message = unescape(next());
+    p.solver = std::move(s);
+    tok.clear();
+    is >> tok;
+  }
+  if (tok == "movement") {
     auto m = std::make_shared<PredictedMovement>();
     const std::string path = next();
     if (path != "free" && path != "minimum_jerk") throw InputError(where + ": bad movement path '" + path + "'");

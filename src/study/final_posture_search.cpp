@@ -111,8 +111,7 @@ Prediction minimize_movement_cost(const FinalPostureCost& cost, const Target& ta
   pred.cost = r.value;
   pred.pointing_error = angle_between(pointing_direction(pred.posture), target.direction);
   const std::string name = to_string(o.solver);
-  pred.diagnostics[name + "_iterations"] = r.summary.iterations;
-  pred.diagnostics[name + "_evaluations"] = r.summary.evaluations;
+  pred.solver = r.summary;
   if (!r.summary.ok()) {
     pred.status = r.summary.status == SolverStatus::kFailed ? PredictionStatus::kFailed
                                                             : PredictionStatus::kWarning;

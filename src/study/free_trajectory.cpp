@@ -363,8 +363,7 @@ Prediction predict_free_trajectory(const Parameters& p, const Target& target, Fr
   Prediction pred;
   FreeTrajectory tr = solve_free_trajectory(p, target, cost, o);
   pred.cost = tr.cost;
-  pred.diagnostics["ipopt_status"] = static_cast<double>(tr.summary.status);
-  pred.diagnostics["ipopt_iterations"] = tr.summary.iterations;
+  pred.solver = tr.summary;
   pred.diagnostics["ipopt_constraint_violation"] = tr.max_violation;
   const Eigen::Vector3d q_end = tr.q.back();
   pred.diagnostics["path_distance_from_minimum_jerk_deg"] =

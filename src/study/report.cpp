@@ -146,9 +146,16 @@ void write_target(JsonWriter& w, const TargetResult& t) {
   w.end_object()
       .field("gamma_deg", pr.posture[2] * kRadToDeg)
       .field("pointing_error_deg", pr.pointing_error * kRadToDeg)
-      .field("reason", pr.reason)
-      .field("status", to_string(pr.status))
-      .end_object();
+      .field("reason", pr.reason);
+  if (pr.solver)
+    w.key("solver")
+        .begin_object()
+        .field("evaluations", pr.solver->evaluations)
+        .field("iterations", pr.solver->iterations)
+        .field("message", pr.solver->message)
+        .field("status", to_string(pr.solver->status))
+        .end_object();
+  w.field("status", to_string(pr.status)).end_object();
 }
 
 void write_hypothesis(JsonWriter& w, const HypothesisResult& h, SummaryMode mode) {

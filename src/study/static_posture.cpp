@@ -88,7 +88,7 @@ Prediction minimize_static_posture_cost(const PostureCost& cost, const Target& t
   pred.delta_ps = m.x;
   pred.cost = m.value;
   pred.pointing_error = angle_between(pointing_direction(*q), target.direction);
-  pred.diagnostics["curve_evaluations"] = m.summary.evaluations;
+  pred.solver = m.summary;
   pred.diagnostics["curve_local_minima"] = m.local_minima;
   if (!m.summary.ok()) {
     pred.status = PredictionStatus::kWarning;

@@ -35,6 +35,13 @@ void expect_same(const Prediction& a, const Prediction& b) {
   EXPECT_EQ(a.status, b.status);
   EXPECT_EQ(a.reason, b.reason);
   EXPECT_EQ(a.diagnostics, b.diagnostics);
+  ASSERT_EQ(a.solver.has_value(), b.solver.has_value());
+  if (a.solver) {
+    EXPECT_EQ(a.solver->status, b.solver->status);
+    EXPECT_EQ(a.solver->message, b.solver->message);
+    EXPECT_EQ(a.solver->iterations, b.solver->iterations);
+    EXPECT_EQ(a.solver->evaluations, b.solver->evaluations);
+  }
 }
 
 TEST(Journal, PredictionsRoundTripExactly) {
@@ -44,6 +51,22 @@ TEST(Journal, PredictionsRoundTripExactly) {
   }
   EXPECT_THROW(parse_prediction("0 1 2", "here"), InputError);
   EXPECT_THROW(parse_prediction("7 1 2 3 4 5 6 x 0", "here"), InputError);
+}
+
+TEST(Journal, SolverSummariesRoundTripBeforeTheMovement) {
+  Prediction p = sample_prediction(0.5);
+  p.solver = SolverSummary{SolverStatus::kMaxIterations, "Maximum_Iterations_Exceeded after 500", 500, 1234};
+  expect_same(parse_prediction(serialize_prediction(p), "here"), p);
+  p.solver->message.clear();  // an empty message is a token too
+  p.movement = std::make_shared<PredictedMovement>(PredictedMovement{
+      MovementPath::kMinimumJerk, {0.0, 1.0}, {Eigen::Vector3d::Zero(), Eigen::Vector3d::Ones()},
+      {Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()}, {Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()}});
+  const Prediction back = parse_prediction(serialize_prediction(p), "here");
+  expect_same(back, p);
+  EXPECT_TRUE(back.movement);
+  // A status outside SolverStatus, or a fractional count: refused.
+  for (const char* bad : {" solver 4 1 1 x", " solver 0 1.5 1 x", " solver 0 -1 1 x"})
+    EXPECT_THROW(parse_prediction(serialize_prediction(sample_prediction(0.5)) + bad, "here"), InputError);
 }
 
 TEST(Journal, MovementsRoundTripExactly) {

@@ -10,7 +10,7 @@
 #include "wristlab/common/error.hpp"
 #include "wristlab/common/units.hpp"
 #include "wristlab/model/kinematics.hpp"
-#include "wristlab/recordings/pointing_study.hpp"
+#include "wristlab/recordings/pointing_report.hpp"
 #include "wristlab/study/experiment.hpp"
 
 namespace wristlab {

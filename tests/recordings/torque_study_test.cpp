@@ -48,7 +48,7 @@ TEST(TorqueStudy, SyntheticProtocolFindsEveryPlannedMovement) {
     out += m.direction == "out";
   }
   EXPECT_EQ(out, 52u);
-  EXPECT_EQ(r.summary["categories"]["PS"]["count"].get<std::size_t>(), 8u);  // 2 targets x 2 x 2
+  EXPECT_EQ(r.summary.categories.at("PS").count, 8u);  // 2 targets x 2 x 2
 }
 
 TEST(TorqueStudy, ConfigErrorsNameFileLineAndKey) {

@@ -327,8 +327,9 @@ TEST(FreeTrajectory, IpoptFailureIsAFailedPredictionWithTheReason) {
   const Prediction pr = make_hypothesis_with("min_torque", "max_iterations = 1\n")->predict(mean_parameters(), make_target(0, 15));
   EXPECT_EQ(pr.status, PredictionStatus::kFailed);
   EXPECT_NE(pr.reason.find("Ipopt Maximum_Iterations_Exceeded"), std::string::npos) << pr.reason;
-  EXPECT_EQ(pr.diagnostics.at("ipopt_iterations"), 1.0);
-  EXPECT_EQ(pr.diagnostics.at("ipopt_status"), static_cast<double>(SolverStatus::kMaxIterations));
+  ASSERT_TRUE(pr.solver);
+  EXPECT_EQ(pr.solver->iterations, 1);
+  EXPECT_EQ(pr.solver->status, SolverStatus::kMaxIterations);
 }
 
 TEST(FreeTrajectory, AStudyCompletesAroundFailedTargets) {
@@ -354,8 +355,9 @@ TEST(FreeTrajectory, ReportsIpoptsNumbersPerTarget) {
   for (const char* name : {"min_torque", "min_torque_change", "min_jerk_free"}) {
     const Prediction pr = make_hypothesis(name)->predict(mean_parameters(), make_target(120, 15));
     ASSERT_EQ(pr.status, PredictionStatus::kOk) << pr.reason;
-    EXPECT_EQ(pr.diagnostics.at("ipopt_status"), 0.0) << name;
-    EXPECT_GE(pr.diagnostics.at("ipopt_iterations"), 1.0) << name;
+    ASSERT_TRUE(pr.solver) << name;
+    EXPECT_EQ(pr.solver->status, SolverStatus::kConverged) << name;
+    EXPECT_GE(pr.solver->iterations, 1) << name;
     EXPECT_LE(pr.diagnostics.at("ipopt_constraint_violation"), 1e-10) << name;
     EXPECT_GT(pr.cost, 0.0) << name;
   }

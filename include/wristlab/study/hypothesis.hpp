@@ -17,6 +17,7 @@
 #include "wristlab/io/options_toml.hpp"
 #include "wristlab/io/toml_options.hpp"
 #include "wristlab/model/parameters.hpp"
+#include "wristlab/numerics/solver_summary.hpp"
 #include "wristlab/study/predicted_movement.hpp"
 #include "wristlab/study/targets.hpp"
 
@@ -39,6 +40,9 @@ struct Prediction {
   double pointing_error = 0.0;  ///< angle between final and target pointing directions [rad]
   PredictionStatus status = PredictionStatus::kOk;
   std::string reason;           ///< why the status is not ok
+  /// How the solve behind the prediction ended (status, the solver's message, iterations,
+  /// evaluations), for hypotheses that solve for it; the status above follows from it.
+  std::optional<SolverSummary> solver;
   /// Solver diagnostics worth keeping per target, e.g. {"solver_spread_deg", 1e-7}.
   std::map<std::string, double> diagnostics;
   /// The movement behind the prediction, when the study asks for it ([output] trajectories;
