@@ -10,6 +10,11 @@ set(WRISTLAB_PYTHON_PACKAGE_DIR ${PROJECT_BINARY_DIR}/python/wristlab)
 pybind11_add_module(wristlab_python NO_EXTRAS ${WRISTLAB_PYTHON_SOURCES})
 set_target_properties(wristlab_python PROPERTIES OUTPUT_NAME _wristlab
   LIBRARY_OUTPUT_DIRECTORY ${WRISTLAB_PYTHON_PACKAGE_DIR})
+if(WRISTLAB_UNITY_BUILD)
+  # Two translation units instead of one per source: pybind11's templates are compiled twice,
+  # not nine times (94 s of compiler time down to about 20 s; docs/benchmarks.md).
+  set_target_properties(wristlab_python PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 5)
+endif()
 wristlab_link_program(wristlab_python)
 foreach(file IN LISTS WRISTLAB_PYTHON_FILES)
   get_filename_component(name ${file} NAME)

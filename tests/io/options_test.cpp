@@ -65,7 +65,7 @@ Sample read(const std::string& text, const std::string& base_dir = "/base") {
   return read_options<Sample>(&t, "s.toml", "sample", base_dir);
 }
 
-std::string error_of(const std::string& text) {
+std::string options_error(const std::string& text) {
   try {
     read(text);
   } catch (const InputError& e) {
@@ -102,25 +102,25 @@ TEST(DeclaredOptions, EveryFormIsRead) {
 }
 
 TEST(DeclaredOptions, BadValuesAreRefusedWithFileLineColumnAndKey) {
-  EXPECT_EQ(error_of("length_m = 3\n"), "s.toml:1:12: key 'sample.length_m' must be a number in [0.01, 2]");
-  EXPECT_EQ(error_of("count = 1.5\n"), "s.toml:1:9: key 'sample.count' must be an integer in [1, 100]");
-  EXPECT_EQ(error_of("on = 1\n"), "s.toml:1:6: key 'sample.on' must be true or false");
-  EXPECT_EQ(error_of("radii_deg = [1, 50]\n"),
+  EXPECT_EQ(options_error("length_m = 3\n"), "s.toml:1:12: key 'sample.length_m' must be a number in [0.01, 2]");
+  EXPECT_EQ(options_error("count = 1.5\n"), "s.toml:1:9: key 'sample.count' must be an integer in [1, 100]");
+  EXPECT_EQ(options_error("on = 1\n"), "s.toml:1:6: key 'sample.on' must be true or false");
+  EXPECT_EQ(options_error("radii_deg = [1, 50]\n"),
             "s.toml:1:13: key 'sample.radii_deg' must be a non-empty array of numbers in [0, 45]");
-  EXPECT_EQ(error_of("shape = \"oval\"\n"), "s.toml:1:9: key 'sample.shape': 'oval' is not one of round or square_cut");
-  EXPECT_EQ(error_of("shape = 3\n"), "s.toml:1:9: key 'sample.shape' must be a string: one of round or square_cut");
-  EXPECT_EQ(error_of("shapes = [\"round\", \"round\"]\n"), "s.toml:1:20: key 'sample.shapes': 'round' is listed twice");
-  EXPECT_EQ(error_of("lenght_m = 1\n").substr(0, 41), "s.toml:1:1: unknown key 'sample.lenght_m'");
-  EXPECT_EQ(error_of("[inner]\ngain = -1\n"), "s.toml:2:8: key 'sample.inner.gain' must be a number in [0, 10]");
-  EXPECT_EQ(error_of("[inner]\ngian = 1\n").substr(0, 48), "s.toml:2:1: unknown key 'sample.inner.gian' (val");
+  EXPECT_EQ(options_error("shape = \"oval\"\n"), "s.toml:1:9: key 'sample.shape': 'oval' is not one of round or square_cut");
+  EXPECT_EQ(options_error("shape = 3\n"), "s.toml:1:9: key 'sample.shape' must be a string: one of round or square_cut");
+  EXPECT_EQ(options_error("shapes = [\"round\", \"round\"]\n"), "s.toml:1:20: key 'sample.shapes': 'round' is listed twice");
+  EXPECT_EQ(options_error("lenght_m = 1\n").substr(0, 41), "s.toml:1:1: unknown key 'sample.lenght_m'");
+  EXPECT_EQ(options_error("[inner]\ngain = -1\n"), "s.toml:2:8: key 'sample.inner.gain' must be a number in [0, 10]");
+  EXPECT_EQ(options_error("[inner]\ngian = 1\n").substr(0, 48), "s.toml:2:1: unknown key 'sample.inner.gian' (val");
 }
 
 TEST(DeclaredOptions, AnotherSpellingOfAnEnumWordIsRefusedWithTheRightOne) {
-  EXPECT_EQ(error_of("shape = \"square-cut\"\n"), "s.toml:1:9: key 'sample.shape': 'square-cut' is spelled 'square_cut'");
+  EXPECT_EQ(options_error("shape = \"square-cut\"\n"), "s.toml:1:9: key 'sample.shape': 'square-cut' is spelled 'square_cut'");
 }
 
 TEST(DeclaredOptions, CrossFieldRulesRunOnceAtTheTable) {
-  EXPECT_EQ(error_of("low = 2\nhigh = 1\n"), "s.toml:1:1: [sample] high must be above low");
+  EXPECT_EQ(options_error("low = 2\nhigh = 1\n"), "s.toml:1:1: [sample] high must be above low");
 }
 
 TEST(DeclaredOptions, WrittenTableReadsBackToTheSameValues) {

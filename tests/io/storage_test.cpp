@@ -11,14 +11,14 @@
 namespace wristlab {
 namespace {
 
-CsvTable parse(const std::string& text, const StorageReadOptions& o = {}) {
+CsvTable parse_storage(const std::string& text, const StorageReadOptions& o = {}) {
   std::istringstream s(text);
   return read_storage(s, "t.sto", o);
 }
 
-std::string error_of(const std::string& text, const StorageReadOptions& o = {}) {
+std::string storage_error(const std::string& text, const StorageReadOptions& o = {}) {
   try {
-    parse(text, o);
+    parse_storage(text, o);
   } catch (const InputError& e) {
     return e.what();
   }
@@ -52,7 +52,7 @@ const std::string kOpenSimMotion =
     "      0.01000000\t    180.00000000\t     30.00000000\t     -1.00000000\t     -0.25000000\n";
 
 TEST(Storage, ReadsAFileLaidOutAsOpenSimWritesItWithAnglesInRadians) {
-  const CsvTable t = parse(kOpenSimMotion);
+  const CsvTable t = parse_storage(kOpenSimMotion);
   ASSERT_EQ(t.header, (std::vector<std::string>{"time", "alpha", "beta", "gamma", "tau_alpha"}));
   ASSERT_EQ(t.rows.size(), 2u);
   EXPECT_EQ(t.header_line, 11u);
@@ -72,7 +72,7 @@ TEST(Storage, ReadsAFileLaidOutAsOpenSimWritesItWithAnglesInRadians) {
 
 TEST(Storage, ReadsTheSimmLinesOfOlderOpenSimMotionFiles) {
   // OpenSim's forward-dynamics states files carry the old SIMM header as free text.
-  const CsvTable t = parse(
+  const CsvTable t = parse_storage(
       "arm_states\nversion=1\nnRows=1\nnColumns=3\ninDegrees=yes\n\n# SIMM Motion File Header:\n"
       "name arm_states\ndatacolumns 3\ndatarows 1\notherdata 1\nrange 0.000000 1.000000\nendheader\n"
       "time\tr_elbow_flex\tTRIlong.activation\n0\t90\t0.05\n");
@@ -81,7 +81,7 @@ TEST(Storage, ReadsTheSimmLinesOfOlderOpenSimMotionFiles) {
 }
 
 TEST(Storage, RadiansAreReadAsTheyAre) {
-  const CsvTable t = parse("version=1\ninDegrees=no\nendheader\ntime\tbeta_dot\n0\t0.1\n");
+  const CsvTable t = parse_storage("version=1\ninDegrees=no\nendheader\ntime\tbeta_dot\n0\t0.1\n");
   EXPECT_EQ(t.rows[0][1], "0.1");
 }
 
@@ -103,7 +103,7 @@ TEST(Storage, RoundTripInRadiansIsBitExact) {
   const CsvTable t = sample_table();
   const std::string text = written(t, false);
   EXPECT_NE(text.find("\ninDegrees=no\n"), std::string::npos);
-  const CsvTable back = parse(text);
+  const CsvTable back = parse_storage(text);
   ASSERT_EQ(back.header, t.header);
   ASSERT_EQ(back.rows.size(), t.rows.size());
   for (std::size_t r = 0; r < t.rows.size(); ++r)
@@ -125,7 +125,7 @@ TEST(Storage, RoundTripThroughDegreesIsWithin1e12Radians) {
   const CsvTable cells = read_delimited(lines, "out.sto", '\t', 0);
   EXPECT_EQ(cells.header, t.header);
   EXPECT_NEAR(cells.number(1, 1), 180.0, 1e-12);
-  const CsvTable back = parse(text);
+  const CsvTable back = parse_storage(text);
   for (std::size_t r = 0; r < t.rows.size(); ++r)
     for (std::size_t c = 0; c < t.header.size(); ++c) {
       double original = 0.0;
@@ -155,48 +155,48 @@ TEST(Storage, WritingRefusesWhatAStorageFileCannotHold) {
 
 TEST(Storage, EachMalformationIsRefusedWithItsLine) {
   const std::string body = "endheader\ntime\talpha\n0\t1\n";
-  EXPECT_EQ(error_of(""), "t.sto: empty file (no Storage header)");
-  EXPECT_EQ(error_of("name\nversion=1\ninDegrees=no\n"),
+  EXPECT_EQ(storage_error(""), "t.sto: empty file (no Storage header)");
+  EXPECT_EQ(storage_error("name\nversion=1\ninDegrees=no\n"),
             "t.sto: no 'endheader' line: the header runs from line 1 to the end of the file (line 3)");
-  EXPECT_EQ(error_of("name\n=1\n" + body), "t.sto:2: header line '=1' has no key");
-  EXPECT_EQ(error_of("inDegrees=no\nversion=1\ninDegrees=yes\n" + body),
+  EXPECT_EQ(storage_error("name\n=1\n" + body), "t.sto:2: header line '=1' has no key");
+  EXPECT_EQ(storage_error("inDegrees=no\nversion=1\ninDegrees=yes\n" + body),
             "t.sto:3: header key 'inDegrees' repeats line 1");
-  EXPECT_EQ(error_of("version=2\ninDegrees=no\n" + body), "t.sto:1: version=2 (only version=1 is read)");
-  EXPECT_EQ(error_of("nRows=two\ninDegrees=no\n" + body), "t.sto:1: nRows=two is not a count");
-  EXPECT_EQ(error_of("nColumns=-2\ninDegrees=no\n" + body), "t.sto:1: nColumns=-2 is not a count");
-  EXPECT_EQ(error_of("inDegrees=maybe\n" + body), "t.sto:1: inDegrees=maybe (yes or no)");
-  EXPECT_EQ(error_of("inDegrees=no\nendheader\n\n"), "t.sto:2: no column header row after 'endheader'");
-  EXPECT_EQ(error_of("inDegrees=no\nnRows=2\n" + body), "t.sto:2: nRows=2 but the file has 1 data rows (lines 5-5)");
-  EXPECT_EQ(error_of("inDegrees=no\nnRows=1\n" + body.substr(0, body.size() - 4)),
+  EXPECT_EQ(storage_error("version=2\ninDegrees=no\n" + body), "t.sto:1: version=2 (only version=1 is read)");
+  EXPECT_EQ(storage_error("nRows=two\ninDegrees=no\n" + body), "t.sto:1: nRows=two is not a count");
+  EXPECT_EQ(storage_error("nColumns=-2\ninDegrees=no\n" + body), "t.sto:1: nColumns=-2 is not a count");
+  EXPECT_EQ(storage_error("inDegrees=maybe\n" + body), "t.sto:1: inDegrees=maybe (yes or no)");
+  EXPECT_EQ(storage_error("inDegrees=no\nendheader\n\n"), "t.sto:2: no column header row after 'endheader'");
+  EXPECT_EQ(storage_error("inDegrees=no\nnRows=2\n" + body), "t.sto:2: nRows=2 but the file has 1 data rows (lines 5-5)");
+  EXPECT_EQ(storage_error("inDegrees=no\nnRows=1\n" + body.substr(0, body.size() - 4)),
             "t.sto:2: nRows=1 but the file has 0 data rows");
-  EXPECT_EQ(error_of("inDegrees=no\nnColumns=3\n" + body), "t.sto:2: nColumns=3 but the column header row has 2 columns");
-  EXPECT_EQ(error_of("inDegrees=no\n" + body + "0.1\t2\t3\n"), "t.sto:5 (data row 2): 3 columns, the header has 2");
-  EXPECT_EQ(error_of("inDegrees=no\nendheader\nalpha\ttime\n1\t0\n"), "t.sto:3: the first column is 'alpha', not 'time'");
-  EXPECT_EQ(error_of("inDegrees=no\nendheader\ntime alpha\n0 1\n"),
+  EXPECT_EQ(storage_error("inDegrees=no\nnColumns=3\n" + body), "t.sto:2: nColumns=3 but the column header row has 2 columns");
+  EXPECT_EQ(storage_error("inDegrees=no\n" + body + "0.1\t2\t3\n"), "t.sto:5 (data row 2): 3 columns, the header has 2");
+  EXPECT_EQ(storage_error("inDegrees=no\nendheader\nalpha\ttime\n1\t0\n"), "t.sto:3: the first column is 'alpha', not 'time'");
+  EXPECT_EQ(storage_error("inDegrees=no\nendheader\ntime alpha\n0 1\n"),
             "t.sto:3: column name 'time alpha' holds a space: columns are separated by tabs");
-  EXPECT_EQ(error_of("version=1\n" + body),
+  EXPECT_EQ(storage_error("version=1\n" + body),
             "t.sto:2: the header (lines 1-2) has no inDegrees key and the table has angle column 'alpha': say "
             "inDegrees=yes or inDegrees=no");
-  EXPECT_EQ(error_of("inDegrees=yes\nendheader\ntime\talpha_deg\n0\t1\n"),
+  EXPECT_EQ(storage_error("inDegrees=yes\nendheader\ntime\talpha_deg\n0\t1\n"),
             "t.sto:3: column 'alpha_deg': a Storage file gives the unit of its angles with inDegrees, not in column names");
-  EXPECT_EQ(error_of("inDegrees=yes\nendheader\ntime\talpha\n0\tx\n"), "t.sto:4 (data row 1), column 'alpha': 'x' is not a number");
-  EXPECT_EQ(error_of("inDegrees=yes\nendheader\ntime\talpha\n0\tnan\n"), "t.sto:4 (data row 1), column 'alpha': 'nan' is not finite");
-  EXPECT_EQ(error_of("inDegrees=no\nwrist_coordinates=mobl\n" + body), "t.sto:2: wrist_coordinates=mobl (only 'opensim' is known)");
-  EXPECT_EQ(error_of("inDegrees=no\nendheader\ntime\ttime\n0\t0\n"), "t.sto:3: column 'time' appears twice in the header");
+  EXPECT_EQ(storage_error("inDegrees=yes\nendheader\ntime\talpha\n0\tx\n"), "t.sto:4 (data row 1), column 'alpha': 'x' is not a number");
+  EXPECT_EQ(storage_error("inDegrees=yes\nendheader\ntime\talpha\n0\tnan\n"), "t.sto:4 (data row 1), column 'alpha': 'nan' is not finite");
+  EXPECT_EQ(storage_error("inDegrees=no\nwrist_coordinates=mobl\n" + body), "t.sto:2: wrist_coordinates=mobl (only 'opensim' is known)");
+  EXPECT_EQ(storage_error("inDegrees=no\nendheader\ntime\ttime\n0\t0\n"), "t.sto:3: column 'time' appears twice in the header");
   // A torque file has no angles: no inDegrees needed.
-  EXPECT_EQ(error_of("endheader\ntime\ttau_alpha\n0\t1\n"), "");
+  EXPECT_EQ(storage_error("endheader\ntime\ttau_alpha\n0\t1\n"), "");
 }
 
 TEST(Storage, OpenSimWristCoordinatesAreAliasesOnlyWhenAsked) {
   const std::string text = "inDegrees=yes\nendheader\ntime\tpro_sup\tflexion\tdeviation\tflexion_dot\televation\n"
                            "0\t90\t-90\t180\t0\t45\n";
   // Not asked: OpenSim's names are other columns (not angles of this model, so not converted).
-  const CsvTable plain = parse(text);
+  const CsvTable plain = parse_storage(text);
   EXPECT_EQ(plain.find_column("alpha"), std::string::npos);
   EXPECT_EQ(plain.rows[0][1], "90");
   StorageReadOptions o;
   o.opensim_coordinates = true;
-  for (const CsvTable& t : {parse(text, o), parse("wrist_coordinates=opensim\n" + text)}) {
+  for (const CsvTable& t : {parse_storage(text, o), parse_storage("wrist_coordinates=opensim\n" + text)}) {
     EXPECT_EQ(t.header, (std::vector<std::string>{"time", "alpha", "beta", "gamma", "beta_dot", "elevation"}));
     // Same sign and zero: only the unit changes (within 2 ulp, as above).
     EXPECT_NEAR(t.number(0, 1), std::numbers::pi / 2, 4e-16 * std::numbers::pi);
@@ -204,7 +204,7 @@ TEST(Storage, OpenSimWristCoordinatesAreAliasesOnlyWhenAsked) {
     EXPECT_NEAR(t.number(0, 3), std::numbers::pi, 4e-16 * std::numbers::pi);
     EXPECT_EQ(t.rows[0][5], "45");  // not a wrist coordinate: as written
   }
-  EXPECT_EQ(error_of("inDegrees=no\nendheader\ntime\talpha\tpro_sup\n0\t0\t0\n", o),
+  EXPECT_EQ(storage_error("inDegrees=no\nendheader\ntime\talpha\tpro_sup\n0\t0\t0\n", o),
             "t.sto:3: column 'pro_sup' is read as 'alpha', which the file has too");
 }
 

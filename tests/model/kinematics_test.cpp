@@ -19,8 +19,8 @@ using test::random_velocity;
 constexpr double kRoundoff = 1e-13;
 // Central differences with step h: truncation ~h^2 * |third derivative| ~ 1e-10 here, plus
 // roundoff eps/h ~ 1e-11.
-constexpr double kFdStep = 1e-5;
-constexpr double kFdTol = 1e-8;
+constexpr double kKinematicsFdStep = 1e-5;
+constexpr double kKinematicsFdTol = 1e-8;
 
 TEST(Kinematics, HandOrientationIsTransposedProductOfEq227) {
   for (unsigned s = 0; s < 50; ++s) {
@@ -89,10 +89,10 @@ TEST(Kinematics, AngularVelocityMatchesRotationMatrixDerivative) {
   for (unsigned s = 0; s < 30; ++s) {
     const Eigen::Vector3d q = random_posture(s), qd = random_velocity(s);
     const Eigen::Matrix3d Rdot =
-        (hand_orientation(q + kFdStep * qd) - hand_orientation(q - kFdStep * qd)) / (2 * kFdStep);
+        (hand_orientation(q + kKinematicsFdStep * qd) - hand_orientation(q - kKinematicsFdStep * qd)) / (2 * kKinematicsFdStep);
     const Eigen::Matrix3d W = hand_orientation(q).transpose() * Rdot;
     const Eigen::Vector3d w_fd(W(2, 1), W(0, 2), W(1, 0));
-    EXPECT_LT((hand_angular_velocity(q, qd) - w_fd).norm(), kFdTol * (1 + qd.norm()));
+    EXPECT_LT((hand_angular_velocity(q, qd) - w_fd).norm(), kKinematicsFdTol * (1 + qd.norm()));
   }
 }
 
@@ -112,9 +112,9 @@ TEST(Kinematics, WorldAngularVelocityIsCorrectedEq212) {
 TEST(Kinematics, JacobianDerivativeMatchesFiniteDifferences) {
   for (unsigned s = 0; s < 30; ++s) {
     const Eigen::Vector3d q = random_posture(s), qd = random_velocity(s);
-    const Eigen::Matrix3d fd = (angular_velocity_jacobian(q + kFdStep * qd) -
-                                angular_velocity_jacobian(q - kFdStep * qd)) / (2 * kFdStep);
-    EXPECT_LT((angular_velocity_jacobian_dot(q, qd) - fd).cwiseAbs().maxCoeff(), kFdTol * (1 + qd.norm()));
+    const Eigen::Matrix3d fd = (angular_velocity_jacobian(q + kKinematicsFdStep * qd) -
+                                angular_velocity_jacobian(q - kKinematicsFdStep * qd)) / (2 * kKinematicsFdStep);
+    EXPECT_LT((angular_velocity_jacobian_dot(q, qd) - fd).cwiseAbs().maxCoeff(), kKinematicsFdTol * (1 + qd.norm()));
   }
 }
 

@@ -13,7 +13,7 @@ namespace wristlab {
 namespace {
 
 using Vec = Eigen::Vector3d;
-constexpr double kTwoPi = 2.0 * std::numbers::pi;
+constexpr double kRadPerCycle = 2.0 * std::numbers::pi;
 
 // A decoupled joint: no gravity, diagonal K and B; at neutral M is diagonal too
 // (Table 2-1: B = C = E = 0 at beta = gamma = 0), so each joint is its own oscillator.
@@ -35,7 +35,7 @@ TEST(Modes, DecoupledSystemEqualsTheClosedForm) {
   std::vector<std::pair<double, double>> expected;  // (f_n, zeta)
   for (int i = 0; i < 3; ++i) {
     const double k = p.K(i, i), m = lin.M(i, i), b = p.B(i, i);
-    expected.emplace_back(std::sqrt(k / m) / kTwoPi, b / (2.0 * std::sqrt(k * m)));
+    expected.emplace_back(std::sqrt(k / m) / kRadPerCycle, b / (2.0 * std::sqrt(k * m)));
   }
   std::sort(expected.begin(), expected.end());
   for (std::size_t i = 0; i < 3; ++i) {

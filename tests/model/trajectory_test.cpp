@@ -15,7 +15,7 @@ namespace {
 using Vec = Eigen::Vector3d;
 // Central differences in time with h = 1e-6 s on signals of ~1 rad over 0.5 s.
 constexpr double kH = 1e-6;
-constexpr double kFdTol = 1e-6;
+constexpr double kTrajectoryFdTol = 1e-6;
 
 TEST(MinimumJerk, BoundaryConditionsAndDerivatives) {
   const Vec q0(0.1, -0.2, 0.05), q1(-0.3, 0.25, 0.2);
@@ -29,7 +29,7 @@ TEST(MinimumJerk, BoundaryConditionsAndDerivatives) {
   EXPECT_NEAR(m.sample(0.25).qd.norm(), 1.875 * (q1 - q0).norm() / 0.5, 1e-12);
   for (double t : {0.05, 0.2, 0.33, 0.49}) {
     const JointSample s = m.sample(t);
-    EXPECT_LT(((m.sample(t + kH).q - m.sample(t - kH).q) / (2 * kH) - s.qd).norm(), kFdTol);
+    EXPECT_LT(((m.sample(t + kH).q - m.sample(t - kH).q) / (2 * kH) - s.qd).norm(), kTrajectoryFdTol);
     EXPECT_LT(((m.sample(t + kH).qd - m.sample(t - kH).qd) / (2 * kH) - s.qdd).norm(), 1e-5);
   }
   EXPECT_THROW(MinimumJerkMovement(q0, q1, 0.0), InputError);
@@ -66,7 +66,7 @@ TEST(GeodesicPointing, VelocitiesMatchFiniteDifferences) {
   const GeodesicPointingMovement m(Vec(0.3, -0.1, 0.1), make_target(250.0, 15.0).direction, 0.5);
   for (double t : {0.05, 0.17, 0.25, 0.41}) {
     const JointSample s = m.sample(t);
-    EXPECT_LT(((m.sample(t + kH).q - m.sample(t - kH).q) / (2 * kH) - s.qd).norm(), kFdTol);
+    EXPECT_LT(((m.sample(t + kH).q - m.sample(t - kH).q) / (2 * kH) - s.qd).norm(), kTrajectoryFdTol);
     EXPECT_LT(((m.sample(t + kH).qd - m.sample(t - kH).qd) / (2 * kH) - s.qdd).norm(), 1e-4);
   }
 }

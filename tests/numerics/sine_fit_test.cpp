@@ -11,10 +11,10 @@
 namespace wristlab {
 namespace {
 
-constexpr double kPi = std::numbers::pi;
+constexpr double kHalfTurn = std::numbers::pi;
 // Exact data: the fit is a least-squares optimum refined to 1e-9 cycles/rev, so the parameters
 // come back to round-off scaled by the conditioning of a 72-sample fit.
-constexpr double kExactTol = 1e-6;
+constexpr double kFitTol = 1e-6;
 // Noisy data (sigma 0.1 on amplitude 3, 72 samples): the standard error of A and D is about
 // sigma sqrt(2/72) = 0.017, of B about 0.003 cycles/rev, of C about 0.5 deg; 5 standard errors.
 constexpr double kNoisyAmplitudeTol = 0.1;
@@ -23,7 +23,7 @@ constexpr double kNoisyPhaseTol = 3.0 * kDeg;
 
 std::vector<double> angles(int n) {
   std::vector<double> th;
-  for (int k = 0; k < n; ++k) th.push_back(2.0 * kPi * k / n);
+  for (int k = 0; k < n; ++k) th.push_back(2.0 * kHalfTurn * k / n);
   return th;
 }
 
@@ -34,7 +34,7 @@ std::vector<double> sine(const std::vector<double>& th, double a, double b, doub
 }
 
 // Difference of two angles wrapped to (-pi, pi].
-double angle_diff(double x, double y) { return std::remainder(x - y, 2.0 * kPi); }
+double angle_diff(double x, double y) { return std::remainder(x - y, 2.0 * kHalfTurn); }
 
 TEST(SineFit, RecoversExactSinusoidsAcrossFrequencies) {
   const auto th = angles(72);
@@ -42,11 +42,11 @@ TEST(SineFit, RecoversExactSinusoidsAcrossFrequencies) {
     const double a = 5.9, c = 131.0 * kDeg;
     const SineFit f = fit_sine(th, sine(th, a, b, c, 0.0));
     ASSERT_TRUE(f.ok()) << f.message;
-    EXPECT_NEAR(f.amplitude, a, kExactTol) << "B = " << b;
-    EXPECT_NEAR(f.frequency, b, kExactTol) << "B = " << b;
-    EXPECT_NEAR(angle_diff(f.phase, c), 0.0, kExactTol) << "B = " << b;
-    EXPECT_NEAR(f.rms_residual, 0.0, kExactTol);
-    EXPECT_NEAR(f.r_squared, 1.0, kExactTol);
+    EXPECT_NEAR(f.amplitude, a, kFitTol) << "B = " << b;
+    EXPECT_NEAR(f.frequency, b, kFitTol) << "B = " << b;
+    EXPECT_NEAR(angle_diff(f.phase, c), 0.0, kFitTol) << "B = " << b;
+    EXPECT_NEAR(f.rms_residual, 0.0, kFitTol);
+    EXPECT_NEAR(f.r_squared, 1.0, kFitTol);
   }
 }
 
@@ -55,8 +55,8 @@ TEST(SineFit, NegativeAmplitudeBecomesPhaseShiftOfHalfATurn) {
   const auto th = angles(72);
   const SineFit f = fit_sine(th, sine(th, -2.0, 1.0, 250.0 * kDeg, 0.0));
   ASSERT_TRUE(f.ok());
-  EXPECT_NEAR(f.amplitude, 2.0, kExactTol);
-  EXPECT_NEAR(f.phase, 70.0 * kDeg, kExactTol);
+  EXPECT_NEAR(f.amplitude, 2.0, kFitTol);
+  EXPECT_NEAR(f.phase, 70.0 * kDeg, kFitTol);
 }
 
 TEST(SineFit, PhaseWrapsIntoZeroToTwoPi) {
@@ -65,8 +65,8 @@ TEST(SineFit, PhaseWrapsIntoZeroToTwoPi) {
     const SineFit f = fit_sine(th, sine(th, 1.0, 1.0, c_deg * kDeg, 0.0));
     ASSERT_TRUE(f.ok());
     EXPECT_GE(f.phase, 0.0);
-    EXPECT_LT(f.phase, 2.0 * kPi);
-    EXPECT_NEAR(angle_diff(f.phase, c_deg * kDeg), 0.0, kExactTol) << c_deg;
+    EXPECT_LT(f.phase, 2.0 * kHalfTurn);
+    EXPECT_NEAR(angle_diff(f.phase, c_deg * kDeg), 0.0, kFitTol) << c_deg;
   }
 }
 
@@ -102,10 +102,10 @@ TEST(SineFit, RecoversNoisySinusoidsNearOneAndTwoCycles) {
 TEST(SineFit, ScanFindsGlobalMinimumWhereLocalSearchWouldNot) {
   // Two cycles per revolution: a local search started at 1 cycle/rev sits in a different basin.
   const auto th = angles(72);
-  const SineFit f = fit_sine(th, sine(th, 1.0, 2.0, kPi, 0.0));
+  const SineFit f = fit_sine(th, sine(th, 1.0, 2.0, kHalfTurn, 0.0));
   ASSERT_TRUE(f.ok());
-  EXPECT_NEAR(f.frequency, 2.0, kExactTol);
-  EXPECT_NEAR(angle_diff(f.phase, kPi), 0.0, kExactTol);
+  EXPECT_NEAR(f.frequency, 2.0, kFitTol);
+  EXPECT_NEAR(angle_diff(f.phase, kHalfTurn), 0.0, kFitTol);
 }
 
 TEST(SineFit, OffsetIsFittedOnlyWhenAsked) {
@@ -114,9 +114,9 @@ TEST(SineFit, OffsetIsFittedOnlyWhenAsked) {
   SineFitOptions with;
   with.fit_offset = true;
   const SineFit a = fit_sine(th, y, with);
-  EXPECT_NEAR(a.offset, 2.0, kExactTol);
-  EXPECT_NEAR(a.amplitude, 1.5, kExactTol);
-  EXPECT_NEAR(a.r_squared, 1.0, kExactTol);
+  EXPECT_NEAR(a.offset, 2.0, kFitTol);
+  EXPECT_NEAR(a.amplitude, 1.5, kFitTol);
+  EXPECT_NEAR(a.r_squared, 1.0, kFitTol);
   // Without the offset the constant part cannot be explained: the residual stays large.
   const SineFit b = fit_sine(th, y);
   EXPECT_EQ(b.offset, 0.0);

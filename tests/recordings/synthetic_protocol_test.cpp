@@ -15,7 +15,7 @@ namespace wristlab {
 namespace {
 
 // Rotations built and decomposed exactly: rounding only.
-constexpr double kExactTol = 1e-12;
+constexpr double kProtocolTol = 1e-12;
 
 TEST(StarTargets, TwentySixDistinctTargetsAllAtFifteenDegrees) {
   const auto targets = star_targets();
@@ -25,7 +25,7 @@ TEST(StarTargets, TwentySixDistinctTargetsAllAtFifteenDegrees) {
     names.insert(t.name);
     const Eigen::Vector3d q = target_posture(t, 15 * kDeg);
     // Eq. 3-9, an independent measure of the rotation from neutral.
-    EXPECT_NEAR(rotation_angle_from_neutral(q), 15 * kDeg, kExactTol) << t.name;
+    EXPECT_NEAR(rotation_angle_from_neutral(q), 15 * kDeg, kProtocolTol) << t.name;
     // Signs of the joint angles follow the target's directions (P, F, U positive).
     for (int j = 0; j < 3; ++j) {
       const int s = t.signs[static_cast<std::size_t>(j)];
@@ -44,7 +44,7 @@ TEST(StarTargets, PureTargetsAreSingleJointRotations) {
     if (nonzero != 1) continue;
     const Eigen::Vector3d q = target_posture(t, 15 * kDeg);
     for (int j = 0; j < 3; ++j)
-      EXPECT_NEAR(q[j], 15 * kDeg * t.signs[static_cast<std::size_t>(j)], kExactTol) << t.name;
+      EXPECT_NEAR(q[j], 15 * kDeg * t.signs[static_cast<std::size_t>(j)], kProtocolTol) << t.name;
   }
   // Pronation is +alpha, a positive turn about the forearm axis y.
   const auto targets = star_targets();
@@ -92,7 +92,7 @@ TEST(Session, OrientationRecordingRecoversTheAngles) {
   const SyntheticSession s = synthesize_session(o, "fast", 0.3, 3);
   const JointRecording j = joint_angles_from_orientations(orientations_for_session(s, o, 5));
   for (std::size_t i = 0; i < j.size(); i += 7)
-    for (int k = 0; k < 3; ++k) ASSERT_NEAR(j.q[k][i], s.q_true[k][i], kExactTol);
+    for (int k = 0; k < 3; ++k) ASSERT_NEAR(j.q[k][i], s.q_true[k][i], kProtocolTol);
 }
 
 }  // namespace

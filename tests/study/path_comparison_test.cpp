@@ -160,7 +160,7 @@ TEST(PathDistance, IsZeroForMinimumJerkAndLargeForMinimumTorque) {
   EXPECT_GT(torque.diagnostics.at("path_distance_from_minimum_jerk_deg"), 1.0);
 }
 
-constexpr const char* kStudy = R"(
+constexpr const char* kPathStudy = R"(
 study = "paths"
 [output]
 trajectories = ["all"]
@@ -174,7 +174,7 @@ path = "minimum_jerk"
 )";
 
 TEST(StudyConfig, RunsNamedVariantsOfAHypothesis) {
-  const StudyConfig c = parse_study_config(kStudy, "inline.toml", ".");
+  const StudyConfig c = parse_study_config(kPathStudy, "inline.toml", ".");
   ASSERT_EQ(c.hypotheses.size(), 4u);
   EXPECT_EQ(c.hypotheses[1].name, "torque_on_min_jerk");
   EXPECT_EQ(c.hypotheses[1].hypothesis_name, "min_torque");
@@ -222,7 +222,7 @@ TEST(StudyConfig, RefusesBadVariantsAndTrajectoriesWithFileLineAndKey) {
 }
 
 TEST(StudyMovements, AreThePredictedPathsAndTheirTorques) {
-  const StudyConfig c = parse_study_config(kStudy, "inline.toml", ".");
+  const StudyConfig c = parse_study_config(kPathStudy, "inline.toml", ".");
   const StudyResult r = run_study(c);
   ASSERT_TRUE(r.complete);
   ASSERT_TRUE(r.movements);
@@ -253,7 +253,7 @@ TEST(StudyMovements, AreThePredictedPathsAndTheirTorques) {
 }
 
 TEST(StudyMovements, GoToTrajectoriesCsvAndTheReportPairsThePaths) {
-  const StudyConfig c = parse_study_config(kStudy, "inline.toml", ".");
+  const StudyConfig c = parse_study_config(kPathStudy, "inline.toml", ".");
   const StudyResult r = run_study(c);
   const std::string csv = trajectories_csv(c, r);
   std::istringstream in(csv);
@@ -289,7 +289,7 @@ TEST(StudyMovements, GoToTrajectoriesCsvAndTheReportPairsThePaths) {
 }
 
 TEST(StudyMovements, AreNotWrittenUnlessAsked) {
-  std::string text = kStudy;
+  std::string text = kPathStudy;
   text.replace(text.find("trajectories = [\"all\"]"), 22, "trajectories = []");
   const StudyConfig c = parse_study_config(text, "inline.toml", ".");
   EXPECT_TRUE(c.trajectories.empty());
