@@ -16,7 +16,7 @@ option(WRISTLAB_BUILD_BENCH "Build the Google Benchmark programs" ON)
 option(WRISTLAB_MPI "Build MPI execution of studies when MPI is found" ON)
 option(WRISTLAB_PYTHON "Build the Python package (python/) when pybind11 is found" ON)
 option(WRISTLAB_PRECOMPILE_HEADERS "Precompile the third-party headers of the larger targets" ON)
-option(WRISTLAB_UNITY_BUILD "Compile each module's tests, and the Python module, as few translation units" ON)
+option(WRISTLAB_UNITY_BUILD "Compile the command line, each module's tests and the Python module as few translation units" ON)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(SUNDIALS REQUIRED)
@@ -137,6 +137,11 @@ add_executable(wristlab ${WRISTLAB_CLI_SOURCES})
 wristlab_link_program(wristlab)
 target_link_libraries(wristlab PRIVATE CLI11::CLI11)
 wristlab_precompile(wristlab <nlohmann/json.hpp> <toml++/toml.h>)
+if(WRISTLAB_UNITY_BUILD)
+  # Two translation units instead of fourteen: CLI11's inline code is compiled twice (each
+  # command's helpers live in a namespace named after it).
+  set_target_properties(wristlab PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 7)
+endif()
 
 if(WRISTLAB_BUILD_TESTS)
   enable_testing()

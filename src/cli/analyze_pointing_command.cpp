@@ -8,7 +8,8 @@
 #include "wristlab/recordings/pointing_report.hpp"
 
 namespace wristlab::cli {
-namespace {
+// Named, not anonymous: the command line compiles as one translation unit (a unity build).
+namespace analyze_pointing_command {
 
 struct Options {
   std::string config;
@@ -32,9 +33,10 @@ void run(const Options& o) {
   if (o.plots) draw_plots("plot_pointing.py", {c.output_dir}, "analyze-pointing");
 }
 
-}  // namespace
+}  // namespace analyze_pointing_command
 
 void add_analyze_pointing_command(CLI::App& app) {
+  using namespace analyze_pointing_command;
   auto o = std::make_shared<Options>();
   CLI::App* sub = app.add_subcommand(
       "analyze-pointing",

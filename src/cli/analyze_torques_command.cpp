@@ -9,7 +9,8 @@
 #include "wristlab/recordings/torque_report.hpp"
 
 namespace wristlab::cli {
-namespace {
+// Named, not anonymous: the command line compiles as one translation unit (a unity build).
+namespace analyze_torques_command {
 
 struct Options {
   std::string config;
@@ -42,9 +43,10 @@ void run(const Options& o) {
   if (o.plots) draw_plots("plot_torques.py", {dir}, "analyze-torques");
 }
 
-}  // namespace
+}  // namespace analyze_torques_command
 
 void add_analyze_torques_command(CLI::App& app) {
+  using namespace analyze_torques_command;
   auto o = std::make_shared<Options>();
   CLI::App* sub = app.add_subcommand(
       "analyze-torques",

@@ -14,7 +14,8 @@
 #include "wristlab/model/frequency_response.hpp"
 
 namespace wristlab::cli {
-namespace {
+// Named, not anonymous: the command line compiles as one translation unit (a unity build).
+namespace frequency_response_command {
 
 constexpr double kRadToDeg = 180.0 / std::numbers::pi;
 
@@ -81,9 +82,10 @@ void run(const Options& o) {
   }
 }
 
-}  // namespace
+}  // namespace frequency_response_command
 
 void add_frequency_response_command(CLI::App& app) {
+  using namespace frequency_response_command;
   auto o = std::make_shared<Options>();
   CLI::App* sub = app.add_subcommand(
       "frequency-response",

@@ -7,7 +7,8 @@
 #include "wristlab/model/dynamics.hpp"
 
 namespace wristlab::cli {
-namespace {
+// Named, not anonymous: the command line compiles as one translation unit (a unity build).
+namespace inverse_dynamics_command {
 
 struct Options {
   std::string params = "mean";
@@ -52,9 +53,10 @@ void run(const Options& o) {
   write_table_file(o.output, out, "wristlab inverse-dynamics");
 }
 
-}  // namespace
+}  // namespace inverse_dynamics_command
 
 void add_inverse_dynamics_command(CLI::App& app) {
+  using namespace inverse_dynamics_command;
   auto o = std::make_shared<Options>();
   CLI::App* sub = app.add_subcommand(
       "inverse-dynamics",

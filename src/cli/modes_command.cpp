@@ -11,7 +11,8 @@
 #include "wristlab/model/modes.hpp"
 
 namespace wristlab::cli {
-namespace {
+// Named, not anonymous: the command line compiles as one translation unit (a unity build).
+namespace modes_command {
 
 struct Options {
   RestOptions rest;
@@ -48,9 +49,10 @@ void run(const Options& o) {
   std::printf("eigen-solution residuals: damped %.1e, undamped %.1e\n", a.damped_residual, a.undamped_residual);
 }
 
-}  // namespace
+}  // namespace modes_command
 
 void add_modes_command(CLI::App& app) {
+  using namespace modes_command;
   auto o = std::make_shared<Options>();
   CLI::App* sub = app.add_subcommand(
       "modes",

@@ -15,7 +15,8 @@
 #include "wristlab/study/hypothesis.hpp"
 
 namespace wristlab::cli {
-namespace {
+// Named, not anonymous: the command line compiles as one translation unit (a unity build).
+namespace options_command {
 
 void table(std::ostream& os, const std::string& title, const std::vector<OptionRow>& rows,
            const std::string& note = "") {
@@ -71,9 +72,10 @@ std::string reference() {
   return os.str();
 }
 
-}  // namespace
+}  // namespace options_command
 
 void add_options_command(CLI::App& app) {
+  using namespace options_command;
   auto check = std::make_shared<std::string>();
   CLI::App* sub = app.add_subcommand("options", "Every option of every config table, as Markdown (docs/options.md)");
   sub->add_option("--check", *check, "compare with FILE instead of printing; exit 1 when they differ");

@@ -22,7 +22,8 @@
 #include "wristlab/study/runner.hpp"
 
 namespace wristlab::cli {
-namespace {
+// Named, not anonymous: the command line compiles as one translation unit (a unity build).
+namespace run_command {
 
 struct Options {
   std::string config;
@@ -155,9 +156,10 @@ void merge(const Options& o) {
   plots(config, o);
 }
 
-}  // namespace
+}  // namespace run_command
 
 void add_run_command(CLI::App& app) {
+  using namespace run_command;
   auto o = std::make_shared<Options>();
   CLI::App* sub = app.add_subcommand(
       "run", "Run a redundancy study (Chapter 3) from a TOML config: predictions, sine fits, verdicts, "
@@ -176,6 +178,7 @@ void add_run_command(CLI::App& app) {
 }
 
 void add_merge_command(CLI::App& app) {
+  using namespace run_command;
   auto o = std::make_shared<Options>();
   CLI::App* sub = app.add_subcommand("merge", "Join the shards of a study run with --shard I/N and write its outputs");
   sub->add_option("config", o->config, "the study config the shards were run with")->required();

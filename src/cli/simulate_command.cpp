@@ -12,7 +12,8 @@
 #include "wristlab/model/movement_simulation.hpp"
 
 namespace wristlab::cli {
-namespace {
+// Named, not anonymous: the command line compiles as one translation unit (a unity build).
+namespace simulate_command {
 
 struct Options {
   std::string params = "mean";
@@ -84,9 +85,10 @@ void run(const Options& o) {
             << m.rhs_evaluations << " right-hand-side evaluations\n";
 }
 
-}  // namespace
+}  // namespace simulate_command
 
 void add_simulate_command(CLI::App& app) {
+  using namespace simulate_command;
   auto o = std::make_shared<Options>();
   CLI::App* sub = app.add_subcommand(
       "simulate",

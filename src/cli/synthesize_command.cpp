@@ -6,7 +6,8 @@
 #include "wristlab/recordings/torque_study.hpp"
 
 namespace wristlab::cli {
-namespace {
+// Named, not anonymous: the command line compiles as one translation unit (a unity build).
+namespace synthesize_command {
 
 struct Options {
   std::string config;
@@ -22,9 +23,10 @@ void run(const Options& o) {
             << dir << "\n";
 }
 
-}  // namespace
+}  // namespace synthesize_command
 
 void add_synthesize_command(CLI::App& app) {
+  using namespace synthesize_command;
   auto o = std::make_shared<Options>();
   CLI::App* sub = app.add_subcommand(
       "synthesize", "Writes the synthetic protocol's recordings (26 star targets, Section 2.2.1) of a config");

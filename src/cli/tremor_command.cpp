@@ -16,7 +16,8 @@
 #include "wristlab/model/tremor.hpp"
 
 namespace wristlab::cli {
-namespace {
+// Named, not anonymous: the command line compiles as one translation unit (a unity build).
+namespace tremor_command {
 
 constexpr double kRadToDeg = 180.0 / std::numbers::pi;
 
@@ -103,9 +104,10 @@ void run(const Options& o) {
   std::printf("\n");
 }
 
-}  // namespace
+}  // namespace tremor_command
 
 void add_tremor_command(CLI::App& app) {
+  using namespace tremor_command;
   auto o = std::make_shared<Options>();
   CLI::App* sub = app.add_subcommand(
       "tremor",
