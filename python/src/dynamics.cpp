@@ -65,22 +65,50 @@ py::array_t<double> forward_acceleration_array(const py::object& params, const p
   return out;
 }
 
+// A (3, 3) array for one state, (N, 3, 3) for N.
+py::array_t<double> matrix_output(const JointArray& q) {
+  const auto n = static_cast<py::ssize_t>(q.rows());
+  return q.single() ? py::array_t<double>({py::ssize_t{3}, py::ssize_t{3}})
+                    : py::array_t<double>({n, py::ssize_t{3}, py::ssize_t{3}});
+}
+
+void store(double* out, std::size_t i, const Eigen::Matrix3d& A) {
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) out[9 * i + 3 * static_cast<std::size_t>(r) + static_cast<std::size_t>(c)] = A(r, c);
+}
+
 py::array_t<double> mass_matrix_array(const py::object& params, const py::handle& q_in,
                                       const std::string& approximation) {
   const DynamicsModel model(parameters_argument(params));
   const Approximation a = approximation_from_string(approximation);
   const JointArray q(q_in, "q");
-  const auto n = static_cast<py::ssize_t>(q.rows());
-  py::array_t<double> out = q.single() ? py::array_t<double>({py::ssize_t{3}, py::ssize_t{3}})
-                                       : py::array_t<double>({n, py::ssize_t{3}, py::ssize_t{3}});
+  py::array_t<double> out = matrix_output(q);
   double* d = out.mutable_data();
   py::gil_scoped_release nogil;
-  for (std::size_t i = 0; i < q.rows(); ++i) {
-    const Eigen::Matrix3d M = mass_matrix(model, q.row(i), a);
-    for (int r = 0; r < 3; ++r)
-      for (int c = 0; c < 3; ++c) d[9 * i + 3 * r + c] = M(r, c);
-  }
+  for (std::size_t i = 0; i < q.rows(); ++i) store(d, i, mass_matrix(model, q.row(i), a));
   return out;
+}
+
+py::dict stiffness_arrays(const py::object& params, const py::handle& q_in) {
+  const DynamicsModel model(parameters_argument(params));
+  const JointArray q(q_in, "q");
+  py::array_t<double> torque = joint_output(q.rows(), q.single()), stiffness = matrix_output(q);
+  py::array_t<double> energy = q.single() ? py::array_t<double>(std::vector<py::ssize_t>{})
+                                          : py::array_t<double>(static_cast<py::ssize_t>(q.rows()));
+  double *t = torque.mutable_data(), *k = stiffness.mutable_data(), *e = energy.mutable_data();
+  {
+    py::gil_scoped_release nogil;
+    for (std::size_t i = 0; i < q.rows(); ++i) {
+      store(t, i, stiffness_torque(model, q.row(i)));
+      store(k, i, stiffness_matrix(model, q.row(i)));
+      e[i] = elastic_potential(model, q.row(i));
+    }
+  }
+  py::dict result;
+  result["torque"] = torque;
+  result["stiffness"] = stiffness;
+  result["energy"] = q.single() ? py::object(py::float_(e[0])) : py::object(energy);
+  return result;
 }
 
 // Times as a checked 1-D float64 array.
@@ -165,15 +193,22 @@ params: Parameters, or a preset name or parameter file. q [rad], qd [rad/s], qdd
 arrays of shape (3,) for one state or (N, 3), columns (alpha, beta, gamma) = (PS, FE, RUD).
 approximation: "full", "no-velocity", "linearized" or "decoupled" (Section 2.3.3).
 Returns a dict of arrays of q's shape [N m]: acceleration (M qdd), velocity_product (G, H, I),
-damping (B qd), stiffness (K q), gravity and total. The numbers are those of
+damping (B qd), stiffness (tau_K(q): K q, or with stiffness limits the large-angle stiffness
+torque, stiffness()["torque"]), gravity and total. The numbers are those of
 `wristlab inverse-dynamics`.)");
   m.def("forward_acceleration", &forward_acceleration_array, py::arg("params"), py::arg("q"), py::arg("qd"),
         py::arg("tau"),
-        R"(Forward dynamics of the full model: qdd = M^-1 (tau - c - B qd - K q - g) [rad/s^2] for
+        R"(Forward dynamics of the full model: qdd = M^-1 (tau - c - B qd - tau_K - g) [rad/s^2] for
 states q [rad], qd [rad/s] and torques tau [N m] of shape (3,) or (N, 3).)");
   m.def("mass_matrix", &mass_matrix_array, py::arg("params"), py::arg("q"), py::arg("approximation") = "full",
         R"(The mass matrix M(q) [kg m^2] (Table 2-1's A..F): shape (3, 3) for q of shape (3,) [rad],
 (N, 3, 3) for (N, 3).)");
+  m.def("stiffness", &stiffness_arrays, py::arg("params"), py::arg("q"),
+        R"(The joint's elastic stiffness at postures q [rad] of shape (3,) or (N, 3): a dict of
+torque (tau_K(q) = dV_el/dq [N m], q's shape), stiffness (K(q) = d tau_K/dq [N m/rad], (3, 3)
+or (N, 3, 3)) and energy (V_el(q) [J], a float or shape (N,)). Without stiffness limits
+tau_K = K q, K(q) = K and V_el = q^T K q / 2 (K with an orthosis's K_o); with a
+[stiffness_limits] table the large-angle stiffness of docs/model.md.)");
   m.def("minimum_jerk", &minimum_jerk_arrays, py::arg("start"), py::arg("end"), py::arg("duration"), py::arg("times"),
         R"(The minimum-jerk movement from posture start to end [rad] over duration [s] (Section 3.2.2),
 at rest before 0 and after duration, sampled at times [s] (a number or a 1-D array).

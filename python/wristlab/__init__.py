@@ -32,6 +32,7 @@ from ._wristlab import (  # noqa: F401  (the public API)
     screen_coordinates,
     simulate,
     simulate_tremor,
+    stiffness,
     targets,
 )
 from . import _wristlab
@@ -40,7 +41,7 @@ __all__ = [
     "Parameters", "Target", "StudyResult", "AnalysisResult", "forward_acceleration", "hypotheses",
     "inverse_dynamics", "mass_matrix", "minimum_jerk", "pointing_direction", "posture_for", "predict",
     "register_hypothesis", "screen_coordinates", "simulate", "targets", "run_study", "analyze_torques",
-    "analyze_pointing", "modes", "frequency_response", "simulate_tremor",
+    "analyze_pointing", "modes", "frequency_response", "simulate_tremor", "stiffness",
 ]
 
 

@@ -8,6 +8,7 @@
 #include "commands.hpp"
 #include "wristlab/common/error.hpp"
 #include "wristlab/io/options_doc.hpp"
+#include "wristlab/model/stiffness_limits.hpp"
 #include "wristlab/recordings/pointing_study.hpp"
 #include "wristlab/recordings/torque_study.hpp"
 #include "wristlab/study/config.hpp"
@@ -42,6 +43,10 @@ std::string reference() {
   table(os, "[fit]", option_rows<SineFitOptions>(), "The sine fit of `run` and `analyze-pointing`.");
   table(os, "[signal]", option_rows<SignalOptions>(), "`analyze-torques` and `analyze-pointing`.");
   table(os, "[recordings]", option_rows<RecordingOptions>(), "`analyze-torques` and `analyze-pointing`.");
+  table(os, "[parameters.stiffness_limits]", option_rows<StiffnessLimits>(),
+        "The large-angle stiffness of a parameter set (a parameter file's or a config's [parameters]; "
+        "absent: the linear K q); arrays of (alpha, beta, gamma), or single entries such as "
+        "`k_plus_beta`; docs/model.md#large-angle-stiffness.");
 
   os << "## The redundancy study (`wristlab run`)\n\n";
   table(os, "[output]", option_rows<StudyOutputOptions>());

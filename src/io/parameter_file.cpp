@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "wristlab/common/error.hpp"
+#include "wristlab/io/options_toml.hpp"
 
 namespace wristlab {
 namespace {
@@ -19,7 +20,35 @@ std::string join_key(const std::string& path, std::string_view key) {
 std::string valid_keys() {
   std::string s = "preset";
   for (const ParameterField& f : parameter_fields()) s += ", " + f.name + ", " + f.name + "_scale";
-  return s + ", [tool], [orthosis]";
+  return s + ", [tool], [orthosis], [stiffness_limits]";
+}
+
+constexpr std::string_view kLimits = "stiffness_limits";
+
+// The five array keys of [stiffness_limits], from StiffnessLimits's declaration.
+std::vector<std::string> limit_array_keys() {
+  struct Keys {
+    std::vector<std::string> out;
+    void operator()(std::string_view k, std::vector<double>&, Range, std::string_view, std::string_view) {
+      out.emplace_back(k);
+    }
+  } keys;
+  StiffnessLimits probe;
+  probe.fields(keys);
+  return keys.out;
+}
+
+bool is_limit_array_key(std::string_view name) {
+  for (const std::string& k : limit_array_keys())
+    if (k == name) return true;
+  return false;
+}
+
+std::string valid_limit_keys() {
+  std::string s;
+  for (const std::string& k : limit_array_keys()) s += (s.empty() ? "" : ", ") + k;
+  return s + " (arrays of 3: alpha, beta, gamma), or one entry such as k_plus_beta or theta_plus_beta_deg "
+             "(each also with _scale)";
 }
 
 std::string valid_attachment_keys(std::string_view table) {
@@ -94,6 +123,26 @@ void collect(const toml::table& table, const std::string& source, const std::str
     const std::string_view name = k.str();
     if (attachment.empty() && name == "preset") continue;
     const std::string key = join_key(key_path, name);
+    if (attachment.empty() && name == kLimits) {
+      // Its arrays are read whole (apply_composite); single entries are fields as any other.
+      if (!node.is_table())
+        throw InputError(key_location(source, k, node) + ": key '" + key + "' must be a table (valid keys: " +
+                         valid_limit_keys() + ")");
+      for (const auto& [sub, value] : *node.as_table()) {
+        if (is_limit_array_key(sub.str())) continue;
+        Entry e{&sub, &value, join_key(key, sub.str()), std::string(kLimits) + "." + std::string(sub.str())};
+        e.scale = sub.str().size() > 6 && sub.str().ends_with("_scale");
+        if (e.scale) e.field.resize(e.field.size() - 6);
+        if (!find_parameter_field(e.field))
+          throw InputError(key_location(source, sub, value) + ": unknown key '" + e.full_key +
+                           "' (valid: " + valid_limit_keys() + ")");
+        out.push_back(std::move(e));
+      }
+      Entry whole{&k, &node, key, std::string(kLimits)};
+      whole.composite = true;
+      out.push_back(std::move(whole));
+      continue;
+    }
     if (attachment.empty() && (name == "tool" || name == "orthosis")) {
       if (!node.is_table())
         throw InputError(key_location(source, k, node) + ": key '" + key + "' must be a table (valid keys: " +
@@ -121,6 +170,50 @@ void apply_composite(Parameters& p, const Entry& e, const std::string& source) {
   else if (e.field == "tool.inertia_kg_m2") p.tool.inertia_kg_m2 = matrix_of(*e.node, source, e.full_key);
   else if (e.field == "orthosis.K") p.orthosis.K = matrix_of(*e.node, source, e.full_key);
   else if (e.field == "orthosis.B") p.orthosis.B = matrix_of(*e.node, source, e.full_key);
+  else if (e.field == kLimits) {
+    // The arrays, on the defaults; the single entries were checked as fields by collect().
+    TomlOptions t(e.node->as_table(), source, e.full_key);
+    for (const auto& [sub, value] : *e.node->as_table())
+      if (!is_limit_array_key(sub.str())) t.node(std::string(sub.str()));
+    StiffnessLimits limits;
+    OptionReader reader(t, "");
+    limits.fields(reader);
+    t.finish();
+    p.stiffness_limits = std::move(limits);
+  }
+}
+
+// A value of the stiffness limits that breaks a rule, at the key that gave it: a single entry
+// (KEY_beta), the array's element, the array, or the table.
+void check_stiffness_limits(const Parameters& p, const toml::table& table, const std::string& source,
+                            const std::string& key_path) {
+  if (!p.stiffness_limits) return;
+  const StiffnessLimits::Problem problem = p.stiffness_limits->problem();
+  if (problem.key.empty()) return;
+  const std::string array_key = std::string(kLimits) + "." + problem.key;
+  std::string where = toml_location(source, table), key = join_key(key_path, array_key);
+  const toml::table* limits = table.get(kLimits) ? table.get(kLimits)->as_table() : nullptr;
+  if (limits) where = toml_location(source, *limits);
+  const std::string entry = problem.joint >= 0 ? stiffness_limit_entry(problem.key, problem.joint) : "";
+  const toml::node* given = nullptr;
+  for (const std::string& name : {entry, entry + "_scale"})
+    if (!entry.empty() && !given && limits && limits->get(name)) {
+      given = limits->get(name);
+      key = join_key(key_path, std::string(kLimits) + "." + name);
+    }
+  for (const std::string& name : {std::string(kLimits) + "." + entry, std::string(kLimits) + "." + entry + "_scale"})
+    if (!entry.empty() && !given && table.get(name)) {
+      given = table.get(name);
+      key = join_key(key_path, name);
+    }
+  if (!given && limits && limits->get(problem.key)) {
+    given = limits->get(problem.key);
+    const toml::array* a = given->as_array();
+    if (a && problem.joint >= 0 && static_cast<std::size_t>(problem.joint) < a->size())
+      given = a->get(static_cast<std::size_t>(problem.joint));
+  }
+  if (given) where = toml_location(source, *given);
+  throw InputError(where + ": key '" + key + "': " + problem.message);
 }
 
 }  // namespace
@@ -154,6 +247,7 @@ Parameters parameters_from_toml(const toml::table& table, const std::string& sou
     const ParameterField& field = *find_parameter_field(e.field);
     field.set(p, field.get(p) * v);
   }
+  check_stiffness_limits(p, table, source, key_path);
   if (const std::string problem = validate(p); !problem.empty()) {
     // A broken tool or orthosis rule is reported at its own table.
     for (const char* part : {"tool", "orthosis"}) {
@@ -216,7 +310,10 @@ Parameters resolve_parameters(const std::string& preset_or_file) {
 
 toml::table parameters_table(const Parameters& p) {
   toml::table out;
+  // The stiffness limits as the arrays a parameter file gives them.
+  if (p.stiffness_limits) out.insert(kLimits, options_table(*p.stiffness_limits));
   for (const ParameterField* f : fields_in_use(p)) {
+    if (f->name.starts_with(std::string(kLimits) + ".")) continue;
     const std::size_t dot = f->name.find('.');
     if (dot == std::string::npos) {
       out.insert_or_assign(f->name, f->get(p));

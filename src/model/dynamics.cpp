@@ -41,6 +41,30 @@ Eigen::Vector3d body_velocity_torque(const DynamicsModel& m, const Trig& t, cons
   return inertia_times(m, jacobian_dot(t, qd) * qd) + w.cross(inertia_times(m, w));
 }
 
+// The limits in radians, and f_j(0), f_j'(0), f_j''(0) by the kernel's own exponentials at 0
+// (so that phi_j'' is exactly zero at neutral).
+LimitStiffness limit_stiffness_of(const StiffnessLimits& s) {
+  constexpr double kDegree = 3.14159265358979323846 / 180.0;
+  LimitStiffness l;
+  l.active = true;
+  for (int j = 0; j < 3; ++j) {
+    const auto i = static_cast<std::size_t>(j);
+    l.theta_minus[j] = s.theta_minus_deg[i] * kDegree;
+    l.theta_plus[j] = s.theta_plus_deg[i] * kDegree;
+    l.k_minus[j] = s.k_minus[i];
+    l.k_plus[j] = s.k_plus[i];
+    l.width[j] = s.width_deg[i] * kDegree;
+  }
+  for (int j = 0; j < 3; ++j) {
+    const dynamics_kernel::LimitExponentials<double> e(l, j, 0.0);
+    const double w = l.width[j];
+    l.f2[j] = e.plus + e.minus;
+    l.f1[j] = w * (e.plus - e.minus);
+    l.f0[j] = w * w * (e.plus + e.minus);
+  }
+  return l;
+}
+
 }  // namespace
 
 DynamicsModel::DynamicsModel(const Parameters& p)
@@ -57,6 +81,7 @@ DynamicsModel::DynamicsModel(const Parameters& p)
       hand_potential_moment(-p.g * p.m * p.l),
       tool_weight(p.g * p.tool.mass_kg),
       tool_com(p.tool.com_m) {
+  if (p.stiffness_limits) limits = limit_stiffness_of(*p.stiffness_limits);
   // Table 2-3's hand needs no tensor (its terms are written out), and is its own lumped hand.
   if (!tool) return;
   const DistalBody body = distal_body(p);
@@ -125,7 +150,16 @@ Eigen::Vector3d damping_torque(const DynamicsModel& m, const Eigen::Vector3d& qd
 }
 
 Eigen::Vector3d stiffness_torque(const DynamicsModel& m, const Eigen::Vector3d& q, Approximation a) {
+  if (m.limits.active && (a == Approximation::kFull || a == Approximation::kNoVelocity))
+    return dynamics_kernel::elastic_torque(m, q);
   return maybe_diagonal(m.stiffness, a) * q;
+}
+
+Eigen::Matrix3d stiffness_matrix(const DynamicsModel& m, const Eigen::Vector3d& q) {
+  if (!m.limits.active) return m.stiffness;
+  Eigen::Matrix3d K = m.stiffness;
+  for (int j = 0; j < 3; ++j) K(j, j) += dynamics_kernel::limit_stiffness(m.limits, j, q[j]);
+  return K;
 }
 
 Eigen::Vector3d gravity_torque(const DynamicsModel& m, const Eigen::Vector3d& q, Approximation a) {
@@ -168,7 +202,7 @@ StateDynamics full_dynamics(const DynamicsModel& m, const Eigen::Vector3d& q,
   f.acceleration = d.mass_matrix * qdd;
   f.velocity_product = J.transpose() * body_velocity_torque(m, t, J, qd);
   f.damping = m.damping * qd;
-  f.stiffness = m.stiffness * q;
+  f.stiffness = m.limits.active ? dynamics_kernel::elastic_torque(m, q) : Eigen::Vector3d(m.stiffness * q);
   f.gravity = full_gravity_torque(m, t);
   f.total = f.acceleration + f.velocity_product + f.damping + f.stiffness + f.gravity;
   return d;
@@ -220,6 +254,7 @@ double kinetic_energy(const DynamicsModel& m, const Eigen::Vector3d& q, const Ei
 }
 
 double elastic_potential(const DynamicsModel& m, const Eigen::Vector3d& q) {
+  if (m.limits.active) return dynamics_kernel::elastic_energy(m, q);
   return 0.5 * q.dot(m.stiffness * q);
 }
 

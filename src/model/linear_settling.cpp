@@ -46,13 +46,13 @@ void LinearSettling::advance(Eigen::Vector3d& q, Eigen::Vector3d& qd, double h) 
 std::optional<LinearSettling> linear_settling(const DynamicsModel& m, const Eigen::Vector3d& held_torque,
                                               const Eigen::Vector3d& q_guess, double dt) {
   if (!held_torque.allFinite() || !q_guess.allFinite() || !(dt > 0.0)) return std::nullopt;
-  // Newton on K q + g(q) = tau; its Jacobian is Kt(q). From a guess a degree or so away it
+  // Newton on tau_K(q) + g(q) = tau; its Jacobian is Kt(q) = K(q) + dg/dq. From a guess a degree or so away it
   // converges to rounding in three or four steps.
   Eigen::Vector3d q = q_guess;
   bool converged = false;
   for (int it = 0; it < 30 && !converged; ++it) {
     if (!validate_rest_posture(q).empty()) return std::nullopt;
-    const Eigen::Matrix3d Kt = m.stiffness + gravity_stiffness(m, q);
+    const Eigen::Matrix3d Kt = stiffness_matrix(m, q) + gravity_stiffness(m, q);
     const Eigen::Vector3d dq = Kt.partialPivLu().solve(static_torque(m, q) - held_torque);
     if (!dq.allFinite()) return std::nullopt;
     q -= dq;

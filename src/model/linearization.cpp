@@ -35,7 +35,7 @@ LinearizedModel linearize_at_rest(const DynamicsModel& m, const Eigen::Vector3d&
   lin.holding_torque = static_torque(m, q0);
   lin.M = mass_matrix(m, q0);
   lin.B = m.damping;
-  lin.K = m.stiffness + gravity_stiffness(m, q0);
+  lin.K = stiffness_matrix(m, q0) + gravity_stiffness(m, q0);
   lin.pointing = pointing_jacobian(q0);
   return lin;
 }

@@ -76,6 +76,45 @@ std::vector<ParameterField> make_fields() {
   return f;
 }
 
+// The array of a StiffnessLimits under `key`, found through its own declaration.
+struct StiffnessLimitArray {
+  std::string_view key;
+  std::vector<double>* found = nullptr;
+  void operator()(std::string_view k, std::vector<double>& member, Range, std::string_view, std::string_view) {
+    if (k == key) found = &member;
+  }
+};
+std::vector<double>& limit_array(StiffnessLimits& s, std::string_view key) {
+  StiffnessLimitArray finder{key};
+  s.fields(finder);
+  return *finder.found;
+}
+
+// One field per entry of the five arrays of StiffnessLimits, from its declaration.
+struct StiffnessLimitFieldCollector {
+  std::vector<ParameterField>& out;
+  void operator()(std::string_view key, std::vector<double>&, Range, std::string_view unit, std::string_view) {
+    for (std::size_t j = 0; j < 3; ++j) {
+      const std::string k(key);
+      out.push_back({"stiffness_limits." + stiffness_limit_entry(k, static_cast<int>(j)), std::string(unit),
+                     [k, j](const Parameters& p) {
+                       StiffnessLimits s = p.stiffness_limits.value_or(StiffnessLimits());
+                       return limit_array(s, k).at(j);
+                     },
+                     [k, j](Parameters& p, double v) {
+                       if (!p.stiffness_limits) p.stiffness_limits.emplace();
+                       limit_array(*p.stiffness_limits, k).at(j) = v;
+                     }});
+    }
+  }
+};
+
+void add_stiffness_limit_fields(std::vector<ParameterField>& f) {
+  StiffnessLimits probe;
+  StiffnessLimitFieldCollector collect{f};
+  probe.fields(collect);
+}
+
 std::vector<ParameterField> make_attachment_fields() {
   std::vector<ParameterField> f;
   f.push_back({"tool.mass_kg", "kg", [](const Parameters& p) { return p.tool.mass_kg; },
@@ -91,6 +130,7 @@ std::vector<ParameterField> make_attachment_fields() {
                                 [](auto& p) -> auto& { return p.tool.inertia_kg_m2; }, i, j));
   add_impedance_fields(f, "orthosis.", [](auto& p) -> auto& { return p.orthosis.K; },
                        [](auto& p) -> auto& { return p.orthosis.B; });
+  add_stiffness_limit_fields(f);
   return f;
 }
 
@@ -131,11 +171,17 @@ bool has_tool(const Parameters& p) {
 
 bool has_orthosis(const Parameters& p) { return !p.orthosis.K.isZero(0.0) || !p.orthosis.B.isZero(0.0); }
 
+bool has_stiffness_limits(const Parameters& p) { return p.stiffness_limits.has_value(); }
+
 std::vector<const ParameterField*> fields_in_use(const Parameters& p) {
   std::vector<const ParameterField*> out;
   for (const ParameterField& f : parameter_fields()) out.push_back(&f);
-  for (const ParameterField& f : attachment_fields())
-    if (f.name.starts_with("tool.") ? has_tool(p) : has_orthosis(p)) out.push_back(&f);
+  for (const ParameterField& f : attachment_fields()) {
+    const bool in_use = f.name.starts_with("tool.")       ? has_tool(p)
+                        : f.name.starts_with("orthosis.") ? has_orthosis(p)
+                                                          : has_stiffness_limits(p);
+    if (in_use) out.push_back(&f);
+  }
   return out;
 }
 
@@ -219,6 +265,8 @@ std::string validate(const Parameters& p) {
       return os.str();
     }
   }
+  if (p.stiffness_limits)
+    if (std::string problem = p.stiffness_limits->validate(); !problem.empty()) return problem;
   if (!p.orthosis.B.isZero(0.0)) {
     const Eigen::Matrix3d Bt = joint_damping(p);
     const double low = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(Bt).eigenvalues().minCoeff();

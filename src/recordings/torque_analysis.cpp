@@ -50,9 +50,11 @@ SampleTorques sample_torques(const DynamicsModel& m, const Eigen::Vector3d& q,
 
   // Approximation 1 differs from the full model by c alone (same M, B, K, g).
   out.approximation_total[0] = f.total - f.velocity_product;
-  // Approximation 2 (Eq. 2-6): linearised M and g, the full B and K.
+  // Approximation 2 (Eq. 2-6): linearised M, g and stiffness (K q), the full B.
+  const Eigen::Vector3d linear_stiffness =
+      m.limits.active ? stiffness_torque(m, q, Approximation::kLinearized) : f.stiffness;
   out.approximation_total[1] = mass_matrix(m, q, Approximation::kLinearized) * qdd + f.damping +
-                               f.stiffness + gravity_torque(m, q, Approximation::kLinearized);
+                               linear_stiffness + gravity_torque(m, q, Approximation::kLinearized);
   // Approximation 3 (Eq. 2-7): diagonal M, B, K and constant g.
   out.approximation_total[2] =
       diagonal_times(mass_matrix(m, q, Approximation::kDecoupled), qdd) +
@@ -104,7 +106,9 @@ MovementTorques analyze_movement(const Parameters& p, const ProcessedSignals& s,
     // Main (diagonal) and interaction (off-diagonal, plus c) torques, Eq. 2-4 and 2-5.
     const Eigen::Vector3d& main_i = st.main_inertia;
     const Eigen::Vector3d main_d = diagonal_times(model.damping, qd);
-    const Eigen::Vector3d main_k = diagonal_times(model.stiffness, q);
+    Eigen::Vector3d main_k = diagonal_times(model.stiffness, q);
+    // The limit torques phi_j'(q_j), each on its own joint, are main torques.
+    if (model.limits.active) main_k += full.stiffness - model.stiffness * q;
     const Eigen::Vector3d inter_i = inertia - main_i;
     const Eigen::Vector3d inter_d = full.damping - main_d;
     const Eigen::Vector3d inter_k = full.stiffness - main_k;

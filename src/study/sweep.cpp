@@ -29,7 +29,8 @@ bool sweepable(std::string_view key) {
 std::string sweepable_keys() {
   std::string s = "preset";
   for (const ParameterField& f : parameter_fields()) s += ", " + f.name + ", " + f.name + "_scale";
-  return s + ", tool.<key>, orthosis.<key> (docs/model.md#tool-and-orthosis)";
+  return s + ", tool.<key>, orthosis.<key> (docs/model.md#tool-and-orthosis), stiffness_limits.<entry> "
+             "such as stiffness_limits.k_plus_beta (docs/model.md#large-angle-stiffness)";
 }
 
 bool before_in_file(const toml::node& a, const toml::node& b) {
@@ -48,7 +49,7 @@ std::vector<SweepAxis> read_sweep_axes(const toml::table& sweep, const std::stri
   for (const auto& [k, node] : sweep) {
     if (k.str() == "kind") continue;
     // tool.mass_kg = [...] is a [sweep.tool] table in TOML: its keys are "tool.<key>".
-    if ((k.str() == "tool" || k.str() == "orthosis") && node.is_table()) {
+    if ((k.str() == "tool" || k.str() == "orthosis" || k.str() == "stiffness_limits") && node.is_table()) {
       for (const auto& [sub, value] : *node.as_table())
         keys.emplace_back(std::string(k.str()) + "." + std::string(sub.str()), &value);
       continue;
@@ -178,7 +179,8 @@ std::vector<SweepPoint> monte_carlo_sweep(TomlOptions& s, const Parameters& base
     for (const auto& [k, node] : *draws) {
       const std::string key(k.str());
       // tool.mass_kg = {...} is a [sweep.draws.tool] table in TOML: its keys are "tool.<key>".
-      if ((key == "tool" || key == "orthosis") && node.is_table() && !node.as_table()->contains("distribution")) {
+      if ((key == "tool" || key == "orthosis" || key == "stiffness_limits") && node.is_table() &&
+          !node.as_table()->contains("distribution")) {
         for (const auto& [sub, value] : *node.as_table()) add_draw(key + "." + std::string(sub.str()), value);
         continue;
       }

@@ -50,6 +50,7 @@ TEST(Dual, FunctionsHaveTheirDerivatives) {
   expect_partials(sin(x), std::sin(a), std::cos(a), 0);
   expect_partials(cos(x), std::cos(a), -std::sin(a), 0);
   expect_partials(sqrt(x), std::sqrt(a), 0.5 / std::sqrt(a), 0);
+  expect_partials(exp(x), std::exp(a), std::exp(a), 0);
 }
 
 // A composite against central differences of its double version: step 1e-6 gives truncation
@@ -72,11 +73,13 @@ TEST(Dual, CompositeEqualsCentralDifferences) {
 TEST(Dual, EqualsEigensAutoDiffScalarBitForBit) {
   const auto f = [](auto u, auto v) {
     using std::cos;
+    using std::exp;
     using std::sin;
     using std::sqrt;
     // Typed: an AutoDiffScalar expression held in `auto` would dangle.
     decltype(u) w = (u * v - 0.3) / (v * v + 2.0) + 1.5 / u - v / 3.0 + (2.0 - u) * 0.7;
     w += sin(u) * cos(v) + sqrt(u * u + 1.0);
+    w += exp(0.5 * v - u);
     w -= -v;
     w *= u;
     w /= v;

@@ -244,3 +244,60 @@ def test_targets_and_the_postures_that_point_at_them():
         wristlab.targets(4, 95)
     with pytest.raises(ValueError, match="target count must be at least 1"):
         wristlab.targets(0)
+
+
+LIMITS = {"theta_minus_deg": [-70, -60, -25], "k_plus": [14, 8, 11], "width_deg": [8, 12, 6]}
+
+
+def test_stiffness_limits_round_trip_through_dicts_and_files(tmp_path):
+    p = wristlab.Parameters.from_dict({"preset": "male", "stiffness_limits": LIMITS})
+    d = p.to_dict()
+    assert d["stiffness_limits.k_plus"] == [14, 8, 11]
+    assert d["stiffness_limits.k_minus"] == [10, 10, 10]  # a key left out keeps its default
+    assert wristlab.Parameters.from_dict(d) == p
+    f = tmp_path / "p.toml"
+    f.write_text('preset = "male"\n[stiffness_limits]\ntheta_minus_deg = [-70, -60, -25]\n'
+                 'k_plus = [14, 8, 11]\nwidth_deg = [8, 12, 6]\n')
+    assert wristlab.Parameters.from_toml(str(f)) == p
+    # Absent: the linear model, which is not equal to the defaults turned on.
+    linear = wristlab.Parameters.preset("male")
+    assert not any(k.startswith("stiffness_limits") for k in linear.to_dict())
+    assert linear != wristlab.Parameters.from_dict({"preset": "male", "stiffness_limits": {}})
+    changed = p.with_values(stiffness_limits={"k_minus": [5, 6, 7]})
+    assert changed.to_dict()["stiffness_limits.k_minus"] == [5, 6, 7]
+    assert changed.to_dict()["stiffness_limits.k_plus"] == [14, 8, 11]
+    one = linear.with_values(**{"stiffness_limits.k_plus_beta": 12})
+    assert one.to_dict()["stiffness_limits.k_plus"] == [10, 12, 10]
+    with pytest.raises(ValueError, match="stiffness_limits.width_deg': beta = 0 deg must be positive"):
+        wristlab.Parameters.from_dict({"stiffness_limits": {"width_deg": [10, 0, 10]}})
+    with pytest.raises(ValueError, match="unknown key 'stiffness_limits.k_up'"):
+        wristlab.Parameters.from_dict({"stiffness_limits": {"k_up": [1, 1, 1]}})
+
+
+def test_stiffness_is_the_gradient_of_its_energy_and_the_inverse_dynamics_component():
+    p = wristlab.Parameters.from_dict({"stiffness_limits": LIMITS})
+    q = np.array([[0.0, 0.0, 0.0], [0.3, -0.5, 0.2], [-1.1, 1.2, 0.45], [1.3, -0.9, -0.35]])
+    s = wristlab.stiffness(p, q)
+    assert s["torque"].shape == (4, 3) and s["stiffness"].shape == (4, 3, 3) and s["energy"].shape == (4,)
+    one = wristlab.stiffness(p, q[2])
+    assert one["torque"].shape == (3,) and one["stiffness"].shape == (3, 3) and isinstance(one["energy"], float)
+    # At neutral the measured K, no torque, no energy (exactly: phi and its derivatives vanish).
+    assert np.abs(s["stiffness"][0] - p.K).max() < 1e-12
+    assert np.abs(s["torque"][0]).max() == 0 and s["energy"][0] == 0
+    # Central differences, h = 1e-5 rad: truncation ~h^2 k / s^2 ~ 1e-7 N m at most, rounding
+    # ~1e-11: 1e-6 relative to the larger of the value and 1.
+    h = 1e-5
+    for j in range(3):
+        dq = np.zeros(3)
+        dq[j] = h
+        grad = (wristlab.stiffness(p, q + dq)["energy"] - wristlab.stiffness(p, q - dq)["energy"]) / (2 * h)
+        assert np.allclose(grad, s["torque"][:, j], rtol=1e-6, atol=1e-6)
+        column = (wristlab.stiffness(p, q + dq)["torque"] - wristlab.stiffness(p, q - dq)["torque"]) / (2 * h)
+        assert np.allclose(column, s["stiffness"][:, :, j], rtol=1e-6, atol=1e-6)
+    torques = wristlab.inverse_dynamics(p, q, np.zeros_like(q), np.zeros_like(q))
+    assert np.array_equal(torques["stiffness"], s["torque"])
+    # Linear: K q, K and q^T K q / 2.
+    linear = wristlab.stiffness("mean", q)
+    K = wristlab.Parameters.preset("mean").K
+    assert np.allclose(linear["torque"], q @ K.T, rtol=1e-15, atol=1e-15)
+    assert np.allclose(linear["energy"], 0.5 * np.einsum("ni,ij,nj->n", q, K, q), rtol=1e-14)

@@ -5,6 +5,9 @@
 ///     preset = "mean"      # male | female | mean (default: mean)
 ///     K_aa = 0.8           # an explicit value, any name of parameter_fields()
 ///     K_aa_scale = 3       # a factor applied after explicit values
+///     [stiffness_limits]   # the large-angle stiffness (model/stiffness_limits.hpp); absent: linear
+///     k_plus = [10, 10, 10]      # any of its five arrays; keys left out keep their defaults
+///     k_plus_beta = 12           # or one entry (stiffness_limit_entry()), also with _scale
 ///
 /// Unknown keys, wrong types, non-finite values and parameter sets that fail validate() are
 /// refused with an InputError naming file:line:column and the full key.

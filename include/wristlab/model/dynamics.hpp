@@ -2,7 +2,11 @@
 /// \file model/dynamics.hpp
 /// The 3-DOF wrist and forearm equations of motion, Eq. 2-2 (= Eq. 2-49):
 ///
-///     tau = M(q) qddot + c(q, qdot) + B qdot + K q + g(q)
+///     tau = M(q) qddot + c(q, qdot) + B qdot + tau_K(q) + g(q)
+///
+/// tau_K(q) = K q as in the thesis; with stiffness limits (Parameters::stiffness_limits,
+/// model/stiffness_limits.hpp) the gradient of the elastic energy V_el, which adds a stiffness
+/// toward the ranges of motion's ends (docs/model.md#large-angle-stiffness).
 ///
 /// with the mass matrix M = [A B C; B D E; C E F] and the velocity-product vector
 /// c = (G, H, I) of Table 2-1, computed in the compact form
@@ -72,9 +76,15 @@ Eigen::Vector3d velocity_product(const DynamicsModel& m, const Eigen::Vector3d& 
 Eigen::Vector3d damping_torque(const DynamicsModel& m, const Eigen::Vector3d& qd,
                                Approximation a = Approximation::kFull);
 
-/// Stiffness torque K q [N m]; diagonal of K only when decoupled.
+/// Stiffness torque [N m]: tau_K(q) in the full model and Approximation 1 (K q without
+/// stiffness limits); K q linearised about neutral (Approximation 2); diag(K) q decoupled.
 Eigen::Vector3d stiffness_torque(const DynamicsModel& m, const Eigen::Vector3d& q,
                                  Approximation a = Approximation::kFull);
+
+/// The posture-dependent stiffness K(q) = d tau_K / dq = K + K_o + diag(phi_j''(q_j))
+/// [N m/rad] (K + K_o without stiffness limits): the elastic part of the stiffness felt at
+/// rest at q.
+Eigen::Matrix3d stiffness_matrix(const DynamicsModel& m, const Eigen::Vector3d& q);
 
 /// Torque that holds the hand against gravity, Eq. 2-2's last term [N m]:
 /// g l m (sin a sin g - cos a cos g sin b, -cos b cos g sin a, sin a sin b sin g - cos a cos g);
@@ -87,8 +97,8 @@ Eigen::Vector3d gravity_torque(const DynamicsModel& m, const Eigen::Vector3d& q,
 /// [N m/rad]: the gravitational part of the stiffness felt at rest at q.
 Eigen::Matrix3d gravity_stiffness(const DynamicsModel& m, const Eigen::Vector3d& q);
 
-/// Static torque K q + g(q) that holds posture q [N m] (Eq. 3-6; the kernel's static_torque()
-/// for the full model).
+/// Static torque tau_K(q) + g(q) that holds posture q [N m] (Eq. 3-6, K q + g(q); the kernel's
+/// static_torque() for the full model).
 inline Eigen::Vector3d static_torque(const DynamicsModel& m, const Eigen::Vector3d& q,
                                      Approximation a = Approximation::kFull) {
   if (a == Approximation::kFull || a == Approximation::kNoVelocity) return static_torque<double>(m, q);
@@ -100,7 +110,7 @@ struct TorqueComponents {
   Eigen::Vector3d acceleration = Eigen::Vector3d::Zero();      ///< M(q) qddot
   Eigen::Vector3d velocity_product = Eigen::Vector3d::Zero();  ///< (G, H, I)
   Eigen::Vector3d damping = Eigen::Vector3d::Zero();           ///< B qdot
-  Eigen::Vector3d stiffness = Eigen::Vector3d::Zero();         ///< K q
+  Eigen::Vector3d stiffness = Eigen::Vector3d::Zero();         ///< tau_K(q) (K q when linear)
   Eigen::Vector3d gravity = Eigen::Vector3d::Zero();           ///< g(q)
   Eigen::Vector3d total = Eigen::Vector3d::Zero();             ///< sum of the above
 };
@@ -138,7 +148,8 @@ Eigen::Matrix<double, 3, 6> forward_acceleration_jacobian(const DynamicsModel& m
 
 /// Kinetic energy, Eq. 2-32 with its erratum fixed: 1/2 qdot^T M qdot [J].
 double kinetic_energy(const DynamicsModel& m, const Eigen::Vector3d& q, const Eigen::Vector3d& qd);
-/// Elastic energy 1/2 q^T K q [J] (Eq. 2-33; Eq. 2-35 lacks the 1/2).
+/// Elastic energy V_el(q) [J]: 1/2 q^T K q (Eq. 2-33; Eq. 2-35 lacks the 1/2), plus
+/// sum_j phi_j(q_j) with stiffness limits.
 double elastic_potential(const DynamicsModel& m, const Eigen::Vector3d& q);
 /// Gravitational energy -g m l (cos a sin g + sin a sin b cos g) [J], zero at neutral, plus a
 /// tool's g m_t z(q) . c (dynamics_kernel::gravitational_potential() is the same energy of the

@@ -8,7 +8,10 @@
 /// parameters alone is recomputed per state; its constant matrices multiply the scalar type as
 /// doubles (a dual number would multiply their zero derivatives too).
 ///
-///     tau = J^T (I (J qdd + Jdot qd) + w x (I w)) + I_Ay qdd_a e1 + B qd + K q + g(q),  w = J qd
+///     tau = J^T (I (J qdd + Jdot qd) + w x (I w)) + I_Ay qdd_a e1 + B qd + tau_K(q) + g(q),  w = J qd
+///
+/// tau_K(q) = K q, or with stiffness limits (model/stiffness_limits.hpp) the gradient of
+/// V_el(q) = q^T K q / 2 + sum_j phi_j(q_j): K q + (phi_1'(alpha), phi_2'(beta), phi_3'(gamma)).
 ///
 /// This header is where the model's equations are written: Eq. 2-29's J and Jdot (which
 /// model/kinematics.hpp's angular_velocity_jacobian() and angular_velocity_jacobian_dot()
@@ -24,6 +27,20 @@
 
 namespace wristlab {
 
+/// The large-angle stiffness of model/stiffness_limits.hpp in radians, with f_j(0), f_j'(0) and
+/// f_j''(0) computed once; `active` false is the linear stiffness.
+struct LimitStiffness {
+  bool active = false;
+  Eigen::Vector3d theta_minus = Eigen::Vector3d::Zero();  ///< theta_j^- [rad]
+  Eigen::Vector3d theta_plus = Eigen::Vector3d::Zero();   ///< theta_j^+ [rad]
+  Eigen::Vector3d k_minus = Eigen::Vector3d::Zero();      ///< k_j^- [N m/rad]
+  Eigen::Vector3d k_plus = Eigen::Vector3d::Zero();       ///< k_j^+ [N m/rad]
+  Eigen::Vector3d width = Eigen::Vector3d::Ones();        ///< s_j [rad]
+  Eigen::Vector3d f0 = Eigen::Vector3d::Zero();  ///< f_j(0) [J]
+  Eigen::Vector3d f1 = Eigen::Vector3d::Zero();  ///< f_j'(0) [N m]
+  Eigen::Vector3d f2 = Eigen::Vector3d::Zero();  ///< f_j''(0) [N m/rad]
+};
+
 /// A parameter set arranged for evaluation: the model every dynamics function takes. Build it
 /// once per Parameters and share it across states (it is immutable, so across threads too);
 /// Parameters are the input at the edges (files, configs, Python, the command line).
@@ -37,7 +54,8 @@ struct DynamicsModel {
   double forearm_inertia = 0.0;    ///< I_Ay [kg m^2]
   double gravity = 0.0;            ///< g [m/s^2]
   double hand_weight_moment = 0.0; ///< g l m [N m]
-  Eigen::Matrix3d stiffness;       ///< K + K_o [N m/rad]
+  Eigen::Matrix3d stiffness;       ///< K + K_o [N m/rad], the stiffness at neutral
+  LimitStiffness limits;           ///< the large-angle terms phi_j (inactive: K q alone)
   Eigen::Matrix3d damping;         ///< B + B_o [N m s/rad]
   /// lumped_hand()'s (I_Hx, I_Hy, I_Hz), which the approximations of Section 2.3.3 use: the
   /// hand's own without a tool, the diagonal of the body inertia with one [kg m^2].
@@ -150,6 +168,60 @@ Matrix3<S> mass_matrix(const DynamicsModel& m, const Matrix3<S>& J) {
   return M;
 }
 
+/// One joint's limit exponentials: k_j^+ exp((q - theta_j^+) / s_j) and
+/// k_j^- exp(-(q - theta_j^-) / s_j), whose sum is f_j''(q).
+template <class S>
+struct LimitExponentials {
+  S plus, minus;
+  LimitExponentials(const LimitStiffness& l, int j, const S& q) {
+    using std::exp;
+    const S up = (q - l.theta_plus[j]) / l.width[j];
+    const S down = -(q - l.theta_minus[j]) / l.width[j];
+    plus = l.k_plus[j] * exp(up);
+    minus = l.k_minus[j] * exp(down);
+  }
+};
+
+/// phi_j'(q) = f_j'(q) - f_j'(0) - f_j''(0) q, the limit torque of joint j [N m].
+template <class S>
+S limit_torque(const LimitStiffness& l, int j, const S& q) {
+  const LimitExponentials<S> e(l, j, q);
+  return l.width[j] * (e.plus - e.minus) - l.f1[j] - l.f2[j] * q;
+}
+
+/// phi_j''(q) = f_j''(q) - f_j''(0), the stiffness joint j adds at q [N m/rad].
+template <class S>
+S limit_stiffness(const LimitStiffness& l, int j, const S& q) {
+  const LimitExponentials<S> e(l, j, q);
+  return (e.plus + e.minus) - l.f2[j];
+}
+
+/// phi_j(q) = f_j(q) - f_j(0) - f_j'(0) q - f_j''(0) q^2 / 2, the limit energy of joint j [J].
+template <class S>
+S limit_energy(const LimitStiffness& l, int j, const S& q) {
+  const LimitExponentials<S> e(l, j, q);
+  const double s = l.width[j];
+  return s * s * (e.plus + e.minus) - l.f0[j] - l.f1[j] * q - 0.5 * l.f2[j] * (q * q);
+}
+
+/// tau_K(q), the stiffness torque [N m]: K q, plus phi_j'(q_j) with stiffness limits.
+template <class S>
+Vector3<S> elastic_torque(const DynamicsModel& m, const Vector3<S>& q) {
+  Vector3<S> tau = m.stiffness * q;
+  if (m.limits.active)
+    for (int j = 0; j < 3; ++j) tau[j] += limit_torque(m.limits, j, q[j]);
+  return tau;
+}
+
+/// V_el(q), the elastic energy [J]: q^T K q / 2, plus sum_j phi_j(q_j) with stiffness limits.
+template <class S>
+S elastic_energy(const DynamicsModel& m, const Vector3<S>& q) {
+  S v = S(0.5 * q.dot(m.stiffness * q));
+  if (m.limits.active)
+    for (int j = 0; j < 3; ++j) v += limit_energy(m.limits, j, q[j]);
+  return v;
+}
+
 }  // namespace dynamics_kernel
 
 /// Mass matrix of the full model at posture q, J^T I J + I_Ay e1 e1^T [kg m^2].
@@ -158,14 +230,16 @@ Eigen::Matrix<S, 3, 3> mass_matrix(const DynamicsModel& m, const Eigen::Matrix<S
   return dynamics_kernel::mass_matrix(m, dynamics_kernel::jacobian(dynamics_kernel::Trig<S>(q)));
 }
 
-/// The torque that holds posture q at rest, (K + K_o) q + g(q) [N m].
+/// The torque that holds posture q at rest, tau_K(q) + g(q) [N m] (tau_K = (K + K_o) q without
+/// stiffness limits).
 template <class S>
 Eigen::Matrix<S, 3, 1> static_torque(const DynamicsModel& m, const Eigen::Matrix<S, 3, 1>& q) {
   namespace k = dynamics_kernel;
   const k::Trig<S> t(q);
   const k::Vector3<S> gravity =
       m.tool ? k::body_gravity_torque(m, t) : k::hand_gravity_torque(m.hand_weight_moment, t);
-  return m.stiffness * q + gravity;
+  if (!m.limits.active) return m.stiffness * q + gravity;
+  return k::elastic_torque(m, q) + gravity;
 }
 
 namespace dynamics_kernel {
@@ -179,7 +253,8 @@ S gravitational_potential(const DynamicsModel& m, const Vector3<S>& q) {
   return m.gravity * (h[0] * z[0] + h[1] * z[1] + h[2] * z[2]);
 }
 
-/// Potential energy 1/2 q^T (K + K_o) q + g z(q) . h [J], for the movement costs (on dual
+/// Potential energy V_el(q) + g z(q) . h [J] (V_el = 1/2 q^T (K + K_o) q without stiffness
+/// limits), for the movement costs (on dual
 /// numbers too). model/dynamics.hpp's potential_energy() is the same energy with Table 2-3's
 /// hand written out, -g m l (cos a sin g + sin a sin b cos g), as the potential-energy
 /// hypothesis has always evaluated it: the two differ in the last bit (1e-15 relative), which
@@ -187,7 +262,8 @@ S gravitational_potential(const DynamicsModel& m, const Vector3<S>& q) {
 template <class S>
 S potential_energy(const DynamicsModel& m, const Vector3<S>& q) {
   // Qualified: argument-dependent lookup would find the double API's gravitational_potential().
-  return S(0.5 * q.dot(m.stiffness * q)) + dynamics_kernel::gravitational_potential(m, q);
+  if (!m.limits.active) return S(0.5 * q.dot(m.stiffness * q)) + dynamics_kernel::gravitational_potential(m, q);
+  return dynamics_kernel::elastic_energy(m, q) + dynamics_kernel::gravitational_potential(m, q);
 }
 
 }  // namespace dynamics_kernel
@@ -212,6 +288,8 @@ Eigen::Matrix<S, 3, 1> inverse_dynamics_total(const DynamicsModel& m, const Eige
   }
   tau[0] += m.forearm_inertia * qdd[0];
   tau.noalias() += m.damping * qd + m.stiffness * q;
+  if (m.limits.active)
+    for (int j = 0; j < 3; ++j) tau[j] += k::limit_torque(m.limits, j, q[j]);
   return tau + (m.tool ? k::body_gravity_torque(m, t) : k::hand_gravity_torque(m.hand_weight_moment, t));
 }
 

@@ -25,7 +25,7 @@ namespace wristlab {
 struct LinearSettling {
   Eigen::Vector3d equilibrium = Eigen::Vector3d::Zero();  ///< q* [rad]
   Eigen::Matrix3d mass = Eigen::Matrix3d::Zero();         ///< M(q*) [kg m^2]
-  Eigen::Matrix3d stiffness = Eigen::Matrix3d::Zero();    ///< Kt = K + K_o + dg/dq(q*) [N m/rad]
+  Eigen::Matrix3d stiffness = Eigen::Matrix3d::Zero();    ///< Kt = K(q*) + dg/dq(q*) [N m/rad]
   double min_stiffness = 0.0;                             ///< lambda_min(Kt) > 0 [N m/rad]
   Eigen::Matrix<double, 6, 6> system;                     ///< A, on x = (q - q*, qdot)
   Eigen::Matrix<double, 6, 6> sample_step;                ///< expm(A dt)

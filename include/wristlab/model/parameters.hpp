@@ -5,9 +5,12 @@
 
 #include <Eigen/Core>
 #include <functional>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
+
+#include "wristlab/model/stiffness_limits.hpp"
 
 namespace wristlab {
 
@@ -42,6 +45,8 @@ struct Parameters {
   double g = 9.81;    ///< gravitational acceleration [m/s^2]; not in Table 2-3, standard value
   Tool tool;          ///< a hand-held tool (none by default)
   Orthosis orthosis;  ///< an orthosis (none by default)
+  /// The large-angle stiffness (model/stiffness_limits.hpp); absent: the thesis's linear K q.
+  std::optional<StiffnessLimits> stiffness_limits;
 };
 
 /// True when the hand holds a tool (non-zero mass or inertia).
@@ -49,7 +54,11 @@ bool has_tool(const Parameters& p);
 /// True when an orthosis is worn (non-zero K_o or B_o).
 bool has_orthosis(const Parameters& p);
 
-/// The joint stiffness the motion meets, K + K_o [N m/rad].
+/// True when the stiffness is the large-angle one (a [stiffness_limits] table).
+bool has_stiffness_limits(const Parameters& p);
+
+/// The joint stiffness at neutral, K + K_o [N m/rad] (with stiffness limits, the stiffness at
+/// a posture q adds diag(phi_j''(q_j)): model/dynamics.hpp's stiffness_matrix()).
 Eigen::Matrix3d joint_stiffness(const Parameters& p);
 /// The joint damping the motion meets, B + B_o [N m s/rad].
 Eigen::Matrix3d joint_damping(const Parameters& p);
@@ -78,11 +87,15 @@ struct ParameterField {
 const std::vector<ParameterField>& parameter_fields();
 /// The tool's and the orthosis's scalars: tool.mass_kg, tool.com_x_m, tool.com_y_m,
 /// tool.com_z_m, tool.I_xx, tool.I_yy, tool.I_zz, tool.I_xy, tool.I_xz, tool.I_yz (about the
-/// tool's centre of mass), orthosis.K_aa, ..., orthosis.B_gg. Apart from parameter_fields()
-/// because they are zero by default (no elasticity, no Table 2-3 row).
+/// tool's centre of mass), orthosis.K_aa, ..., orthosis.B_gg; then the entries of the stiffness
+/// limits, stiffness_limits.theta_minus_alpha_deg, ..., stiffness_limits.width_gamma_deg
+/// (stiffness_limit_entry(); reading one of a set without limits gives its default, setting
+/// one turns the limits on with the defaults for the rest). Apart from parameter_fields()
+/// because they are absent by default (no tool, no orthosis, the linear stiffness).
 const std::vector<ParameterField>& attachment_fields();
 /// The fields that describe p: parameter_fields(), then the tool's attachment fields when it
-/// holds a tool and the orthosis's when it has one (what outputs list).
+/// holds a tool, the orthosis's when it has one and the stiffness limits' when it has them (what
+/// outputs list).
 std::vector<const ParameterField*> fields_in_use(const Parameters& p);
 /// Field by name in either list, or nullptr.
 const ParameterField* find_parameter_field(std::string_view name);
@@ -93,7 +106,8 @@ bool apply_parameter_override(Parameters& p, std::string_view key, double value)
 
 /// Checks the physical rules: positive m, l, inertias and g; symmetric K and B; K positive
 /// definite; B positive semi-definite; all values finite; the tool (validate(Tool)) and the
-/// orthosis (symmetric, K + K_o positive definite, B + B_o positive semi-definite). Returns an
+/// orthosis (symmetric, K + K_o positive definite, B + B_o positive semi-definite); the
+/// stiffness limits (StiffnessLimits::validate()). Returns an
 /// empty string when valid, otherwise a message naming the parameter, its value and the rule.
 std::string validate(const Parameters& p);
 

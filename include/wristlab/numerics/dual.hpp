@@ -111,6 +111,10 @@ struct Dual {
 
   friend Dual sin(const Dual& x) { return x.chain(std::sin(x.value), std::cos(x.value)); }
   friend Dual cos(const Dual& x) { return x.chain(std::cos(x.value), -std::sin(x.value)); }
+  friend Dual exp(const Dual& x) {
+    const double e = std::exp(x.value);
+    return x.chain(e, e);
+  }
   friend Dual sqrt(const Dual& x) {
     const double root = std::sqrt(x.value);
     return x.chain(root, 0.5 / root);

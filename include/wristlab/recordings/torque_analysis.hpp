@@ -5,9 +5,11 @@
 /// 2-5) and the errors of the three approximations of Section 2.3.3.
 ///
 /// Elements: inertia = M(q) qddot + c(q, qdot) (the velocity products count as inertia),
-/// damping = B qdot, stiffness = K q, gravity = g(q). Main torques keep the diagonal terms of
-/// M, B, K; interaction torques the off-diagonal terms, plus c in inertia; gravity is left
-/// out of the ratios. Every magnitude is the Eq. 2-3 one, joint_torque_magnitude() with the
+/// damping = B qdot, stiffness = tau_K(q) (K q without stiffness limits), gravity = g(q). Main
+/// torques keep the diagonal terms of M, B, K and the limit torques phi_j'(q_j) (each acts on
+/// its own joint); interaction torques the off-diagonal terms, plus c in inertia; gravity is
+/// left out of the ratios. Approximation 1 keeps tau_K; Approximations 2 and 3 are linear
+/// about neutral by definition, K q and diag(K) q. Every magnitude is the Eq. 2-3 one, joint_torque_magnitude() with the
 /// sin(beta) cross term of the non-orthogonal joint axes.
 
 #include <array>

@@ -6,7 +6,8 @@
 ///
 ///     [sweep]
 ///     kind = "grid" | "zip"              # then KEY = [values...] (a parameter, KEY_scale,
-///                                        #   preset, tool.KEY, orthosis.KEY)
+///                                        #   preset, tool.KEY, orthosis.KEY,
+///                                        #   stiffness_limits.ENTRY)
 ///     kind = "monte_carlo"               # samples, seed, between_presets, max_redraws and
 ///                                        #   [sweep.draws] KEY = {distribution = ...}
 ///     kind = "files"                     # files = ["subject1.toml", ...]
