@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """The tables of docs/tremor.md, from the command line: the resonances of each preset, the
 pointing direction's tremor gain between 4 and 12 Hz at several postures and with several
-orthoses, and where the linear prediction and the nonlinear simulation part.
+orthoses, where the linear prediction and the nonlinear simulation part, and the modes and gains
+with the large-angle stiffness.
 
 Usage: scripts/tremor_survey.py [BUILD_DIR]   (default build/)"""
 
@@ -88,6 +89,21 @@ def main():
         fe, pt = lines["beta"], lines["pointing"]
         print(f"| {a} | {float(fe[1]):.3f} | {float(fe[3]):.3f} | {float(pt[1]):.3f} | {float(pt[3]):.3f} | "
               f"{float(pt[1]) / float(pt[3]):.3f} |")
+
+    print("\n## Large-angle stiffness (mean parameters; data/nonlinear-stiffness-parameters.toml)\n")
+    print("| posture (alpha, beta, gamma) [deg] | stiffness | f_n of the modes [Hz] | pointing gain, torque at PS | at FE | at RUD |")
+    print("|---|---|---|---|---|---|")
+    nonlinear = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "data",
+                             "nonlinear-stiffness-parameters.toml")
+    for posture in ("0,0,0", "0,30,0", "0,60,0", "0,-60,0", "0,0,-15", "60,0,0"):
+        for name, params in (("linear", "mean"), ("large-angle", nonlinear)):
+            path = os.path.join(tmp, "m.csv")
+            run("modes", "--params", params, "--posture-deg", posture, "--output", path)
+            with open(path) as f:
+                freqs = ", ".join(f"{float(r['natural_frequency_hz']):.2f}" for r in csv.DictReader(f))
+            g = band_gain(params, posture)
+            cells = " | ".join(f"{g[j][0]:.1f} ({g[j][1]:.1f})" for j in ("alpha", "beta", "gamma"))
+            print(f"| {posture} | {name} | {freqs} | {cells} |")
 
 
 if __name__ == "__main__":
