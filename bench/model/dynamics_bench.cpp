@@ -110,10 +110,8 @@ BENCHMARK(BM_InverseDynamicsTotalWithTool);
 
 // The kernel on a DynamicsModel built once per parameter set (as the movement costs call it),
 // Table 2-3's hand alone (Arg 0) and with the tool above (Arg 1): the cost a tool adds per state.
-void BM_InverseDynamicsKernel(benchmark::State& state) {
-  Parameters p = wristlab::mean_parameters();
-  if (state.range(0) == 1) p.tool = tool_off_axis();
-  const wristlab::DynamicsModel model(p);
+// The total torque of the 1024 states in turn on a model built once.
+void total_torque_loop(benchmark::State& state, const wristlab::DynamicsModel& model) {
   const States& s = states();
   std::size_t i = 0;
   for (auto _ : state) {
@@ -121,7 +119,22 @@ void BM_InverseDynamicsKernel(benchmark::State& state) {
     i = (i + 1) & 1023;
   }
 }
+
+void BM_InverseDynamicsKernel(benchmark::State& state) {
+  Parameters p = wristlab::mean_parameters();
+  if (state.range(0) == 1) p.tool = tool_off_axis();
+  total_torque_loop(state, wristlab::DynamicsModel(p));
+}
 BENCHMARK(BM_InverseDynamicsKernel)->ArgName("tool")->Arg(0)->Arg(1);
+
+// The same with the large-angle stiffness at its defaults (Arg 1; Arg 0 the linear K q): the
+// cost of the six exponentials per state.
+void BM_InverseDynamicsKernelStiffnessLimits(benchmark::State& state) {
+  Parameters p = wristlab::mean_parameters();
+  if (state.range(0) == 1) p.stiffness_limits.emplace();
+  total_torque_loop(state, wristlab::DynamicsModel(p));
+}
+BENCHMARK(BM_InverseDynamicsKernelStiffnessLimits)->ArgName("limits")->Arg(0)->Arg(1);
 
 void BM_ForwardAcceleration(benchmark::State& state) {
   const wristlab::DynamicsModel model(wristlab::mean_parameters());

@@ -35,16 +35,22 @@ py::dict to_dict(const Parameters& p) {
 // ("stiffness_limits.k_plus_beta") stay fields.
 Parameters from_dict(const py::dict& d, const std::string& source) {
   py::dict flat, limits;
+  bool has_limits = false;
   const std::string prefix = std::string(kLimits) + ".";
   for (const auto& [k, v] : d) {
     const std::string key = py::isinstance<py::str>(k) ? k.cast<std::string>() : "";
     const bool array = !py::isinstance<py::str>(v) && py::hasattr(v, "__len__");
-    if (key.starts_with(prefix) && array) limits[py::str(key.substr(prefix.size()))] = v;
-    else if (key == kLimits && py::isinstance<py::dict>(v))
+    if (key.starts_with(prefix) && array) {
+      limits[py::str(key.substr(prefix.size()))] = v;
+      has_limits = true;
+    } else if (key == kLimits && py::isinstance<py::dict>(v)) {
       for (const auto& [lk, lv] : v.cast<py::dict>()) limits[lk] = lv;
-    else flat[k] = v;
+      has_limits = true;
+    } else {
+      flat[k] = v;
+    }
   }
-  if (py::len(limits) > 0) flat[kLimits] = limits;
+  if (has_limits) flat[kLimits] = limits;
   return parameters_from_toml(toml_table_from_dict(flat, ""), source, "");
 }
 

@@ -173,8 +173,18 @@ void apply_composite(Parameters& p, const Entry& e, const std::string& source) {
   else if (e.field == kLimits) {
     // The arrays, on the defaults; the single entries were checked as fields by collect().
     TomlOptions t(e.node->as_table(), source, e.full_key);
-    for (const auto& [sub, value] : *e.node->as_table())
-      if (!is_limit_array_key(sub.str())) t.node(std::string(sub.str()));
+    for (const auto& [sub, value] : *e.node->as_table()) {
+      if (!is_limit_array_key(sub.str())) {
+        t.node(std::string(sub.str()));
+        continue;
+      }
+      // A value that is not finite, at its element (the reader would refuse the whole array).
+      if (const toml::array* a = value.as_array())
+        for (const toml::node& x : *a)
+          if (const auto* d = x.as_floating_point(); d && !std::isfinite(d->get()))
+            throw InputError(toml_location(source, x) + ": key '" + join_key(e.full_key, sub.str()) +
+                             "': every entry must be a finite number");
+    }
     StiffnessLimits limits;
     OptionReader reader(t, "");
     limits.fields(reader);

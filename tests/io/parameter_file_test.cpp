@@ -60,60 +60,6 @@ TEST(ParametersToml, ResolveAcceptsPresetsAndFiles) {
   EXPECT_THROW(resolve_parameters("missing.toml"), InputError);
 }
 
-TEST(ParametersToml, StiffnessLimitsTableDefaultsEntriesAndRoundTrip) {
-  TempDir dir;
-  // Absent: the linear model; an empty table: every default; given keys replace their arrays.
-  EXPECT_FALSE(load_parameters_file(dir.write("a.toml", "preset = \"mean\"\n")).stiffness_limits);
-  const Parameters empty = load_parameters_file(dir.write("b.toml", "[stiffness_limits]\n"));
-  ASSERT_TRUE(empty.stiffness_limits);
-  EXPECT_EQ(*empty.stiffness_limits, StiffnessLimits());
-  const Parameters p = load_parameters_file(dir.write("c.toml", R"(
-[parameters]
-preset = "male"
-[parameters.stiffness_limits]
-k_plus = [12, 14, 16]
-width_deg = [8, 9, 10]
-k_plus_beta = 20
-width_gamma_deg_scale = 2
-)"));
-  ASSERT_TRUE(p.stiffness_limits);
-  const StiffnessLimits& s = *p.stiffness_limits;
-  EXPECT_EQ(s.k_plus, (std::vector<double>{12, 20, 16}));  // the entry after its array
-  EXPECT_EQ(s.width_deg, (std::vector<double>{8, 9, 20}));  // the scale after both
-  EXPECT_EQ(s.theta_minus_deg, StiffnessLimits().theta_minus_deg);
-  EXPECT_EQ(p.K, male_parameters().K);
-  // The written table reads back as the same parameters.
-  const Parameters back = parameters_from_toml(parameters_table(p), "written", "");
-  EXPECT_EQ(back.stiffness_limits, p.stiffness_limits);
-  EXPECT_EQ(back.K, p.K);
-  EXPECT_TRUE(parameters_table(p).get("stiffness_limits")->as_table()->get("k_plus")->is_array());
-  EXPECT_FALSE(parameters_table(male_parameters()).contains("stiffness_limits"));
-}
-
-TEST(ParametersToml, BadStiffnessLimitsNameFileLineAndKey) {
-  // A limit on the wrong side of zero, at its array's element.
-  expect_error("[stiffness_limits]\ntheta_plus_deg = [80, -5, 30]\n",
-               ":2:23: key 'stiffness_limits.theta_plus_deg': beta = -5 deg must be above zero");
-  expect_error("[stiffness_limits]\ntheta_minus_deg = [-80, -70, 0]\n",
-               ":2:29: key 'stiffness_limits.theta_minus_deg': gamma = 0 deg must be below zero");
-  // A width or stiffness not positive, or not finite.
-  expect_error("[stiffness_limits]\nwidth_deg = [10, 0, 10]\n",
-               ":2:18: key 'stiffness_limits.width_deg': beta = 0 deg must be positive");
-  expect_error("[stiffness_limits]\nk_minus = [10, 10, -1]\n", ":2:1: key 'stiffness_limits.k_minus' must be");
-  expect_error("[stiffness_limits]\nk_plus = [10, nan, 10]\n", ":2:1: key 'stiffness_limits.k_plus' must be");
-  expect_error("[stiffness_limits]\nk_plus = [10, 10]\n",
-               "key 'stiffness_limits.k_plus': must have 3 entries (alpha, beta, gamma), not 2");
-  // A single entry is named itself.
-  expect_error("[stiffness_limits]\nk_plus_gamma = 0\n",
-               ":2:16: key 'stiffness_limits.k_plus_gamma': gamma = 0 N m/rad must be positive");
-  expect_error("[stiffness_limits]\nk_plus_gamma = inf\n", ":2:16: key 'stiffness_limits.k_plus_gamma' must be finite");
-  // Unknown keys, and a table that is not one.
-  expect_error("[stiffness_limits]\nk_up = [1, 1, 1]\n",
-               ":2:1: unknown key 'stiffness_limits.k_up' (valid: theta_minus_deg, theta_plus_deg");
-  expect_error("[stiffness_limits]\nk_plus_delta = 1\n", ":2:1: unknown key 'stiffness_limits.k_plus_delta'");
-  expect_error("stiffness_limits = 3\n", ":1:1: key 'stiffness_limits' must be a table");
-}
-
 }  // namespace
 }  // namespace wristlab
 
@@ -199,12 +145,14 @@ TEST(ParametersToml, BadStiffnessLimitsNameFileLineAndKey) {
   expect_error("[stiffness_limits]\ntheta_plus_deg = [80, -5, 30]\n",
                ":2:23: key 'stiffness_limits.theta_plus_deg': beta = -5 deg must be above zero");
   expect_error("[stiffness_limits]\ntheta_minus_deg = [-80, -70, 0]\n",
-               ":2:29: key 'stiffness_limits.theta_minus_deg': gamma = 0 deg must be below zero");
+               ":2:30: key 'stiffness_limits.theta_minus_deg': gamma = 0 deg must be below zero");
   // A width or stiffness not positive, or not finite.
   expect_error("[stiffness_limits]\nwidth_deg = [10, 0, 10]\n",
                ":2:18: key 'stiffness_limits.width_deg': beta = 0 deg must be positive");
-  expect_error("[stiffness_limits]\nk_minus = [10, 10, -1]\n", ":2:1: key 'stiffness_limits.k_minus' must be");
-  expect_error("[stiffness_limits]\nk_plus = [10, nan, 10]\n", ":2:1: key 'stiffness_limits.k_plus' must be");
+  expect_error("[stiffness_limits]\nk_minus = [10, 10, -1]\n",
+               ":2:11: key 'stiffness_limits.k_minus' must be a non-empty array of numbers in [0, 10000]");
+  expect_error("[stiffness_limits]\nk_plus = [10, nan, 10]\n",
+               ":2:15: key 'stiffness_limits.k_plus': every entry must be a finite number");
   expect_error("[stiffness_limits]\nk_plus = [10, 10]\n",
                "key 'stiffness_limits.k_plus': must have 3 entries (alpha, beta, gamma), not 2");
   // A single entry is named itself.

@@ -236,7 +236,7 @@ TEST(Orthosis, FieldsAndValidation) {
   EXPECT_NE(validate(lopsided).find("orthosis.K must be symmetric"), std::string::npos);
   // parameter_fields() is still Table 2-3 and g; the attachments are their own list.
   EXPECT_EQ(parameter_fields().size(), 19u);
-  EXPECT_EQ(attachment_fields().size(), 10u + 12u);
+  EXPECT_EQ(attachment_fields().size(), 10u + 12u + 15u);  // tool, orthosis, stiffness limits
 }
 
 }  // namespace

@@ -494,6 +494,45 @@ orthosis.K_bb = { distribution = "uniform", low = 0.0, high = 1.0 }
   EXPECT_NE(a.sweep[0].parameters.tool.mass_kg, a.sweep[1].parameters.tool.mass_kg);
 }
 
+TEST_F(StudyTest, StiffnessLimitsAreSweptAndDrawnByTheirEntries) {
+  // [sweep.stiffness_limits] entries go on top of [parameters.stiffness_limits]; a point
+  // without a base table turns the limits on with the defaults for the rest.
+  const StudyConfig c = load_study_config(write("cfg.toml", kMinimal + R"(
+[parameters.stiffness_limits]
+width_deg = [8, 8, 8]
+[sweep]
+stiffness_limits.k_plus_beta = [5, 20]
+)"));
+  ASSERT_EQ(c.sweep.size(), 2u);
+  EXPECT_EQ(c.sweep[1].label(), "stiffness_limits.k_plus_beta = 20");
+  ASSERT_TRUE(c.sweep[1].parameters.stiffness_limits);
+  EXPECT_EQ(c.sweep[1].parameters.stiffness_limits->k_plus, (std::vector<double>{10, 20, 10}));
+  EXPECT_EQ(c.sweep[1].parameters.stiffness_limits->width_deg, (std::vector<double>{8, 8, 8}));
+  const StudyConfig bare = load_study_config(write("b.toml", kMinimal + "[sweep]\nstiffness_limits.width_alpha_deg = [4]\n"));
+  ASSERT_TRUE(bare.sweep[0].parameters.stiffness_limits);
+  EXPECT_EQ(bare.sweep[0].parameters.stiffness_limits->width_deg, (std::vector<double>{4, 10, 10}));
+  EXPECT_NE(error_of(kMinimal + "[sweep]\nstiffness_limits.k_plus_beta = [1, -1]\n")
+                .find("sweep point {stiffness_limits.k_plus_beta = -1}"),
+            std::string::npos);
+  // Monte Carlo subjects keep the base's limits and may draw their entries.
+  const StudyConfig mc = load_study_config(write("mc.toml", kMinimal + R"([parameters.stiffness_limits]
+k_minus = [5, 5, 5]
+[sweep]
+kind = "monte_carlo"
+samples = 3
+[sweep.draws]
+stiffness_limits.k_plus_gamma = { distribution = "uniform", low = 5.0, high = 15.0 }
+)"));
+  ASSERT_EQ(mc.sweep.size(), 3u);
+  for (const SweepPoint& point : mc.sweep) {
+    ASSERT_TRUE(point.parameters.stiffness_limits);
+    EXPECT_EQ(point.parameters.stiffness_limits->k_minus, (std::vector<double>{5, 5, 5}));
+    EXPECT_GT(point.parameters.stiffness_limits->k_plus[2], 5.0);
+    EXPECT_LT(point.parameters.stiffness_limits->k_plus[2], 15.0);
+  }
+  EXPECT_NE(mc.sweep[0].parameters.stiffness_limits->k_plus[2], mc.sweep[1].parameters.stiffness_limits->k_plus[2]);
+}
+
 TEST_F(StudyTest, FileSweepLoadsOneParameterFilePerPoint) {
   write("s1.toml", "preset = \"male\"\n");
   write("s2.toml", "preset = \"female\"\nK_aa_scale = 2\n");
