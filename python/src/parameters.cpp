@@ -103,6 +103,18 @@ after the explicit values), checked as a parameter file is. stiffness_limits={"k
                             ("[" + f.unit + "]").c_str());
   c.def_property_readonly("K", [](const Parameters& p) { return Eigen::Matrix3d(p.K); }, "Joint stiffness [N m/rad], 3x3");
   c.def_property_readonly("B", [](const Parameters& p) { return Eigen::Matrix3d(p.B); }, "Joint damping [N m s/rad], 3x3");
+  c.def_property_readonly(
+      "stiffness_limits",
+      [](const Parameters& p) -> py::object {
+        if (!p.stiffness_limits) return py::none();
+        py::dict d;
+        StiffnessLimits limits = *p.stiffness_limits;
+        LimitArrays arrays{d, ""};
+        limits.fields(arrays);
+        return d;
+      },
+      "The large-angle stiffness's arrays (theta_minus_deg, theta_plus_deg, k_minus, k_plus, width_deg), "
+      "or None for the linear stiffness");
   c.def("__eq__", [](const Parameters& a, const Parameters& b) {
     if (a.stiffness_limits != b.stiffness_limits) return false;
     for (const auto* list : {&parameter_fields(), &attachment_fields()})

@@ -262,6 +262,7 @@ def test_stiffness_limits_round_trip_through_dicts_and_files(tmp_path):
     # Absent: the linear model, which is not equal to the defaults turned on.
     linear = wristlab.Parameters.preset("male")
     assert not any(k.startswith("stiffness_limits") for k in linear.to_dict())
+    assert linear.stiffness_limits is None and p.stiffness_limits["width_deg"] == [8, 12, 6]
     assert linear != wristlab.Parameters.from_dict({"preset": "male", "stiffness_limits": {}})
     changed = p.with_values(stiffness_limits={"k_minus": [5, 6, 7]})
     assert changed.to_dict()["stiffness_limits.k_minus"] == [5, 6, 7]
