@@ -6,6 +6,7 @@
 #include <unsupported/Eigen/AutoDiff>
 
 #include "wristlab/common/error.hpp"
+#include "wristlab/common/units.hpp"
 #include "wristlab/model/distal_body.hpp"
 #include "wristlab/model/dynamics_kernel.hpp"
 
@@ -42,18 +43,19 @@ Eigen::Vector3d body_velocity_torque(const DynamicsModel& m, const Trig& t, cons
 }
 
 // The limits in radians, and f_j(0), f_j'(0), f_j''(0) by the kernel's own exponentials at 0
-// (so that phi_j'' is exactly zero at neutral).
+// (so that phi_j'' is exactly zero at neutral). Sets that come from files, configs or Python are
+// checked already; one built in code with arrays of the wrong size is refused here.
 LimitStiffness limit_stiffness_of(const StiffnessLimits& s) {
-  constexpr double kDegree = 3.14159265358979323846 / 180.0;
+  if (const std::string problem = s.validate(); !problem.empty()) throw InputError(problem);
   LimitStiffness l;
   l.active = true;
   for (int j = 0; j < 3; ++j) {
     const auto i = static_cast<std::size_t>(j);
-    l.theta_minus[j] = s.theta_minus_deg[i] * kDegree;
-    l.theta_plus[j] = s.theta_plus_deg[i] * kDegree;
+    l.theta_minus[j] = s.theta_minus_deg[i] * kDeg;
+    l.theta_plus[j] = s.theta_plus_deg[i] * kDeg;
     l.k_minus[j] = s.k_minus[i];
     l.k_plus[j] = s.k_plus[i];
-    l.width[j] = s.width_deg[i] * kDegree;
+    l.width[j] = s.width_deg[i] * kDeg;
   }
   for (int j = 0; j < 3; ++j) {
     const dynamics_kernel::LimitExponentials<double> e(l, j, 0.0);

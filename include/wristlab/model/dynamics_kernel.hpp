@@ -45,6 +45,7 @@ struct LimitStiffness {
 /// once per Parameters and share it across states (it is immutable, so across threads too);
 /// Parameters are the input at the edges (files, configs, Python, the command line).
 struct DynamicsModel {
+  /// Throws InputError for stiffness limits that StiffnessLimits::validate() refuses.
   explicit DynamicsModel(const Parameters& p);
 
   bool tool = false;               ///< a tool is held: the body is general, not Table 2-3's hand
@@ -204,12 +205,18 @@ S limit_energy(const LimitStiffness& l, int j, const S& q) {
   return s * s * (e.plus + e.minus) - l.f0[j] - l.f1[j] * q - 0.5 * l.f2[j] * (q * q);
 }
 
+/// Adds the limit torques phi_j'(q_j) to tau when the limits are active.
+template <class S>
+void add_limit_torques(const LimitStiffness& l, const Vector3<S>& q, Vector3<S>& tau) {
+  if (l.active)
+    for (int j = 0; j < 3; ++j) tau[j] += limit_torque(l, j, q[j]);
+}
+
 /// tau_K(q), the stiffness torque [N m]: K q, plus phi_j'(q_j) with stiffness limits.
 template <class S>
 Vector3<S> elastic_torque(const DynamicsModel& m, const Vector3<S>& q) {
   Vector3<S> tau = m.stiffness * q;
-  if (m.limits.active)
-    for (int j = 0; j < 3; ++j) tau[j] += limit_torque(m.limits, j, q[j]);
+  add_limit_torques(m.limits, q, tau);
   return tau;
 }
 
@@ -254,8 +261,8 @@ S gravitational_potential(const DynamicsModel& m, const Vector3<S>& q) {
 }
 
 /// Potential energy V_el(q) + g z(q) . h [J] (V_el = 1/2 q^T (K + K_o) q without stiffness
-/// limits), for the movement costs (on dual
-/// numbers too). model/dynamics.hpp's potential_energy() is the same energy with Table 2-3's
+/// limits), for the movement costs (on dual numbers too). model/dynamics.hpp's
+/// potential_energy() is the same energy with Table 2-3's
 /// hand written out, -g m l (cos a sin g + sin a sin b cos g), as the potential-energy
 /// hypothesis has always evaluated it: the two differ in the last bit (1e-15 relative), which
 /// that hypothesis's optimiser would carry to 1e-6 deg in Delta-PS.
@@ -288,8 +295,7 @@ Eigen::Matrix<S, 3, 1> inverse_dynamics_total(const DynamicsModel& m, const Eige
   }
   tau[0] += m.forearm_inertia * qdd[0];
   tau.noalias() += m.damping * qd + m.stiffness * q;
-  if (m.limits.active)
-    for (int j = 0; j < 3; ++j) tau[j] += k::limit_torque(m.limits, j, q[j]);
+  k::add_limit_torques(m.limits, q, tau);
   return tau + (m.tool ? k::body_gravity_torque(m, t) : k::hand_gravity_torque(m.hand_weight_moment, t));
 }
 
