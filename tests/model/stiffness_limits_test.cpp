@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <unsupported/Eigen/AutoDiff>
 
 #include "wristlab/common/units.hpp"
 #include "wristlab/model/dynamics.hpp"
@@ -139,6 +140,34 @@ TEST(StiffnessLimits, DualNumbersCarryTheLimitTermsAndTheComponentsSumUp) {
               1e-12);
     // The approximations of Section 2.3.3 keep their linear stiffness about neutral.
     EXPECT_EQ(stiffness_torque(m, q, Approximation::kLinearized), Vec(p.K * q));
+  }
+}
+
+// The light dual numbers of the movement costs and Eigen's AutoDiffScalar of the transcriptions
+// carry the exponentials by the same formula (numerics/dual.hpp): the same bits.
+TEST(StiffnessLimits, LightDualNumbersEqualAutoDiffScalarBitForBit) {
+  using Light = Dual<3>;
+  using Eigen3 = Eigen::AutoDiffScalar<Eigen::Vector3d>;
+  const DynamicsModel m(uneven());
+  for (const Vec& q : postures()) {
+    Eigen::Matrix<Light, 3, 1> light;
+    Eigen::Matrix<Eigen3, 3, 1> eigen;
+    for (int i = 0; i < 3; ++i) {
+      light[i] = Light::variable(q[i], i);
+      eigen[i] = Eigen3(q[i], 3, i);
+    }
+    const Eigen::Matrix<Light, 3, 1> tau_light = inverse_dynamics_total(m, light, Eigen::Matrix<Light, 3, 1>(0.5 * light),
+                                                                       Eigen::Matrix<Light, 3, 1>(-2.0 * light));
+    const Eigen::Matrix<Eigen3, 3, 1> tau_eigen = inverse_dynamics_total(
+        m, eigen, Eigen::Matrix<Eigen3, 3, 1>(0.5 * eigen), Eigen::Matrix<Eigen3, 3, 1>(-2.0 * eigen));
+    const Light v_light = dynamics_kernel::potential_energy(m, light);
+    const Eigen3 v_eigen = dynamics_kernel::potential_energy(m, eigen);
+    for (int i = 0; i < 3; ++i) {
+      EXPECT_EQ(tau_light[i].value, tau_eigen[i].value());
+      EXPECT_EQ(v_light.derivative[i], v_eigen.derivatives()[i]);
+      for (int j = 0; j < 3; ++j) EXPECT_EQ(tau_light[i].derivative[j], tau_eigen[i].derivatives()[j]);
+    }
+    EXPECT_EQ(v_light.value, v_eigen.value());
   }
 }
 
