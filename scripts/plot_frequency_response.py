@@ -28,11 +28,14 @@ COLORS = {"alpha": "tab:blue", "beta": "tab:red", "gamma": "tab:green", "pointin
 def main(path, out):
     series = {}
     with open(path) as f:
-        for row in csv.DictReader(f):
-            s = series.setdefault((row["input"], row["output"]), ([], [], []))
-            s[0].append(float(row["frequency_hz"]))
-            s[1].append(float(row["magnitude_deg_per_nm"]))
-            s[2].append(float(row["phase_deg"]) if row["phase_deg"] else None)
+        lines = f.read().splitlines()
+    # A '#' line marks a response at an unstable rest (--allow-unstable): it goes in the title.
+    notes = [line[1:].strip() for line in lines if line.startswith("#")]
+    for row in csv.DictReader(line for line in lines if not line.startswith("#")):
+        s = series.setdefault((row["input"], row["output"]), ([], [], []))
+        s[0].append(float(row["frequency_hz"]))
+        s[1].append(float(row["magnitude_deg_per_nm"]))
+        s[2].append(float(row["phase_deg"]) if row["phase_deg"] else None)
     fig, axes = plt.subplots(2, 3, figsize=(13, 6.5), sharex=True, sharey="row")
     for col, inp in enumerate(JOINTS):
         mag, pha = axes[0][col], axes[1][col]
@@ -51,7 +54,10 @@ def main(path, out):
     axes[0][0].set_ylabel("magnitude [deg / N m]")
     axes[1][0].set_ylabel("phase [deg]")
     axes[0][2].legend(fontsize=8)
-    fig.suptitle("frequency response of the wrist at rest (shaded: 4-12 Hz)")
+    title = "frequency response of the wrist at rest (shaded: 4-12 Hz)"
+    if notes:
+        title = "NOT A STEADY RESPONSE, unstable rest\n" + title
+    fig.suptitle(title, color="red" if notes else "black")
     fig.tight_layout()
     fig.savefig(out, dpi=110)
 

@@ -20,6 +20,7 @@ constexpr double kRadToDeg = 180.0 / std::numbers::pi;
 
 struct Options {
   RestOptions rest;
+  UnstableRestOption unstable;
   double from_hz = 0.5;
   double to_hz = 20.0;
   int points = 200;
@@ -42,10 +43,15 @@ void run(const Options& o) {
   } catch (const InputError& e) {
     throw InputError(std::string("--from-hz, --to-hz, --points: ") + e.what());
   }
-  const std::vector<FrequencyResponsePoint> response = frequency_response(linearize_at_rest(DynamicsModel(p), q0), f);
+  const LinearizedModel lin = linearize_at_rest(DynamicsModel(p), q0);
+  const StaticStability stability = o.unstable.check(lin, "a frequency response");
+  const std::vector<FrequencyResponsePoint> response = frequency_response(lin, f);
 
   const char* joints[3] = {"alpha", "beta", "gamma"};
   std::ostringstream csv;
+  // An unstable rest has no steady response: the table says so in a comment line, which the
+  // project's CSV reader and the plot script skip.
+  if (!stability.stable()) csv << "# " << unstable_rest_mark(stability) << "; not a steady-state response\n";
   csv << "frequency_hz,input,output,magnitude_deg_per_nm,phase_deg\n";
   for (const FrequencyResponsePoint& r : response)
     for (int in = 0; in < 3; ++in) {
@@ -64,6 +70,7 @@ void run(const Options& o) {
   else write_file_atomically(csv_path, [&](std::ostream& s) { s << csv.str(); });
 
   // The peaks of the pointing direction's response per input, for the reader.
+  if (!stability.stable()) std::cerr << unstable_rest_mark(stability) << "; not a steady-state response\n";
   std::cerr << "frequency response at (" << o.rest.posture_deg[0] << ", " << o.rest.posture_deg[1] << ", "
             << o.rest.posture_deg[2] << ") deg, " << f.size() << " frequencies from " << o.from_hz << " to "
             << o.to_hz << " Hz\n";
@@ -90,6 +97,7 @@ void add_frequency_response_command(CLI::App& app) {
       "Frequency response of the model linearised at rest, H = (Kt - w^2 M + i w B)^-1, from a "
       "sinusoidal torque at each joint to each joint's angle and to the pointing direction");
   o->rest.add_to(sub);
+  o->unstable.add_to(sub);
   sub->add_option("--from-hz", o->from_hz, "lowest frequency [Hz]")->capture_default_str();
   sub->add_option("--to-hz", o->to_hz, "highest frequency [Hz]")->capture_default_str();
   sub->add_option("--points", o->points, "frequencies, log-spaced")->capture_default_str();

@@ -9,6 +9,7 @@
 #include "wristlab/io/csv.hpp"
 #include "wristlab/io/parameter_file.hpp"
 #include "wristlab/model/modes.hpp"
+#include "wristlab/model/static_stability.hpp"
 
 namespace wristlab::cli {
 namespace {
@@ -21,7 +22,9 @@ struct Options {
 void run(const Options& o) {
   const Parameters p = resolve_parameters(o.rest.params);
   const Eigen::Vector3d q0 = o.rest.posture();
-  const ModalAnalysis a = modal_analysis(linearize_at_rest(DynamicsModel(p), q0));
+  const LinearizedModel lin = linearize_at_rest(DynamicsModel(p), q0);
+  const ModalAnalysis a = modal_analysis(lin);
+  const StaticStability stability = static_stability(lin);
 
   std::ostringstream csv;
   csv << "mode,natural_frequency_hz,damping_ratio,damped_frequency_hz,undamped_frequency_hz,"
@@ -46,6 +49,7 @@ void run(const Options& o) {
                 m.damped_frequency_hz, m.undamped_frequency_hz, m.shape[0], m.shape[1], m.shape[2]);
   }
   std::printf("eigen-solution residuals: damped %.1e, undamped %.1e\n", a.damped_residual, a.undamped_residual);
+  std::printf("static margin: %s\n", describe_static_stability(stability).c_str());
 }
 
 }  // namespace

@@ -8,6 +8,7 @@
 
 #include "posture_option.hpp"
 #include "wristlab/model/linearization.hpp"
+#include "wristlab/model/static_stability.hpp"
 
 namespace wristlab::cli {
 
@@ -30,5 +31,22 @@ struct RestOptions {
     return q0;
   }
 };
+
+/// --allow-unstable of the analyses that assume a stable rest (frequency-response, tremor).
+struct UnstableRestOption {
+  bool allow = false;
+
+  void add_to(CLI::App* sub) {
+    sub->add_flag("--allow-unstable", allow,
+                  "compute at a rest posture that is not a stable equilibrium (the output is marked)");
+  }
+  /// The stability of the linearised model's rest posture; an InputError naming the eigenvalue
+  /// and the posture when it is not stable and --allow-unstable is not given. `what` names the
+  /// result for the message ("a frequency response").
+  StaticStability check(const LinearizedModel& lin, const std::string& what) const;
+};
+
+/// "UNSTABLE REST: <the stability>": the mark of an output computed with --allow-unstable.
+std::string unstable_rest_mark(const StaticStability& s);
 
 }  // namespace wristlab::cli

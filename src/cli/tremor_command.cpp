@@ -22,6 +22,7 @@ constexpr double kRadToDeg = 180.0 / std::numbers::pi;
 
 struct Options {
   RestOptions rest;
+  UnstableRestOption unstable;
   std::vector<double> amplitude_nm{0.0, 0.01, 0.01};
   double frequency_hz = 6.0;
   std::vector<double> band_hz;
@@ -32,6 +33,16 @@ struct Options {
   double dt = 0.0;
   std::string output;
 };
+
+// Why a response is not called a steady state.
+std::string not_steady_message(const TremorSimulation& s, double duration) {
+  char buf[200];
+  std::snprintf(buf, sizeof buf,
+                "the excursion keeps growing: its peak in the second half of the %g s window is %.3g times that of "
+                "the first (a steady state repeats it; the limit is %g)",
+                duration, s.growth, kSteadyStateGrowthLimit);
+  return buf;
+}
 
 void run(const Options& o) {
   const Parameters p = resolve_parameters(o.rest.params);
@@ -56,7 +67,11 @@ void run(const Options& o) {
   if (!(o.transient >= 0.0)) throw InputError("--transient must not be negative [s]");
   if (!(o.dt >= 0.0)) throw InputError("--dt must not be negative [s] (0: a fiftieth of the shortest period)");
 
+  const LinearizedModel lin = linearize_at_rest(DynamicsModel(p), q0);
+  const StaticStability stability = o.unstable.check(lin, "a tremor steady state");
   const TremorSimulation s = simulate_tremor(p, q0, in, o.duration, o.transient, o.dt);
+  if (!s.steady_state && !o.unstable.allow)
+    throw InputError(not_steady_message(s, o.duration) + " (--allow-unstable reports it anyway)");
   const SimulationResult& r = s.simulation;
   if (!o.output.empty()) {
     const TremorTorque tremor(in);
@@ -79,13 +94,18 @@ void run(const Options& o) {
               in.amplitude_nm[1], in.amplitude_nm[2]);
   if (in.band()) std::printf("band %g-%g Hz (%d components, seed %llu)\n", in.band_low_hz, in.band_high_hz, in.components, in.seed);
   else std::printf("at %g Hz\n", in.frequency_hz);
-  std::printf("steady state over %g s after a %g s transient:\n", o.duration, o.transient);
+  if (!stability.stable()) std::printf("%s\n", unstable_rest_mark(stability).c_str());
+  if (s.steady_state)
+    std::printf("steady state over %g s after a %g s transient%s:\n", o.duration, o.transient,
+                std::isnan(s.growth) ? " (not checked for growth: half the window is shorter than a period)" : "");
+  else
+    std::printf("NOT A STEADY STATE: %s; the excursion over %g s after a %g s transient:\n",
+                not_steady_message(s, o.duration).c_str(), o.duration, o.transient);
   std::printf("  %-9s %12s %12s", "", "peak [deg]", "rms [deg]");
   Eigen::Vector3d linear_joint = Eigen::Vector3d::Zero();
   double linear_pointing = 0.0;
   if (!in.band()) {
     // To first order the joints move as H u, the pointing direction on the ellipse dp/dq H u.
-    const LinearizedModel lin = linearize_at_rest(DynamicsModel(p), q0);
     const Eigen::Vector3cd x = joint_receptance(lin, in.frequency_hz) * in.amplitude_nm.cast<std::complex<double>>();
     linear_joint = x.cwiseAbs();
     linear_pointing = peak_excursion(lin.pointing.cast<std::complex<double>>() * x);
@@ -112,6 +132,7 @@ void add_tremor_command(CLI::App& app) {
       "Tremor in the time domain: the full model at rest at a posture, driven by a sinusoidal or "
       "band-limited torque; the steady-state excursion of each joint and of the pointing direction");
   o->rest.add_to(sub);
+  o->unstable.add_to(sub);
   sub->add_option("--amplitude-nm", o->amplitude_nm,
                   "torque amplitude at alpha,beta,gamma [N m] (for a band: of the sinusoid with its RMS)")
       ->delimiter(',')->expected(3)->capture_default_str();

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <random>
 #include <sstream>
 
@@ -88,6 +89,20 @@ TremorAmplitude tremor_amplitude(const SimulationResult& r, const Eigen::Vector3
   return a;
 }
 
+double excursion_growth(const SimulationResult& r, const Eigen::Vector3d& q0, double from_s) {
+  if (r.t.empty()) throw InputError("tremor: no samples");
+  const double middle = 0.5 * (std::max(from_s, r.t.front()) + r.t.back());
+  double first = 0.0, second = 0.0;
+  for (std::size_t i = 0; i < r.t.size(); ++i) {
+    if (r.t[i] < from_s) continue;
+    const double x = (r.q[i] - q0).cwiseAbs().maxCoeff();
+    double& peak = r.t[i] < middle ? first : second;
+    peak = std::max(peak, x);
+  }
+  if (first == 0.0) return second == 0.0 ? 1.0 : std::numeric_limits<double>::infinity();
+  return second / first;
+}
+
 TremorSimulation simulate_tremor(const Parameters& p, const Eigen::Vector3d& q0,
                                  const TremorInput& in, double duration_s, double transient_s,
                                  double output_dt) {
@@ -113,6 +128,15 @@ TremorSimulation simulate_tremor(const Parameters& p, const Eigen::Vector3d& q0,
                           o);
   if (!s.simulation.ok()) throw NumericalError("tremor simulation failed: " + s.simulation.message);
   s.steady = tremor_amplitude(s.simulation, q0, transient_s);
+  // A half window shorter than the longest driven period may hold a zero crossing in one half
+  // and a peak in the other: too short to tell a growth.
+  const double f_min = in.band() ? in.band_low_hz : in.frequency_hz;
+  if (0.5 * duration_s >= 1.0 / f_min) {
+    s.growth = excursion_growth(s.simulation, q0, transient_s);
+    s.steady_state = !(s.growth > kSteadyStateGrowthLimit);
+  } else {
+    s.growth = std::numeric_limits<double>::quiet_NaN();
+  }
   return s;
 }
 

@@ -168,6 +168,7 @@ StudyConfig parse_study_config(const toml::table& root, const std::string& text,
   }
 
   c.fit = read_options<SineFitOptions>(top.table("fit"), source, "fit");
+  c.checks = read_options<PredictionCheckOptions>(top.table("checks"), source, "checks");
 
   // Comparison with the experiment: files and verdict tolerances.
   {
@@ -233,6 +234,7 @@ std::string StudyConfig::resolved_toml() const {
   out.insert("hypotheses", hyps);
   if (!sweep_resolved.empty()) out.insert("sweep", sweep_resolved);
   out.insert("fit", options_table(fit));
+  out.insert("checks", options_table(checks));
   ComparisonConfig cc;
   cc.fits = absolute(fits_path);
   cc.thesis = thesis_path.empty() ? "none" : absolute(thesis_path);

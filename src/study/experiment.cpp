@@ -216,7 +216,7 @@ std::string render_verdict_table(const std::vector<VerdictRow>& rows) {
   for (const VerdictRow& r : rows) {
     const Verdict& v = r.verdict;
     os << "| " << (r.thesis ? r.thesis->label + " (`" + r.hypothesis + "`)" : "`" + r.hypothesis + "`")
-       << " | " << mark(v.frequency) << " | " << mark(v.amplitude) << " | " << mark(v.phase) << " |";
+       << (r.note.empty() ? "" : " (" + r.note + ")") << " | " << mark(v.frequency) << " | " << mark(v.amplitude) << " | " << mark(v.phase) << " |";
     if (with_thesis) {
       if (r.thesis) {
         const ThesisHypothesis& t = *r.thesis;

@@ -1,5 +1,6 @@
 #include "wristlab/study/report.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <filesystem>
@@ -59,6 +60,32 @@ std::string summary_extent(SummaryMode m) {
 
 std::string thesis_value(const std::optional<double>& v, int digits) {
   return v ? fixed(*v, digits) : "";
+}
+
+// What the verdict table says beside a fit over warned targets, or over fewer targets.
+std::string fit_note(const HypothesisResult& h, const PredictionCheckOptions& checks) {
+  if (h.warning_targets == 0) return {};
+  if (checks.fit_warnings) return "fit over " + std::to_string(h.fitted_warning_targets) + " warned targets";
+  return "fit without " + std::to_string(h.warning_targets) + " warned targets";
+}
+
+// " [3 warned, 72 failed]" for the sweep table; "" when every target is ok.
+std::string status_counts(const HypothesisResult& h) {
+  if (h.warning_targets == 0 && h.failed_targets == 0) return {};
+  std::string out = " [";
+  if (h.warning_targets) out += std::to_string(h.warning_targets) + " warned";
+  if (h.warning_targets && h.failed_targets) out += ", ";
+  if (h.failed_targets) out += std::to_string(h.failed_targets) + " failed";
+  return out + "]";
+}
+
+// "- `name` <verb> first at target 5.0 deg: reason" for the first target of a status.
+std::string first_not_ok(const HypothesisResult& h, PredictionStatus status, const char* verb) {
+  for (const TargetResult& t : h.targets)
+    if (t.prediction.status == status)
+      return "- `" + h.name + "` " + verb + " first at target " + fixed(t.target.angle_deg, 1) +
+             " deg: " + t.prediction.reason;
+  return {};
 }
 
 }  // namespace
@@ -154,7 +181,8 @@ void write_target(JsonWriter& w, const TargetResult& t) {
 void write_hypothesis(JsonWriter& w, const HypothesisResult& h, SummaryMode mode) {
   w.begin_object().field("failed_targets", h.failed_targets).key("fit");
   write_fit(w, h.fit);
-  w.field("name", h.name)
+  w.field("fitted_warning_targets", h.fitted_warning_targets)
+      .field("name", h.name)
       .field("peak_abs_delta_ps_deg", h.peak_abs_delta_ps_deg)
       .field("pointing_error_max_deg", h.pointing_error_max_deg)
       .field("pointing_error_mean_deg", h.pointing_error_mean_deg);
@@ -183,7 +211,14 @@ void write_hypothesis(JsonWriter& w, const HypothesisResult& h, SummaryMode mode
       .field("phase", v.phase_reason)
       .end_object()
       .end_object()
+      .field("warning_targets", h.warning_targets)
       .end_object();
+}
+
+void write_start_posture(JsonWriter& w, const StaticStability& s) {
+  w.begin_object().field("min_stiffness_nm_per_rad", s.min_stiffness_nm_per_rad).key("softest_direction").begin_array();
+  for (int j = 0; j < 3; ++j) w.value(s.softest_direction[j]);
+  w.end_array().field("stable", s.stable()).end_object();
 }
 
 void write_sweep(JsonWriter& w, const StudyConfig& c, const StudyResult& r) {
@@ -195,7 +230,9 @@ void write_sweep(JsonWriter& w, const StudyConfig& c, const StudyResult& r) {
         .field("label", c.sweep[p].label())
         .field("parameters", parameters_json(c.sweep[p].parameters))
         .field("point", point_json(c.sweep[p]))
-        .end_object();
+        .key("start_posture");
+    write_start_posture(w, r.points[p].start);
+    w.end_object();
   }
   w.end_array();
 }
@@ -316,8 +353,8 @@ std::string report_markdown(const StudyConfig& c, const StudyResult& r) {
     os << "## " << (shown > 1 ? "Sweep point " + std::to_string(p) + ": " : "Results: ")
        << c.sweep[p].label() << "\n\n";
     os << "| Hypothesis | A [deg] | B [cycles/rev] | C [deg] | D [deg] | RMS [deg] | R^2 | peak abs dPS [deg] "
-          "| thesis A / B / C | pointing error mean / max [deg] | failed |\n"
-       << "|---|--:|--:|--:|--:|--:|--:|--:|:-:|--:|--:|\n";
+          "| thesis A / B / C | pointing error mean / max [deg] | warned | failed |\n"
+       << "|---|--:|--:|--:|--:|--:|--:|--:|:-:|--:|--:|--:|\n";
     std::vector<VerdictRow> rows;
     for (const HypothesisResult& h : pr.hypotheses) {
       const ThesisHypothesis* t = nullptr;
@@ -334,8 +371,8 @@ std::string report_markdown(const StudyConfig& c, const StudyResult& r) {
                      thesis_value(t->phase_deg, 0)
                : std::string())
          << " | " << fixed(h.pointing_error_mean_deg, 3) << " / " << fixed(h.pointing_error_max_deg, 3) << " | "
-         << h.failed_targets << " |\n";
-      rows.push_back({h.name, h.verdict, t});
+         << h.warning_targets << " | " << h.failed_targets << " |\n";
+      rows.push_back({h.name, h.verdict, t, fit_note(h, c.checks)});
     }
     os << "\nComparison with the experiment (like Table 3-2; X = matches):\n\n" << render_verdict_table(rows) << '\n';
     os << "Reasons:\n\n";
@@ -343,15 +380,17 @@ std::string report_markdown(const StudyConfig& c, const StudyResult& r) {
       os << "- `" << h.name << "`: " << h.verdict.frequency_reason << "; " << h.verdict.amplitude_reason << "; "
          << h.verdict.phase_reason << '\n';
     os << '\n';
+    if (!pr.start.stable()) os << "Every prediction of this point failed: " << describe_static_stability(pr.start) << ".\n\n";
     for (const HypothesisResult& h : pr.hypotheses) {
-      if (h.failed_targets == 0) continue;
-      for (const TargetResult& t : h.targets)
-        if (t.prediction.status == PredictionStatus::kFailed) {
-          os << "- `" << h.name << "` failed first at target " << fixed(t.target.angle_deg, 1)
-             << " deg: " << t.prediction.reason << " (" << h.failed_targets << " failed in all)\n";
-          break;
-        }
+      if (h.failed_targets > 0 && pr.start.stable())
+        os << first_not_ok(h, PredictionStatus::kFailed, "failed") << " (" << h.failed_targets << " failed in all)\n";
+      if (h.warning_targets > 0)
+        os << first_not_ok(h, PredictionStatus::kWarning, "warned") << " (" << h.warning_targets << " warned in all; "
+           << (c.checks.fit_warnings ? "in" : "not in") << " the fit)\n";
     }
+    if (std::any_of(pr.hypotheses.begin(), pr.hypotheses.end(),
+                    [&](const HypothesisResult& h) { return h.warning_targets > 0 || (h.failed_targets > 0 && pr.start.stable()); }))
+      os << '\n';
   }
 
   os << path_comparison_markdown(c, r);
@@ -368,10 +407,11 @@ std::string report_markdown(const StudyConfig& c, const StudyResult& r) {
       os << "| " << c.sweep[p].label() << " |";
       for (const HypothesisResult& h : r.points[p].hypotheses)
         os << ' ' << fixed(h.peak_abs_delta_ps_deg, 3) << " (" << (h.fit.ok() ? fixed(h.fit.amplitude, 3) : "-")
-           << ") |";
+           << ")" << status_counts(h) << " |";
       os << '\n';
     }
-    os << '\n';
+    os << "\nwarned / failed: targets whose prediction is a warning or failed (reasons under each point and in "
+          "summary.json).\n\n";
   }
 
   if (c.thesis && !c.thesis->numbers.empty()) {

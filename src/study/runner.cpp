@@ -27,13 +27,18 @@ void summarise(HypothesisResult& h, const StudyConfig& c) {
   double err_sum = 0.0;
   for (const TargetResult& t : h.targets) {
     h.seconds += t.seconds;
-    if (t.prediction.status == PredictionStatus::kFailed) {
+    const PredictionStatus status = t.prediction.status;
+    if (status == PredictionStatus::kFailed) {
       ++h.failed_targets;
       continue;
     }
     ++h.usable_targets;
-    theta.push_back(t.target.angle_deg * kDeg);
-    y.push_back(t.prediction.delta_ps * kRadToDeg);
+    if (status == PredictionStatus::kWarning) ++h.warning_targets;
+    if (status == PredictionStatus::kOk || c.checks.fit_warnings) {
+      if (status == PredictionStatus::kWarning) ++h.fitted_warning_targets;
+      theta.push_back(t.target.angle_deg * kDeg);
+      y.push_back(t.prediction.delta_ps * kRadToDeg);
+    }
     const double e = t.prediction.pointing_error * kRadToDeg;
     err_sum += e;
     h.pointing_error_max_deg = std::max(h.pointing_error_max_deg, e);
@@ -140,6 +145,13 @@ StudyResult run_study(const StudyConfig& c, const StudyRunOptions& o) {
     slot.prediction.reason = kNotComputedHere;
     if (o.slice.owns(i)) todo.push_back(i);
   }
+  // The model and the start posture's stability of each point, for the checks.
+  std::vector<DynamicsModel> models;
+  models.reserve(np);
+  for (std::size_t p = 0; p < np; ++p) {
+    models.emplace_back(c.sweep[p].parameters);
+    r.points[p].start = start_posture_stability(models.back());
+  }
   std::vector<char> with_movement(nh);
   for (std::size_t h = 0; h < nh; ++h) with_movement[h] = writes_movements(c, h);
   std::atomic<std::size_t> computed{0};
@@ -152,6 +164,7 @@ StudyResult run_study(const StudyConfig& c, const StudyRunOptions& o) {
         const auto s0 = Clock::now();
         slot.prediction =
             predict_target(*c.hypotheses[h].hypothesis, c.sweep[p].parameters, targets[t], with_movement[h]);
+        check_prediction(slot.prediction, models[p], r.points[p].start, c.checks);
         slot.seconds = seconds_since(s0);
         ++computed;
         if (o.on_item_done) o.on_item_done(i, slot.prediction);

@@ -133,6 +133,59 @@ TEST(CliTremor, ReportsTheSteadyStateBesideTheLinearPrediction) {
   expect_error(run_cli("tremor --duration -1"), "--duration");
 }
 
+// The mean hand with a 0.7 kg point tool 10 cm out: past the collapse (0.638 kg, docs/model.md),
+// neutral is not a stable equilibrium (smallest eigenvalue of Kt about -0.06 N m/rad).
+const char* kCollapsedFile = "preset = \"mean\"\n[tool]\nmass_kg = 0.7\ncom_m = [0, -0.10, 0]\n";
+
+TEST(CliModes, PrintsTheStaticMarginAndKeepsTheUnstableRows) {
+  TempDir dir;
+  const std::string params = dir.write("collapsed.toml", kCollapsedFile);
+  const auto r = run_cli("modes --params '" + params + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("unstable"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("static margin: the rest posture (0.00, 0.00, 0.00) deg is not a stable equilibrium"),
+            std::string::npos) << r.out;
+  const auto stable = run_cli("modes --params mean");
+  EXPECT_NE(stable.out.find("static margin: the rest posture (0.00, 0.00, 0.00) deg is a stable equilibrium"),
+            std::string::npos) << stable.out;
+}
+
+TEST(CliFrequencyResponse, RefusesAnUnstableRestUnlessAllowedAndThenMarksTheTable) {
+  TempDir dir;
+  const std::string params = dir.write("collapsed.toml", kCollapsedFile);
+  const std::string out = dir.file("fr.csv");
+  const std::string cmd = "frequency-response --params '" + params + "' --points 5 --output '" + out + "'";
+  expect_error(run_cli(cmd), "the rest posture (0.00, 0.00, 0.00) deg is not a stable equilibrium: the smallest "
+                             "eigenvalue of the stiffness at rest Kt = K + K_o + dg/dq is -0.06");
+  EXPECT_FALSE(std::filesystem::exists(out));
+  const auto r = run_cli(cmd + " --allow-unstable");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("UNSTABLE REST"), std::string::npos) << r.err;
+  const std::string text = test::read_text(out);
+  EXPECT_EQ(text.rfind("# UNSTABLE REST: the rest posture (0.00, 0.00, 0.00) deg is not a stable equilibrium", 0), 0u)
+      << text;
+  EXPECT_EQ(read_csv_file(out).rows.size(), 5u * 3u * 4u);  // the comment line is skipped
+  // A stable rest has no such line.
+  ASSERT_EQ(run_cli("frequency-response --points 5 --output '" + out + "'").exit_code, 0);
+  EXPECT_EQ(test::read_text(out).rfind("frequency_hz,", 0), 0u);
+}
+
+TEST(CliTremor, RefusesAnUnstableRestAndAGrowingResponseUnlessAllowed) {
+  TempDir dir;
+  const std::string params = dir.write("collapsed.toml", kCollapsedFile);
+  const std::string out = dir.file("tremor.csv");
+  const std::string cmd = "tremor --params '" + params + "' --duration 2 --transient 1 --output '" + out + "'";
+  expect_error(run_cli(cmd), "is not a stable equilibrium");
+  EXPECT_FALSE(std::filesystem::exists(out));
+  // Allowed, the hand falls away over the window: not called a steady state.
+  const auto r = run_cli(cmd + " --allow-unstable");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("UNSTABLE REST"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("NOT A STEADY STATE: the excursion keeps growing"), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find("steady state over"), std::string::npos) << r.out;
+  EXPECT_TRUE(std::filesystem::exists(out));
+}
+
 TEST(CliTool, InverseDynamicsAndSimulateUseTheToolAndOrthosis) {
   TempDir dir;
   const std::string params = dir.write("tool.toml", kToolFile);

@@ -59,6 +59,44 @@ TEST(Tremor, BandLimitedTorqueIsSeededAndHasTheSinusoidsRms) {
   EXPECT_NEAR(std::sqrt(sq2 / n), 0.02 / std::sqrt(2.0), 0.02 * 0.02 / std::sqrt(2.0));
 }
 
+TEST(Tremor, ExcursionGrowthIsTheRatioOfTheHalvesPeaks) {
+  // q_beta = A e^{r t} sin(w t), sampled 200 times a period over [1, 3] s (from_s = 1): the
+  // halves' peaks are A e^{r t} at the last peak of each half, within one period of 2 and 3 s, so
+  // the ratio is e^{r} to within e^{r / f} - 1 (2 %), and 1 for r = 0 to the sampling (5e-4).
+  const double f = 10.0, w = 2 * 3.14159265358979323846 * f;
+  for (const double rate : {0.0, 0.2, 1.5}) {
+    SimulationResult r;
+    for (int k = 0; k <= 6000; ++k) {
+      const double t = k / (200.0 * f);
+      r.t.push_back(t);
+      r.q.push_back(Vec(0.0, 1e-3 * std::exp(rate * t) * std::sin(w * t), 0.0));
+      r.qd.push_back(Vec::Zero());
+    }
+    EXPECT_NEAR(excursion_growth(r, Vec::Zero(), 1.0), std::exp(rate), 0.02 * std::exp(rate)) << rate;
+  }
+}
+
+TEST(Tremor, SteadyStateRepeatsItsPeakAndAFallingHandDoesNot) {
+  TremorInput in;
+  in.amplitude_nm = Vec(0.0, 0.01, 0.01);
+  // A stable rest under a sinusoid: each half of the window repeats the peak to the sampling
+  // (50 samples a period: 1 - cos(pi / 50) = 0.2 %).
+  const TremorSimulation steady = simulate_tremor(mean_parameters(), Vec::Zero(), in, 2.0, 3.0);
+  EXPECT_TRUE(steady.steady_state);
+  EXPECT_NEAR(steady.growth, 1.0, 0.005);
+  // Past the collapse (a 0.7 kg point tool 10 cm out) the hand falls away from neutral.
+  Parameters collapsed = mean_parameters();
+  collapsed.tool.mass_kg = 0.7;
+  collapsed.tool.com_m = Vec(0.0, -0.10, 0.0);
+  const TremorSimulation falling = simulate_tremor(collapsed, Vec::Zero(), in, 2.0, 1.0);
+  EXPECT_FALSE(falling.steady_state);
+  EXPECT_GT(falling.growth, kSteadyStateGrowthLimit);
+  // A window whose halves are shorter than a period is not judged.
+  const TremorSimulation short_window = simulate_tremor(collapsed, Vec::Zero(), in, 0.1, 0.0);
+  EXPECT_TRUE(std::isnan(short_window.growth));
+  EXPECT_TRUE(short_window.steady_state);
+}
+
 TEST(Tremor, BadInputIsRefused) {
   const Parameters p = mean_parameters();
   TremorInput in;

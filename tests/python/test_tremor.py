@@ -57,3 +57,26 @@ def test_tremor_follows_the_linear_prediction_for_a_small_sinusoid():
     np.testing.assert_allclose(s["joint_peak"][1], abs(h[1, 1]) * 1e-3, rtol=0.01)
     with pytest.raises(ValueError, match="band_hz"):
         wristlab.simulate_tremor("mean", band_hz=(12, 4))
+
+
+# The mean hand with a 0.7 kg point tool 10 cm out: past the collapse, neutral is not stable.
+COLLAPSED = wristlab.Parameters.from_dict({"preset": "mean", "tool": {"mass_kg": 0.7, "com_m": [0.0, -0.1, 0.0]}})
+
+
+def test_an_unstable_rest_is_refused_or_warned_as_on_the_command_line():
+    m = wristlab.modes(COLLAPSED)
+    assert "unstable" in list(m["kind"]) and not m["stable"] and m["static_stiffness_min_nm_per_rad"] < 0
+    assert wristlab.modes("mean")["stable"]
+    with pytest.raises(ValueError, match=r"\(0.00, 0.00, 0.00\) deg is not a stable equilibrium.*allow_unstable=True"):
+        wristlab.frequency_response(COLLAPSED, [0, 0, 0], [1.0, 6.0])
+    with pytest.warns(RuntimeWarning, match="not a stable equilibrium"):
+        r = wristlab.frequency_response(COLLAPSED, [0, 0, 0], [1.0, 6.0], allow_unstable=True)
+    assert not r["stable"] and r["joint"].shape == (2, 3, 3)
+    with pytest.raises(ValueError, match="not a stable equilibrium"):
+        wristlab.simulate_tremor(COLLAPSED, duration=2.0, transient=1.0)
+    with pytest.warns(RuntimeWarning) as caught:
+        s = wristlab.simulate_tremor(COLLAPSED, duration=2.0, transient=1.0, allow_unstable=True)
+    assert any("not a steady state" in str(w.message) for w in caught)
+    assert not s["steady_state"] and s["growth"] > 2
+    steady = wristlab.simulate_tremor("mean", duration=2.0, transient=3.0)
+    assert steady["steady_state"] and abs(steady["growth"] - 1) < 0.005

@@ -117,7 +117,7 @@ TEST_F(StudyTest, MinimalConfigGetsTheDefaults) {
 }
 
 TEST_F(StudyTest, ConfigErrorsNameFileLineColumnAndKey) {
-  EXPECT_EQ(error_of("colour = 3\n" + kMinimal), "cfg.toml:1:1: unknown key 'colour' (valid: comparison, description, estimate, fit, hypotheses, output, parameters, sensitivity, study, sweep, targets, threads)");
+  EXPECT_EQ(error_of("colour = 3\n" + kMinimal), "cfg.toml:1:1: unknown key 'colour' (valid: checks, comparison, description, estimate, fit, hypotheses, output, parameters, sensitivity, study, sweep, targets, threads)");
   EXPECT_EQ(error_of(kMinimal + "[targets]\ncount = \"72\"\n"),
             "cfg.toml:5:9: key 'targets.count' must be an integer in [1, 3600]");
   EXPECT_EQ(error_of(kMinimal + "[targets]\nradius_deg = 0\n"),
@@ -424,7 +424,15 @@ TEST_F(StudyTest, CliRunsTheDefaultStudyWhenItsHypothesesAreRegistered) {
   std::ifstream js(out / "summary.json");
   const nlohmann::json j = nlohmann::json::parse(js);
   EXPECT_EQ(j.at("sweep")[0].at("hypotheses").size(), 7u);
-  EXPECT_EQ(read_csv_file((out / "predictions.csv").string()).rows.size(), 7u * 72u);
+  const CsvTable predictions = read_csv_file((out / "predictions.csv").string());
+  EXPECT_EQ(predictions.rows.size(), 7u * 72u);
+  // The default study is physically sound: no warning, no failure ([checks]).
+  for (std::size_t i = 0; i < predictions.rows.size(); ++i)
+    EXPECT_EQ(predictions.rows[i][predictions.column("status")], "ok") << i;
+  for (const nlohmann::json& h : j.at("sweep")[0].at("hypotheses")) {
+    EXPECT_EQ(h.at("warning_targets"), 0) << h.at("name");
+    EXPECT_EQ(h.at("failed_targets"), 0) << h.at("name");
+  }
 }
 
 }  // namespace

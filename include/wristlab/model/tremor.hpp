@@ -51,11 +51,23 @@ struct TremorAmplitude {
   double pointing_rms = 0.0;   ///< RMS of that angle [rad]
 };
 
+/// A response whose peak excursion grows by more than this factor from the first to the
+/// second half of the measured window is not a steady state (docs/tremor.md#steady-state): a
+/// periodic steady state repeats its peak (to the 0.2 % of sampling at 50 samples a period), a
+/// band's steady state varies it by far less (measured: at most 1.3 over 100 seeds), while a
+/// hand falling away from an unstable rest grows without bound.
+inline constexpr double kSteadyStateGrowthLimit = 2.0;
+
 /// A tremor simulation: the samples and the steady-state excursion after the transient.
 struct TremorSimulation {
   SimulationResult simulation;
-  TremorAmplitude steady;
+  TremorAmplitude steady;  ///< the excursion over the measured window (a steady state only if steady_state)
   double transient_s = 0.0;
+  /// excursion_growth() over the measured window; NaN when a half of it is shorter than the
+  /// longest driven period, which is too short to tell.
+  double growth = 0.0;
+  /// False when the excursion keeps growing (growth > kSteadyStateGrowthLimit).
+  bool steady_state = true;
 };
 
 /// Simulates the model at rest at q0 (validate_rest_posture()) under static_torque(q0) plus the
@@ -67,5 +79,10 @@ TremorSimulation simulate_tremor(const Parameters& p, const Eigen::Vector3d& q0,
 
 /// The excursion of samples at times >= from_s about q0.
 TremorAmplitude tremor_amplitude(const SimulationResult& r, const Eigen::Vector3d& q0, double from_s);
+
+/// How much the excursion grows over the samples at times >= from_s: the largest joint
+/// excursion max_i |q_i - q0_i| in the second half of that window over the largest in the first
+/// half (+inf when the first half does not move at all and the second does).
+double excursion_growth(const SimulationResult& r, const Eigen::Vector3d& q0, double from_s);
 
 }  // namespace wristlab

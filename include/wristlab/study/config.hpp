@@ -17,6 +17,7 @@
 ///                                        #   [hypotheses.<name>] hypothesis = "<registered>"
 ///     [sweep]                            # study/sweep.hpp
 ///     [fit]                              # sine-fit options
+///     [checks]                           # when a prediction is a warning or failed
 ///     [comparison]                       # experimental fits, thesis reference, verdict tolerances
 ///     [sensitivity]                      # local elasticities (not with [sweep]); analysis.hpp
 ///     [estimate]                         # parameter fit against the experiment; analysis.hpp
@@ -34,6 +35,7 @@
 #include "wristlab/study/experiment.hpp"
 #include "wristlab/study/hypothesis.hpp"
 #include "wristlab/study/parameter_fit.hpp"
+#include "wristlab/study/prediction_checks.hpp"
 #include "wristlab/study/sensitivity.hpp"
 #include "wristlab/study/study_header.hpp"
 #include "wristlab/study/sweep.hpp"
@@ -220,6 +222,7 @@ struct StudyConfig {
   std::vector<SweepPoint> sweep;           ///< at least one point (the base when no sweep)
   toml::table sweep_resolved;              ///< [sweep] with every value used (empty: no sweep)
   SineFitOptions fit;
+  PredictionCheckOptions checks;           ///< [checks]
   ComparisonOptions comparison;
   std::string fits_path;     ///< experimental fits file, resolved
   ExperimentalFits experiment;

@@ -123,6 +123,7 @@ struct VerdictRow {
   std::string hypothesis;                   ///< name
   Verdict verdict;
   const ThesisHypothesis* thesis = nullptr; ///< thesis marks beside ours, if known
+  std::string note;                         ///< beside the name, e.g. "fit over 3 warned targets"
 };
 
 /// A Markdown table like Table 3-2: "X" where a criterion matches, "-" where not; with the

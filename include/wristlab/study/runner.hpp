@@ -3,7 +3,8 @@
 /// Running a redundancy study (Chapter 3): every work item (sweep point x hypothesis x target)
 /// on a pool of std::threads, results stored by index so that they do not depend on the thread
 /// count; then a sine fit and a verdict per (sweep point, hypothesis). A target whose prediction
-/// fails (or throws) is a status on that target; the study completes.
+/// fails (or throws) is a status on that target; the study completes. Each prediction is
+/// checked as it is computed (study/prediction_checks.hpp, the config's [checks]).
 
 #include <cstddef>
 #include <functional>
@@ -13,6 +14,7 @@
 #include <vector>
 
 #include "wristlab/common/work_slice.hpp"
+#include "wristlab/model/static_stability.hpp"
 #include "wristlab/numerics/sine_fit.hpp"
 #include "wristlab/study/config.hpp"
 #include "wristlab/study/experiment.hpp"
@@ -71,11 +73,15 @@ struct TargetResult {
 struct HypothesisResult {
   std::string name;
   std::vector<TargetResult> targets;  ///< in target order
-  SineFit fit;                ///< of delta_ps [deg] against target angle [rad], usable targets only
-  double peak_abs_delta_ps_deg = 0.0;  ///< over usable targets (Section 3.2.3's amplitude)
+  /// Of delta_ps [deg] against target angle [rad], over the fitted targets: the usable ones, or
+  /// only those ok when [checks] fit_warnings is false.
+  SineFit fit;
+  double peak_abs_delta_ps_deg = 0.0;  ///< over the fitted targets (Section 3.2.3's amplitude)
   Verdict verdict;
   int usable_targets = 0;     ///< status ok or warning
+  int warning_targets = 0;    ///< status warning
   int failed_targets = 0;
+  int fitted_warning_targets = 0;  ///< warning targets in the fit (0 when fit_warnings is false)
   double pointing_error_mean_deg = 0.0;  ///< over usable targets
   double pointing_error_max_deg = 0.0;
   double seconds = 0.0;       ///< sum of the targets' predict() times [s]
@@ -84,6 +90,9 @@ struct HypothesisResult {
 /// One sweep point.
 struct PointResult {
   std::vector<HypothesisResult> hypotheses;  ///< in the config's order
+  /// The static stability of the start posture (neutral) with this point's parameters: not
+  /// stable fails every prediction of the point (study/prediction_checks.hpp).
+  StaticStability start;
 };
 
 struct StudyAnalyses;  // analysis.hpp
