@@ -94,7 +94,8 @@ class StudyResult:
     columns taken from the summary: sweep_point, label, hypothesis, the sine fit
     (amplitude_deg, frequency_cycles_per_rev, phase_deg, offset_deg, rms_residual_deg,
     r_squared, fit_status), peak_abs_delta_ps_deg, the verdicts (verdict_frequency,
-    verdict_amplitude, verdict_phase), usable_targets, failed_targets and the pointing errors. output_dir: where the outputs were written (when run_study was given `out`).
+    verdict_amplitude, verdict_phase), usable_targets, warning_targets, fitted_warning_targets
+    (warned targets in the fit), failed_targets and the pointing errors. output_dir: where the outputs were written (when run_study was given `out`).
     trajectories: with `[output] trajectories` in the config, the columns of trajectories.csv
     (sweep_point, hypothesis, path, target_angle_deg, time_s, the joint angles, rates and
     torques, screen_x, screen_y); None otherwise.
@@ -135,6 +136,8 @@ _FIT_COLUMNS = [
     ("verdict_amplitude", ("verdict", "amplitude")),
     ("verdict_phase", ("verdict", "phase")),
     ("usable_targets", ("usable_targets",)),
+    ("warning_targets", ("warning_targets",)),
+    ("fitted_warning_targets", ("fitted_warning_targets",)),
     ("failed_targets", ("failed_targets",)),
     ("pointing_error_mean_deg", ("pointing_error_mean_deg",)),
     ("pointing_error_max_deg", ("pointing_error_max_deg",)),

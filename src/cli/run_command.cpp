@@ -39,9 +39,12 @@ std::atomic<bool> g_interrupted{false};
 extern "C" void on_sigint(int) { g_interrupted.store(true); }
 
 void report(const StudyConfig& config, const StudyResult& result, const char* who, int processes = 1) {
-  int failed = 0;
+  int failed = 0, warned = 0;
   for (const PointResult& p : result.points)
-    for (const HypothesisResult& h : p.hypotheses) failed += h.failed_targets;
+    for (const HypothesisResult& h : p.hypotheses) {
+      failed += h.failed_targets;
+      warned += h.warning_targets;
+    }
   std::ostringstream msg;
   msg.setf(std::ios::fixed);
   msg.precision(3);
@@ -54,7 +57,9 @@ void report(const StudyConfig& config, const StudyResult& result, const char* wh
   else
     msg << ") in " << result.wall_seconds << " s on " << result.threads << " thread"
         << (result.threads == 1 ? "" : "s");
-  if (failed) msg << ", " << failed << " failed (see report.md)";
+  if (warned) msg << ", " << warned << " warnings";
+  if (failed) msg << ", " << failed << " failed";
+  if (warned || failed) msg << " (see report.md)";
   const StudyAnalyses* a = result.analyses.get();
   if (a && a->estimate)
     msg << "; the estimate included: " << a->estimate->studies << " one-point studies in " << a->estimate->seconds

@@ -95,9 +95,12 @@ void run(const Options& o) {
   if (in.band()) std::printf("band %g-%g Hz (%d components, seed %llu)\n", in.band_low_hz, in.band_high_hz, in.components, in.seed);
   else std::printf("at %g Hz\n", in.frequency_hz);
   if (!stability.stable()) std::printf("%s\n", unstable_rest_mark(stability).c_str());
-  if (s.steady_state)
-    std::printf("steady state over %g s after a %g s transient%s:\n", o.duration, o.transient,
-                std::isnan(s.growth) ? " (not checked for growth: half the window is shorter than a period)" : "");
+  if (s.steady_state && std::isnan(s.growth))
+    std::printf("steady state over %g s after a %g s transient (not checked for growth: half the window is shorter "
+                "than a period):\n", o.duration, o.transient);
+  else if (s.steady_state)
+    std::printf("steady state over %g s after a %g s transient (peak growth from the first to the second half %.3f):\n",
+                o.duration, o.transient, s.growth);
   else
     std::printf("NOT A STEADY STATE: %s; the excursion over %g s after a %g s transient:\n",
                 not_steady_message(s, o.duration).c_str(), o.duration, o.transient);

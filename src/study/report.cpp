@@ -62,6 +62,12 @@ std::string thesis_value(const std::optional<double>& v, int digits) {
   return v ? fixed(*v, digits) : "";
 }
 
+// The targets in the fit and the peak |dPS|: the usable ones, without the warned ones when the
+// fit leaves them out.
+int fitted_targets(const HypothesisResult& h, const PredictionCheckOptions& checks) {
+  return h.usable_targets - (checks.fit_warnings ? 0 : h.warning_targets);
+}
+
 // What the verdict table says beside a fit over warned targets, or over fewer targets.
 std::string fit_note(const HypothesisResult& h, const PredictionCheckOptions& checks) {
   if (h.warning_targets == 0) return {};
@@ -366,12 +372,14 @@ std::string report_markdown(const StudyConfig& c, const StudyResult& r) {
       os << "| `" << h.name << "` | " << (fitted ? fixed(h.fit.amplitude, 3) : "-") << " | "
          << (fitted ? fixed(h.fit.frequency, 3) : "-") << " | " << (fitted ? fixed(h.fit.phase * kRadToDeg, 1) : "-")
          << " | " << (fitted ? fixed(h.fit.offset, 3) : "-") << " | " << (fitted ? fixed(h.fit.rms_residual, 3) : "-")
-         << " | " << (fitted ? fixed(h.fit.r_squared, 4) : "-") << " | " << fixed(h.peak_abs_delta_ps_deg, 3) << " | "
+         << " | " << (fitted ? fixed(h.fit.r_squared, 4) : "-") << " | "
+         << (fitted_targets(h, c.checks) ? fixed(h.peak_abs_delta_ps_deg, 3) : "-") << " | "
          << (t ? thesis_value(t->amplitude_deg, 1) + " / " + thesis_value(t->frequency_cycles_per_rev, 0) + " / " +
                      thesis_value(t->phase_deg, 0)
                : std::string())
-         << " | " << fixed(h.pointing_error_mean_deg, 3) << " / " << fixed(h.pointing_error_max_deg, 3) << " | "
-         << h.warning_targets << " | " << h.failed_targets << " |\n";
+         << " | "
+         << (h.usable_targets ? fixed(h.pointing_error_mean_deg, 3) + " / " + fixed(h.pointing_error_max_deg, 3) : "-")
+         << " | " << h.warning_targets << " | " << h.failed_targets << " |\n";
       rows.push_back({h.name, h.verdict, t, fit_note(h, c.checks)});
     }
     os << "\nComparison with the experiment (like Table 3-2; X = matches):\n\n" << render_verdict_table(rows) << '\n';
@@ -406,7 +414,8 @@ std::string report_markdown(const StudyConfig& c, const StudyResult& r) {
     for (std::size_t p = 0; p < r.points.size(); ++p) {
       os << "| " << c.sweep[p].label() << " |";
       for (const HypothesisResult& h : r.points[p].hypotheses)
-        os << ' ' << fixed(h.peak_abs_delta_ps_deg, 3) << " (" << (h.fit.ok() ? fixed(h.fit.amplitude, 3) : "-")
+        os << ' ' << (fitted_targets(h, c.checks) ? fixed(h.peak_abs_delta_ps_deg, 3) : "-") << " ("
+           << (h.fit.ok() ? fixed(h.fit.amplitude, 3) : "-")
            << ")" << status_counts(h) << " |";
       os << '\n';
     }
