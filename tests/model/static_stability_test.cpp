@@ -32,13 +32,14 @@ Eigen::Matrix3d closed_form_kt_at_neutral(const Parameters& p, double first_mome
 }
 
 // The smallest first moment L > 0 at which det(K + G(L)) = 0: with x = K_ab - g L,
-// det = K_aa (K_bb K_gg - K_bg^2) - K_gg x^2 + 2 K_ag K_bg x - K_ag^2 K_bb, a quadratic in x whose
-// larger root is the first one met as L grows from 0 (x falls from K_ab).
+// det = K_aa (K_bb K_gg - K_bg^2) - K_gg x^2 + 2 K_ag K_bg x - K_ag^2 K_bb, a quadratic in x that is
+// positive (K is positive definite) at x = K_ab between its two roots; as L grows from 0, x falls
+// from K_ab and meets the smaller root first.
 double collapse_first_moment(const Parameters& p) {
   const Eigen::Matrix3d& K = p.K;
   const double a = K(0, 0), b = K(0, 1), c = K(0, 2), d = K(1, 1), e = K(1, 2), f = K(2, 2);
-  const double x = (c * e + std::sqrt(c * c * e * e + f * (a * (d * f - e * e) - c * c * d))) / f;
-  EXPECT_LT(x, b);  // else neutral never collapses for L > 0
+  const double x = (c * e - std::sqrt(c * c * e * e + f * (a * (d * f - e * e) - c * c * d))) / f;
+  EXPECT_LT(x, b);  // the root lies below K_ab: L > 0
   return (b - x) / p.g;
 }
 

@@ -186,11 +186,13 @@ TEST(VerdictTable, RendersMarksAndDisagreements) {
   t.label = "Path Length";
   Verdict v;
   v.amplitude = true;
-  const std::string table = render_verdict_table({{"path_length", v, &t}, {"mine", Verdict{}, nullptr}});
+  const std::string table =
+      render_verdict_table({{"path_length", v, &t, ""}, {"mine", Verdict{}, nullptr, "fit over 3 warned targets"}});
   EXPECT_NE(table.find("| Path Length (`path_length`) | - | X | - | - - - | no: amplitude |"),
             std::string::npos) << table;
-  EXPECT_NE(table.find("| `mine` | - | - | - | (not in the thesis) | |"), std::string::npos) << table;
-  const std::string plain = render_verdict_table({{"mine", v, nullptr}});
+  EXPECT_NE(table.find("| `mine` (fit over 3 warned targets) | - | - | - | (not in the thesis) | |"), std::string::npos)
+      << table;
+  const std::string plain = render_verdict_table({{"mine", v, nullptr, ""}});
   EXPECT_EQ(plain, "| Hypothesis | Frequency | Amplitude | Phase |\n|---|:-:|:-:|:-:|\n| `mine` | - | X | - |\n");
 }
 

@@ -63,7 +63,7 @@ using PredictionChecks = test::StudyConfigTest;
 double collapse_mass_kg(const Parameters& p, double distance_m) {
   const Eigen::Matrix3d& K = p.K;
   const double a = K(0, 0), b = K(0, 1), c = K(0, 2), d = K(1, 1), e = K(1, 2), f = K(2, 2);
-  const double x = (c * e + std::sqrt(c * c * e * e + f * (a * (d * f - e * e) - c * c * d))) / f;
+  const double x = (c * e - std::sqrt(c * c * e * e + f * (a * (d * f - e * e) - c * c * d))) / f;
   return ((b - x) / p.g - p.m * p.l) / distance_m;
 }
 double closed_form_min_stiffness(const Parameters& p, double tool_kg, double distance_m) {
@@ -131,7 +131,7 @@ TEST_F(PredictionChecks, UnstableFinalPostureIsAWarningAndTheFitSaysSo) {
   EXPECT_GT(held.targets[0].prediction.diagnostics.at(kFinalStiffnessKey), 0.01);
   // The report marks the fit and gives the first reason.
   const std::string md = report_markdown(c, r);
-  EXPECT_NE(md.find("(`test_fixed_posture`) (fit over 8 warned targets)"), std::string::npos) << md;
+  EXPECT_NE(md.find("| `test_fixed_posture` (fit over 8 warned targets) |"), std::string::npos) << md;
   EXPECT_NE(md.find("- `test_fixed_posture` warned first at target 0.0 deg: final posture:"), std::string::npos) << md;
   const nlohmann::json j = summary_json(c, r);
   EXPECT_EQ(j.at("sweep")[0].at("hypotheses")[0].at("warning_targets"), 8);
