@@ -2,8 +2,6 @@
 // modes, frequency-response and tremor commands compute them.
 #include "bindings.hpp"
 
-#include <cstdio>
-
 #include "wristlab/common/error.hpp"
 #include "wristlab/common/units.hpp"
 #include "wristlab/model/frequency_response.hpp"
@@ -130,13 +128,9 @@ py::dict tremor_dict(const py::object& params, const py::handle& posture_deg, co
     s = simulate_tremor(p, q0, in, duration, transient, dt);
   }
   if (!s.steady_state) {
-    char buf[200];
-    std::snprintf(buf, sizeof buf,
-                  "not a steady state: the peak excursion in the second half of the measured window is %.3g times that "
-                  "of the first (limit %g)",
-                  s.growth, kSteadyStateGrowthLimit);
-    if (!allow_unstable) throw InputError(std::string(buf) + " (allow_unstable=True reports it anyway)");
-    runtime_warning(buf);
+    const std::string problem = "not a steady state: " + steady_state_problem(s);
+    if (!allow_unstable) throw InputError(problem + " (allow_unstable=True reports it anyway)");
+    runtime_warning(problem);
   }
   py::dict d;
   d["t"] = py::array_t<double>(static_cast<py::ssize_t>(s.simulation.t.size()), s.simulation.t.data());
@@ -150,6 +144,7 @@ py::dict tremor_dict(const py::object& params, const py::handle& posture_deg, co
   d["pointing_peak"] = s.steady.pointing_peak;
   d["pointing_rms"] = s.steady.pointing_rms;
   d["growth"] = s.growth;
+  d["offset"] = s.offset;
   d["steady_state"] = s.steady_state;
   add_stability(d, stability);
   return d;
@@ -183,11 +178,12 @@ allow_unstable=True, which computes it with a RuntimeWarning.)");
 under its holding torque plus a sinusoid of amplitude_nm [N m per joint] at frequency_hz, or a
 band (band_hz = (low, high), `components` sinusoids with seeded phases, the same RMS). Returns
 t [s], q (N, 3) [rad], and over the last `duration` seconds joint_peak, joint_rms (3,) [rad],
-pointing_peak, pointing_rms [rad]; growth (the peak excursion of the window's second half over
-its first; NaN when a half is shorter than the longest driven period) and steady_state; and
-the rest's stable, static_stiffness_min_nm_per_rad, softest_direction. At a rest that is not
-stable, or when the excursion keeps growing (growth > 2), it raises ValueError, unless
-allow_unstable=True, which returns it with a RuntimeWarning.)");
+pointing_peak, pointing_rms [rad]; growth (the RMS excursion of the window's second half over
+its first; NaN when a half is shorter than the longest driven period), offset (the window's mean
+distance from the rest over its oscillation's RMS) and steady_state; and the rest's stable,
+static_stiffness_min_nm_per_rad, softest_direction. At a rest that is not stable, or when the
+response keeps growing (growth > 2) or has drifted away (offset > 1), it raises ValueError,
+unless allow_unstable=True, which returns it with a RuntimeWarning.)");
 }
 
 }  // namespace wristlab::python

@@ -34,16 +34,6 @@ struct Options {
   std::string output;
 };
 
-// Why a response is not called a steady state.
-std::string not_steady_message(const TremorSimulation& s, double duration) {
-  char buf[200];
-  std::snprintf(buf, sizeof buf,
-                "the excursion keeps growing: its peak in the second half of the %g s window is %.3g times that of "
-                "the first (a steady state repeats it; the limit is %g)",
-                duration, s.growth, kSteadyStateGrowthLimit);
-  return buf;
-}
-
 void run(const Options& o) {
   const Parameters p = resolve_parameters(o.rest.params);
   const Eigen::Vector3d q0 = o.rest.posture();
@@ -71,7 +61,7 @@ void run(const Options& o) {
   const StaticStability stability = o.unstable.check(lin, "a tremor steady state");
   const TremorSimulation s = simulate_tremor(p, q0, in, o.duration, o.transient, o.dt);
   if (!s.steady_state && !o.unstable.allow)
-    throw InputError(not_steady_message(s, o.duration) + " (--allow-unstable reports it anyway)");
+    throw InputError("not a steady state: " + steady_state_problem(s) + " (--allow-unstable reports it anyway)");
   const SimulationResult& r = s.simulation;
   if (!o.output.empty()) {
     const TremorTorque tremor(in);
@@ -96,14 +86,15 @@ void run(const Options& o) {
   else std::printf("at %g Hz\n", in.frequency_hz);
   if (!stability.stable()) std::printf("%s\n", unstable_rest_mark(stability).c_str());
   if (s.steady_state && std::isnan(s.growth))
-    std::printf("steady state over %g s after a %g s transient (not checked for growth: half the window is shorter "
-                "than a period):\n", o.duration, o.transient);
+    std::printf("steady state over %g s after a %g s transient (not checked for growth or drift: half the window "
+                "holds less than a period, or than ten of a band's lowest frequency):\n", o.duration, o.transient);
   else if (s.steady_state)
-    std::printf("steady state over %g s after a %g s transient (peak growth from the first to the second half %.3f):\n",
-                o.duration, o.transient, s.growth);
+    std::printf("steady state over %g s after a %g s transient (RMS growth from the first to the second half %.3f, "
+                "mean offset %.3f of the RMS):\n",
+                o.duration, o.transient, s.growth, s.offset);
   else
     std::printf("NOT A STEADY STATE: %s; the excursion over %g s after a %g s transient:\n",
-                not_steady_message(s, o.duration).c_str(), o.duration, o.transient);
+                steady_state_problem(s).c_str(), o.duration, o.transient);
   std::printf("  %-9s %12s %12s", "", "peak [deg]", "rms [deg]");
   Eigen::Vector3d linear_joint = Eigen::Vector3d::Zero();
   double linear_pointing = 0.0;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <random>
 #include <sstream>
@@ -92,15 +93,59 @@ TremorAmplitude tremor_amplitude(const SimulationResult& r, const Eigen::Vector3
 double excursion_growth(const SimulationResult& r, const Eigen::Vector3d& q0, double from_s) {
   if (r.t.empty()) throw InputError("tremor: no samples");
   const double middle = 0.5 * (std::max(from_s, r.t.front()) + r.t.back());
-  double first = 0.0, second = 0.0;
+  double first = 0.0, second = 0.0;  // sums of |q - q0|^2
+  std::size_t n_first = 0, n_second = 0;
   for (std::size_t i = 0; i < r.t.size(); ++i) {
     if (r.t[i] < from_s) continue;
-    const double x = (r.q[i] - q0).cwiseAbs().maxCoeff();
-    double& peak = r.t[i] < middle ? first : second;
-    peak = std::max(peak, x);
+    const double x2 = (r.q[i] - q0).squaredNorm();
+    if (r.t[i] < middle) {
+      first += x2;
+      ++n_first;
+    } else {
+      second += x2;
+      ++n_second;
+    }
   }
+  if (n_first == 0 || n_second == 0) throw InputError("tremor: too few samples to compare the window's halves");
   if (first == 0.0) return second == 0.0 ? 1.0 : std::numeric_limits<double>::infinity();
-  return second / first;
+  return std::sqrt((second / static_cast<double>(n_second)) / (first / static_cast<double>(n_first)));
+}
+
+double excursion_offset(const SimulationResult& r, const Eigen::Vector3d& q0, double from_s) {
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  std::size_t n = 0;
+  for (std::size_t i = 0; i < r.t.size(); ++i)
+    if (r.t[i] >= from_s) {
+      sum += r.q[i];
+      ++n;
+    }
+  if (n == 0) throw InputError("tremor: no samples after the transient");
+  const Eigen::Vector3d mean = sum / static_cast<double>(n);
+  double spread = 0.0;
+  for (std::size_t i = 0; i < r.t.size(); ++i)
+    if (r.t[i] >= from_s) spread += (r.q[i] - mean).squaredNorm();
+  const double rms = std::sqrt(spread / static_cast<double>(n)), offset = (mean - q0).norm();
+  if (rms == 0.0) return offset == 0.0 ? 0.0 : std::numeric_limits<double>::infinity();
+  return offset / rms;
+}
+
+std::string steady_state_problem(const TremorSimulation& s) {
+  char buf[300];
+  if (s.growth > kSteadyStateGrowthLimit) {
+    std::snprintf(buf, sizeof buf,
+                  "the excursion keeps growing: its RMS over the second half of the measured window is %.3g times "
+                  "that over the first (the limit is %g)",
+                  s.growth, kSteadyStateGrowthLimit);
+    return buf;
+  }
+  if (s.offset > kSteadyStateOffsetLimit) {
+    std::snprintf(buf, sizeof buf,
+                  "the response has drifted from the rest: its mean over the measured window lies %.3g times the RMS "
+                  "of its oscillation away from the rest posture (the limit is %g)",
+                  s.offset, kSteadyStateOffsetLimit);
+    return buf;
+  }
+  return {};
 }
 
 TremorSimulation simulate_tremor(const Parameters& p, const Eigen::Vector3d& q0,
@@ -128,15 +173,17 @@ TremorSimulation simulate_tremor(const Parameters& p, const Eigen::Vector3d& q0,
                           o);
   if (!s.simulation.ok()) throw NumericalError("tremor simulation failed: " + s.simulation.message);
   s.steady = tremor_amplitude(s.simulation, q0, transient_s);
-  // A half window shorter than the longest driven period may hold a zero crossing in one half
-  // and a peak in the other: too short to tell a growth.
-  const double f_min = in.band() ? in.band_low_hz : in.frequency_hz;
-  if (0.5 * duration_s >= 1.0 / f_min) {
-    s.growth = excursion_growth(s.simulation, q0, transient_s);
-    s.steady_state = !(s.growth > kSteadyStateGrowthLimit);
-  } else {
-    s.growth = std::numeric_limits<double>::quiet_NaN();
-  }
+  // Each half of the window must hold enough of the response for the halves to be alike: one
+  // period of a sinusoid (its RMS over n periods and a fraction is within 1 / (2 pi n) of the
+  // true one, its mean within 1 / (pi n) of the amplitude); ten periods of a band's lowest
+  // frequency, since a band's RMS varies from one short stretch to the next (over 100 seeds at
+  // 4-12 Hz the growth reached 2.6 with halves of two cycles, at most 1.51 with ten).
+  const double min_half_s = in.band() ? 10.0 / in.band_low_hz : 1.0 / in.frequency_hz;
+  const bool judged = 0.5 * duration_s >= min_half_s;
+  constexpr double kNotJudged = std::numeric_limits<double>::quiet_NaN();
+  s.growth = judged ? excursion_growth(s.simulation, q0, transient_s) : kNotJudged;
+  s.offset = judged ? excursion_offset(s.simulation, q0, transient_s) : kNotJudged;
+  s.steady_state = steady_state_problem(s).empty();
   return s;
 }
 

@@ -60,9 +60,10 @@ TEST(Tremor, BandLimitedTorqueIsSeededAndHasTheSinusoidsRms) {
 }
 
 TEST(Tremor, ExcursionGrowthIsTheRatioOfTheHalvesPeaks) {
-  // q_beta = A e^{r t} sin(w t), sampled 200 times a period over [1, 3] s (from_s = 1): the
-  // halves' peaks are A e^{r t} at the last peak of each half, within one period of 2 and 3 s, so
-  // the ratio is e^{r} to within e^{r / f} - 1 (2 %), and 1 for r = 0 to the sampling (5e-4).
+  // q_beta = A e^{r t} sin(w t), sampled 200 times a period over [1, 3] s (from_s = 1): over
+  // whole periods the mean of sin^2 is 1/2, so the halves' RMS are those of A e^{r t} / sqrt 2,
+  // whose ratio over [2, 3] and [1, 2] is e^{r} exactly; the envelope's change within a period
+  // (r / f, 15 %) and the sampling leave it within 2 %.
   const double f = 10.0, w = 2 * 3.14159265358979323846 * f;
   for (const double rate : {0.0, 0.2, 1.5}) {
     SimulationResult r;
@@ -76,6 +77,23 @@ TEST(Tremor, ExcursionGrowthIsTheRatioOfTheHalvesPeaks) {
   }
 }
 
+TEST(Tremor, ExcursionOffsetIsTheMeanOverTheOscillationsRms) {
+  // q_beta = d + A sin(w t) over [1, 3] s, 20 whole periods sampled 200 times each: mean d to
+  // round-off, RMS about it A / sqrt 2 (the rectangle rule over whole periods of a sinusoid is
+  // exact), so the offset is d sqrt 2 / A.
+  const double f = 10.0, w = 2 * 3.14159265358979323846 * f, a = 1e-3;
+  for (const double d : {0.0, 2e-4, 5e-3}) {
+    SimulationResult r;
+    for (int k = 0; k < 6000; ++k) {  // the last sample, t = 3, would add a 21st period's start
+      const double t = k / (200.0 * f);
+      r.t.push_back(t);
+      r.q.push_back(Vec(0.0, d + a * std::sin(w * t), 0.0));
+      r.qd.push_back(Vec::Zero());
+    }
+    EXPECT_NEAR(excursion_offset(r, Vec::Zero(), 1.0), d * std::sqrt(2.0) / a, 1e-9) << d;
+  }
+}
+
 TEST(Tremor, SteadyStateRepeatsItsPeakAndAFallingHandDoesNot) {
   TremorInput in;
   in.amplitude_nm = Vec(0.0, 0.01, 0.01);
@@ -84,6 +102,8 @@ TEST(Tremor, SteadyStateRepeatsItsPeakAndAFallingHandDoesNot) {
   const TremorSimulation steady = simulate_tremor(mean_parameters(), Vec::Zero(), in, 2.0, 3.0);
   EXPECT_TRUE(steady.steady_state);
   EXPECT_NEAR(steady.growth, 1.0, 0.005);
+  EXPECT_LT(steady.offset, 0.01);  // second order in a ~0.2 deg excursion
+  EXPECT_EQ(steady_state_problem(steady), "");
   // Past the collapse (a 0.7 kg point tool 10 cm out) the hand falls away from neutral.
   Parameters collapsed = mean_parameters();
   collapsed.tool.mass_kg = 0.7;
@@ -91,9 +111,16 @@ TEST(Tremor, SteadyStateRepeatsItsPeakAndAFallingHandDoesNot) {
   const TremorSimulation falling = simulate_tremor(collapsed, Vec::Zero(), in, 2.0, 1.0);
   EXPECT_FALSE(falling.steady_state);
   EXPECT_GT(falling.growth, kSteadyStateGrowthLimit);
+  EXPECT_NE(steady_state_problem(falling).find("keeps growing"), std::string::npos);
+  // After the default 3 s transient it has fallen to another posture: drifted, not growing.
+  const TremorSimulation fallen = simulate_tremor(collapsed, Vec::Zero(), in, 5.0, 3.0);
+  EXPECT_FALSE(fallen.steady_state);
+  EXPECT_GT(fallen.offset, kSteadyStateOffsetLimit);
+  EXPECT_NE(steady_state_problem(fallen).find("has drifted from the rest"), std::string::npos);
   // A window whose halves are shorter than a period is not judged.
   const TremorSimulation short_window = simulate_tremor(collapsed, Vec::Zero(), in, 0.1, 0.0);
   EXPECT_TRUE(std::isnan(short_window.growth));
+  EXPECT_TRUE(std::isnan(short_window.offset));
   EXPECT_TRUE(short_window.steady_state);
 }
 

@@ -79,4 +79,4 @@ def test_an_unstable_rest_is_refused_or_warned_as_on_the_command_line():
     assert any("not a steady state" in str(w.message) for w in caught)
     assert not s["steady_state"] and s["growth"] > 2
     steady = wristlab.simulate_tremor("mean", duration=2.0, transient=3.0)
-    assert steady["steady_state"] and abs(steady["growth"] - 1) < 0.005
+    assert steady["steady_state"] and abs(steady["growth"] - 1) < 0.005 and steady["offset"] < 0.01

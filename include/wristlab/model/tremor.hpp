@@ -51,24 +51,36 @@ struct TremorAmplitude {
   double pointing_rms = 0.0;   ///< RMS of that angle [rad]
 };
 
-/// A response whose peak excursion grows by more than this factor from the first to the
-/// second half of the measured window is not a steady state (docs/tremor.md#steady-state): a
-/// periodic steady state repeats its peak (to the 0.2 % of sampling at 50 samples a period), a
-/// band's steady state varies it by far less (measured: at most 1.3 over 100 seeds), while a
-/// hand falling away from an unstable rest grows without bound.
+/// A response whose RMS excursion grows by more than this factor from the first to the second
+/// half of the measured window is not a steady state (docs/tremor.md#an-unstable-rest): a
+/// periodic steady state repeats its RMS in each half (to the sampling and the fraction of a
+/// period a half holds), a band's varies it (measured over 100 seeds at 4-12 Hz: 0.64 to 1.51 in
+/// a 5 s window, whose halves hold ten cycles of the lowest frequency), a hand falling away
+/// from an unstable rest grows without bound.
 inline constexpr double kSteadyStateGrowthLimit = 2.0;
+/// A response whose mean lies farther from the rest posture than the RMS of its oscillation
+/// about that mean has drifted away from the rest (a hand that fell to another posture during
+/// the transient): not a steady state about q0. An oscillation about q0 has a mean offset of
+/// second order in its amplitude, and a window of n periods moves a sinusoid's mean by at most
+/// 1 / (pi n) of its amplitude (docs/tremor.md#an-unstable-rest).
+inline constexpr double kSteadyStateOffsetLimit = 1.0;
 
 /// A tremor simulation: the samples and the steady-state excursion after the transient.
 struct TremorSimulation {
   SimulationResult simulation;
   TremorAmplitude steady;  ///< the excursion over the measured window (a steady state only if steady_state)
   double transient_s = 0.0;
-  /// excursion_growth() over the measured window; NaN when a half of it is shorter than the
-  /// longest driven period, which is too short to tell.
+  /// excursion_growth() over the measured window; NaN when the window is too short to tell:
+  /// each half must hold a period of a sinusoid, or ten periods of a band's lowest frequency.
   double growth = 0.0;
-  /// False when the excursion keeps growing (growth > kSteadyStateGrowthLimit).
+  double offset = 0.0;  ///< excursion_offset() over the measured window; NaN when growth is
+  /// False when the excursion keeps growing (growth > kSteadyStateGrowthLimit) or has drifted
+  /// from the rest (offset > kSteadyStateOffsetLimit).
   bool steady_state = true;
 };
+
+/// "" for a steady state, else why the simulation's response is not one, with the numbers.
+std::string steady_state_problem(const TremorSimulation& s);
 
 /// Simulates the model at rest at q0 (validate_rest_posture()) under static_torque(q0) plus the
 /// tremor torque for transient_s + duration_s, measuring the excursion over the last
@@ -80,9 +92,13 @@ TremorSimulation simulate_tremor(const Parameters& p, const Eigen::Vector3d& q0,
 /// The excursion of samples at times >= from_s about q0.
 TremorAmplitude tremor_amplitude(const SimulationResult& r, const Eigen::Vector3d& q0, double from_s);
 
-/// How much the excursion grows over the samples at times >= from_s: the largest joint
-/// excursion max_i |q_i - q0_i| in the second half of that window over the largest in the first
-/// half (+inf when the first half does not move at all and the second does).
+/// How much the excursion grows over the samples at times >= from_s: the RMS of |q - q0| over
+/// the second half of that window divided by its RMS over the first half (+inf when the first
+/// half does not move at all and the second does).
 double excursion_growth(const SimulationResult& r, const Eigen::Vector3d& q0, double from_s);
+
+/// How far the samples at times >= from_s have drifted from q0: |mean(q) - q0| over the RMS of
+/// |q - mean(q)| (+inf for a response that does not oscillate but is not at q0; 0 at q0).
+double excursion_offset(const SimulationResult& r, const Eigen::Vector3d& q0, double from_s);
 
 }  // namespace wristlab
