@@ -49,7 +49,7 @@ std::string reference() {
   table(os, "[comparison]", option_rows<ComparisonConfig>());
   table(os, "[checks]", option_rows<PredictionCheckOptions>(),
         "When a prediction is a warning or failed: the stability of the start and final postures, the pointing "
-        "miss; docs/study.md#checks.");
+        "miss; docs/study.md#checks-when-a-prediction-stops-meaning-anything.");
   table(os, "[sweep] kind = \"monte_carlo\"", option_rows<MonteCarloDesign>(),
         "Besides `kind` (grid, zip, monte_carlo, files) and [sweep.draws]; docs/study.md.");
   table(os, "[sensitivity]", option_rows<SensitivitySpec>());

@@ -59,7 +59,7 @@ TEST(Tremor, BandLimitedTorqueIsSeededAndHasTheSinusoidsRms) {
   EXPECT_NEAR(std::sqrt(sq2 / n), 0.02 / std::sqrt(2.0), 0.02 * 0.02 / std::sqrt(2.0));
 }
 
-TEST(Tremor, ExcursionGrowthIsTheRatioOfTheHalvesPeaks) {
+TEST(Tremor, ExcursionGrowthIsTheRatioOfTheHalvesRms) {
   // q_beta = A e^{r t} sin(w t), sampled 200 times a period over [1, 3] s (from_s = 1): over
   // whole periods the mean of sin^2 is 1/2, so the halves' RMS are those of A e^{r t} / sqrt 2,
   // whose ratio over [2, 3] and [1, 2] is e^{r} exactly; the envelope's change within a period

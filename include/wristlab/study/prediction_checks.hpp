@@ -1,6 +1,6 @@
 #pragma once
 /// \file study/prediction_checks.hpp
-/// When a study's prediction stops meaning anything (the [checks] table, docs/study.md#checks):
+/// When a study's prediction stops meaning anything (the [checks] table; docs/study.md, "Checks"):
 /// the start posture (neutral) must be a stable equilibrium of the passive model at its sweep
 /// point, or every prediction there is failed; a final posture that is not stable, or only
 /// marginally (model/static_stability.hpp), and a final pointing direction that misses the
