@@ -30,7 +30,7 @@ void check_prediction(Prediction& pr, const DynamicsModel& model, const StaticSt
                       const PredictionCheckOptions& o) {
   if (pr.status == PredictionStatus::kFailed) return;
   const double threshold = o.min_static_stiffness_nm_per_rad;
-  const std::string limit = " (min_static_stiffness_nm_per_rad = " + number(threshold, "%g") + ")";
+  const auto marginal = [&] { return ", marginal (min_static_stiffness_nm_per_rad = " + number(threshold, "%g") + ")"; };
   // Reasons are prepended, so add them from the least to the most important.
   if (pr.pointing_error * kRadToDeg > o.max_pointing_error_deg)
     add_reason(pr, PredictionStatus::kWarning,
@@ -43,15 +43,15 @@ void check_prediction(Prediction& pr, const DynamicsModel& model, const StaticSt
     const StaticStability end = static_stability(lin);
     pr.diagnostics[kFinalStiffnessKey] = end.min_stiffness_nm_per_rad;
     pr.diagnostics[kAlongCurveStiffnessKey] = stiffness_along_pointing_curve(lin);
-    if (!(end.min_stiffness_nm_per_rad >= threshold))
+    if (!end.stable() || !(end.min_stiffness_nm_per_rad >= threshold))
       add_reason(pr, PredictionStatus::kWarning,
-                 "final posture: " + describe_static_stability(end) + (end.stable() ? ", marginal" + limit : ""));
+                 "final posture: " + describe_static_stability(end) + (end.stable() ? marginal() : std::string()));
   }
   if (!start.stable())
     add_reason(pr, PredictionStatus::kFailed, "start posture: " + describe_static_stability(start));
   else if (!(start.min_stiffness_nm_per_rad >= threshold))
     add_reason(pr, PredictionStatus::kWarning,
-               "start posture: " + describe_static_stability(start) + ", marginal" + limit);
+               "start posture: " + describe_static_stability(start) + marginal());
 }
 
 }  // namespace wristlab
