@@ -16,8 +16,8 @@ namespace {
 using test::random_posture;
 using test::random_velocity;
 using Vec = Eigen::Vector3d;
-using Dual = Eigen::AutoDiffScalar<Eigen::Matrix<double, 9, 1>>;
-using DualVec = Eigen::Matrix<Dual, 3, 1>;
+using AutoDiff9 = Eigen::AutoDiffScalar<Eigen::Matrix<double, 9, 1>>;
+using DualVec = Eigen::Matrix<AutoDiff9, 3, 1>;
 
 Parameters with_tool() {
   Parameters p = mean_parameters();
@@ -36,7 +36,7 @@ Linearised differentiate(const DynamicsModel& m, const Vec& q, const Vec& qd, co
   DualVec x[3];
   const Vec* v[3] = {&q, &qd, &qdd};
   for (int k = 0; k < 3; ++k)
-    for (int i = 0; i < 3; ++i) x[k][i] = Dual((*v[k])[i], 9, 3 * k + i);
+    for (int i = 0; i < 3; ++i) x[k][i] = AutoDiff9((*v[k])[i], 9, 3 * k + i);
   const DualVec tau = inverse_dynamics_total(m, x[0], x[1], x[2]);
   Linearised out;
   for (int i = 0; i < 3; ++i) {
@@ -168,7 +168,7 @@ TEST(DynamicsKernelProducts, JacobianTimesIsTheFullProduct) {
 // Eigen's AutoDiffScalar, values and derivatives with respect to a final posture q_f along
 // q = s q_f (as the movement costs seed them), for each function the movement costs use.
 TEST_P(DynamicsKernel, LightDualNumbersEqualAutoDiffScalarBitForBit) {
-  using Light = wristlab::Dual<3>;  // the file's Dual is the 9-input AutoDiffScalar
+  using Light = wristlab::Dual<3>;
   using Eigen3 = Eigen::AutoDiffScalar<Eigen::Vector3d>;
   const DynamicsModel m(params());
   const auto expect_same = [](const Light& a, const Eigen3& b) {
