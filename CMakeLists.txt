@@ -27,6 +27,8 @@ find_package(Threads REQUIRED)
 find_package(Boost 1.74 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
+# MATLAB .mat files (v5, v7.3 through HDF5): io/mat_file.hpp.
+pkg_check_modules(MATIO REQUIRED IMPORTED_TARGET matio)
 if(WRISTLAB_MPI)
   find_package(MPI COMPONENTS CXX)
 endif()
@@ -64,7 +66,7 @@ set(WRISTLAB_EXTERNAL_numerics Eigen3::Eigen NLopt::nlopt PkgConfig::IPOPT Boost
 set(WRISTLAB_EXTERNAL_model Eigen3::Eigen
   SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared
   SUNDIALS::sunmatrixdense_shared SUNDIALS::sunlinsoldense_shared)
-set(WRISTLAB_EXTERNAL_io tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json)
+set(WRISTLAB_EXTERNAL_io tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json PkgConfig::MATIO)
 set(WRISTLAB_EXTERNAL_study nlohmann_json::nlohmann_json)
 set(WRISTLAB_EXTERNAL_recordings nlohmann_json::nlohmann_json)
 set(WRISTLAB_EXTERNAL_execution)

@@ -76,7 +76,7 @@ set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 set(CPACK_DEBIAN_PACKAGE_SECTION science)
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
 set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "python3-matplotlib")
-set(CPACK_DEBIAN_PACKAGE_SUGGESTS "libeigen3-dev, libsundials-dev, libnlopt-cxx-dev, coinor-libipopt-dev, libtomlplusplus-dev, nlohmann-json3-dev, libboost-dev, libopenmpi-dev, pkg-config, cmake")
+set(CPACK_DEBIAN_PACKAGE_SUGGESTS "libeigen3-dev, libsundials-dev, libnlopt-cxx-dev, coinor-libipopt-dev, libtomlplusplus-dev, nlohmann-json3-dev, libboost-dev, libopenmpi-dev, pkg-config, cmake, libmatio-dev")
 include(CPack)
 
 # Tests of the installation (tests/install/): a consumer project built against a fresh prefix,

@@ -202,39 +202,58 @@ class AnalysisResult:
         return f"AnalysisResult(movements={n})"
 
 
-def analyze_torques(config_or_recording, params="mean", degrees=False, out=None, plots=False):
+def _recordings(columns, recordings):
+    """The [recordings] keys of columns= and recordings= as one dict (None: neither given)."""
+    if columns is None and recordings is None:
+        return None
+    merged = dict(recordings or {})
+    if columns is not None:
+        if "columns" in merged:
+            raise ValueError("give the column mapping once: columns= or recordings['columns']")
+        merged["columns"] = columns
+    return merged
+
+
+def analyze_torques(config_or_recording, params="mean", degrees=False, out=None, plots=False,
+                    columns=None, recordings=None):
     """The Chapter 2 torque analysis, as `wristlab analyze-torques` does: per-element torques
     (Eq. 2-3), interaction ratios (Eq. 2-4, 2-5) and approximation errors of each movement.
 
     config_or_recording: a torque-study config (a .toml path or a dict with its structure) or
-    one recording CSV (time,alpha,beta,gamma or two-sensor orientations), analysed with params
-    (a preset name or parameter file) and, with degrees=True, angle columns without unit in
-    degrees. out: a folder for movements.csv, summary.json, report.md (nothing written without
-    it); plots: draw them there with scripts/plot_torques.py. Returns an AnalysisResult.
+    one recording (CSV: time,alpha,beta,gamma or two-sensor orientations; OpenSim .sto/.mot;
+    MATLAB .mat), analysed with params (a preset name or parameter file) and, with
+    degrees=True, angle columns without unit in degrees. columns: the file's names of the
+    joint angles, {"alpha": "pro_sup_r", "beta": ..., "gamma": ...} (and "time");
+    recordings: any other keys of a config's [recordings] table (signs, offsets_deg,
+    opensim_coordinates, opensim_model, side, resample_hz, ...), which replace the config's.
+    out: a folder for movements.csv, summary.json, report.md (nothing written without it);
+    plots: draw them there with scripts/plot_torques.py. Returns an AnalysisResult.
     """
     if not isinstance(config_or_recording, dict):
         config_or_recording = os.fspath(config_or_recording)
     if out is not None:
         out = os.fspath(out)
-    r = _wristlab._analyze_torques(config_or_recording, params, degrees, out)
+    r = _wristlab._analyze_torques(config_or_recording, params, degrees, out,
+                                   _recordings(columns, recordings))
     if plots and out is not None:
         _draw_plots("plot_torques.py", [out])
     return AnalysisResult(r["summary"], _columns(r["movements_csv"]))
 
 
-def analyze_pointing(config, out=None, plots=False):
+def analyze_pointing(config, out=None, plots=False, columns=None, recordings=None):
     """The Section 3.2.1 pointing analysis, as `wristlab analyze-pointing` does: Delta-PS per
     outbound movement, drift-corrected target angles and each subject's sine fit.
 
     config: a pointing-study config (path or dict). out: a folder for its outputs (nothing
-    written without it); plots: draw them there with scripts/plot_pointing.py. Returns an
-    AnalysisResult (its summary holds the subjects' fits).
+    written without it); plots: draw them there with scripts/plot_pointing.py. columns,
+    recordings: the column mapping and other [recordings] keys, replacing the config's (as for
+    analyze_torques). Returns an AnalysisResult (its summary holds the subjects' fits).
     """
     if not isinstance(config, dict):
         config = os.fspath(config)
     if out is not None:
         out = os.fspath(out)
-    r = _wristlab._analyze_pointing(config, out)
+    r = _wristlab._analyze_pointing(config, out, _recordings(columns, recordings))
     if plots and out is not None:
         _draw_plots("plot_pointing.py", [out])
     return AnalysisResult(r["summary"], _columns(r["movements_csv"]))

@@ -3,6 +3,7 @@
 #include <iostream>
 
 #include "commands.hpp"
+#include "mapping_option.hpp"
 #include "plots.hpp"
 #include "wristlab/common/error.hpp"
 #include "wristlab/recordings/pointing_report.hpp"
@@ -14,10 +15,13 @@ struct Options {
   std::string config;
   std::string out;
   bool plots = true;
+  MappingFlags mapping;
 };
 
 void run(const Options& o) {
   PointingStudyConfig c = load_pointing_study(o.config);
+  // Flags given replace the config's [recordings] values.
+  if (any_mapping_flag(o.mapping)) apply_mapping_flags(o.mapping, c.recording);
   if (!o.out.empty()) c.output_dir = o.out;
   const PointingStudyResult r = run_pointing_study(c);
   write_pointing_study(c, r, c.output_dir);
@@ -43,6 +47,7 @@ void add_analyze_pointing_command(CLI::App& app) {
   sub->add_option("CONFIG", o->config, "study config (TOML), e.g. configs/pointing-experiment.toml")->required();
   sub->add_option("--out", o->out, "output folder (default: the config's, results/<study>)");
   sub->add_flag("!--no-plots", o->plots, "do not run scripts/plot_pointing.py");
+  add_mapping_flags(sub, o->mapping, true);
   sub->callback([o] { run(*o); });
 }
 

@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "commands.hpp"
+#include "mapping_option.hpp"
 #include "plots.hpp"
 #include "wristlab/common/error.hpp"
 #include "wristlab/recordings/torque_report.hpp"
@@ -16,7 +17,7 @@ struct Options {
   std::string recording;
   std::string params = "mean";
   bool degrees = false;
-  bool opensim_coordinates = false;
+  MappingFlags mapping;
   std::string out;
   bool plots = true;
 };
@@ -29,8 +30,12 @@ void run(const Options& o) {
   } else {
     if (o.recording.empty()) throw InputError("analyze-torques needs CONFIG or --recording FILE");
     if (o.out.empty()) throw InputError("--recording needs --out DIR");
-    c = torque_study_of_recording(o.recording, o.params, o.degrees, o.opensim_coordinates);
+    RecordingOptions ro;
+    ro.angle_unit = o.degrees ? AngleUnit::kDegrees : AngleUnit::kRadians;
+    c = torque_study_of_recording(o.recording, o.params, ro);
   }
+  // Flags given replace the config's [recordings] values.
+  if (any_mapping_flag(o.mapping)) apply_mapping_flags(o.mapping, c.recording);
   if (!o.out.empty()) c.output_dir = o.out;
   const std::string& dir = c.output_dir;
   const TorqueStudyResult r = run_torque_study(c);
@@ -52,13 +57,12 @@ void add_analyze_torques_command(CLI::App& app) {
       "2-5) and approximation errors of recorded or synthetic movements");
   sub->add_option("CONFIG", o->config, "study config (TOML), e.g. configs/chapter2-torques.toml");
   sub->add_option("--recording", o->recording,
-                  "one recording (CSV: time,alpha,beta,gamma or two-sensor orientations; or OpenSim "
-                  ".sto/.mot) instead of a config");
+                  "one recording (CSV: time,alpha,beta,gamma or two-sensor orientations; OpenSim "
+                  ".sto/.mot; MATLAB .mat) instead of a config");
   sub->add_option("--params", o->params, "with --recording: male | female | mean | FILE.toml")
       ->capture_default_str();
   sub->add_flag("--degrees", o->degrees, "with --recording: angle columns without unit are degrees (CSV)");
-  sub->add_flag("--opensim-coordinates", o->opensim_coordinates,
-                "with a .sto/.mot --recording: read pro_sup, flexion, deviation as alpha, beta, gamma");
+  add_mapping_flags(sub, o->mapping, true);
   sub->add_option("--out", o->out, "output folder (default results/<study>)");
   sub->add_flag("!--no-plots", o->plots, "do not run scripts/plot_torques.py");
   sub->callback([o] { run(*o); });

@@ -1,6 +1,7 @@
 // wristlab inverse-dynamics: per-component torques of joint-space states read from CSV or an
 // OpenSim Storage file.
 #include "commands.hpp"
+#include "mapping_option.hpp"
 #include "wristlab/common/error.hpp"
 #include "wristlab/io/parameter_file.hpp"
 #include "wristlab/io/table_file.hpp"
@@ -14,7 +15,7 @@ struct Options {
   std::string approximation = "full";
   std::string input = "-";
   std::string output = "-";
-  bool opensim_coordinates = false;
+  MappingFlags mapping;
 };
 
 const char* kStateColumns[9] = {"alpha",     "beta",     "gamma",     "alpha_dot", "beta_dot",
@@ -25,9 +26,9 @@ const char* kComponents[6] = {"acceleration", "velocity_product", "damping",
 void run(const Options& o) {
   const Parameters p = resolve_parameters(o.params);
   const Approximation approx = approximation_from_string(o.approximation);
-  StorageReadOptions storage;
-  storage.opensim_coordinates = o.opensim_coordinates;
-  const CsvTable table = read_table_file(o.input, storage);
+  TableReadOptions read;
+  read.mapping = mapping_from_flags(o.mapping);
+  const CsvTable table = read_table_file(o.input, read);
   std::size_t col[9];
   for (int i = 0; i < 9; ++i) col[i] = table.column(kStateColumns[i]);
   if (table.rows.empty()) throw InputError(table.source + ": no data rows");
@@ -64,14 +65,12 @@ void add_inverse_dynamics_command(CLI::App& app) {
   sub->add_option("--approximation", o->approximation,
                   "full | no-velocity | linearized | decoupled (Section 2.3.3)")
       ->capture_default_str();
-  sub->add_option("--input", o->input, "input CSV, or OpenSim .sto/.mot; - for standard input (CSV)")
+  sub->add_option("--input", o->input, "input CSV, OpenSim .sto/.mot or MATLAB .mat; - for standard input (CSV)")
       ->capture_default_str();
   sub->add_option("--output", o->output,
-                  "output CSV, or .sto (radians) / .mot (degrees); - for standard output (CSV)")
+                  "output CSV, .sto (radians) / .mot (degrees) or .mat (MATLAB v5); - for standard output (CSV)")
       ->capture_default_str();
-  sub->add_flag("--opensim-coordinates", o->opensim_coordinates,
-                "in a .sto/.mot input, read pro_sup, flexion, deviation as alpha, beta, gamma "
-                "(docs/formats.md)");
+  add_mapping_flags(sub, o->mapping, false);
   sub->callback([o] { run(*o); });
 }
 

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "commands.hpp"
+#include "mapping_option.hpp"
 #include "posture_option.hpp"
 #include "wristlab/common/error.hpp"
 #include "wristlab/io/parameter_file.hpp"
@@ -25,11 +26,15 @@ struct Options {
   double rtol = 1e-8;
   double atol = 1e-10;
   std::string output = "-";
+  MappingFlags mapping;
 };
 
 // The torque series of a table (CSV, .sto, .mot) with time,tau_alpha,tau_beta,tau_gamma.
-TorqueSeries read_torques(const std::string& path) {
-  const CsvTable c = read_table_file(path);
+TorqueSeries read_torques(const std::string& path, const MappingFlags& mapping) {
+  TableReadOptions read;
+  read.mapping = mapping_from_flags(mapping);
+  read.quantity = MappedQuantity::kTorques;
+  const CsvTable c = read_table_file(path, read);
   const std::size_t ct = c.column("time"), ca = c.column("tau_alpha"), cb = c.column("tau_beta"),
                     cg = c.column("tau_gamma");
   if (c.rows.size() < 2) throw InputError(c.source + ": a torque file needs at least two rows");
@@ -49,6 +54,8 @@ void run(const Options& o) {
   const Eigen::Vector3d q0 = posture_from_degrees(o.start_deg, "--start-deg");
   if (o.torque_file.empty() == o.end_deg.empty())
     throw InputError("simulate: give either --end-deg (a planned movement) or --torque-file");
+  if (o.torque_file.empty() && any_mapping_flag(o.mapping))
+    throw InputError("simulate: the column mapping (--columns, --signs, --opensim-coordinates, ...) is for --torque-file");
   if (!(o.settle >= 0.0)) throw InputError("--settle must be >= 0");
 
   MovementSimulationOptions so;
@@ -60,7 +67,7 @@ void run(const Options& o) {
   // movement: the static torque of q0).
   SimulatedMovement m;
   try {
-    m = o.end_deg.empty() ? simulate_torque_series(p, q0, read_torques(o.torque_file), so)
+    m = o.end_deg.empty() ? simulate_torque_series(p, q0, read_torques(o.torque_file, o.mapping), so)
                           : simulate_planned_movement(p, q0, posture_from_degrees(o.end_deg, "--end-deg"), o.duration, so);
   } catch (const NumericalError& e) {
     throw NumericalError(std::string("simulate: ") + e.what());
@@ -100,7 +107,11 @@ void add_simulate_command(CLI::App& app) {
   sub->add_option("--duration", o->duration, "planned movement duration [s]")->capture_default_str();
   sub->add_option("--settle", o->settle, "time simulated after the movement or torque file [s]")
       ->capture_default_str();
-  sub->add_option("--torque-file", o->torque_file, "CSV or .sto/.mot of torques to apply (held after its end)");
+  sub->add_option("--torque-file", o->torque_file,
+                  "CSV, .sto/.mot or .mat of torques to apply (held after its end); its columns mapped with "
+                  "--columns alpha=NAME,... (read as tau_alpha, ...) or --opensim-coordinates (OpenSim's "
+                  "inverse dynamics: <coordinate>_moment)");
+  add_mapping_flags(sub, o->mapping, false);
   sub->add_option("--dt", o->dt, "output sample spacing [s]")->capture_default_str();
   sub->add_option("--rtol", o->rtol, "integrator relative tolerance")->capture_default_str();
   sub->add_option("--atol", o->atol, "integrator absolute tolerance")->capture_default_str();

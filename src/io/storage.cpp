@@ -14,11 +14,6 @@
 namespace wristlab {
 namespace {
 
-// The wrist coordinates of OpenSim's upper-extremity models and the joint angles they are read
-// as (StorageReadOptions::opensim_coordinates).
-constexpr std::pair<std::string_view, std::string_view> kOpenSimCoordinates[] = {
-    {"pro_sup", "alpha"}, {"flexion", "beta"}, {"deviation", "gamma"}};
-
 std::string trim(std::string_view s) {
   const auto b = s.find_first_not_of(" \t\r");
   if (b == std::string_view::npos) return {};
@@ -119,21 +114,12 @@ CsvTable read_storage(std::istream& in, const std::string& source, const Storage
   if (t.header.front() != "time")
     throw InputError(header_where() + ": the first column is '" + t.header.front() + "', not 'time'");
 
-  // OpenSim's wrist coordinates as the model's joint angles, when asked.
-  if (o.opensim_coordinates || h.find("wrist_coordinates") != nullptr) {
-    for (std::string& name : t.header)
-      for (const auto& [opensim, joint] : kOpenSimCoordinates) {
-        const bool exact = name == opensim;
-        const bool prefixed = name.size() > opensim.size() && name.compare(0, opensim.size(), opensim) == 0 &&
-                              name[opensim.size()] == '_';
-        if (!exact && !prefixed) continue;
-        const std::string renamed = std::string(joint) + name.substr(opensim.size());
-        if (t.find_column(renamed) != std::string::npos)
-          throw InputError(header_where() + ": column '" + name + "' is read as '" + renamed +
-                           "', which the file has too");
-        name = renamed;
-      }
-  }
+  // The mapped columns under the project's names, in the file's unit (before inDegrees, so the
+  // mapped columns are angles).
+  const HeaderKey* degrees = h.find("inDegrees");
+  ColumnMapping mapping = o.mapping;
+  if (!mapping.active() && h.find("wrist_coordinates") != nullptr) mapping.opensim_coordinates = true;
+  apply_column_mapping(t, mapping, o.quantity, degrees && degrees->value == "yes" ? 1.0 : kDeg);
 
   if (const HeaderKey* k = h.find("nColumns"); k && count_value(source, *k) != t.header.size())
     throw InputError(at_line(source, k->line) + ": nColumns=" + k->value + " but the column header row has " +
@@ -154,7 +140,6 @@ CsvTable read_storage(std::istream& in, const std::string& source, const Storage
                        "': a Storage file gives the unit of its angles with inDegrees, not in column names");
     angles.push_back(c);
   }
-  const HeaderKey* degrees = h.find("inDegrees");
   if (!angles.empty() && degrees == nullptr)
     throw InputError(at_line(source, h.end_line) + ": the header (lines 1-" + std::to_string(h.end_line) +
                      ") has no inDegrees key and the table has angle column '" + t.header[angles.front()] +

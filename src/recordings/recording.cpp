@@ -12,6 +12,7 @@
 #include "wristlab/common/units.hpp"
 #include "wristlab/io/table_file.hpp"
 #include "wristlab/model/kinematics.hpp"
+#include "wristlab/numerics/resample.hpp"
 
 namespace wristlab {
 namespace {
@@ -65,11 +66,16 @@ std::vector<double> read_times(const CsvTable& t, std::size_t col, const Recordi
   auto mid = sorted.begin() + static_cast<std::ptrdiff_t>(sorted.size() / 2);
   std::nth_element(sorted.begin(), mid, sorted.end());
   const double median = *mid;
+  // Resampled, the grid's step is what a gap would be bridged by.
+  const bool resampled = o.resample_hz > 0.0;
+  const double step = resampled ? std::max(median, 1.0 / o.resample_hz) : median;
   for (std::size_t r = 1; r < n; ++r)
-    if (steps[r - 1] > o.max_gap_factor * median) {
+    if (steps[r - 1] > o.max_gap_factor * step) {
       std::ostringstream m;
       m << t.where(r, col) << ": gap of " << steps[r - 1] << " s before this sample (median step "
-        << median << " s, limit " << o.max_gap_factor << " x median)";
+        << median << " s, limit " << o.max_gap_factor << " x "
+        << (resampled && step > median ? "the resampled step" : "median")
+        << (resampled ? ")" : "; a recording at variable steps is read with resample_hz, --resample-hz)");
       throw InputError(m.str());
     }
   return time;
@@ -155,7 +161,22 @@ JointRecording joint_angles_from_orientations(const OrientationRecording& r,
   return out;
 }
 
-JointRecording recording_from_table(const CsvTable& t, const RecordingOptions& o) {
+namespace {
+
+// The recording on the uniform grid of resample_hz (natural cubic spline through the samples).
+JointRecording resampled(JointRecording r, const RecordingOptions& o) {
+  if (!(o.resample_hz > 0.0)) return r;
+  const std::vector<double> grid = uniform_grid(r.time.front(), r.time.back(), o.resample_hz);
+  if (grid.size() < o.min_samples)
+    throw InputError(r.source + ": resampled at " + format_double(o.resample_hz) + " Hz the recording has " +
+                     std::to_string(grid.size()) + " samples, too few to filter (need " +
+                     std::to_string(o.min_samples) + ")");
+  for (auto& q : r.q) q = natural_cubic_spline(r.time, q, grid);
+  r.time = grid;
+  return r;
+}
+
+JointRecording recording_from_table_as_sampled(const CsvTable& t, const RecordingOptions& o) {
   if (!(o.max_gap_factor > 1.0)) throw InputError("recording options: max_gap_factor must be > 1");
   if (o.min_samples < 3) throw InputError("recording options: min_samples must be >= 3");
   const std::vector<std::string>& h = t.header;
@@ -199,18 +220,32 @@ JointRecording recording_from_table(const CsvTable& t, const RecordingOptions& o
   }
   throw InputError(t.source + ": unknown recording header '" + header_text(h) +
                    "' (expected time,alpha,beta,gamma (or with _deg/_rad), or time and "
-                   "forearm_qw..qz, hand_qw..qz, or forearm_r11..r33, hand_r11..r33)");
+                   "forearm_qw..qz, hand_qw..qz, or forearm_r11..r33, hand_r11..r33; other names are "
+                   "read with a column mapping: columns, --columns, --opensim-coordinates)");
+}
+
+}  // namespace
+
+JointRecording recording_from_table(const CsvTable& t, const RecordingOptions& o) {
+  if (!(o.resample_hz >= 0.0) || !std::isfinite(o.resample_hz))
+    throw InputError("recording options: resample_hz must be >= 0");
+  return resampled(recording_from_table_as_sampled(t, o), o);
 }
 
 JointRecording read_recording(const std::string& path, const RecordingOptions& o) {
-  if (path == "-" || table_format(path) == TableFormat::kCsv) return recording_from_table(read_csv_file(path), o);
-  if (o.angle_unit != AngleUnit::kRadians)
+  const TableFormat format = path == "-" ? TableFormat::kCsv : table_format(path);
+  const bool storage = format == TableFormat::kStorage || format == TableFormat::kMotion;
+  if (storage && o.angle_unit != AngleUnit::kRadians)
     throw InputError(path + ": a Storage file's inDegrees key gives the unit of its angles; the angle unit "
-                     "option (--degrees, angle_unit) applies to CSV recordings only");
-  StorageReadOptions so;
-  so.opensim_coordinates = o.opensim_coordinates;
-  const CsvTable t = read_table_file(path, so);
-  // The joint angles in radians; other coordinates of an OpenSim model stay out.
+                     "option (--degrees, angle_unit) applies to CSV and .mat recordings only");
+  TableReadOptions to;
+  to.mapping = o.mapping;
+  to.csv_angles_in_degrees = o.angle_unit == AngleUnit::kDegrees;
+  const CsvTable t = read_table_file(path, to);
+  // A CSV file as it is: joint angles (with a unit suffix) or orientations.
+  if (format == TableFormat::kCsv && !o.mapping.active()) return recording_from_table(t, o);
+  if (format == TableFormat::kMat && is_orientation_header(t.header)) return recording_from_table(t, o);
+  // The joint angles; other columns (an OpenSim model's other coordinates) stay out.
   CsvTable joint;
   joint.source = t.source;
   joint.header = {"time", "alpha", "beta", "gamma"};

@@ -72,15 +72,17 @@ TorqueStudyConfig load_torque_study(const std::string& path) {
 }
 
 TorqueStudyConfig torque_study_of_recording(const std::string& recording, const std::string& params,
-                                            bool degrees, bool opensim_coordinates) {
+                                            const RecordingOptions& options) {
   TorqueStudyConfig c;
   c.header.name = fs::path(recording).stem().string();
   c.output_dir = (fs::path("results") / c.header.name).string();
   c.source = recording;
+  const bool degrees = options.angle_unit == AngleUnit::kDegrees;
+  const bool opensim_only = options.mapping.opensim_coordinates && options.mapping.side == BodySide::kNone;
+  // The other options are in the resolved config's [recordings].
   c.text = "# wristlab analyze-torques --recording " + recording + " --params " + params +
-           (degrees ? " --degrees" : "") + (opensim_coordinates ? " --opensim-coordinates" : "") + "\n";
-  c.recording.angle_unit = degrees ? AngleUnit::kDegrees : AngleUnit::kRadians;
-  c.recording.opensim_coordinates = opensim_coordinates;
+           (degrees ? " --degrees" : "") + (opensim_only ? " --opensim-coordinates" : "") + "\n";
+  c.recording = options;
   SubjectSpec s;
   s.name = "subject";
   s.parameters = resolve_parameters(params);

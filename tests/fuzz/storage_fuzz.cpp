@@ -32,7 +32,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   for (const bool opensim : {false, true}) {
     std::istringstream in(fuzz::text(data, size));
     StorageReadOptions o;
-    o.opensim_coordinates = opensim;
+    o.mapping.opensim_coordinates = opensim;
     try {
       const CsvTable t = read_storage(in, "fuzz.sto", o);
       fuzz::require(!t.header.empty() && t.header.front() == "time");

@@ -195,7 +195,7 @@ TEST(Storage, OpenSimWristCoordinatesAreAliasesOnlyWhenAsked) {
   EXPECT_EQ(plain.find_column("alpha"), std::string::npos);
   EXPECT_EQ(plain.rows[0][1], "90");
   StorageReadOptions o;
-  o.opensim_coordinates = true;
+  o.mapping.opensim_coordinates = true;
   for (const CsvTable& t : {parse(text, o), parse("wrist_coordinates=opensim\n" + text)}) {
     EXPECT_EQ(t.header, (std::vector<std::string>{"time", "alpha", "beta", "gamma", "beta_dot", "elevation"}));
     // Same sign and zero: only the unit changes (within 2 ulp, as above).
@@ -205,7 +205,7 @@ TEST(Storage, OpenSimWristCoordinatesAreAliasesOnlyWhenAsked) {
     EXPECT_EQ(t.rows[0][5], "45");  // not a wrist coordinate: as written
   }
   EXPECT_EQ(error_of("inDegrees=no\nendheader\ntime\talpha\tpro_sup\n0\t0\t0\n", o),
-            "t.sto:3: column 'pro_sup' is read as 'alpha', which the file has too");
+            "t.sto:3: opensim_coordinates (mobl: alpha) reads column 'pro_sup' as 'alpha', which the table has too");
 }
 
 TEST(Storage, AngleColumnsAreTheJointAnglesAndTheirDerivatives) {

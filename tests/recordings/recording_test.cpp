@@ -92,7 +92,7 @@ TEST(JointAngles, OpenSimMotionFileOfAWholeArmModel) {
   const std::string file = dir.write("ik.mot", mot);
   RecordingOptions o;
   EXPECT_THROW(read_recording(file, o), InputError);  // OpenSim's names only when asked
-  o.opensim_coordinates = true;
+  o.mapping.opensim_coordinates = true;
   const JointRecording r = read_recording(file, o);
   ASSERT_EQ(r.size(), 20u);
   // Degrees to radians: one or two roundings, 1e-15 rad.

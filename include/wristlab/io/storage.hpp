@@ -20,18 +20,21 @@
 #include <string>
 #include <string_view>
 
+#include "wristlab/io/column_mapping.hpp"
 #include "wristlab/io/csv.hpp"
 
 namespace wristlab {
 
 /// How to read a Storage file.
 struct StorageReadOptions {
-  /// Read the wrist coordinates of OpenSim's upper-extremity models (MoBL-ARMS, Saul et al.
-  /// 2015; Holzbaur et al. 2005) as the model's joint angles: `pro_sup` as alpha, `flexion` as
-  /// beta, `deviation` as gamma (and `pro_sup_*` as `alpha_*`, ...), with sign and zero taken
-  /// as they are (docs/formats.md says what is known of the two conventions). A file asks for
-  /// the same with the header line `wrist_coordinates=opensim`. Default: off.
-  bool opensim_coordinates = false;
+  /// Which columns are the joint angles (or torques), with signs and offsets
+  /// (io/column_mapping.hpp): OpenSim's names of a model's wrist coordinates (MoBL-ARMS, Saul et
+  /// al. 2015; Holzbaur et al. 2005: `pro_sup`, `flexion`, `deviation`; full-body models:
+  /// `pro_sup_r`, ...), or any names. Applied before inDegrees, so the mapped columns are
+  /// angles. A file asks for MoBL-ARMS's names with the header line `wrist_coordinates=opensim`.
+  /// Default: nothing mapped.
+  ColumnMapping mapping;
+  MappedQuantity quantity = MappedQuantity::kAngles;  ///< what the mapping's columns hold
 };
 
 /// Reads a Storage table; angle columns come out in radians (format_double() text, so a value
@@ -41,7 +44,7 @@ struct StorageReadOptions {
 /// yes or no), no column header row, a first column other than `time`, column names not
 /// separated by tabs, a unit suffix (`_deg`, `_rad`) on an angle column, nColumns or nRows that
 /// disagree with the table, a row of another width, a missing inDegrees in a file with angle
-/// columns, an OpenSim name that would repeat a column, and angle cells that are not finite
+/// columns, a mapping naming a column the file lacks or one it has already (ColumnMapping), and angle cells that are not finite
 /// numbers. Other cells are checked where they are used (CsvTable::number()).
 CsvTable read_storage(std::istream& in, const std::string& source,
                       const StorageReadOptions& options = {});

@@ -7,6 +7,8 @@
 /// RecordingOptions::angle_unit), or `time,alpha_deg,beta_deg,gamma_deg` /
 /// `time,alpha_rad,beta_rad,gamma_rad`, where the header declares the unit.
 ///
+/// Any of these in a .mat file or under other names: RecordingOptions::mapping.
+///
 /// Orientation recordings of two sensors, the forearm (reference) sensor and the hand sensor,
 /// each per sample as a unit quaternion (`forearm_qw,forearm_qx,forearm_qy,forearm_qz,
 /// hand_qw,...`) or a rotation matrix (`forearm_r11,forearm_r12,...,forearm_r33,hand_r11,...`,
@@ -29,6 +31,7 @@
 #include <vector>
 
 #include "wristlab/common/options.hpp"
+#include "wristlab/io/column_mapping.hpp"
 #include "wristlab/io/csv.hpp"
 
 namespace wristlab {
@@ -62,9 +65,13 @@ struct RecordingOptions {
   /// Orientation recordings: the stationary frame's axes in tracker components at calibration
   /// (columns x, y, z); must be a rotation.
   Eigen::Matrix3d stationary_in_tracker = Eigen::Matrix3d::Identity();
-  /// OpenSim Storage recordings: read the wrist coordinates pro_sup, flexion, deviation as
-  /// alpha, beta, gamma (StorageReadOptions::opensim_coordinates).
-  bool opensim_coordinates = false;
+  /// Which columns are alpha, beta, gamma (and time), with signs and offsets, or OpenSim's
+  /// names of a model's coordinates (io/column_mapping.hpp); applies to every format.
+  ColumnMapping mapping;
+  /// Resample onto a uniform grid at this rate, by a natural cubic spline, before the filters
+  /// (numerics/resample.hpp) [Hz]; 0: no resampling, and a gap is refused. With resampling a
+  /// gap is a step above max_gap_factor times the longer of the median step and 1/resample_hz.
+  double resample_hz = 0.0;
 
   template <class Fields>
   void fields(Fields& f) {
@@ -74,8 +81,9 @@ struct RecordingOptions {
     f("min_samples", min_samples, Range{3, 1e9}, "", "shorter recordings are too short to filter");
     f("calibration_s", calibration_s, Range{0.0, 1e4}, "s",
       "orientation recordings: the calibration pose is the mean over this first stretch (0: the first sample)");
-    f("opensim_coordinates", opensim_coordinates,
-      "Storage files: read OpenSim's wrist coordinates pro_sup, flexion, deviation as alpha, beta, gamma");
+    f("", mapping, "the mapping of the file's columns");
+    f("resample_hz", resample_hz, Range{0.0, 1e6}, "Hz",
+      "resample onto a uniform grid at this rate (natural cubic spline) before the filters; 0: off, gaps refused");
   }
 };
 
@@ -100,8 +108,10 @@ struct OrientationRecording {
 /// column count or unknown header, non-numeric or non-finite cells, non-increasing or
 /// duplicated time, gaps, too few samples, non-unit quaternions, non-rotation matrices.
 /// An OpenSim Storage file (.sto, .mot; io/storage.hpp) is a joint-angle recording whose unit
-/// its inDegrees key gives (angle_unit must be left at radians); columns other than time,
-/// alpha, beta, gamma (the other coordinates of an OpenSim model) are left out.
+/// its inDegrees key gives (angle_unit must be left at radians); a .mat file (io/mat_file.hpp)
+/// one in angle_unit. In those, and in a CSV file read with a mapping, columns other than
+/// time, alpha, beta, gamma (after the mapping: the other coordinates of an OpenSim model)
+/// are left out.
 JointRecording read_recording(const std::string& path, const RecordingOptions& options = {});
 /// As read_recording(), from a table already read.
 JointRecording recording_from_table(const CsvTable& table, const RecordingOptions& options = {});

@@ -79,10 +79,10 @@ TorqueStudyConfig parse_torque_study(const toml::table& root, const std::string&
 /// parse_torque_study() of a file (relative paths relative to its folder).
 TorqueStudyConfig load_torque_study(const std::string& path);
 /// The study of one recording file of one subject ("subject") with parameters `params` (a
-/// preset name or a parameter file), angle columns without unit in degrees when `degrees`,
-/// OpenSim's wrist coordinate names read as alpha, beta, gamma when `opensim_coordinates`:
-/// the study `wristlab analyze-torques --recording` runs, named after the file's stem.
+/// preset name or a parameter file), read with `options` (the [recordings] table: angle unit,
+/// column mapping, resampling): the study `wristlab analyze-torques --recording` runs, named
+/// after the file's stem.
 TorqueStudyConfig torque_study_of_recording(const std::string& recording, const std::string& params,
-                                            bool degrees, bool opensim_coordinates = false);
+                                            const RecordingOptions& options = {});
 
 }  // namespace wristlab
