@@ -28,7 +28,7 @@ std::string read_text(const std::string& path) {
 // The files of a folder that are recordings: CSV and OpenSim Storage files.
 bool is_recording_file(const fs::path& p) {
   const std::string ext = p.extension().string();
-  return ext == ".csv" || ext == ".sto" || ext == ".mot";
+  return ext == ".csv" || ext == ".sto" || ext == ".mot" || ext == ".mat";
 }
 
 std::vector<std::string> recordings_from_node(const toml::node& n, const std::string& where,
@@ -54,7 +54,7 @@ std::vector<std::string> recordings_from_node(const toml::node& n, const std::st
         if (entry.is_regular_file() && is_recording_file(entry.path()))
           found.push_back(entry.path().string());
       std::sort(found.begin(), found.end());
-      if (found.empty()) throw InputError(where + ": folder '" + item + "' holds no .csv, .sto or .mot file");
+      if (found.empty()) throw InputError(where + ": folder '" + item + "' holds no .csv, .sto, .mot or .mat file");
       out.insert(out.end(), found.begin(), found.end());
     } else if (fs::exists(path)) {
       out.push_back(path);

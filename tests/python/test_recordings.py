@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 import wristlab
-from conftest import cli_error, read_columns, run_cli
+from conftest import ROOT, cli_error, read_columns, run_cli
 
 TORQUES = """study = "small-torques"
 [synthetic]
@@ -91,3 +91,29 @@ def test_analyze_pointing_of_a_dict_is_the_command_line_of_the_file(tmp_path):
         s.pop("config", None)  # the file's name and text, which a dict does not have
     assert r.summary.keys() == expected.keys()
     assert r.summary["mean_of_subject_fits"] == expected["mean_of_subject_fits"]
+
+
+def test_mat_files_written_by_scipy_read_through_the_column_mapping(tmp_path):
+    """A recording saved with scipy.io.savemat (v5, at run time) under OpenSim's full-body names
+    gives the torques of its CSV twin, with columns= or with the model's built-in names."""
+    scipy_io = pytest.importorskip("scipy.io")
+    recording = ROOT / "tests" / "data" / "mat" / "recording.csv"
+    columns = read_columns(recording)
+    mat = tmp_path / "arm.mat"
+    scipy_io.savemat(mat, {"time": columns["time"], "pro_sup_r": columns["alpha"],
+                           "wrist_flex_r": columns["beta"], "wrist_dev_r": columns["gamma"],
+                           "subject": "M1"}, oned_as="column")
+    reference = wristlab.analyze_torques(recording).movements
+    mapped = wristlab.analyze_torques(mat, columns={"alpha": "pro_sup_r", "beta": "wrist_flex_r",
+                                                    "gamma": "wrist_dev_r"}).movements
+    named = wristlab.analyze_torques(mat, recordings={"opensim_coordinates": True,
+                                                      "opensim_model": "full_body", "side": "r"}).movements
+    def numbers(movements):  # all but the file's name
+        return {k: v for k, v in movements.items() if k != "recording"}
+    same_columns(numbers(mapped), numbers(reference))
+    same_columns(numbers(named), numbers(reference))
+    # A mapping naming a column the file lacks, and a sign that is not +-1: refused by name.
+    with pytest.raises(ValueError, match="columns.alpha names column 'ps'"):
+        wristlab.analyze_torques(mat, columns={"alpha": "ps"})
+    with pytest.raises(ValueError, match="a sign is"):
+        wristlab.analyze_torques(mat, columns={"alpha": "pro_sup_r"}, recordings={"signs": {"beta": 0.5}})

@@ -38,3 +38,20 @@ text = b"MATLAB 7.3 MAT-file, Platform: GLNXA64, Created on: wristlab tests HDF5
 header73 = text.ljust(116, b" ") + b"\0" * 8 + b"\x00\x02" + b"IM"
 with open(path, "r+b") as f:
     f.write(header73.ljust(512, b"\0"))
+
+# Files the reader refuses, each for one reason (mat_file_test.cpp).
+t = np.linspace(0.0, 0.1, 11)
+struct_array = np.empty((1, 2), dtype=[("time", "O")])
+struct_array[0, 0]["time"] = t
+struct_array[0, 1]["time"] = t
+bad = {
+    "bad_complex.mat": {"time": t, "alpha": t + 1j * t},
+    "bad_length.mat": {"time": t, "alpha": t[:10]},
+    "bad_nan.mat": {"time": t, "alpha": np.where(t > 0.05, np.nan, t)},
+    "bad_logical.mat": {"time": t, "alpha": t > 0.05},
+    "bad_cell.mat": {"time": t, "alpha": np.array([t, "x"], dtype=object)},
+    "bad_struct_array.mat": {"rec": struct_array},
+    "bad_3d.mat": {"time": t, "alpha": np.zeros((11, 2, 2))},
+}
+for name, variables in bad.items():
+    scipy.io.savemat(os.path.join(here, name), variables, oned_as="column")
