@@ -27,6 +27,14 @@ void quiet_matio() {
   std::call_once(once, [] { Mat_LogInitFunc("wristlab", matio_log); });
 }
 
+// matio keeps global state (its log function) and reads v7.3 files through HDF5, whose serial
+// build is not thread-safe: the studies read recordings on several threads, so one file at a
+// time goes through matio.
+std::mutex& matio_lock() {
+  static std::mutex m;
+  return m;
+}
+
 struct MatCloser {
   void operator()(mat_t* m) const { Mat_Close(m); }
 };
@@ -155,6 +163,7 @@ bool is_matlab_name(const std::string& s) {
 
 CsvTable read_mat_file(const std::string& path) {
   quiet_matio();
+  const std::lock_guard<std::mutex> lock(matio_lock());
   if (!std::filesystem::is_regular_file(path)) throw InputError(path + ": cannot open file");
   last_matio_message.clear();
   const MatFile mat(Mat_Open(path.c_str(), MAT_ACC_RDONLY));
@@ -206,6 +215,7 @@ void write_mat_file(const std::string& path, const CsvTable& t) {
   const std::filesystem::path target(path);
   if (target.has_parent_path()) std::filesystem::create_directories(target.parent_path());
   const std::string temp = path + ".tmp" + std::to_string(std::random_device{}());
+  const std::lock_guard<std::mutex> lock(matio_lock());
   try {
     {
       last_matio_message.clear();
