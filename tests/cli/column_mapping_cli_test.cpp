@@ -69,7 +69,9 @@ TEST(CliColumnMapping, InverseDynamicsReadsAndWritesMatFiles) {
   ASSERT_EQ(mat.exit_code, 0) << mat.err;
   const CsvTable a = read_csv_file(dir.file("t.csv")), b = read_table_file(dir.file("t.mat"));
   EXPECT_EQ(a.header, b.header);
-  EXPECT_EQ(a.rows, b.rows);  // 17 digits out, doubles in the .mat: the same text
+  ASSERT_EQ(a.rows.size(), b.rows.size());
+  for (std::size_t r = 0; r < a.rows.size(); ++r)  // the same doubles: CSV's 17 digits read back exactly
+    for (std::size_t c = 0; c < a.header.size(); ++c) EXPECT_EQ(a.number(r, c), b.number(r, c)) << a.header[c];
   EXPECT_EQ(a.header[2], "beta");
   EXPECT_EQ(a.rows[0][2], "0.20000000000000001");  // the sign applied
   // The .mat written is an input too.

@@ -1,6 +1,6 @@
-// libFuzzer target: the OpenSim Storage reader (io/storage), with and without OpenSim's wrist
-// names; a table it accepts and whose cells are all numbers is written back in radians and must
-// read back to the same numbers.
+// libFuzzer target: the OpenSim Storage reader (io/storage), with and without OpenSim's names of
+// the wrist coordinates (a full-body model's with a sign and an offset); a table it accepts and
+// whose cells are all numbers is written back in radians and must read back to the same numbers.
 #include <cmath>
 #include <sstream>
 
@@ -29,10 +29,16 @@ void round_trip(const wristlab::CsvTable& t) {
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace wristlab;
-  for (const bool opensim : {false, true}) {
+  for (int mapping = 0; mapping < 3; ++mapping) {
     std::istringstream in(fuzz::text(data, size));
     StorageReadOptions o;
-    o.mapping.opensim_coordinates = opensim;
+    o.mapping.opensim_coordinates = mapping > 0;
+    if (mapping == 2) {  // a full-body model's right arm, one joint's sign and zero changed
+      o.mapping.opensim_model = OpenSimModel::kFullBody;
+      o.mapping.side = BodySide::kRight;
+      o.mapping.signs.beta = -1;
+      o.mapping.offsets_deg.alpha = 45;
+    }
     try {
       const CsvTable t = read_storage(in, "fuzz.sto", o);
       fuzz::require(!t.header.empty() && t.header.front() == "time");

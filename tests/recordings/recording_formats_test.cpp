@@ -141,9 +141,9 @@ TEST(RecordingFormats, VariableStepsResampledGiveTheTorquesOfUniformSampling) {
   const auto resampled = torques_of(variable, o);
   const auto sampled = torques_of(dir.write("uniform.csv", recording_text(uniform)));
   ASSERT_EQ(resampled.size(), 3u);
-  // The spline misses the minimum-jerk profile by O(h^3) where its jerk jumps (the movement's
-  // start and end): 1e-6 rad; through the 20 Hz filter and two derivatives that is below 1e-4
-  // of the torques' scale (5e-3 N m here).
+  // The spline misses the minimum-jerk profile by O(h^3) where its jerk jumps (each movement's
+  // start and end), about 1e-6 rad; after the 20 Hz filter and two derivatives the torques
+  // (mean magnitudes 0.27-0.31 N m here) differ by 5e-8 N m at most (measured), within 5e-7.
   expect_same_torques(resampled, sampled, 5e-7, "resampled");
 }
 
