@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
+#include <limits>
 #include <memory>
 #include <mutex>
 #include <random>
@@ -200,35 +201,46 @@ CsvTable read_mat_file(const std::string& path) {
   return t;
 }
 
-void write_mat_file(const std::string& path, const CsvTable& t) {
-  quiet_matio();
-  // Everything is checked and converted before the file is created.
-  std::vector<std::vector<double>> columns(t.header.size(), std::vector<double>(t.rows.size()));
-  for (std::size_t c = 0; c < t.header.size(); ++c)
-    if (!is_matlab_name(t.header[c]))
-      throw InputError(path + ": column '" + t.header[c] + "' is not a MATLAB variable name");
-  for (std::size_t r = 0; r < t.rows.size(); ++r)
-    for (std::size_t c = 0; c < t.header.size(); ++c)
-      if (c >= t.rows[r].size() || !parse_number(t.rows[r][c], columns[c][r]))
-        throw InputError(path + ": data row " + std::to_string(r + 1) + ", column '" + t.header[c] +
-                         "' is not a finite number (a .mat file holds numbers here)");
+namespace {
+
+// A column to write: numbers (NaN allowed where the table says "nan") or text.
+struct OutColumn {
+  std::vector<double> numbers;
+  std::vector<std::string> text;
+  bool is_text = false;
+};
+
+// Creates a v5 file of the columns at a temporary name beside `path` and renames it over `path`.
+void write_columns(const std::string& path, const std::vector<std::string>& names, std::vector<OutColumn>& columns,
+                   std::size_t rows) {
   const std::filesystem::path target(path);
   if (target.has_parent_path()) std::filesystem::create_directories(target.parent_path());
   const std::string temp = path + ".tmp" + std::to_string(std::random_device{}());
   const std::lock_guard<std::mutex> lock(matio_lock());
+  const auto failed = [&](const std::string& what) {
+    return InputError(path + ": " + what + (last_matio_message.empty() ? std::string() : ": " + last_matio_message));
+  };
   try {
     {
       last_matio_message.clear();
       const MatFile mat(Mat_CreateVer(temp.c_str(), nullptr, MAT_FT_MAT5));
-      if (!mat) throw InputError(path + ": cannot create the file" +
-                                 (last_matio_message.empty() ? std::string() : ": " + last_matio_message));
-      for (std::size_t c = 0; c < t.header.size(); ++c) {
-        std::size_t dims[2] = {t.rows.size(), 1};
-        const MatVar v(Mat_VarCreate(t.header[c].c_str(), MAT_C_DOUBLE, MAT_T_DOUBLE, 2, dims,
-                                     columns[c].data(), MAT_F_DONT_COPY_DATA));
-        if (!v || Mat_VarWrite(mat.get(), v.get(), MAT_COMPRESSION_ZLIB) != 0)
-          throw InputError(path + ": cannot write column '" + t.header[c] + "'" +
-                           (last_matio_message.empty() ? std::string() : ": " + last_matio_message));
+      if (!mat) throw failed("cannot create the file");
+      for (std::size_t c = 0; c < names.size(); ++c) {
+        std::size_t dims[2] = {rows, 1};
+        OutColumn& col = columns[c];
+        MatVar v(col.is_text ? Mat_VarCreate(names[c].c_str(), MAT_C_CELL, MAT_T_CELL, 2, dims, nullptr, 0)
+                             : Mat_VarCreate(names[c].c_str(), MAT_C_DOUBLE, MAT_T_DOUBLE, 2, dims,
+                                             col.numbers.data(), MAT_F_DONT_COPY_DATA));
+        if (!v) throw failed("cannot write column '" + names[c] + "'");
+        // Text: a cell array of char row vectors (MATLAB's cellstr), each copied by matio.
+        for (std::size_t r = 0; col.is_text && r < rows; ++r) {
+          std::size_t text_dims[2] = {1, col.text[r].size()};
+          matvar_t* cell = Mat_VarCreate(nullptr, MAT_C_CHAR, MAT_T_UINT8, 2, text_dims, col.text[r].data(), 0);
+          if (!cell) throw failed("cannot write column '" + names[c] + "'");
+          Mat_VarSetCell(v.get(), static_cast<int>(r), cell);  // the cell array owns it from here
+        }
+        if (Mat_VarWrite(mat.get(), v.get(), MAT_COMPRESSION_ZLIB) != 0)
+          throw failed("cannot write column '" + names[c] + "'");
       }
     }
     std::filesystem::rename(temp, target);
@@ -237,6 +249,50 @@ void write_mat_file(const std::string& path, const CsvTable& t) {
     std::filesystem::remove(temp, ignored);
     throw;
   }
+}
+
+void check_names(const std::string& path, const CsvTable& t) {
+  for (const std::string& name : t.header)
+    if (!is_matlab_name(name)) throw InputError(path + ": column '" + name + "' is not a MATLAB variable name");
+  for (std::size_t r = 0; r < t.rows.size(); ++r)
+    if (t.rows[r].size() != t.header.size())
+      throw InputError(path + ": data row " + std::to_string(r + 1) + " has " + std::to_string(t.rows[r].size()) +
+                       " cells, the header " + std::to_string(t.header.size()));
+}
+
+}  // namespace
+
+void write_mat_file(const std::string& path, const CsvTable& t) {
+  quiet_matio();
+  // Everything is checked and converted before the file is created.
+  check_names(path, t);
+  std::vector<OutColumn> columns(t.header.size());
+  for (std::size_t c = 0; c < t.header.size(); ++c) {
+    columns[c].numbers.resize(t.rows.size());
+    for (std::size_t r = 0; r < t.rows.size(); ++r)
+      if (!parse_number(t.rows[r][c], columns[c].numbers[r]))
+        throw InputError(path + ": data row " + std::to_string(r + 1) + ", column '" + t.header[c] +
+                         "' is not a finite number (a .mat file holds numbers here)");
+  }
+  write_columns(path, t.header, columns, t.rows.size());
+}
+
+void write_mat_summary_table(const std::string& path, const CsvTable& t) {
+  quiet_matio();
+  check_names(path, t);
+  std::vector<OutColumn> columns(t.header.size());
+  for (std::size_t c = 0; c < t.header.size(); ++c) {
+    OutColumn& col = columns[c];
+    col.numbers.resize(t.rows.size());
+    for (std::size_t r = 0; r < t.rows.size() && !col.is_text; ++r) {
+      const std::string& cell = t.rows[r][c];
+      if (cell == "nan") col.numbers[r] = std::numeric_limits<double>::quiet_NaN();
+      else col.is_text = !parse_number(cell, col.numbers[r]);
+    }
+    if (col.is_text)
+      for (const auto& row : t.rows) col.text.push_back(row[c]);
+  }
+  write_columns(path, t.header, columns, t.rows.size());
 }
 
 }  // namespace wristlab

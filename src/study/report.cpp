@@ -9,6 +9,7 @@
 #include "wristlab/io/atomic_file.hpp"
 #include "wristlab/io/csv.hpp"
 #include "wristlab/io/json_writer.hpp"
+#include "wristlab/io/mat_file.hpp"
 #include "wristlab/model/kinematics.hpp"
 #include "wristlab/study/analysis.hpp"
 #include "wristlab/io/toml.hpp"
@@ -407,6 +408,11 @@ void write_study_outputs(const StudyConfig& c, const StudyResult& r, const std::
   if (r.movements) extra.emplace_back("trajectories.csv", trajectories_csv(c, r));
   for (const auto& [name, text] : extra)
     write_file_atomically((d / name).string(), [&](std::ostream& os) { os << text; });
+  // predictions.csv's columns as MATLAB variables (text columns as cellstr, NaN where "nan").
+  if (c.mat) {
+    std::istringstream in(csv);
+    write_mat_summary_table((d / "predictions.mat").string(), read_csv(in, "predictions.csv"));
+  }
 }
 
 }  // namespace wristlab

@@ -263,3 +263,21 @@ def test_no_growth_in_memory_over_1000_calls():
     growth = resident_kib() - before
     # A leak of one call's output arrays alone (6 x 1000 x 3 doubles = 144 kB) would add 144 MB.
     assert growth < 8 * 1024, f"resident memory grew by {growth} KiB"
+
+
+def test_predictions_mat_holds_the_columns_of_predictions_csv(tmp_path):
+    """[output] mat = true: predictions.mat, read with SciPy, has predictions.csv's columns."""
+    scipy_io = pytest.importorskip("scipy.io")
+    config = {"study": "mat", "output": {"mat": True}, "targets": {"count": 3},
+              "hypotheses": {"run": ["work", "path_length"]}}
+    wristlab.run_study(config, out=str(tmp_path))
+    csv_columns = read_columns(tmp_path / "predictions.csv")
+    mat = scipy_io.loadmat(tmp_path / "predictions.mat")
+    assert set(csv_columns) == {k for k in mat if not k.startswith("__")}
+    for name, column in csv_columns.items():
+        if column.dtype == object:  # text: a cell array of strings
+            assert [str(c[0]) if c.size else "" for c in mat[name][:, 0]] == list(column), name
+        else:
+            assert np.array_equal(mat[name][:, 0], column, equal_nan=True), name
+    wristlab.run_study({**config, "output": {}}, out=str(tmp_path / "without"))
+    assert not (tmp_path / "without" / "predictions.mat").exists()

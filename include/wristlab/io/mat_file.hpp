@@ -32,4 +32,10 @@ CsvTable read_mat_file(const std::string& path);
 /// cell that is not a finite number. Written to a temporary file and renamed over `path`.
 void write_mat_file(const std::string& path, const CsvTable& table);
 
+/// Writes a summary table (a study's predictions) as a .mat file (v5, compressed): a column whose
+/// cells are all numbers or "nan" as an n x 1 double vector (NaN where "nan"), any other as an
+/// n x 1 cell array of char row vectors (MATLAB's cellstr). Refused, before anything is written,
+/// for a column name that is not a MATLAB variable name or a row of another width.
+void write_mat_summary_table(const std::string& path, const CsvTable& table);
+
 }  // namespace wristlab

@@ -78,6 +78,7 @@ struct StudyOutputOptions : OutputFolder {
   /// The hypotheses (names in hypotheses.run, each predicting a movement) whose movements go
   /// to trajectories.csv; ["all"]: every one that predicts a movement.
   std::vector<std::string> trajectories;
+  bool mat = false;  ///< also write predictions.mat (io/mat_file.hpp)
 
   template <class Fields>
   void fields(Fields& f) {
@@ -85,6 +86,7 @@ struct StudyOutputOptions : OutputFolder {
     f("summary", summary, "how much of each sweep point summary.json holds");
     f("trajectories", trajectories,
       "hypotheses whose predicted movements go to trajectories.csv; [\"all\"]: every one that predicts a movement");
+    f("mat", mat, "also write predictions.mat: predictions.csv's columns as MATLAB variables");
   }
 };
 
@@ -232,6 +234,7 @@ struct StudyConfig {
   /// [output] trajectories: the hypotheses (names in hypotheses.run, each predicting a
   /// movement) whose movements go to trajectories.csv; empty: none.
   std::vector<std::string> trajectories;
+  bool mat = false;  ///< [output] mat: predictions.mat beside predictions.csv
   std::optional<SensitivitySpec> sensitivity;  ///< [sensitivity], if given
   std::optional<EstimateSpec> estimate;        ///< [estimate], if given
 
