@@ -148,7 +148,7 @@ TEST_F(ReportTest, BadOutputValuesAreRefusedWithFileLineAndKey) {
   EXPECT_EQ(error_of(kStudy + "[output]\nsummary = true\n"),
             "cfg.toml:9:11: key 'output.summary' must be a string: one of auto, full or compact");
   EXPECT_EQ(error_of(kStudy + "[output]\nsumary = \"full\"\n"),
-            "cfg.toml:9:1: unknown key 'output.sumary' (valid: folder, summary, trajectories)");
+            "cfg.toml:9:1: unknown key 'output.sumary' (valid: folder, mat, summary, trajectories)");
   EXPECT_EQ(error_of("output = 3\n" + kStudy),
             "cfg.toml:1:10: key 'output' must be a table");
 }
