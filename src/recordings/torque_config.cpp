@@ -77,11 +77,8 @@ TorqueStudyConfig torque_study_of_recording(const std::string& recording, const 
   c.header.name = fs::path(recording).stem().string();
   c.output_dir = (fs::path("results") / c.header.name).string();
   c.source = recording;
-  const bool degrees = options.angle_unit == AngleUnit::kDegrees;
-  const bool opensim_only = options.mapping.opensim_coordinates && options.mapping.side == BodySide::kNone;
-  // The other options are in the resolved config's [recordings].
-  c.text = "# wristlab analyze-torques --recording " + recording + " --params " + params +
-           (degrees ? " --degrees" : "") + (opensim_only ? " --opensim-coordinates" : "") + "\n";
+  // How the file is read (unit, mapping, resampling) is the resolved config's [recordings].
+  c.text = "# wristlab analyze-torques --recording " + recording + " --params " + params + "\n";
   c.recording = options;
   SubjectSpec s;
   s.name = "subject";
