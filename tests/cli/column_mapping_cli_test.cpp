@@ -93,5 +93,30 @@ TEST(CliColumnMapping, SimulateReadsOpenSimInverseDynamicsTorques) {
   expect_refused(run_cli("simulate --end-deg 10,0,0 --columns alpha=x"), "the column mapping");
 }
 
+TEST(CliColumnMapping, AStudyConfigMapsAMatrixOfAMatFile) {
+  // [recordings] columns names the matrix's columns; the movements are those of the CSV twin.
+  TempDir dir;
+  const std::string config = dir.write(
+      "study.toml",
+      "study = \"mat\"\n[recordings]\ncolumns = { time = \"data(:,1)\", alpha = \"data(:,2)\", beta = \"data(:,3)\", "
+      "gamma = \"data(:,4)\" }\n[[subjects]]\nname = \"S1\"\nparameters = { preset = \"male\" }\nrecordings = \"" +
+          data("mat/recording_matrix.mat") + "\"\n");
+  const auto mat = run_cli("analyze-torques --no-plots '" + config + "' --out '" + dir.file("mat") + "'");
+  ASSERT_EQ(mat.exit_code, 0) << mat.err;
+  const auto csv = run_cli("analyze-torques --no-plots --params male --recording '" + data("mat/recording.csv") +
+                           "' --out '" + dir.file("csv") + "'");
+  ASSERT_EQ(csv.exit_code, 0) << csv.err;
+  CsvTable a = read_csv_file(dir.file("mat/movements.csv")), b = read_csv_file(dir.file("csv/movements.csv"));
+  ASSERT_EQ(a.rows.size(), 3u);
+  ASSERT_EQ(a.rows.size(), b.rows.size());
+  const std::size_t from = a.column("start_s");  // the columns after the subject's and file's names
+  for (std::size_t r = 0; r < a.rows.size(); ++r)
+    for (std::size_t c = from; c < a.header.size(); ++c) EXPECT_EQ(a.rows[r][c], b.rows[r][c]) << a.header[c];
+  // The pointing analysis takes the same flags, refused the same way.
+  expect_refused(run_cli("analyze-pointing --no-plots '" + std::string(WRISTLAB_SOURCE_DIR) +
+                         "/configs/pointing-experiment.toml' --side l --out '" + dir.file("p") + "'"),
+                 "--side l needs --opensim-coordinates");
+}
+
 }  // namespace
 }  // namespace wristlab
