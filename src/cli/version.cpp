@@ -4,6 +4,7 @@
 
 #include <Eigen/Core>
 #include <IpoptConfig.h>
+#include <matio.h>
 #include <sundials/sundials_version.h>
 #include <toml++/toml.h>
 
@@ -28,6 +29,9 @@ std::string version_text() {
   os << "Ipopt " << IPOPT_VERSION << "\n";
   os << "Eigen " << EIGEN_WORLD_VERSION << "." << EIGEN_MAJOR_VERSION << "." << EIGEN_MINOR_VERSION << "\n";
   os << "toml++ " << TOML_LIB_MAJOR << "." << TOML_LIB_MINOR << "." << TOML_LIB_PATCH << "\n";
+  int matio_major = 0, matio_minor = 0, matio_release = 0;
+  Mat_GetLibraryVersion(&matio_major, &matio_minor, &matio_release);
+  os << "matio " << matio_major << "." << matio_minor << "." << matio_release << " (MATLAB .mat)\n";
 #ifdef WRISTLAB_HAVE_MPI
   // Allowed before MPI_Init (MPI 3.0, Section 8.1.1).
   char mpi[MPI_MAX_LIBRARY_VERSION_STRING] = "";

@@ -146,7 +146,7 @@ TEST(CliVersion, NamesTheSolverLibraries) {
   const auto r = run_cli("--version");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(r.out.rfind(std::string("wristlab ") + WRISTLAB_VERSION + "\n", 0), 0u) << r.out;
-  for (const char* line : {"\nSUNDIALS 6.", "\nNLopt 2.", "\nIpopt 3.", "\nEigen 3.", "\ntoml++ 3.", "\nMPI"})
+  for (const char* line : {"\nSUNDIALS 6.", "\nNLopt 2.", "\nIpopt 3.", "\nEigen 3.", "\ntoml++ 3.", "\nmatio 1.", "\nMPI"})
     EXPECT_NE(r.out.find(line), std::string::npos) << line << " in " << r.out;
 }
 
