@@ -28,7 +28,7 @@ std::string read_text(const std::string& path) {
 // The files of a folder that are recordings: CSV and OpenSim Storage files.
 bool is_recording_file(const fs::path& p) {
   const std::string ext = p.extension().string();
-  return ext == ".csv" || ext == ".sto" || ext == ".mot";
+  return ext == ".csv" || ext == ".sto" || ext == ".mot" || ext == ".mat";
 }
 
 std::vector<std::string> recordings_from_node(const toml::node& n, const std::string& where,
@@ -54,7 +54,7 @@ std::vector<std::string> recordings_from_node(const toml::node& n, const std::st
         if (entry.is_regular_file() && is_recording_file(entry.path()))
           found.push_back(entry.path().string());
       std::sort(found.begin(), found.end());
-      if (found.empty()) throw InputError(where + ": folder '" + item + "' holds no .csv, .sto or .mot file");
+      if (found.empty()) throw InputError(where + ": folder '" + item + "' holds no .csv, .sto, .mot or .mat file");
       out.insert(out.end(), found.begin(), found.end());
     } else if (fs::exists(path)) {
       out.push_back(path);
@@ -72,15 +72,14 @@ TorqueStudyConfig load_torque_study(const std::string& path) {
 }
 
 TorqueStudyConfig torque_study_of_recording(const std::string& recording, const std::string& params,
-                                            bool degrees, bool opensim_coordinates) {
+                                            const RecordingOptions& options) {
   TorqueStudyConfig c;
   c.header.name = fs::path(recording).stem().string();
   c.output_dir = (fs::path("results") / c.header.name).string();
   c.source = recording;
-  c.text = "# wristlab analyze-torques --recording " + recording + " --params " + params +
-           (degrees ? " --degrees" : "") + (opensim_coordinates ? " --opensim-coordinates" : "") + "\n";
-  c.recording.angle_unit = degrees ? AngleUnit::kDegrees : AngleUnit::kRadians;
-  c.recording.opensim_coordinates = opensim_coordinates;
+  // How the file is read (unit, mapping, resampling) is the resolved config's [recordings].
+  c.text = "# wristlab analyze-torques --recording " + recording + " --params " + params + "\n";
+  c.recording = options;
   SubjectSpec s;
   s.name = "subject";
   s.parameters = resolve_parameters(params);
