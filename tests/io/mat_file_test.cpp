@@ -13,7 +13,7 @@ namespace {
 
 std::string data(const std::string& name) { return std::string(WRISTLAB_SOURCE_DIR) + "/tests/data/mat/" + name; }
 
-std::string error_of(const std::string& path) {
+std::string mat_error(const std::string& path) {
   try {
     read_mat_file(path);
   } catch (const InputError& e) {
@@ -40,17 +40,17 @@ TEST(MatFile, EveryLayoutSciPyWritesReadsAsTheCsvTwin) {
 }
 
 TEST(MatFile, RefusesWithTheVariablesName) {
-  EXPECT_EQ(error_of(data("bad_complex.mat")), data("bad_complex.mat") + ": variable 'alpha' is complex; a recording is real");
-  EXPECT_EQ(error_of(data("bad_length.mat")),
+  EXPECT_EQ(mat_error(data("bad_complex.mat")), data("bad_complex.mat") + ": variable 'alpha' is complex; a recording is real");
+  EXPECT_EQ(mat_error(data("bad_length.mat")),
             data("bad_length.mat") + ": variable 'alpha' has 10 samples, variable 'time' 11 (every vector and "
                                      "every matrix column has one length)");
-  EXPECT_EQ(error_of(data("bad_nan.mat")), data("bad_nan.mat") + ": variable 'alpha', element 7: nan is not a finite number");
-  EXPECT_NE(error_of(data("bad_logical.mat")).find("variable 'alpha' is logical"), std::string::npos);
-  EXPECT_NE(error_of(data("bad_cell.mat")).find("variable 'alpha' is a cell array"), std::string::npos);
-  EXPECT_NE(error_of(data("bad_struct_array.mat")).find("variable 'rec' is a struct array"), std::string::npos);
-  EXPECT_NE(error_of(data("bad_3d.mat")).find("variable 'alpha' has 3 dimensions"), std::string::npos);
-  EXPECT_NE(error_of(data("recording.csv")).find("recording.csv: not a MATLAB .mat file"), std::string::npos);
-  EXPECT_EQ(error_of("/nonexistent/x.mat"), "/nonexistent/x.mat: cannot open file");
+  EXPECT_EQ(mat_error(data("bad_nan.mat")), data("bad_nan.mat") + ": variable 'alpha', element 7: nan is not a finite number");
+  EXPECT_NE(mat_error(data("bad_logical.mat")).find("variable 'alpha' is logical"), std::string::npos);
+  EXPECT_NE(mat_error(data("bad_cell.mat")).find("variable 'alpha' is a cell array"), std::string::npos);
+  EXPECT_NE(mat_error(data("bad_struct_array.mat")).find("variable 'rec' is a struct array"), std::string::npos);
+  EXPECT_NE(mat_error(data("bad_3d.mat")).find("variable 'alpha' has 3 dimensions"), std::string::npos);
+  EXPECT_NE(mat_error(data("recording.csv")).find("recording.csv: not a MATLAB .mat file"), std::string::npos);
+  EXPECT_EQ(mat_error("/nonexistent/x.mat"), "/nonexistent/x.mat: cannot open file");
 }
 
 TEST(MatFile, WrittenTablesReadBackBitForBitAndBadOnesLeaveNoFile) {
