@@ -108,6 +108,21 @@ std::string serialize_prediction(const Prediction& p) {
         for (int i = 0; i < 3; ++i) num((*v)[i]);
     }
   }
+  // The trials' summary, when there is one: "trials <n> <failed> <times>", per time the UCM sums
+  // (ss_ucm, ss_ort, ss_tot, dof), then "<finals>" and each final posture.
+  if (const TrialSummary* v = p.variability.get()) {
+    out += " trials " + std::to_string(v->trials) + ' ' + std::to_string(v->failed) + ' ' +
+           std::to_string(v->series.size());
+    for (const UcmSums& s : v->series) {
+      num(s.ss_ucm);
+      num(s.ss_ort);
+      num(s.ss_tot);
+      num(s.dof);
+    }
+    out += ' ' + std::to_string(v->finals.size());
+    for (const Eigen::Vector3d& q : v->finals)
+      for (int i = 0; i < 3; ++i) num(q[i]);
+  }
   return out;
 }
 
@@ -167,6 +182,29 @@ Prediction parse_prediction(const std::string& line, const std::string& where) {
       }
     }
     p.movement = std::move(m);
+    tok.clear();
+    is >> tok;
+  }
+  if (tok == "trials") {
+    const auto count = [&](const char* what) {
+      const double v = parse_number(next(), where);
+      if (!(v >= 0 && v <= 1e7) || v != static_cast<int>(v)) throw InputError(where + ": bad trials " + what);
+      return static_cast<int>(v);
+    };
+    auto v = std::make_shared<TrialSummary>();
+    v->trials = count("count");
+    v->failed = count("failures");
+    v->series.resize(static_cast<std::size_t>(count("time count")));
+    for (UcmSums& s : v->series) {
+      s.ss_ucm = parse_number(next(), where);
+      s.ss_ort = parse_number(next(), where);
+      s.ss_tot = parse_number(next(), where);
+      s.dof = parse_number(next(), where);
+    }
+    v->finals.resize(static_cast<std::size_t>(count("final posture count")));
+    for (Eigen::Vector3d& q : v->finals)
+      for (int i = 0; i < 3; ++i) q[i] = parse_number(next(), where);
+    p.variability = std::move(v);
     tok.clear();
     is >> tok;
   }

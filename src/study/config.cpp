@@ -192,6 +192,12 @@ StudyConfig parse_study_config(const toml::table& root, const std::string& text,
   // Local sensitivity and parameter estimation (src/study/analysis_config.cpp).
   detail::read_study_analyses(top, root, c);
 
+  // Repeated noisy movements per target (study/trials.hpp).
+  if (const toml::table* t = top.table("trials")) {
+    TrialOptions to = read_options<TrialOptions>(t, source, "trials");
+    if (to.count > 0) c.trials = to;
+  }
+
   // The summary's extent, once the number of sweep points is known.
   c.summary = output.summary == SummaryMode::kAuto ? default_summary_mode(c.sweep.size()) : output.summary;
   c.mat = output.mat;
@@ -243,6 +249,7 @@ std::string StudyConfig::resolved_toml() const {
   cc.verdicts = comparison;
   out.insert("comparison", options_table(cc));
   detail::write_study_analyses_toml(*this, out);
+  if (trials) out.insert("trials", options_table(*trials));
   std::ostringstream os;
   os << "# Resolved config of study '" << name << "': every value used, defaults included, paths\n"
      << "# absolute. `wristlab run` on this file reproduces the study.\n"

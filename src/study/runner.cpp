@@ -9,6 +9,7 @@
 #include <thread>
 
 #include "wristlab/common/parallel_for.hpp"
+#include "wristlab/common/error.hpp"
 #include "wristlab/common/units.hpp"
 #include "wristlab/study/analysis.hpp"
 
@@ -47,14 +48,22 @@ void summarise(HypothesisResult& h, const StudyConfig& c) {
   h.fit = fit_sine(theta, y, c.fit);
   h.peak_abs_delta_ps_deg = peak_abs(y);
   h.verdict = compare_with_experiment(h.fit, h.peak_abs_delta_ps_deg, c.experiment, c.comparison);
+  if (c.trials) {
+    std::vector<TargetTrialsRef> with;
+    for (const TargetResult& t : h.targets)
+      if (t.prediction.status != PredictionStatus::kFailed && t.prediction.variability)
+        with.push_back({t.target.angle_deg, t.prediction.variability.get()});
+    h.variability = std::make_shared<const HypothesisVariability>(analyse_study_trials(with, c.trials->ucm_options()));
+  }
 }
 
 }  // namespace
 
-Prediction predict_target(const Hypothesis& h, const Parameters& p, const Target& t, bool with_movement) {
+Prediction predict_target(const Hypothesis& h, const Parameters& p, const Target& t, bool with_movement,
+                          const TrialRequest* trials) {
   Prediction pr;
   try {
-    pr = h.predict(p, t, PredictionRequest{with_movement});
+    pr = h.predict(p, t, PredictionRequest{with_movement, trials});
   } catch (const std::exception& e) {
     pr = Prediction{};
     pr.status = PredictionStatus::kFailed;
@@ -72,6 +81,31 @@ Prediction predict_target(const Hypothesis& h, const Parameters& p, const Target
     pr.reason = "non-finite prediction" + (pr.reason.empty() ? "" : " (" + pr.reason + ")");
   }
   return pr;
+}
+
+void attach_trials(Prediction& pr, const Parameters& p, const TrialOptions& o, const TrialRequest& request,
+                   bool keep_movement) {
+  if (pr.status != PredictionStatus::kFailed) {
+    try {
+      int failed = 0;
+      std::shared_ptr<const TrialSet> set = pr.trials;
+      if (!set) {
+        std::shared_ptr<const PredictedMovement> m = pr.movement;
+        if (!m) m = std::make_shared<const PredictedMovement>(minimum_jerk_movement_to(p, pr.posture, o.duration_s));
+        set = std::make_shared<const TrialSet>(open_loop_trials(p, *m, request, &failed));
+      }
+      if (set->size() < 2)
+        throw NumericalError(std::to_string(set->size()) + " usable trial(s) of " + std::to_string(request.count));
+      TrialSummary s = summarise_trials(*set, o.ucm_options());
+      s.failed = failed;
+      pr.variability = std::make_shared<const TrialSummary>(std::move(s));
+    } catch (const std::exception& e) {
+      pr.status = PredictionStatus::kWarning;
+      pr.reason += (pr.reason.empty() ? "" : "; ") + std::string("trials: ") + e.what();
+    }
+  }
+  pr.trials.reset();
+  if (!keep_movement) pr.movement.reset();
 }
 
 std::size_t study_items(const StudyConfig& c) {
@@ -154,6 +188,7 @@ StudyResult run_study(const StudyConfig& c, const StudyRunOptions& o) {
   }
   std::vector<char> with_movement(nh);
   for (std::size_t h = 0; h < nh; ++h) with_movement[h] = writes_movements(c, h);
+  const bool trials = c.trials.has_value();
   std::atomic<std::size_t> computed{0};
   parallel_for(
       todo.size(), r.threads,
@@ -162,8 +197,16 @@ StudyResult run_study(const StudyConfig& c, const StudyRunOptions& o) {
         const std::size_t t = i % nt, h = (i / nt) % nh, p = i / (nt * nh);
         TargetResult& slot = r.points[p].hypotheses[h].targets[t];
         const auto s0 = Clock::now();
-        slot.prediction =
-            predict_target(*c.hypotheses[h].hypothesis, c.sweep[p].parameters, targets[t], with_movement[h]);
+        if (trials) {
+          // Trials seeded from the item's index: the same whatever the split (study/trials.hpp).
+          const TrialRequest request = trial_request(*c.trials, i);
+          slot.prediction = predict_target(*c.hypotheses[h].hypothesis, c.sweep[p].parameters, targets[t],
+                                           true, &request);
+          attach_trials(slot.prediction, c.sweep[p].parameters, *c.trials, request, with_movement[h]);
+        } else {
+          slot.prediction =
+              predict_target(*c.hypotheses[h].hypothesis, c.sweep[p].parameters, targets[t], with_movement[h]);
+        }
         check_prediction(slot.prediction, models[p], r.points[p].start, c.checks);
         slot.seconds = seconds_since(s0);
         ++computed;

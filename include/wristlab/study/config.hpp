@@ -21,6 +21,8 @@
 ///     [comparison]                       # experimental fits, thesis reference, verdict tolerances
 ///     [sensitivity]                      # local elasticities (not with [sweep]); analysis.hpp
 ///     [estimate]                         # parameter fit against the experiment; analysis.hpp
+///     [trials]                           # repeated noisy movements per target and their UCM
+///                                        #   analysis (study/trials.hpp, docs/variability.md)
 
 #include <cstddef>
 #include <memory>
@@ -39,6 +41,7 @@
 #include "wristlab/study/sensitivity.hpp"
 #include "wristlab/study/study_header.hpp"
 #include "wristlab/study/sweep.hpp"
+#include "wristlab/study/trials.hpp"
 
 namespace wristlab {
 
@@ -240,6 +243,8 @@ struct StudyConfig {
   bool mat = false;  ///< [output] mat: predictions.mat beside predictions.csv
   std::optional<SensitivitySpec> sensitivity;  ///< [sensitivity], if given
   std::optional<EstimateSpec> estimate;        ///< [estimate], if given
+  /// [trials], if given with count > 0: every hypothesis makes that many trials per target.
+  std::optional<TrialOptions> trials;
 
   /// The config with every value used, defaults included (the hypotheses' options too), and
   /// paths absolute: running it again gives the same predictions.

@@ -20,6 +20,7 @@
 #include "wristlab/numerics/solver_summary.hpp"
 #include "wristlab/study/predicted_movement.hpp"
 #include "wristlab/study/targets.hpp"
+#include "wristlab/study/trials.hpp"
 
 namespace wristlab {
 
@@ -48,6 +49,12 @@ struct Prediction {
   /// The movement behind the prediction, when the study asks for it ([output] trajectories;
   /// PredictionRequest::movement); null otherwise.
   std::shared_ptr<const PredictedMovement> movement;
+  /// The hypothesis's own trials to the target, when the request asks for trials and the
+  /// hypothesis makes them itself (a closed-loop controller; study/trials.hpp); null: the
+  /// runner makes open-loop trials from the movement. Not kept after the runner has reduced it.
+  std::shared_ptr<const TrialSet> trials;
+  /// What the study keeps of the target's trials ([trials]; study/trials.hpp); null without.
+  std::shared_ptr<const TrialSummary> variability;
 };
 
 /// What a study asks of one prediction.
@@ -55,6 +62,9 @@ struct PredictionRequest {
   /// Also the movement behind the prediction (Prediction::movement), from a hypothesis that
   /// predicts one (HypothesisTraits::movement): [output] trajectories.
   bool movement = false;
+  /// Trials to the target ([trials]; study/trials.hpp): a hypothesis that makes its own fills
+  /// Prediction::trials with trials->count of them; others ignore it. Null: no trials.
+  const TrialRequest* trials = nullptr;
 };
 
 /// A hypothesis about how the neuromuscular system resolves the redundancy of pointing: one

@@ -60,7 +60,15 @@ std::size_t study_items(const StudyConfig& config);
 /// after "exception: ") or a non-finite answer becomes a failed status with the reason. With
 /// `with_movement`, the movement behind it as well (PredictionRequest::movement).
 Prediction predict_target(const Hypothesis& hypothesis, const Parameters& params, const Target& target,
-                          bool with_movement = false);
+                          bool with_movement = false, const TrialRequest* trials = nullptr);
+
+/// The trials of one item ([trials]; study/trials.hpp) reduced into `prediction.variability`:
+/// the hypothesis's own (Prediction::trials), else open-loop trials from its movement (or from
+/// the minimum-jerk movement of options.duration_s to its posture). Never throws: a failure is a
+/// warning on the prediction with the reason. Drops Prediction::trials, and the movement unless
+/// `keep_movement`.
+void attach_trials(Prediction& prediction, const Parameters& params, const TrialOptions& options,
+                   const TrialRequest& request, bool keep_movement);
 
 /// One target's prediction.
 struct TargetResult {
@@ -78,6 +86,8 @@ struct HypothesisResult {
   SineFit fit;
   double peak_abs_delta_ps_deg = 0.0;  ///< over the fitted targets (Section 3.2.3's amplitude)
   Verdict verdict;
+  /// The UCM analysis of the targets' trials ([trials]); null without trials.
+  std::shared_ptr<const HypothesisVariability> variability;
   int usable_targets = 0;     ///< status ok or warning
   int warning_targets = 0;    ///< status warning
   int failed_targets = 0;
