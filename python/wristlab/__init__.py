@@ -34,6 +34,7 @@ from ._wristlab import (  # noqa: F401  (the public API)
     simulate_tremor,
     stiffness,
     targets,
+    ucm,
 )
 from . import _wristlab
 
@@ -41,7 +42,7 @@ __all__ = [
     "Parameters", "Target", "StudyResult", "AnalysisResult", "forward_acceleration", "hypotheses",
     "inverse_dynamics", "mass_matrix", "minimum_jerk", "pointing_direction", "posture_for", "predict",
     "register_hypothesis", "screen_coordinates", "simulate", "targets", "run_study", "analyze_torques",
-    "analyze_pointing", "modes", "frequency_response", "simulate_tremor", "stiffness",
+    "analyze_pointing", "modes", "frequency_response", "simulate_tremor", "stiffness", "ucm",
 ]
 
 

@@ -19,6 +19,7 @@ void add_analyze_pointing_command(CLI::App& app);
 void add_modes_command(CLI::App& app);
 void add_frequency_response_command(CLI::App& app);
 void add_tremor_command(CLI::App& app);
+void add_analyze_variability_command(CLI::App& app);
 
 /// `wristlab --version`: the version, then the version of each library the results depend on.
 std::string version_text();

@@ -20,6 +20,7 @@ int main(int argc, char** argv) {
   wristlab::cli::add_options_command(app);
   wristlab::cli::add_merge_command(app);
   wristlab::cli::add_analyze_pointing_command(app);
+  wristlab::cli::add_analyze_variability_command(app);
   wristlab::cli::add_modes_command(app);
   wristlab::cli::add_frequency_response_command(app);
   wristlab::cli::add_tremor_command(app);

@@ -98,13 +98,14 @@ void report(const StudyConfig& config, const StudyResult& result, const char* wh
   }
   std::cerr << who << ": results in " << config.output_dir << " (report.md, summary.json, predictions.csv"
             << (a && a->sensitivity ? ", elasticities.csv" : "") << (a && a->estimate ? ", estimate.csv" : "")
-            << ")\n";
+            << (config.trials ? ", variability.csv, variability-end.csv" : "") << ")\n";
 }
 
 void plots(const StudyConfig& config, const Options& o) {
   if (o.no_plots) return;
   const std::string summary = (std::filesystem::path(config.output_dir) / "summary.json").string();
   draw_plots("plot_study.py", {summary, config.output_dir}, "run");
+  if (config.trials) draw_plots("plot_variability.py", {config.output_dir}, "run");
 }
 
 void run(const Options& o) {

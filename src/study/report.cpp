@@ -15,6 +15,7 @@
 #include "wristlab/study/analysis.hpp"
 #include "wristlab/io/toml.hpp"
 #include "wristlab/study/path_comparison.hpp"
+#include "wristlab/study/variability_report.hpp"
 
 namespace wristlab {
 nlohmann::json json_number(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(); }
@@ -302,6 +303,7 @@ std::string summary_json_text(const StudyConfig& c, const StudyResult& r) {
   }
   if (r.analyses && r.analyses->sensitivity) j["sensitivity"] = sensitivity_json(c, *r.analyses->sensitivity);
   if (r.analyses && r.analyses->estimate) j["estimate"] = estimate_json(c, *r.analyses->estimate);
+  if (c.trials && r.complete) j["variability"] = variability_json(c, r);
   json run = {{"threads", r.threads}, {"wall_seconds", r.wall_seconds}, {"predict_seconds_by_hypothesis", per_hyp}};
   if (r.analyses && r.analyses->estimate) run["estimate_seconds"] = r.analyses->estimate->seconds;
   j["run"] = run;
@@ -412,6 +414,7 @@ std::string report_markdown(const StudyConfig& c, const StudyResult& r) {
   os << path_comparison_markdown(c, r);
   if (r.analyses && r.analyses->sensitivity) os << sensitivity_markdown(c, *r.analyses->sensitivity);
   if (r.analyses && r.analyses->estimate) os << estimate_markdown(c, *r.analyses->estimate);
+  os << variability_markdown(c, r);
 
   if (shown > 1) {
     os << "## Amplitude against the sweep\n\nPeak |dPS| [deg] (sine amplitude A in parentheses):\n\n| Point |";
@@ -452,6 +455,10 @@ void write_study_outputs(const StudyConfig& c, const StudyResult& r, const std::
   std::vector<std::pair<std::string, std::string>> extra;
   if (r.analyses && r.analyses->sensitivity) extra.emplace_back("elasticities.csv", elasticities_csv(*r.analyses->sensitivity));
   if (r.analyses && r.analyses->estimate) extra.emplace_back("estimate.csv", estimate_csv(c, *r.analyses->estimate));
+  if (c.trials) {
+    extra.emplace_back("variability.csv", variability_csv(c, r));
+    extra.emplace_back("variability-end.csv", variability_end_csv(c, r));
+  }
   for (std::size_t k = 0; k < 4; ++k)
     write_file_atomically((d / kStudyOutputFiles[k]).string(), [&](std::ostream& os) { os << *texts[k]; });
   if (r.movements) extra.emplace_back("trajectories.csv", trajectories_csv(c, r));
