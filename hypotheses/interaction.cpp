@@ -55,9 +55,16 @@ class Interaction final : public Hypothesis {
  public:
   explicit Interaction(const InteractionOptions& o) : o_(o) {}
 
-  Prediction predict(const Parameters& p, const Target& target, const PredictionRequest&) const override {
+  Prediction predict(const Parameters& p, const Target& target, const PredictionRequest& request) const override {
     Prediction pred;
     const InteractionPlan plan(p, target, o_.duration_s, o_.plan_model);
+    // For trials ([trials]; study/trials.hpp): the plan itself, the 2-DOF minimum-jerk path to
+    // the planned posture and the plan's torques (PS at its baseline), replayed open loop.
+    if (request.trials) {
+      PredictedMovement m = minimum_jerk_movement_to(p, plan.planned_posture(), o_.duration_s);
+      for (std::size_t k = 0; k < m.t.size(); ++k) m.tau[k] = plan.torque(m.t[k]);
+      pred.movement = std::make_shared<const PredictedMovement>(std::move(m));
+    }
     const SimulatorOptions so = o_.settle.simulation(o_.duration_s, plan.final_torque());
     const TorqueLaw law = [&plan](double t, const Eigen::Vector3d&, const Eigen::Vector3d&) {
       return plan.torque(t);

@@ -12,6 +12,7 @@
 #include "wristlab/study/config.hpp"
 #include "wristlab/study/progress.hpp"
 #include "wristlab/study/report.hpp"
+#include "wristlab/study/variability_report.hpp"
 #include "wristlab/study/runner.hpp"
 
 namespace wristlab::python {
@@ -63,6 +64,10 @@ py::dict run(const py::handle& config_in, const std::optional<std::string>& out,
   d["summary"] = from_json(summary_json(config, result));
   d["predictions_csv"] = predictions_csv(config, result);
   if (result.movements) d["trajectories_csv"] = trajectories_csv(config, result);
+  if (config.trials) {
+    d["variability_csv"] = variability_csv(config, result);
+    d["variability_end_csv"] = variability_end_csv(config, result);
+  }
   d["output_dir"] = config.output_dir;
   return d;
 }

@@ -103,22 +103,30 @@ class StudyResult:
     torques, screen_x, screen_y); None otherwise.
     """
 
-    def __init__(self, summary, predictions, output_dir=None, trajectories=None):
+    def __init__(self, summary, predictions, output_dir=None, trajectories=None, variability=None,
+                 variability_end=None):
         self.summary = summary
         self.predictions = predictions
         self.output_dir = output_dir
         self.fits = _fit_columns(summary)
         self.trajectories = trajectories
+        self.variability = variability
+        self.variability_end = variability_end
+
+    _TABLES = ("predictions", "fits", "trajectories", "variability", "variability_end")
 
     def to_pandas(self, table="predictions"):
-        """The predictions (or, with table="fits" or "trajectories", the fits or the
-        movements) as a pandas DataFrame."""
-        if table not in ("predictions", "fits", "trajectories"):
-            raise ValueError(f"table must be 'predictions', 'fits' or 'trajectories', got {table!r}")
+        """The predictions (or, with table="fits", "trajectories", "variability" or
+        "variability_end", the fits, the movements, or the UCM analysis of a study with [trials]
+        per target and normalised time or at the movement's end) as a pandas DataFrame."""
+        if table not in self._TABLES:
+            raise ValueError(f"table must be one of {', '.join(map(repr, self._TABLES))}, got {table!r}")
         if table == "trajectories" and self.trajectories is None:
             raise ValueError("this study wrote no trajectories (set [output] trajectories in its config)")
-        return _to_pandas({"predictions": self.predictions, "fits": self.fits,
-                           "trajectories": self.trajectories}[table])
+        if table.startswith("variability") and self.variability is None:
+            raise ValueError("this study made no trials (set [trials] count in its config)")
+        return _to_pandas({"predictions": self.predictions, "fits": self.fits, "trajectories": self.trajectories,
+                           "variability": self.variability, "variability_end": self.variability_end}[table])
 
     def __repr__(self):
         return f"StudyResult(study={self.summary['study']!r}, predictions={len(self.predictions['status'])})"
@@ -183,7 +191,9 @@ def run_study(config, out=None, threads=None, plots=False):
         out = os.fspath(out)
     r = _wristlab._run_study(config, out, threads)
     trajectories = _columns(r["trajectories_csv"]) if "trajectories_csv" in r else None
-    result = StudyResult(r["summary"], _columns(r["predictions_csv"]), out, trajectories)
+    variability = _columns(r["variability_csv"]) if "variability_csv" in r else None
+    variability_end = _columns(r["variability_end_csv"]) if "variability_end_csv" in r else None
+    result = StudyResult(r["summary"], _columns(r["predictions_csv"]), out, trajectories, variability, variability_end)
     if plots and out is not None:
         _draw_plots("plot_study.py", [os.path.join(out, "summary.json"), out])
     return result

@@ -11,6 +11,7 @@
 #include "wristlab/model/stiffness_limits.hpp"
 #include "wristlab/recordings/pointing_config.hpp"
 #include "wristlab/recordings/torque_config.hpp"
+#include "wristlab/recordings/variability_study.hpp"
 #include "wristlab/study/config.hpp"
 #include "wristlab/study/free_trajectory_hypothesis.hpp"
 #include "wristlab/study/hypothesis.hpp"
@@ -59,6 +60,8 @@ std::string reference() {
   table(os, "[sweep] kind = \"monte_carlo\"", option_rows<MonteCarloDesign>(),
         "Besides `kind` (grid, zip, monte_carlo, files) and [sweep.draws]; docs/study.md.");
   table(os, "[sensitivity]", option_rows<SensitivitySpec>());
+  table(os, "[trials]", option_rows<TrialOptions>(),
+        "Repeated noisy movements per target and their UCM analysis; docs/variability.md.");
   table(os, "[estimate]", option_rows<EstimateSpec>(),
         "Besides `parameters` = [{key, initial, lower, upper}, ...]; docs/study.md. The scales' defaults are "
         "the subjects' SDs of the fits file.");
@@ -77,6 +80,12 @@ std::string reference() {
   table(os, "[synthetic]", option_rows<PointingSyntheticOptions>(),
         "Present: the synthetic experiment; [synthetic.hypothesis_options] takes the hypothesis's own keys.");
   table(os, "[spread]", option_rows<SpreadOptions>());
+
+  os << "## The variability analysis (`wristlab analyze-variability`)\n\n";
+  table(os, "[trials]", option_rows<TrialSourceOptions>(),
+        "One source: `file`, `files` = [{file, target_angle_deg}, ...] or `pointing`; with `pointing` also the "
+        "keys of the study's [trials] (count default 20).");
+  table(os, "[ucm]", option_rows<UcmOptions>());
   return os.str();
 }
 

@@ -30,19 +30,6 @@ namespace {
 
 constexpr const char* kTrialCsvColumns[] = {"target_angle_deg", "trial", "time_s", "alpha", "beta", "gamma"};
 
-// The [trials] keys besides the noisy trials' (TrialOptions).
-struct TrialSourceOptions {
-  std::string file, pointing;
-  double angle_tolerance_deg = 20.0;
-  template <class Fields>
-  void fields(Fields& f) {
-    f.path("file", file, "trial CSV: target_angle_deg,trial,time_s,alpha,beta,gamma (radians)");
-    f.path("pointing", pointing, "a pointing-experiment config whose synthetic movements are repeated with noise");
-    f("angle_tolerance_deg", angle_tolerance_deg, Range{0.1, 180.0}, "deg",
-      "a trial ending farther than this (in target angle) from its target is refused");
-  }
-};
-
 // The target angle of a screen point, the convention of study/targets.hpp (0 radial, clockwise).
 double screen_angle_deg(const Eigen::Vector2d& xy) {
   const Target t0 = make_target(0.0, 15.0), t90 = make_target(90.0, 15.0);
@@ -98,7 +85,9 @@ TrialsByTarget read_trials_csv(const std::string& path) {
   for (auto& [angle, trials] : by) {
     out.angle_deg.push_back(angle);
     TrialSet set;
+    std::vector<std::string> origin;
     for (auto& [id, trial] : trials) {
+      origin.push_back(t.where(last_row[{angle, id}], col[0]) + " (trial " + std::to_string(id) + ")");
       if (trial.t.size() < 2) {
         const std::size_t r = last_row[{angle, id}];
         throw InputError(t.where(r, col[2]) + ": trial " + std::to_string(id) + " has a single sample; a trial needs at least 2");
@@ -106,29 +95,34 @@ TrialsByTarget read_trials_csv(const std::string& path) {
       set.push_back(std::move(trial));
     }
     out.sets.push_back(std::move(set));
+    out.origin.push_back(std::move(origin));
   }
   return out;
 }
 
 void check_trials(const TrialsByTarget& trials, double tolerance_deg,
                   const std::function<std::string(std::size_t, std::size_t)>& where) {
+  const auto place = [&](std::size_t k, std::size_t i) {
+    if (k < trials.origin.size() && i < trials.origin[k].size()) return trials.origin[k][i];
+    return where(k, i);
+  };
   for (std::size_t k = 0; k < trials.sets.size(); ++k) {
     const TrialSet& set = trials.sets[k];
     if (set.size() < 2) {
       std::ostringstream m;
-      m << where(k, 0) << ": target angle " << trials.angle_deg[k] << " deg has " << set.size()
+      m << place(k, 0) << ": target angle " << trials.angle_deg[k] << " deg has " << set.size()
         << " trial; the variance needs at least 2";
       throw InputError(m.str());
     }
     for (std::size_t i = 0; i < set.size(); ++i) {
-      if (const std::string e = validate(set[i]); !e.empty()) throw InputError(where(k, i) + ": " + e);
+      if (const std::string e = validate(set[i]); !e.empty()) throw InputError(place(k, i) + ": " + e);
       const Eigen::Vector2d xy = screen_coordinates(set[i].q.back());
       if (xy.norm() < 1e-6) continue;  // ends at the centre: no direction to judge
       const double a = screen_angle_deg(xy);
       if (angle_difference_deg(a, trials.angle_deg[k]) > tolerance_deg) {
         std::ostringstream m;
         m.precision(4);
-        m << where(k, i) << ": this trial ends at target angle " << a << " deg, not near " << trials.angle_deg[k]
+        m << place(k, i) << ": this trial ends at target angle " << a << " deg, not near " << trials.angle_deg[k]
           << " deg (angle_tolerance_deg " << tolerance_deg << "): trials of different targets mixed under one angle?";
         throw InputError(m.str());
       }
@@ -251,11 +245,7 @@ VariabilityStudyResult run_variability_study(const VariabilityStudyConfig& c) {
   if (!c.file.empty()) {
     r.trials = read_trials_csv(c.file);
     // Where a trial of the CSV is: its file (the rows were checked there already).
-    check_trials(r.trials, c.angle_tolerance_deg, [&](std::size_t k, std::size_t i) {
-      std::ostringstream m;
-      m << c.file << ": column 'target_angle_deg' " << r.trials.angle_deg[k] << ", trial " << i + 1 << " of that angle";
-      return m.str();
-    });
+    check_trials(r.trials, c.angle_tolerance_deg, [&](std::size_t, std::size_t) { return c.file; });
     r.source_note = "recorded trials of " + fs::path(c.file).filename().string();
   } else if (!c.files.empty()) {
     std::map<double, TrialSet> by;

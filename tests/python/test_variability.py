@@ -68,3 +68,20 @@ def test_bad_input_names_the_argument():
         wristlab.ucm(np.zeros((3, 4, 3)), ddof=2)
     with pytest.raises(ValueError, match="real numbers"):
         wristlab.ucm(np.array([["a"] * 3] * 2))
+
+
+def test_study_variability_tables_as_dataframes():
+    config = {"study": "py-trials", "targets": {"count": 3},
+              "hypotheses": {"run": ["work"]},
+              "trials": {"count": 4, "c_sdn": 0.1, "bootstrap": 20}}
+    r = wristlab.run_study(config, threads=1)
+    end = r.to_pandas("variability_end")
+    assert list(end["target_angle_deg"]) == ["0", "120", "240", "pooled"]
+    assert list(end["trials"]) == [4, 4, 4, 12]
+    series = r.to_pandas("variability")
+    assert len(series) == 4 * 101  # three targets and the pooled rows at 101 normalised times
+    assert series["v_tot"].iloc[0] == 0.0  # t = 0: every trial starts at rest at neutral
+    assert "variability" in r.summary
+    with pytest.raises(ValueError, match="no trials"):
+        wristlab.run_study({"study": "p", "targets": {"count": 3}, "hypotheses": {"run": ["work"]}},
+                           threads=1).to_pandas("variability")

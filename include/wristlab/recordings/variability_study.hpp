@@ -21,6 +21,7 @@
 /// target, a missing or non-finite sample, time not increasing) is an InputError naming the file,
 /// line and column, raised before anything is written.
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -35,6 +36,9 @@ namespace wristlab {
 struct TrialsByTarget {
   std::vector<double> angle_deg;
   std::vector<TrialSet> sets;
+  /// Where each trial is, for errors: "file:line L (data row R), column 'target_angle_deg'" of
+  /// its last sample in a CSV, or its file (empty: the caller says).
+  std::vector<std::vector<std::string>> origin;
 };
 
 /// Reads a trial CSV (columns target_angle_deg, trial, time_s, alpha, beta, gamma; radians).
@@ -42,11 +46,24 @@ struct TrialsByTarget {
 /// strictly increasing times. Throws InputError naming file, line and column.
 TrialsByTarget read_trials_csv(const std::string& path);
 
-/// Refuses (InputError naming `where(target, trial)`) a target with fewer than 2 trials and a
+/// Refuses (InputError naming trials.origin, or else `where(target, trial)`) a target with fewer than 2 trials and a
 /// trial whose final screen point lies more than tolerance_deg (of target angle) from its
 /// target's direction.
 void check_trials(const TrialsByTarget& trials, double tolerance_deg,
                   const std::function<std::string(std::size_t target, std::size_t trial)>& where);
+
+/// The [trials] keys of analyze-variability besides those of the noisy trials (TrialOptions).
+struct TrialSourceOptions {
+  std::string file, pointing;
+  double angle_tolerance_deg = 20.0;
+  template <class Fields>
+  void fields(Fields& f) {
+    f.path("file", file, "trial CSV: target_angle_deg,trial,time_s,alpha,beta,gamma (radians)");
+    f.path("pointing", pointing, "a pointing-experiment config whose synthetic movements are repeated with noise");
+    f("angle_tolerance_deg", angle_tolerance_deg, Range{0.1, 180.0}, "deg",
+      "a trial ending farther than this (in target angle) from its target is refused");
+  }
+};
 
 /// A trial file of a list.
 struct TrialFileSpec {
