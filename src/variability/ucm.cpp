@@ -42,10 +42,12 @@ UcmValues ucm_values(const UcmSums& s) {
 
 namespace {
 
+// The mean as the first posture plus the mean offset from it: exact for coincident postures
+// (whose deviations are then exactly 0, not rounding), and more accurate for small spreads.
 Eigen::Vector3d mean_of(const std::vector<Eigen::Vector3d>& x) {
-  Eigen::Vector3d m = Eigen::Vector3d::Zero();
-  for (const Eigen::Vector3d& v : x) m += v;
-  return m / static_cast<double>(x.size());
+  Eigen::Vector3d offset = Eigen::Vector3d::Zero();
+  for (const Eigen::Vector3d& v : x) offset += v - x.front();
+  return x.front() + offset / static_cast<double>(x.size());
 }
 
 }  // namespace
