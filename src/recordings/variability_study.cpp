@@ -135,10 +135,14 @@ VariabilityStudyConfig load_variability_study(const std::string& path) {
   if (!f) throw InputError(path + ": cannot open config");
   std::ostringstream text;
   text << f.rdbuf();
+  return parse_variability_study(text.str(), path, fs::path(path).parent_path().string());
+}
+
+VariabilityStudyConfig parse_variability_study(const std::string& text, const std::string& path,
+                                               const std::string& base_dir) {
   VariabilityStudyConfig c;
   c.source = path;
-  c.text = text.str();
-  const std::string base_dir = fs::path(path).parent_path().string();
+  c.text = text;
   const toml::table root = parse_toml(c.text, path);
   TomlOptions top(&root, path, "");
   const StudyStart start = read_study_start(top, base_dir);

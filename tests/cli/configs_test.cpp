@@ -9,6 +9,7 @@
 #include "wristlab/io/toml.hpp"
 #include "wristlab/recordings/pointing_config.hpp"
 #include "wristlab/recordings/torque_config.hpp"
+#include "wristlab/recordings/variability_study.hpp"
 #include "wristlab/study/config.hpp"
 #include "wristlab/study/report.hpp"
 #include "wristlab/study/runner.hpp"
@@ -30,12 +31,15 @@ TEST(ReadyConfigs, EveryConfigLoads) {
       EXPECT_NO_THROW(load_torque_study(entry.path().string()));
     } else if (name == "pointing-experiment.toml") {
       EXPECT_NO_THROW(load_pointing_study(entry.path().string()));
+    } else if (name == "variability-pointing.toml") {
+      EXPECT_NO_THROW(load_variability_study(entry.path().string()));
     } else {
       EXPECT_NO_THROW(load_study_config(entry.path().string()));
     }
     ++loaded;
   }
-  EXPECT_EQ(loaded, 16);  // the configs listed in docs/study.md, chapter2-torques and pointing-experiment
+  // The configs listed in docs/study.md, chapter2-torques, pointing-experiment and variability-pointing.
+  EXPECT_EQ(loaded, 19);
 }
 
 TEST(ReadyConfigs, TheDefaultStudyIsTheThesisChapter3Setup) {
@@ -64,6 +68,9 @@ TEST(ReadyConfigs, EveryWrittenConfigReadsBackToItself) {
     } else if (name == "pointing-experiment.toml") {
       written = load_pointing_study(entry.path().string()).resolved_toml();
       again = parse_pointing_study(written, "config.toml", "").resolved_toml();
+    } else if (name == "variability-pointing.toml") {
+      written = load_variability_study(entry.path().string()).resolved_toml();
+      again = parse_variability_study(written, "config.toml", "").resolved_toml();
     } else {
       written = load_study_config(entry.path().string()).resolved_toml();
       again = parse_study_config(written, "config.toml", "").resolved_toml();

@@ -87,6 +87,9 @@ struct VariabilityStudyConfig {
 
 /// Reads and checks the config (relative paths relative to the file's folder).
 VariabilityStudyConfig load_variability_study(const std::string& path);
+/// The same from text; relative paths relative to `base_dir`.
+VariabilityStudyConfig parse_variability_study(const std::string& text, const std::string& source,
+                                               const std::string& base_dir);
 
 /// The analysis.
 struct VariabilityStudyResult {
