@@ -117,7 +117,7 @@ TEST_F(StudyTest, MinimalConfigGetsTheDefaults) {
 }
 
 TEST_F(StudyTest, ConfigErrorsNameFileLineColumnAndKey) {
-  EXPECT_EQ(error_of("colour = 3\n" + kMinimal), "cfg.toml:1:1: unknown key 'colour' (valid: checks, comparison, description, estimate, fit, hypotheses, output, parameters, sensitivity, study, sweep, targets, threads)");
+  EXPECT_EQ(error_of("colour = 3\n" + kMinimal), "cfg.toml:1:1: unknown key 'colour' (valid: checks, comparison, description, estimate, fit, hypotheses, output, parameters, sensitivity, study, sweep, targets, threads, trials)");
   EXPECT_EQ(error_of(kMinimal + "[targets]\ncount = \"72\"\n"),
             "cfg.toml:5:9: key 'targets.count' must be an integer in [1, 3600]");
   EXPECT_EQ(error_of(kMinimal + "[targets]\nradius_deg = 0\n"),
