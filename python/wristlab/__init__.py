@@ -196,6 +196,8 @@ def run_study(config, out=None, threads=None, plots=False):
     result = StudyResult(r["summary"], _columns(r["predictions_csv"]), out, trajectories, variability, variability_end)
     if plots and out is not None:
         _draw_plots("plot_study.py", [os.path.join(out, "summary.json"), out])
+        if variability is not None:
+            _draw_plots("plot_variability.py", [out])
     return result
 
 
