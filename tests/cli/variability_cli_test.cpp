@@ -104,6 +104,35 @@ TEST(CliAnalyzeVariability, BadTrialSetsAreRefusedWithFileLineAndColumn) {
   expect_trials_refused(replace_line(good, 7, "0,1,0.1,0,0,0"), "t.csv:7 (data row 6), column 'time_s': time 0.1 s does not increase");
 }
 
+TEST(CliAnalyzeVariability, StorageFileListGivesTheSameAsTheCsv) {
+  // The CSV's eight trials written one per .sto file (radians, inDegrees=no): the same numbers.
+  test::TempDir dir;
+  std::istringstream in(manifold_trials_csv());
+  const CsvTable t = read_csv(in, "trials");
+  std::string files = "files = [";
+  for (int id = 1; id <= 8; ++id) {
+    std::ostringstream sto;
+    sto << "version=1\nnColumns=4\ninDegrees=no\nendheader\ntime\talpha\tbeta\tgamma\n";
+    std::string angle;
+    for (std::size_t r = 0; r < t.rows.size(); ++r)
+      if (t.rows[r][1] == std::to_string(id)) {
+        angle = t.rows[r][0];
+        sto << t.rows[r][2] << '\t' << t.rows[r][3] << '\t' << t.rows[r][4] << '\t' << t.rows[r][5] << '\n';
+      }
+    const std::string name = "t" + std::to_string(id) + ".sto";
+    dir.write(name, sto.str());
+    files += (id > 1 ? ", " : "") + std::string("{file = \"") + name + "\", target_angle_deg = " + angle + "}";
+  }
+  dir.write("t.csv", manifold_trials_csv());
+  const std::string a = dir.write("a.toml", variability_config("t.csv"));
+  const std::string b = dir.write("b.toml", "study = \"v\"\n[trials]\n" + files + "]\n[ucm]\nbootstrap = 100\n");
+  ASSERT_EQ(test::run_cli("analyze-variability '" + a + "' --no-plots --out '" + dir.file("a") + "'").exit_code, 0);
+  const test::CommandResult r = test::run_cli("analyze-variability '" + b + "' --no-plots --out '" + dir.file("b") + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(test::read_text(dir.file("a/variability-end.csv")), test::read_text(dir.file("b/variability-end.csv")));
+  EXPECT_EQ(test::read_text(dir.file("a/variability.csv")), test::read_text(dir.file("b/variability.csv")));
+}
+
 TEST(CliAnalyzeVariability, ConfigNeedsExactlyOneSource) {
   test::TempDir dir;
   const std::string cfg = dir.write("v.toml", "study = \"v\"\n[trials]\ncount = 5\n");
