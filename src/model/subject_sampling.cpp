@@ -5,32 +5,18 @@
 #include <sstream>
 
 #include "wristlab/common/error.hpp"
+#include "wristlab/numerics/random.hpp"
 
 namespace wristlab {
 namespace {
 
-// SplitMix64: decorrelates the per-sample seeds derived from (seed, k).
-std::uint64_t splitmix(std::uint64_t x) {
-  x += 0x9e3779b97f4a7c15ull;
-  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ull;
-  x = (x ^ (x >> 27)) * 0x94d049bb133111ebull;
-  return x ^ (x >> 31);
-}
-
-// Inverse-CDF-free draws from the engine's raw output keep the sample identical across
-// standard libraries: uniform from 53 random bits, normal by Box-Muller.
-double uniform01(std::mt19937_64& g) { return (static_cast<double>(g() >> 11) + 0.5) * 0x1.0p-53; }
-
-double standard_normal(std::mt19937_64& g) {
-  const double u1 = uniform01(g), u2 = uniform01(g);
-  return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * 3.14159265358979323846 * u2);
-}
-
-double draw(const ParameterDraw& d, std::mt19937_64& g) {
+// The draws come from numerics/random.hpp's streams (raw-output uniforms, Box-Muller normals), so
+// the sample is identical across standard libraries.
+double draw(const ParameterDraw& d, RandomStream& g) {
   switch (d.kind) {
-    case ParameterDraw::Kind::kNormal: return d.a + d.b * standard_normal(g);
-    case ParameterDraw::Kind::kLognormal: return d.a * std::exp(d.b * standard_normal(g));
-    case ParameterDraw::Kind::kUniform: return d.a + (d.b - d.a) * uniform01(g);
+    case ParameterDraw::Kind::kNormal: return d.a + d.b * g.normal();
+    case ParameterDraw::Kind::kLognormal: return d.a * std::exp(d.b * g.normal());
+    case ParameterDraw::Kind::kUniform: return d.a + (d.b - d.a) * g.uniform();
   }
   return d.a;
 }
@@ -55,13 +41,13 @@ std::string validate(const MonteCarloDesign& d) {
 }
 
 Parameters sample_subject(const Parameters& base, const MonteCarloDesign& d, std::size_t k) {
-  std::mt19937_64 gen(splitmix(d.seed ^ splitmix(static_cast<std::uint64_t>(k) + 1)));
+  RandomStream gen(derive_seed(d.seed, static_cast<std::uint64_t>(k)));
   const Parameters male = male_parameters(), female = female_parameters();
   std::string last_problem;
   for (int attempt = 0; attempt <= d.max_redraws; ++attempt) {
     Parameters p = base;
     if (d.between_presets) {
-      const double u = uniform01(gen);
+      const double u = gen.uniform();
       for (const ParameterField& f : parameter_fields())
         if (f.name != "g") f.set(p, f.get(male) + u * (f.get(female) - f.get(male)));
     }

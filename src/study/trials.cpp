@@ -6,8 +6,11 @@
 namespace wristlab {
 
 SimulatorOptions default_trial_simulator() {
+  // rtol 1e-5: the V's of configs/variability.toml's work trials within 1e-4 (relative) of those
+  // at 1e-6 (dV within 5e-5), far inside their sampling error over 50 trials (CI half-width 0.04
+  // in dV), at two thirds of the time (docs/benchmarks.md).
   SimulatorOptions s;
-  s.relative_tolerance = 1e-6;
+  s.relative_tolerance = 1e-5;
   s.absolute_tolerance = 1e-9;
   s.output_dt = 0.005;
   s.method = IntegrationMethod::kAdams;

@@ -35,7 +35,8 @@
 namespace wristlab {
 
 /// The trial integrator's defaults: Adams with the model's exact Newton matrix (the noisy torque
-/// is a function of time alone), samples every 5 ms (101 over a 0.5 s movement).
+/// is a function of time alone), relative tolerance 1e-5, absolute 1e-9, samples every 5 ms (101
+/// over a 0.5 s movement).
 SimulatorOptions default_trial_simulator();
 
 /// The [trials] table of a study.
