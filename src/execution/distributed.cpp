@@ -42,7 +42,10 @@ MpiContext::MpiContext([[maybe_unused]] int* argc, [[maybe_unused]] char*** argv
   if (!launched) return;
   int initialised = 0;
   MPI_Initialized(&initialised);
-  if (!initialised && MPI_Init(argc, argv) != MPI_SUCCESS) throw NumericalError("MPI_Init failed");
+  // Serialized: worker threads call MPI (the shared counter) one at a time, under its mutex.
+  int provided = 0;
+  if (!initialised && MPI_Init_thread(argc, argv, MPI_THREAD_SERIALIZED, &provided) != MPI_SUCCESS)
+    throw NumericalError("MPI_Init_thread failed");
   active_ = true;
   MPI_Comm_rank(MPI_COMM_WORLD, &rank_);
   MPI_Comm_size(MPI_COMM_WORLD, &size_);
@@ -81,6 +84,59 @@ std::vector<std::string> MpiContext::gather(const std::string& mine) const {
 #else
   return {mine};
 #endif
+}
+
+void MpiContext::barrier() const {
+#ifdef WRISTLAB_HAVE_MPI
+  if (active_) MPI_Barrier(MPI_COMM_WORLD);
+#endif
+}
+
+#ifdef WRISTLAB_HAVE_MPI
+struct SharedCounter::Window {
+  MPI_Win win = MPI_WIN_NULL;
+  long long* base = nullptr;
+};
+#else
+struct SharedCounter::Window {};
+#endif
+
+SharedCounter::SharedCounter([[maybe_unused]] const MpiContext& mpi) {
+#ifdef WRISTLAB_HAVE_MPI
+  if (!mpi.active() || mpi.size() == 1) return;
+  window_ = std::make_unique<Window>();
+  const MPI_Aint bytes = mpi.rank() == 0 ? static_cast<MPI_Aint>(sizeof(long long)) : 0;
+  if (MPI_Win_allocate(bytes, sizeof(long long), MPI_INFO_NULL, MPI_COMM_WORLD, &window_->base, &window_->win) !=
+      MPI_SUCCESS)
+    throw NumericalError("MPI_Win_allocate failed (the shared item counter)");
+  if (mpi.rank() == 0) {
+    MPI_Win_lock(MPI_LOCK_EXCLUSIVE, 0, 0, window_->win);
+    *window_->base = 0;
+    MPI_Win_unlock(0, window_->win);
+  }
+  MPI_Barrier(MPI_COMM_WORLD);  // nobody counts before rank 0 has set the counter
+#endif
+}
+
+SharedCounter::~SharedCounter() {
+#ifdef WRISTLAB_HAVE_MPI
+  if (window_) MPI_Win_free(&window_->win);
+#endif
+}
+
+std::size_t SharedCounter::next() {
+  std::lock_guard<std::mutex> lock(mutex_);
+#ifdef WRISTLAB_HAVE_MPI
+  if (window_) {
+    const long long one = 1;
+    long long got = 0;
+    MPI_Win_lock(MPI_LOCK_SHARED, 0, 0, window_->win);
+    MPI_Fetch_and_op(&one, &got, MPI_LONG_LONG, 0, 0, MPI_SUM, window_->win);
+    MPI_Win_unlock(0, window_->win);
+    return static_cast<std::size_t>(got);
+  }
+#endif
+  return local_++;
 }
 
 void MpiContext::abort(int code) const {

@@ -174,34 +174,45 @@ Prediction parse_prediction(const std::string& line, const std::string& where) {
   return p;
 }
 
+std::map<std::size_t, Prediction> read_journal(const std::string& path, const std::string& config_fingerprint,
+                                               std::size_t* whole_bytes) {
+  const std::string header = std::string(kMagic) + " " + config_fingerprint;
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path + ": cannot read journal");
+  std::stringstream all;
+  all << in.rdbuf();
+  const std::string text = all.str();
+  // Only whole lines count: a last line without its newline was cut short by a kill.
+  const auto last_nl = text.find_last_of('\n');
+  const std::size_t keep = last_nl == std::string::npos ? 0 : last_nl + 1;
+  if (whole_bytes) *whole_bytes = keep;
+  std::istringstream lines(text.substr(0, keep));
+  std::string line;
+  std::getline(lines, line);
+  if (line.rfind(kMagic, 0) != 0) throw InputError(path + ":1: not a wristlab journal");
+  if (line != header)
+    throw InputError(path + ":1: this journal was written for another config (fingerprint " +
+                     line.substr(std::min(line.size(), std::strlen(kMagic) + 1)) +
+                     ", this config " + config_fingerprint + "); remove it or run without --resume");
+  std::map<std::size_t, Prediction> out;
+  for (std::size_t line_no = 2; std::getline(lines, line); ++line_no) {
+    const std::string where = path + ":" + std::to_string(line_no);
+    const auto space = line.find(' ');
+    if (space == std::string::npos) throw InputError(where + ": malformed record");
+    const double index = parse_number(line.substr(0, space), where);
+    if (index < 0 || index != static_cast<double>(static_cast<std::size_t>(index)))
+      throw InputError(where + ": bad item index");
+    out[static_cast<std::size_t>(index)] = parse_prediction(line.substr(space + 1), where);
+  }
+  return out;
+}
+
 Journal::Journal(const std::string& path, const std::string& config_fingerprint, bool resume)
     : path_(path) {
   const std::string header = std::string(kMagic) + " " + config_fingerprint;
   if (resume && std::filesystem::exists(path)) {
-    std::ifstream in(path, std::ios::binary);
-    std::stringstream all;
-    all << in.rdbuf();
-    const std::string text = all.str();
-    // Only whole lines count: a last line without its newline was cut short by a kill.
-    const auto last_nl = text.find_last_of('\n');
-    const std::size_t keep = last_nl == std::string::npos ? 0 : last_nl + 1;
-    std::istringstream lines(text.substr(0, keep));
-    std::string line;
-    std::getline(lines, line);
-    if (line.rfind(kMagic, 0) != 0) throw InputError(path + ":1: not a wristlab journal");
-    if (line != header)
-      throw InputError(path + ":1: this journal was written for another config (fingerprint " +
-                       line.substr(std::min(line.size(), std::strlen(kMagic) + 1)) +
-                       ", this config " + config_fingerprint + "); remove it or run without --resume");
-    for (std::size_t line_no = 2; std::getline(lines, line); ++line_no) {
-      const std::string where = path + ":" + std::to_string(line_no);
-      const auto space = line.find(' ');
-      if (space == std::string::npos) throw InputError(where + ": malformed record");
-      const double index = parse_number(line.substr(0, space), where);
-      if (index < 0 || index != static_cast<double>(static_cast<std::size_t>(index)))
-        throw InputError(where + ": bad item index");
-      finished_[static_cast<std::size_t>(index)] = parse_prediction(line.substr(space + 1), where);
-    }
+    std::size_t keep = 0;
+    finished_ = read_journal(path, config_fingerprint, &keep);
     std::filesystem::resize_file(path, keep);
     file_ = std::fopen(path.c_str(), "a");
   } else {

@@ -33,15 +33,39 @@ StudyRunOptions run_options(const StudyExecutionOptions& o, std::atomic<std::siz
   return ro;
 }
 
-// "index prediction" lines of the items this run computed.
-std::string serialize_computed(const StudyResult& r, std::size_t items, const WorkSlice& slice,
-                               const std::map<std::size_t, Prediction>* finished) {
-  std::ostringstream os;
-  for (std::size_t i = 0; i < items; ++i) {
-    if (!slice.owns(i) || (finished && finished->count(i))) continue;
-    os << i << ' ' << serialize_prediction(r.item(i)) << '\n';
+// "journal-rank-R.txt" (an MPI rank's journal) -> true.
+bool is_rank_journal(const std::string& f) {
+  const std::string pre = "journal-rank-", suf = ".txt";
+  if (f.rfind(pre, 0) != 0 || f.size() <= pre.size() + suf.size() || !f.ends_with(suf)) return false;
+  const std::string r = f.substr(pre.size(), f.size() - pre.size() - suf.size());
+  return r.find_first_not_of("0123456789") == std::string::npos;
+}
+
+// Every journal of the output folder: journal.txt and the MPI ranks' journal-rank-R.txt.
+std::vector<std::string> journal_files(const StudyConfig& c) {
+  std::vector<std::string> out;
+  if (!fs::is_directory(c.output_dir)) return out;
+  for (const auto& entry : fs::directory_iterator(c.output_dir)) {
+    const std::string f = entry.path().filename().string();
+    if (f == "journal.txt" || is_rank_journal(f)) out.push_back(entry.path().string());
   }
-  return os.str();
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+// The finished items of every journal of the output folder (whatever split wrote them).
+std::map<std::size_t, Prediction> read_all_journals(const StudyConfig& c) {
+  std::map<std::size_t, Prediction> out;
+  for (const std::string& f : journal_files(c))
+    for (auto& [i, p] : read_journal(f, study_fingerprint(c))) out.emplace(i, std::move(p));
+  return out;
+}
+
+void remove_journals(const StudyConfig& c) {
+  for (const std::string& f : journal_files(c)) {
+    std::error_code ec;
+    fs::remove(f, ec);
+  }
 }
 
 // "shard-I-of-N.txt" -> (I, N); nothing for other names.
@@ -85,11 +109,11 @@ bool write_all(int fd, const std::string& text) {
 // thread), each sending "index prediction" lines through a pipe; the parent journals them as
 // they arrive. Items the workers did not send (a worker died) are left out of `finished`.
 void run_in_workers(const StudyConfig& c, const StudyExecutionOptions& o, int n, Journal& journal,
-                    std::map<std::size_t, Prediction>& finished) {
+                    const std::map<std::size_t, Prediction>& earlier, std::map<std::size_t, Prediction>& finished) {
   using Clock = std::chrono::steady_clock;
   const auto t0 = Clock::now();
   const std::size_t items = study_items(c);
-  finished = journal.finished();
+  finished = earlier;
   struct Worker {
     pid_t pid = -1;
     int fd = -1;
@@ -192,6 +216,10 @@ std::string study_fingerprint(const StudyConfig& c) {
 
 std::string journal_path(const StudyConfig& c) { return (fs::path(c.output_dir) / "journal.txt").string(); }
 
+std::string rank_journal_path(const StudyConfig& c, int rank) {
+  return (fs::path(c.output_dir) / ("journal-rank-" + std::to_string(rank) + ".txt")).string();
+}
+
 std::string shard_path(const StudyConfig& c, const WorkSlice& s) {
   return (fs::path(c.output_dir) / ("shard-" + std::to_string(s.part + 1) + "-of-" +
                                     std::to_string(s.parts) + ".txt")).string();
@@ -203,31 +231,65 @@ StudyExecutionSummary execute_study(const StudyConfig& c, const StudyExecutionOp
   std::atomic<std::size_t> started{0};
   StudyRunOptions ro = run_options(o, started);
 
-  // Over MPI: each rank computes its slice, rank 0 gathers them and finishes the study.
+  // Over MPI: the ranks take items from a shared counter as they become free (dynamic
+  // scheduling), each journals what it finishes in its own file, and rank 0 gathers the
+  // predictions and finishes the study.
   if (o.mpi && o.mpi->active() && o.mpi->size() > 1) {
-    ro.slice = o.mpi->slice();
-    const StudyResult mine = run_study(c, ro);
-    const std::vector<std::string> all = o.mpi->gather(serialize_computed(mine, items, ro.slice, nullptr));
-    if (o.mpi->rank() != 0) {
+    const MpiContext& mpi = *o.mpi;
+    // Every rank reads the same journals (any earlier split: one process or any rank count)
+    // before any rank writes, so all agree on what is left.
+    if (!o.resume && mpi.rank() == 0) remove_journals(c);
+    std::map<std::size_t, Prediction> earlier;
+    if (o.resume) earlier = read_all_journals(c);
+    mpi.barrier();
+    Journal journal(rank_journal_path(c, mpi.rank()), study_fingerprint(c), o.resume);
+    ro.finished = &earlier;
+    ro.on_item_done = [&journal](std::size_t i, const Prediction& p) { journal.record(i, p); };
+    StudyResult mine;
+    {
+      SharedCounter counter(mpi);
+      ro.deal = [&counter] { return counter.next(); };
+      mine = run_study(c, ro);
+    }
+    std::ostringstream computed;
+    for (std::size_t i = 0; i < items; ++i) {
+      const Prediction& p = mine.item(i);
+      if (earlier.count(i) || p.reason == kNotComputedHere) continue;
+      computed << i << ' ' << serialize_prediction(p) << '\n';
+    }
+    const std::vector<std::string> all = mpi.gather(computed.str());
+    if (mpi.rank() != 0) {
       out.outcome = StudyExecutionSummary::Outcome::kOtherRank;
       return out;
     }
-    std::map<std::size_t, Prediction> finished;
+    std::map<std::size_t, Prediction> finished = earlier;
     for (std::size_t r = 0; r < all.size(); ++r) parse_items(all[r], "MPI rank " + std::to_string(r), finished);
     StudyRunOptions merge;
     merge.threads = o.threads;
     merge.finished = &finished;
+    merge.stop_requested = [] { return true; };  // nothing is computed here
     out.result = run_study(c, merge);
-    if (!out.result.complete) throw NumericalError("MPI: the ranks' predictions do not cover the study");
+    out.file = journal.path();
+    if (!out.result.complete) {  // stopped early (Ctrl-C, max_new_items): the journals hold the rest
+      out.outcome = StudyExecutionSummary::Outcome::kInterrupted;
+      return out;
+    }
+    out.result.reused = earlier.size();
+    out.result.computed = finished.size() - earlier.size();
     write_study_outputs(c, out.result, c.output_dir);
+    remove_journals(c);
     return out;
   }
 
   // One process, or one shard: every finished item goes to the journal as it completes.
   const std::string file = o.shard ? shard_path(c, *o.shard) : journal_path(c);
+  if (!o.shard && !o.resume) remove_journals(c);
   Journal journal(file, study_fingerprint(c), o.resume);
+  // Resuming a run of MPI ranks (any number): their journals count too.
+  std::map<std::size_t, Prediction> earlier = journal.finished();
+  if (!o.shard && o.resume) earlier.merge(read_all_journals(c));
   if (o.shard) ro.slice = *o.shard;
-  ro.finished = &journal.finished();
+  ro.finished = &earlier;
   ro.on_item_done = [&journal](std::size_t i, const Prediction& p) { journal.record(i, p); };
   // Hypotheses that serialise (Ipopt) run in worker processes; the parent then computes only
   // what they left (nothing, unless a worker died) and fits the curves.
@@ -235,7 +297,7 @@ StudyExecutionSummary execute_study(const StudyConfig& c, const StudyExecutionOp
   const int processes = o.shard ? 1 : worker_processes(c, o);
   const auto t0 = std::chrono::steady_clock::now();
   if (processes > 1) {
-    run_in_workers(c, o, processes, journal, from_workers);
+    run_in_workers(c, o, processes, journal, earlier, from_workers);
     ro.finished = &from_workers;
     out.processes = processes;
   }
@@ -244,14 +306,13 @@ StudyExecutionSummary execute_study(const StudyConfig& c, const StudyExecutionOp
     // Report the workers' run as this process's: its wall time, what it computed and reused.
     out.result.threads = processes;
     out.result.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    out.result.reused = journal.finished().size();
-    out.result.computed = from_workers.size() - journal.finished().size() + out.result.computed;
+    out.result.reused = earlier.size();
+    out.result.computed = from_workers.size() - earlier.size() + out.result.computed;
   }
   out.file = file;
   const bool slice_done = [&] {
     for (std::size_t i = 0; i < items; ++i)
-      if (ro.slice.owns(i) && out.result.item(i).reason == kNotComputedHere &&
-          !journal.finished().count(i))
+      if (ro.slice.owns(i) && out.result.item(i).reason == kNotComputedHere && !earlier.count(i))
         return false;
     return true;
   }();
@@ -265,6 +326,7 @@ StudyExecutionSummary execute_study(const StudyConfig& c, const StudyExecutionOp
   }
   write_study_outputs(c, out.result, c.output_dir);
   journal.remove();
+  remove_journals(c);
   return out;
 }
 

@@ -330,7 +330,7 @@ OptimalControlResult solve_optimal_control(const OptimalControlProblem& problem,
                                            const SparseNlpOptions& nlp_options) {
   CollocationNlp nlp(problem, options);
   const Eigen::VectorXd x0 = nlp.variables_of(guess);
-  const SparseNlpResult r = solve_sparse_ipopt(nlp, x0, nlp_options);
+  const SparseNlpResult r = solve_sparse_nlp(nlp, x0, nlp_options);
   OptimalControlResult out;
   out.summary = r.summary;
   out.cost = r.objective;

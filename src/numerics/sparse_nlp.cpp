@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "ipopt_support.hpp"
+#include "wristlab/numerics/newton_kkt.hpp"
 
 namespace wristlab {
 
@@ -189,6 +190,18 @@ SparseNlpResult solve_sparse_ipopt(SparseNlp& nlp, const Eigen::VectorXd& x0,
     os << " (constraint violation " << r.max_violation << " > " << o.constraint_tolerance << ")";
     r.summary.message += os.str();
   }
+  return r;
+}
+
+SparseNlpResult solve_sparse_nlp(SparseNlp& nlp, const Eigen::VectorXd& x0, const SparseNlpOptions& o) {
+  if (o.solver == SparseSolver::kIpopt || o.hessian != HessianMode::kExact) return solve_sparse_ipopt(nlp, x0, o);
+  SparseNlpOptions newton = o;
+  newton.max_iterations = std::min(o.max_iterations, 50);
+  SparseNlpResult r = solve_sparse_newton(nlp, x0, newton);
+  if (r.summary.ok()) return r;
+  const std::string why = r.summary.message;
+  r = solve_sparse_ipopt(nlp, x0, o);
+  r.summary.message += " (" + why + ")";
   return r;
 }
 

@@ -364,13 +364,13 @@ Prediction predict_free_trajectory(const Parameters& p, const Target& target, Fr
   FreeTrajectory tr = solve_free_trajectory(p, target, cost, o);
   pred.cost = tr.cost;
   pred.solver = tr.summary;
-  pred.diagnostics["ipopt_constraint_violation"] = tr.max_violation;
+  pred.diagnostics["constraint_violation"] = tr.max_violation;
   const Eigen::Vector3d q_end = tr.q.back();
   pred.diagnostics["path_distance_from_minimum_jerk_deg"] =
       largest_distance_from_minimum_jerk(predicted_movement(tr)) / kDeg;
   if (!tr.summary.ok()) {
     pred.status = PredictionStatus::kFailed;
-    pred.reason = "ipopt: " + tr.summary.message;
+    pred.reason = "ipopt: " + tr.summary.message;  // a Newton failure ends in Ipopt
     if (trajectory) *trajectory = std::move(tr);
     return pred;
   }

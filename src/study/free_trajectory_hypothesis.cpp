@@ -56,9 +56,12 @@ HypothesisInfo free_trajectory_hypothesis(std::string name, std::string descript
         return std::make_unique<FreeTrajectoryHypothesis>(o.cost, o.free);
       },
       [](const FreeTrajectoryHypothesisOptions& o) {
-        // A free trajectory is one Ipopt solve a target; its counterpart is SLSQP's.
-        return o.path == MovementPath::kMinimumJerk ? MinimumJerkPathHypothesis::traits()
-                                                   : HypothesisTraits{true, MovementPath::kFree};
+        // A free trajectory is one sparse NLP solve a target: Newton's (thread-safe) unless
+        // Ipopt is asked for (solver = "ipopt", or the limited-memory Hessian, which only Ipopt
+        // has), whose MUMPS serialises; its counterpart is SLSQP's.
+        if (o.path == MovementPath::kMinimumJerk) return MinimumJerkPathHypothesis::traits();
+        const bool ipopt = o.free.nlp.solver == SparseSolver::kIpopt || o.free.hessian != HessianMode::kExact;
+        return HypothesisTraits{ipopt, MovementPath::kFree};
       });
 }
 

@@ -155,9 +155,18 @@ StudyResult run_study(const StudyConfig& c, const StudyRunOptions& o) {
   std::vector<char> with_movement(nh);
   for (std::size_t h = 0; h < nh; ++h) with_movement[h] = writes_movements(c, h);
   std::atomic<std::size_t> computed{0};
+  std::atomic<bool> dealt_out{false};
   parallel_for(
       todo.size(), r.threads,
       [&](std::size_t k) {
+        if (o.deal) {  // the position comes from the dealer, not from this process's order
+          if (dealt_out.load()) return;
+          k = o.deal();
+          if (k >= todo.size()) {
+            dealt_out = true;
+            return;
+          }
+        }
         const std::size_t i = todo[k];
         const std::size_t t = i % nt, h = (i / nt) % nh, p = i / (nt * nh);
         TargetResult& slot = r.points[p].hypotheses[h].targets[t];

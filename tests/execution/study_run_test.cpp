@@ -118,7 +118,12 @@ TEST(StudyExecution, IpoptHypothesesChooseWorkerProcesses) {
   StudyExecutionOptions o;
   o.threads = 2;
   EXPECT_EQ(worker_processes(load(dir, "a.toml", "a"), o), 1);  // threads suffice
-  const StudyConfig free = load(dir, "b.toml", "b", "study = \"b\"\n[hypotheses]\nrun = [\"min_torque\"]\n");
+  // A free trajectory by Newton's solver (the default) is thread-safe: threads suffice.
+  const StudyConfig newton = load(dir, "n.toml", "n", "study = \"n\"\n[hypotheses]\nrun = [\"min_torque\"]\n");
+  EXPECT_EQ(worker_processes(newton, o), 1);
+  // By Ipopt (MUMPS serialises) it runs in worker processes.
+  const StudyConfig free = load(dir, "b.toml", "b",
+                                "study = \"b\"\n[hypotheses]\nrun = [\"min_torque\"]\n[hypotheses.min_torque]\nsolver = \"ipopt\"\n");
   EXPECT_EQ(worker_processes(free, o), 2);  // one per thread
   o.processes = 1;
   EXPECT_EQ(worker_processes(free, o), 1);  // asked for none
@@ -212,6 +217,8 @@ TEST(StudyExecution, KilledCliRunResumesToTheSameOutputs) {
 }
 
 TEST(StudyExecution, TwoMpiRanksEqualOneProcess) {
+  // The ranks take items from a shared counter (dynamic scheduling): however the items fall,
+  // the outputs are those of one process.
   if (!MpiContext::built_with_mpi()) GTEST_SKIP() << "built without MPI";
   TempDir dir;
   const std::string cfg = dir.write("m.toml", kConfig);
@@ -223,6 +230,77 @@ TEST(StudyExecution, TwoMpiRanksEqualOneProcess) {
                           "' > '" + dir.file("mpi.log") + "' 2>&1";
   ASSERT_EQ(std::system(cmd.c_str()), 0) << read_text(dir.file("mpi.log"));
   expect_same_outputs(dir.file("one"), dir.file("two"));
+}
+
+// mpirun as root, any number of ranks on this machine.
+std::string mpirun(int ranks) {
+  return "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 mpirun --oversubscribe -np " +
+         std::to_string(ranks) + " ";
+}
+
+TEST(StudyExecution, KilledMpiRankResumesWithTwoRanksOrOne) {
+  if (!MpiContext::built_with_mpi()) GTEST_SKIP() << "built without MPI";
+  // 1728 fast items (0.6 ms each). Rank 1 of two is SIGKILLed once its journal holds 30
+  // items: mpirun then ends the job; the journals keep every finished item. Resumed with two
+  // ranks and (from a copy) with one process, both give the uninterrupted outputs byte for byte.
+  TempDir dir;
+  const std::string cfg = dir.write("k.toml", "study = \"k\"\n[targets]\ncount = 72\n[hypotheses]\nrun = "
+                                              "[\"interaction\"]\n[sweep]\nK_aa_scale = [1, 1.25, 1.5, 1.75, 2, 2.25, 2.5, 2.75, 3, 3.25, 3.5, "
+                                              "3.75, 4, 4.25, 4.5, 4.75, 5, 5.5, 6, 6.5, 7, 7.5, 8, 9]\n");
+  const std::string cli = WRISTLAB_CLI_PATH;
+  ASSERT_EQ(std::system(("'" + cli + "' run '" + cfg + "' --no-plots --out '" + dir.file("whole") +
+                         "' 2>/dev/null").c_str()), 0);
+  const std::string out = dir.file("killed"), log = dir.file("killed.log");
+  const std::string journal = out + "/journal-rank-1.txt";
+  // The rank to kill is the child of mpirun whose environment says rank 1 (polled every 10 ms,
+  // for at most 60 s: the kill waits for the run's progress, not for a time).
+  const int code = std::system((mpirun(2) + "'" + cli + "' run '" + cfg + "' --threads 1 --no-plots --out '" + out +
+                                "' > '" + log + "' 2>&1 & pid=$!; for i in $(seq 6000); do [ -f '" + journal +
+                                "' ] && [ $(wc -l < '" + journal + "') -ge 31 ] && break; sleep 0.01; done; " +
+                                "for p in $(cat /proc/$pid/task/*/children); do tr '\\0' '\\n' < /proc/$p/environ | " +
+                                "grep -qx OMPI_COMM_WORLD_RANK=1 && kill -KILL $p; done; wait $pid")
+                                   .c_str());
+  EXPECT_NE(code, 0) << read_text(log);  // the job ended with an error, not with outputs
+  ASSERT_FALSE(fs::exists(out + "/predictions.csv")) << "the run finished before the kill";
+  // mpirun's own message names the rank that died.
+  EXPECT_NE(read_text(log).find("signal 9"), std::string::npos) << read_text(log);
+  ASSERT_TRUE(fs::exists(journal));
+  const std::string copy = dir.file("killed-copy");
+  fs::copy(out, copy);
+
+  const std::string resume2 = mpirun(2) + "'" + cli + "' run '" + cfg + "' --threads 1 --resume --no-plots --out '" +
+                              out + "' > '" + dir.file("resume2.log") + "' 2>&1";
+  ASSERT_EQ(std::system(resume2.c_str()), 0) << read_text(dir.file("resume2.log"));
+  expect_same_outputs(dir.file("whole"), out);
+  EXPECT_FALSE(fs::exists(journal));  // the journals are removed once the outputs are written
+
+  const auto one = test::run_cli("run '" + cfg + "' --resume --no-plots --out '" + copy + "'");
+  ASSERT_EQ(one.exit_code, 0) << one.err;
+  EXPECT_NE(one.err.find("taken from earlier runs"), std::string::npos) << one.err;
+  expect_same_outputs(dir.file("whole"), copy);
+}
+
+TEST(StudyExecution, FreeTrajectoriesAreTheSameOnThreadsWorkersAndRanks) {
+  // min_torque_change (Newton's solver, thread-safe) on 6 targets: one thread, two threads,
+  // two worker processes and two MPI ranks (dynamic scheduling) give the same outputs.
+  TempDir dir;
+  const std::string cfg = dir.write("f.toml", "study = \"f\"\n[targets]\ncount = 6\n[hypotheses]\nrun = "
+                                              "[\"min_torque_change\", \"coupled_interaction\"]\n");
+  const std::string cli = WRISTLAB_CLI_PATH;
+  const auto run = [&](const std::string& name, const std::string& flags) {
+    const auto r = test::run_cli("run '" + cfg + "' --no-plots " + flags + " --out '" + dir.file(name) + "'");
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+  };
+  run("one", "--threads 1 --processes 1");
+  run("threads", "--threads 2 --processes 1");
+  run("workers", "--threads 1 --processes 2");
+  expect_same_outputs(dir.file("one"), dir.file("threads"));
+  expect_same_outputs(dir.file("one"), dir.file("workers"));
+  if (!MpiContext::built_with_mpi()) GTEST_SKIP() << "built without MPI";
+  const std::string cmd = mpirun(2) + "'" + cli + "' run '" + cfg + "' --threads 1 --no-plots --out '" +
+                          dir.file("ranks") + "' > '" + dir.file("mpi.log") + "' 2>&1";
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << read_text(dir.file("mpi.log"));
+  expect_same_outputs(dir.file("one"), dir.file("ranks"));
 }
 
 TEST(StudyExecution, ShardOptionIsChecked) {

@@ -324,7 +324,7 @@ TEST(FreeTrajectory, RefuseBadOptionsWithFileLineAndKey) {
 }
 
 TEST(FreeTrajectory, IpoptFailureIsAFailedPredictionWithTheReason) {
-  const Prediction pr = make_hypothesis_with("min_torque", "max_iterations = 1\n")->predict(mean_parameters(), make_target(0, 15));
+  const Prediction pr = make_hypothesis_with("min_torque", "max_iterations = 1\nsolver = \"ipopt\"\n")->predict(mean_parameters(), make_target(0, 15));
   EXPECT_EQ(pr.status, PredictionStatus::kFailed);
   EXPECT_NE(pr.reason.find("Ipopt Maximum_Iterations_Exceeded"), std::string::npos) << pr.reason;
   ASSERT_TRUE(pr.solver);
@@ -341,6 +341,7 @@ count = 4
 run = ["min_torque", "potential_energy"]
 [hypotheses.min_torque]
 max_iterations = 2
+solver = "ipopt"
 )", "inline.toml", ".");
   const StudyResult r = run_study(c);
   ASSERT_TRUE(r.complete);
@@ -351,6 +352,30 @@ max_iterations = 2
   EXPECT_EQ(r.points[0].hypotheses[1].usable_targets, 4);
 }
 
+TEST(FreeTrajectory, NewtonAndIpoptAgree) {
+  // Two solvers of the same discrete problems at the default grids, 12 targets 30 deg apart:
+  // Newton's method on the KKT conditions (the default; no fallback to Ipopt is taken at these targets) and
+  // Ipopt's interior point. Both meet the KKT conditions to 1e-10, which moves the posture by
+  // ~1e-9 deg on these well-conditioned problems; 1e-6 deg is the tolerance issue 25 set for
+  // "unchanged" predictions. The costs agree to 1e-9 relative for the same reason.
+  for (FreeTrajectoryCost cost : {FreeTrajectoryCost::kTorque, FreeTrajectoryCost::kTorqueChange,
+                                  FreeTrajectoryCost::kJerk}) {
+    FreeTrajectoryOptions newton = free_trajectory_defaults(cost), ipopt = newton;
+    ipopt.nlp.solver = SparseSolver::kIpopt;
+    for (const Target& t : every(30.0)) {
+      const Prediction a = predict_free_trajectory(mean_parameters(), t, cost, newton);
+      const Prediction b = predict_free_trajectory(mean_parameters(), t, cost, ipopt);
+      ASSERT_EQ(a.status, PredictionStatus::kOk) << a.reason;
+      ASSERT_EQ(b.status, PredictionStatus::kOk) << b.reason;
+      ASSERT_TRUE(a.solver && b.solver);
+      EXPECT_EQ(a.solver->message.rfind("newton: converged", 0), 0u) << a.solver->message;
+      EXPECT_EQ(b.solver->message, "Ipopt Solve_Succeeded") << t.angle_deg;
+      for (int j = 0; j < 3; ++j) EXPECT_NEAR(a.posture[j] / kDeg, b.posture[j] / kDeg, 1e-6) << t.angle_deg;
+      EXPECT_NEAR(a.cost, b.cost, 1e-9 * b.cost) << t.angle_deg;
+    }
+  }
+}
+
 TEST(FreeTrajectory, ReportsIpoptsNumbersPerTarget) {
   for (const char* name : {"min_torque", "min_torque_change", "min_jerk_free"}) {
     const Prediction pr = make_hypothesis(name)->predict(mean_parameters(), make_target(120, 15));
@@ -358,7 +383,7 @@ TEST(FreeTrajectory, ReportsIpoptsNumbersPerTarget) {
     ASSERT_TRUE(pr.solver) << name;
     EXPECT_EQ(pr.solver->status, SolverStatus::kConverged) << name;
     EXPECT_GE(pr.solver->iterations, 1) << name;
-    EXPECT_LE(pr.diagnostics.at("ipopt_constraint_violation"), 1e-10) << name;
+    EXPECT_LE(pr.diagnostics.at("constraint_violation"), 1e-10) << name;
     EXPECT_GT(pr.cost, 0.0) << name;
   }
 }

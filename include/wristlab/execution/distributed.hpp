@@ -5,6 +5,8 @@
 /// study's work items as WorkSlice does (common/work_slice.hpp).
 
 #include <cstddef>
+#include <memory>
+#include <mutex>
 #include <string>
 #include <vector>
 
@@ -32,6 +34,8 @@ class MpiContext {
 
   /// Every rank's string, in rank order, on rank 0 (other ranks get an empty vector).
   std::vector<std::string> gather(const std::string& mine) const;
+  /// Waits until every rank is here (nothing without MPI).
+  void barrier() const;
   /// Stops all ranks after an error on one of them.
   [[noreturn]] void abort(int code) const;
 
@@ -42,6 +46,26 @@ class MpiContext {
   bool active_ = false;
   int rank_ = 0;
   int size_ = 1;
+};
+
+/// A counter shared by all ranks, for dynamic scheduling: next() returns 0, 1, 2, ... over all
+/// ranks together, each value to exactly one caller, in the order the calls reach rank 0 (an
+/// MPI window on rank 0 and MPI_Fetch_and_op, so no rank has to answer requests: a rank busy
+/// with a slow item holds back nobody). Without active MPI it counts locally. Constructed and
+/// destroyed collectively (every rank at the same point); next() is thread-safe.
+class SharedCounter {
+ public:
+  explicit SharedCounter(const MpiContext& mpi);
+  ~SharedCounter();
+  SharedCounter(const SharedCounter&) = delete;
+  SharedCounter& operator=(const SharedCounter&) = delete;
+  std::size_t next();
+
+ private:
+  struct Window;
+  std::unique_ptr<Window> window_;
+  std::mutex mutex_;
+  std::size_t local_ = 0;
 };
 
 }  // namespace wristlab

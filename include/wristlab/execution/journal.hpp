@@ -28,6 +28,13 @@ std::string serialize_prediction(const Prediction& p);
 /// Throws InputError (with `where` in the message) on a malformed line.
 Prediction parse_prediction(const std::string& line, const std::string& where);
 
+/// The records of the journal at `path`, by item index, without opening it for writing (a last
+/// line cut short is ignored; `whole_bytes`, when given, receives the length of its whole lines).
+/// Throws InputError naming the file when it cannot be read, is not a journal or belongs to
+/// another config.
+std::map<std::size_t, Prediction> read_journal(const std::string& path, const std::string& config_fingerprint,
+                                               std::size_t* whole_bytes = nullptr);
+
 /// An append-only journal of finished work items.
 class Journal {
  public:

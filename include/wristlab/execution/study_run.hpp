@@ -2,7 +2,8 @@
 /// \file execution/study_run.hpp
 /// How a study runs at scale: on one process with a journal that makes it resumable, as one
 /// shard of several (for a scheduler's job array, joined by merge_study_shards()), or over MPI
-/// ranks (rank 0 gathers the predictions and writes the outputs). In every case the outputs are
+/// ranks (dynamic scheduling from a shared counter, a journal per rank, rank 0 gathers the
+/// predictions and writes the outputs; --resume continues with any number of ranks). In every case the outputs are
 /// those of an uninterrupted single-process run: predictions are deterministic and travel as
 /// exact text (17 significant digits).
 
@@ -55,6 +56,9 @@ struct StudyExecutionSummary {
 std::string study_fingerprint(const StudyConfig& config);
 /// "<output>/journal.txt".
 std::string journal_path(const StudyConfig& config);
+/// "<output>/journal-rank-R.txt": the journal of MPI rank R. A resumed run (one process or any
+/// number of ranks) takes the items of every journal in the output folder.
+std::string rank_journal_path(const StudyConfig& config, int rank);
 /// "<output>/shard-I-of-N.txt" (1-based I).
 std::string shard_path(const StudyConfig& config, const WorkSlice& slice);
 

@@ -61,19 +61,32 @@ constexpr std::array<Spelling<HessianMode>, 2> option_spellings(HessianMode) {
 /// "exact", "limited-memory".
 const char* to_string(HessianMode m);
 
-/// Options of solve_sparse_ipopt().
+/// Which solver solve_sparse_nlp() uses.
+enum class SparseSolver {
+  kNewton,  ///< "newton": Newton on the KKT conditions (numerics/newton_kkt.hpp), Ipopt where it does not apply
+  kIpopt,   ///< "ipopt": Ipopt (MUMPS) always
+};
+constexpr std::array<Spelling<SparseSolver>, 2> option_spellings(SparseSolver) {
+  return {{{SparseSolver::kNewton, "newton",
+            "Newton on the KKT conditions (thread-safe); Ipopt where it does not apply or fails"},
+           {SparseSolver::kIpopt, "ipopt", "Ipopt with MUMPS (one solve at a time per process)"}}};
+}
+
+/// Options of solve_sparse_ipopt() and solve_sparse_nlp().
 struct SparseNlpOptions {
   double tolerance = 1e-10;             ///< Ipopt tol (scaled KKT error); > 0
   double constraint_tolerance = 1e-10;  ///< Ipopt constr_viol_tol, and the violation accepted here
   int max_iterations = 500;             ///< Ipopt max_iter; >= 1
   HessianMode hessian = HessianMode::kExact;  ///< falls back to limited memory without has_hessian()
+  SparseSolver solver = SparseSolver::kNewton;  ///< solve_sparse_nlp()'s choice
 
   /// The Ipopt keys of a config (the Hessian is chosen by the problem's owner).
   template <class Fields>
   void fields(Fields& f) {
     f("tolerance", tolerance, Range{1e-14, 1e-2}, "", "Ipopt's tol (scaled KKT error)");
     f("constraint_tolerance", constraint_tolerance, Range{1e-14, 1e-2}, "", "Ipopt's constr_viol_tol");
-    f("max_iterations", max_iterations, Range{1, 100000}, "", "Ipopt's max_iter");
+    f("max_iterations", max_iterations, Range{1, 100000}, "", "Ipopt's max_iter (Newton's: at most 50)");
+    f("solver", solver, "the NLP solver");
   }
 };
 /// "" when valid, else the option, its value and the rule it broke.
@@ -92,6 +105,12 @@ struct SparseNlpResult {
 /// lock that solve_ipopt() uses. Never throws for a numerical failure: it is the summary.
 SparseNlpResult solve_sparse_ipopt(SparseNlp& nlp, const Eigen::VectorXd& x0,
                                    const SparseNlpOptions& options = {});
+
+/// Solves `nlp` as options.solver says: "newton" tries solve_sparse_newton() (at most
+/// min(max_iterations, 50) iterations) and, when it does not apply or does not converge,
+/// solve_sparse_ipopt() from x0 (its message then ends with Newton's reason in brackets);
+/// "ipopt" calls solve_sparse_ipopt() alone. Only the Ipopt solves take the process-wide lock.
+SparseNlpResult solve_sparse_nlp(SparseNlp& nlp, const Eigen::VectorXd& x0, const SparseNlpOptions& options = {});
 
 /// Largest absolute differences between the problem's derivatives and central differences of
 /// its values at x (step h max(1, |x_i|)); the Hessian check uses differences of the

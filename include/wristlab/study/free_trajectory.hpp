@@ -159,7 +159,7 @@ FreeTrajectory solve_free_trajectory(const Parameters& p, const Target& target,
                                      FreeTrajectoryCost cost, const FreeTrajectoryOptions& o);
 
 /// The prediction: Delta-PS, final posture, cost, pointing error, Ipopt's summary
-/// (Prediction::solver), and the diagnostics ipopt_constraint_violation (and for two_dof the planned posture and the
+/// (Prediction::solver), and the diagnostics constraint_violation (and for two_dof the planned posture and the
 /// simulation's) and path_distance_from_minimum_jerk_deg (the optimal path's largest distance
 /// from the minimum-jerk path to its own end). An Ipopt failure is a failed prediction with Ipopt's message. When
 /// `trajectory` is given, the solved trajectory is stored there.

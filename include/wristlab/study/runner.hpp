@@ -47,6 +47,12 @@ struct StudyRunOptions {
   std::function<void(std::size_t, const Prediction&)> on_item_done;
   /// Polled before each item starts; once it returns true no new item starts (Ctrl-C).
   std::function<bool()> stop_requested;
+  /// Dynamic scheduling across processes (MPI ranks): when set, the items of `slice` not in
+  /// `finished`, in increasing order, are shared with other processes that run the same study
+  /// with the same `slice` and `finished`; before each item a thread calls deal() for the
+  /// position of the next one to compute (each position handed to one caller overall), and
+  /// stops once deal() returns a position past the end.
+  std::function<std::size_t()> deal;
 };
 
 /// Reason of the items a run did not compute (outside its slice, or stopped).

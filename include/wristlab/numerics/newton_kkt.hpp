@@ -1,0 +1,39 @@
+#pragma once
+/// \file numerics/newton_kkt.hpp
+/// Equality-constrained sparse NLPs (numerics/sparse_nlp.hpp) by Newton's method on their KKT
+/// conditions, with the problem's exact Hessian of the Lagrangian:
+///
+///     minimise f(x)  subject to  g(x) = g_lower (= g_upper),  x_i = x_lower_i where fixed,
+///
+/// every other bound inactive at the answer. Each iteration solves the KKT system
+///
+///     [ H(x, lambda)  J(x)^T ] [ dx         ]     [ -grad f(x) ]
+///     [ J(x)          0      ] [ lambda_new ]  =  [ -c(x)      ],   c = g - g_lower,
+///
+/// over the free variables by a sparse LU (Eigen's SparseLU in a banded order of the unknowns:
+/// each multiplier right after the last variable its constraint involves; the pattern is
+/// analysed once), starting from lambda = 0, then steps x + a dx, lambda + a (lambda_new -
+/// lambda): first with a = 1 for the first 10 iterations (fastest where it works, 4-5
+/// iterations on the free trajectories), and if that does not converge once more from the
+/// start with a halved until |grad f + J^T lambda|^2 + |c|^2 decreases (Armijo). Near the
+/// answer a = 1 and the convergence is quadratic. No barrier, no inertia correction: it is meant for problems
+/// started close to a strict local minimum (the free trajectories from a minimum-jerk path),
+/// and it reports failure rather than guess: an inequality constraint or a non-fixed bound that
+/// is active or violated at the answer, no Hessian, a singular KKT matrix, or no convergence
+/// within the iterations, each with its reason; the caller then solves with Ipopt
+/// (solve_sparse_nlp). Plain C++ and Eigen, no global state: safe on any number of threads.
+
+#include <Eigen/Core>
+
+#include "wristlab/numerics/sparse_nlp.hpp"
+
+namespace wristlab {
+
+/// Solves `nlp` from x0 by Newton's method on the KKT conditions. Converged when
+/// |c|_inf <= options.constraint_tolerance and |grad f + J^T lambda|_inf <= options.tolerance
+/// max(1, |grad f|_inf); at most options.max_iterations iterations. Never throws for a
+/// numerical failure: it is the summary (message "newton: ...").
+SparseNlpResult solve_sparse_newton(SparseNlp& nlp, const Eigen::VectorXd& x0,
+                                    const SparseNlpOptions& options = {});
+
+}  // namespace wristlab

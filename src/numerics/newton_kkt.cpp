@@ -1,0 +1,270 @@
+#include "wristlab/numerics/newton_kkt.hpp"
+
+#include <Eigen/SparseCore>
+#include <Eigen/SparseLU>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <sstream>
+#include <vector>
+
+namespace wristlab {
+namespace {
+
+constexpr int kFreeSteps = 10;  // first iterations whose step is taken whole (the first attempt)
+
+// The KKT residuals at (x, lambda): dual |grad f + J^T lambda|_inf (free variables only) and
+// primal |g - g_lower|_inf; grad, g and the Jacobian's values are left in the arguments.
+struct Residual {
+  double dual = 0.0, primal = 0.0, gradient = 0.0;
+  double squares = 0.0;  // |grad f + J^T lambda|^2 + |c|^2: the merit, which the Newton step decreases
+  double sum() const { return squares; }
+};
+
+class NewtonSolver {
+ public:
+  NewtonSolver(SparseNlp& nlp, const SparseNlpOptions& o) : nlp_(nlp), o_(o) {}
+
+  // free_steps: how many first iterations take the whole Newton step (unless non-finite).
+  SparseNlpResult solve(const Eigen::VectorXd& x0, int free_steps) {
+    SparseNlpResult r;
+    r.x = x0;
+    if (const std::string e = setup(x0, r.x); !e.empty()) {
+      r.summary.message = "newton: " + e;
+      return r;
+    }
+    Eigen::VectorXd x = r.x, lambda = Eigen::VectorXd::Zero(m_);
+    Residual res = residual(x, lambda);
+    int it = 0, evaluations = 1;
+    for (;; ++it) {
+      if (!std::isfinite(res.sum())) return fail(r, x, it, evaluations, "non-finite values");
+      if (res.primal <= o_.constraint_tolerance && res.dual <= o_.tolerance * std::max(1.0, res.gradient))
+        break;
+      if (it >= o_.max_iterations) {
+        r.summary.status = SolverStatus::kMaxIterations;
+        return fail(r, x, it, evaluations, "no convergence within max_iterations");
+      }
+      // The Newton step from the KKT system (gradient, values and Jacobian are current).
+      Eigen::VectorXd dx, lambda_new;
+      if (const std::string e = step(x, lambda, dx, lambda_new); !e.empty()) return fail(r, x, it, evaluations, e);
+      // Halve the step until the KKT residual decreases (Armijo on its square).
+      double a = 1.0;
+      Eigen::VectorXd xt, lt;
+      Residual rt;
+      for (;;) {
+        xt = x + a * dx;
+        lt = lambda + a * (lambda_new - lambda);
+        rt = residual(xt, lt);
+        ++evaluations;
+        if (std::isfinite(rt.sum()) && rt.sum() <= (1.0 - 2e-4 * a) * res.sum()) break;
+        // The first steps are taken whole: on the way from a start with a small residual but
+        // far from the answer (the free trajectories' boundary layers) the residual first grows
+        // (measured: 4-6 whole steps against 13 or more halved ones, or none found).
+        if (it < free_steps && std::isfinite(rt.sum())) break;
+        a *= 0.5;
+        if (a < 1e-6) return fail(r, x, it, evaluations, "the line search found no decrease of the KKT residual");
+      }
+      x = std::move(xt);
+      lambda = std::move(lt);
+      res = rt;
+    }
+    // Converged: every bound that is not fixed must be inactive (else Ipopt's answer is needed).
+    for (int i = 0; i < n_; ++i)
+      if (!fixed_[static_cast<std::size_t>(i)] && (x[i] <= xl_[i] || x[i] >= xu_[i]))
+        return fail(r, x, it, evaluations, "bound of variable " + std::to_string(i) + " active at the answer");
+    r.x = x;
+    r.objective = nlp_.objective(x);
+    r.max_violation = res.primal;
+    r.summary.status = SolverStatus::kConverged;
+    r.summary.iterations = it;
+    r.summary.evaluations = evaluations;
+    r.summary.message = "newton: converged";
+    return r;
+  }
+
+ private:
+  SparseNlpResult& fail(SparseNlpResult& r, const Eigen::VectorXd& x, int it, int evaluations, const std::string& why) {
+    if (r.summary.status == SolverStatus::kConverged) r.summary.status = SolverStatus::kFailed;
+    r.x = x;
+    r.summary.iterations = it;
+    r.summary.evaluations = evaluations;
+    r.summary.message = "newton: " + why;
+    r.objective = std::numeric_limits<double>::quiet_NaN();
+    r.max_violation = std::numeric_limits<double>::infinity();
+    return r;
+  }
+
+  // Applicability, the fixed variables set in x, and the KKT matrix's pattern.
+  std::string setup(const Eigen::VectorXd& x0, Eigen::VectorXd& x) {
+    n_ = nlp_.variables();
+    m_ = nlp_.constraints();
+    if (x0.size() != n_ || !x0.allFinite()) return "the start has the wrong size or is not finite";
+    if (!nlp_.has_hessian()) return "the problem has no exact Hessian";
+    Eigen::VectorXd gu;
+    nlp_.bounds(xl_, xu_, gl_, gu);
+    for (int j = 0; j < m_; ++j)
+      if (gl_[j] != gu[j]) return "constraint " + std::to_string(j) + " is an inequality";
+    fixed_.assign(static_cast<std::size_t>(n_), false);
+    column_.assign(static_cast<std::size_t>(n_), -1);
+    int free = 0;
+    for (int i = 0; i < n_; ++i) {
+      if (xl_[i] == xu_[i]) {
+        fixed_[static_cast<std::size_t>(i)] = true;
+        x[i] = xl_[i];
+      } else {
+        if (!(x[i] > xl_[i] && x[i] < xu_[i])) return "the start is not strictly inside the bounds";
+        column_[static_cast<std::size_t>(i)] = free++;
+      }
+    }
+    free_ = free;
+    // A banded order of the KKT unknowns: each constraint's multiplier right after the last free
+    // variable it involves (for a collocation in time order: each point's variables, then its
+    // defects), so the factorisation's fill stays within a band of a few points.
+    std::vector<int> last(static_cast<std::size_t>(m_), -1);
+    for (const SparseEntry& e : nlp_.jacobian_structure())
+      last[static_cast<std::size_t>(e.row)] = std::max(last[static_cast<std::size_t>(e.row)], column_[static_cast<std::size_t>(e.col)]);
+    std::vector<std::vector<int>> after(static_cast<std::size_t>(free_ + 1));
+    for (int j = 0; j < m_; ++j) after[static_cast<std::size_t>(last[static_cast<std::size_t>(j)] + 1)].push_back(j);
+    std::vector<int> var_pos(static_cast<std::size_t>(free_));
+    con_pos_.assign(static_cast<std::size_t>(m_), -1);
+    int next = 0;
+    for (int j : after[0]) con_pos_[static_cast<std::size_t>(j)] = next++;  // rows of fixed variables only
+    for (int c = 0; c < free_; ++c) {
+      var_pos[static_cast<std::size_t>(c)] = next++;
+      for (int j : after[static_cast<std::size_t>(c + 1)]) con_pos_[static_cast<std::size_t>(j)] = next++;
+    }
+    for (int& c : column_)
+      if (c >= 0) c = var_pos[static_cast<std::size_t>(c)];
+    // The KKT matrix: the free block of H (both triangles), J's free columns and J^T.
+    std::vector<Eigen::Triplet<double>> t;
+    for (const SparseEntry& e : nlp_.hessian_structure()) {
+      const int r = column_[static_cast<std::size_t>(e.row)], c = column_[static_cast<std::size_t>(e.col)];
+      if (r < 0 || c < 0) continue;
+      t.emplace_back(r, c, 1.0);
+      if (r != c) t.emplace_back(c, r, 1.0);
+    }
+    for (const SparseEntry& e : nlp_.jacobian_structure()) {
+      const int c = column_[static_cast<std::size_t>(e.col)];
+      if (c < 0) continue;
+      const int row = con_pos_[static_cast<std::size_t>(e.row)];
+      t.emplace_back(row, c, 1.0);
+      t.emplace_back(c, row, 1.0);
+    }
+    // The whole diagonal, structurally present (zero unless set), so that the pattern is that of
+    // a general KKT matrix whatever H and J are.
+    for (int j = 0; j < free_ + m_; ++j) t.emplace_back(j, j, 0.0);
+    kkt_.resize(free_ + m_, free_ + m_);
+    kkt_.setFromTriplets(t.begin(), t.end());
+    kkt_.makeCompressed();
+    // Where each Hessian and Jacobian value goes in the compressed KKT matrix.
+    const auto slot = [this](int r, int c) { return static_cast<int>(&kkt_.coeffRef(r, c) - kkt_.valuePtr()); };
+    for (const SparseEntry& e : nlp_.hessian_structure()) {
+      const int r = column_[static_cast<std::size_t>(e.row)], c = column_[static_cast<std::size_t>(e.col)];
+      hess_slot_.push_back(r < 0 || c < 0 ? std::pair{-1, -1} : std::pair{slot(r, c), r != c ? slot(c, r) : -1});
+    }
+    for (const SparseEntry& e : nlp_.jacobian_structure()) {
+      const int c = column_[static_cast<std::size_t>(e.col)];
+      const int row = con_pos_[static_cast<std::size_t>(e.row)];
+      jac_slot_.push_back(c < 0 ? std::pair{-1, -1} : std::pair{slot(row, c), slot(c, row)});
+    }
+    lu_.analyzePattern(kkt_);
+    hess_.resize(nlp_.hessian_structure().size());
+    jac_.resize(nlp_.jacobian_structure().size());
+    return "";
+  }
+
+  Residual residual(const Eigen::VectorXd& x, const Eigen::VectorXd& lambda) {
+    nlp_.gradient(x, grad_);
+    nlp_.constraint_values(x, g_);
+    nlp_.jacobian_values(x, jac_.data());
+    Eigen::VectorXd d = grad_;
+    const auto& js = nlp_.jacobian_structure();
+    for (std::size_t k = 0; k < js.size(); ++k) d[js[k].col] += lambda[js[k].row] * jac_[k];
+    Residual r;
+    for (int i = 0; i < n_; ++i) {
+      if (fixed_[static_cast<std::size_t>(i)]) continue;
+      r.dual = std::max(r.dual, std::abs(d[i]));
+      r.squares += d[i] * d[i];
+      r.gradient = std::max(r.gradient, std::abs(grad_[i]));
+      if (!std::isfinite(d[i])) r.dual = std::numeric_limits<double>::infinity();
+    }
+    for (int j = 0; j < m_; ++j) {
+      const double c = g_[j] - gl_[j];
+      r.primal = std::isfinite(c) ? std::max(r.primal, std::abs(c)) : std::numeric_limits<double>::infinity();
+      r.squares += c * c;
+    }
+    return r;
+  }
+
+  // Solves the KKT system at x (grad_, g_, jac_ current) with the Hessian at (x, lambda).
+  std::string step(const Eigen::VectorXd& x, const Eigen::VectorXd& lambda, Eigen::VectorXd& dx,
+                   Eigen::VectorXd& lambda_new) {
+    double* v = kkt_.valuePtr();
+    std::fill(v, v + kkt_.nonZeros(), 0.0);
+    nlp_.hessian_values(x, 1.0, lambda, hess_.data());
+    for (std::size_t k = 0; k < hess_.size(); ++k) {
+      const auto [a, b] = hess_slot_[k];
+      if (a >= 0) v[a] += hess_[k];
+      if (b >= 0) v[b] += hess_[k];
+    }
+    for (std::size_t k = 0; k < jac_.size(); ++k) {
+      const auto [a, b] = jac_slot_[k];
+      if (a >= 0) v[a] += jac_[k];
+      if (b >= 0) v[b] += jac_[k];
+    }
+    if (!std::all_of(v, v + kkt_.nonZeros(), [](double e) { return std::isfinite(e); }))
+      return "non-finite Hessian or Jacobian";
+    lu_.factorize(kkt_);
+    if (lu_.info() != Eigen::Success) return "the KKT matrix is singular";
+    Eigen::VectorXd rhs(free_ + m_);
+    for (int i = 0; i < n_; ++i)
+      if (const int c = column_[static_cast<std::size_t>(i)]; c >= 0) rhs[c] = -grad_[i];
+    for (int j = 0; j < m_; ++j) rhs[con_pos_[static_cast<std::size_t>(j)]] = -(g_[j] - gl_[j]);
+    const Eigen::VectorXd s = lu_.solve(rhs);
+    if (lu_.info() != Eigen::Success || !s.allFinite()) return "the KKT solve failed";
+    dx = Eigen::VectorXd::Zero(n_);
+    for (int i = 0; i < n_; ++i)
+      if (const int c = column_[static_cast<std::size_t>(i)]; c >= 0) dx[i] = s[c];
+    lambda_new.resize(m_);
+    for (int j = 0; j < m_; ++j) lambda_new[j] = s[con_pos_[static_cast<std::size_t>(j)]];
+    return "";
+  }
+
+  SparseNlp& nlp_;
+  SparseNlpOptions o_;
+  int n_ = 0, m_ = 0, free_ = 0;
+  Eigen::VectorXd xl_, xu_, gl_;
+  std::vector<bool> fixed_;
+  std::vector<int> column_;   // the KKT position of each variable (-1: fixed)
+  std::vector<int> con_pos_;  // the KKT position of each constraint's multiplier
+  Eigen::SparseMatrix<double> kkt_;
+  std::vector<std::pair<int, int>> hess_slot_, jac_slot_;
+  Eigen::SparseLU<Eigen::SparseMatrix<double>, Eigen::NaturalOrdering<int>> lu_;
+  std::vector<double> hess_, jac_;
+  Eigen::VectorXd grad_, g_;
+};
+
+}  // namespace
+
+SparseNlpResult solve_sparse_newton(SparseNlp& nlp, const Eigen::VectorXd& x0, const SparseNlpOptions& o) {
+  if (const std::string e = validate(o); !e.empty()) {
+    SparseNlpResult r;
+    r.x = x0;
+    r.summary.message = "newton: " + e;
+    return r;
+  }
+  // Whole first steps (fast where they work: 4-5 iterations), then, if that did not converge,
+  // steps halved from the start until the residual decreases.
+  SparseNlpResult r = NewtonSolver(nlp, o).solve(x0, kFreeSteps);
+  if (r.summary.ok()) return r;
+  const std::string first = r.summary.message;
+  const int first_iterations = r.summary.iterations, first_evaluations = r.summary.evaluations;
+  r = NewtonSolver(nlp, o).solve(x0, 0);
+  r.summary.iterations += first_iterations;
+  r.summary.evaluations += first_evaluations;
+  if (r.summary.ok()) r.summary.message += " (damped; whole steps: " + first.substr(8) + ")";
+  return r;
+}
+
+}  // namespace wristlab
