@@ -357,7 +357,8 @@ TEST(FreeTrajectory, NewtonAndIpoptAgree) {
   // Newton's method on the KKT conditions (the default; no fallback to Ipopt is taken at these targets) and
   // Ipopt's interior point. Both meet the KKT conditions to 1e-10, which moves the posture by
   // ~1e-9 deg on these well-conditioned problems; 1e-6 deg is the tolerance issue 25 set for
-  // "unchanged" predictions. The costs agree to 1e-9 relative for the same reason.
+  // "unchanged" predictions. The costs agree to 1e-8 relative: Ipopt stops with a constraint
+  // violation up to 1e-10, which moves the cost at first order (measured: at most 1.3e-9).
   for (FreeTrajectoryCost cost : {FreeTrajectoryCost::kTorque, FreeTrajectoryCost::kTorqueChange,
                                   FreeTrajectoryCost::kJerk}) {
     FreeTrajectoryOptions newton = free_trajectory_defaults(cost), ipopt = newton;
@@ -371,7 +372,7 @@ TEST(FreeTrajectory, NewtonAndIpoptAgree) {
       EXPECT_EQ(a.solver->message.rfind("newton: converged", 0), 0u) << a.solver->message;
       EXPECT_EQ(b.solver->message, "Ipopt Solve_Succeeded") << t.angle_deg;
       for (int j = 0; j < 3; ++j) EXPECT_NEAR(a.posture[j] / kDeg, b.posture[j] / kDeg, 1e-6) << t.angle_deg;
-      EXPECT_NEAR(a.cost, b.cost, 1e-9 * b.cost) << t.angle_deg;
+      EXPECT_NEAR(a.cost, b.cost, 1e-8 * b.cost) << t.angle_deg;
     }
   }
 }
