@@ -35,7 +35,7 @@ TEST(ReadyConfigs, EveryConfigLoads) {
     }
     ++loaded;
   }
-  EXPECT_EQ(loaded, 16);  // the configs listed in docs/study.md, chapter2-torques and pointing-experiment
+  EXPECT_EQ(loaded, 17);  // the configs listed in docs/study.md, chapter2-torques and pointing-experiment
 }
 
 TEST(ReadyConfigs, TheDefaultStudyIsTheThesisChapter3Setup) {
