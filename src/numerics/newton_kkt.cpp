@@ -255,15 +255,17 @@ SparseNlpResult solve_sparse_newton(SparseNlp& nlp, const Eigen::VectorXd& x0, c
     return r;
   }
   // Whole first steps (fast where they work: 4-5 iterations), then, if that did not converge,
-  // steps halved from the start until the residual decreases.
-  SparseNlpResult r = NewtonSolver(nlp, o).solve(x0, kFreeSteps);
+  // steps halved from the start until the residual decreases; or the other way round.
+  const int whole = std::max(o.newton_whole_steps, 0);
+  SparseNlpResult r = NewtonSolver(nlp, o).solve(x0, whole);
   if (r.summary.ok()) return r;
   const std::string first = r.summary.message;
   const int first_iterations = r.summary.iterations, first_evaluations = r.summary.evaluations;
-  r = NewtonSolver(nlp, o).solve(x0, 0);
+  r = NewtonSolver(nlp, o).solve(x0, whole > 0 ? 0 : kFreeSteps);
   r.summary.iterations += first_iterations;
   r.summary.evaluations += first_evaluations;
-  if (r.summary.ok()) r.summary.message += " (damped; whole steps: " + first.substr(8) + ")";
+  if (r.summary.ok())
+    r.summary.message += (whole > 0 ? " (damped; whole steps: " : " (whole steps; damped: ") + first.substr(8) + ")";
   return r;
 }
 

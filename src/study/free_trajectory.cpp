@@ -337,6 +337,11 @@ FreeTrajectory solve_free_trajectory(const Parameters& p, const Target& target, 
   co.grading = o.grading;
   SparseNlpOptions so = o.nlp;
   so.hessian = o.hessian;
+  // Newton's first attempt: damped steps for min_torque (whole ones diverge at 10 of the 72
+  // targets, measured: its Hessian, 2 J^T J + 2 sum r_i d2 r_i, need not be positive far from the
+  // answer; damped: 5.2 iterations on average), whole steps for the others (damped ones take 13
+  // and more iterations for min_torque_change; whole: 4.4).
+  so.newton_whole_steps = cost == FreeTrajectoryCost::kTorque ? 0 : 10;
   const OptimalControlResult r = solve_optimal_control(fp.problem, fp.guess, co, so);
 
   FreeTrajectory tr;

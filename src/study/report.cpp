@@ -14,6 +14,7 @@
 #include "wristlab/model/kinematics.hpp"
 #include "wristlab/study/analysis.hpp"
 #include "wristlab/io/toml.hpp"
+#include "wristlab/numerics/statistics.hpp"
 #include "wristlab/study/path_comparison.hpp"
 
 namespace wristlab {
@@ -324,6 +325,41 @@ nlohmann::json summary_json(const StudyConfig& c, const StudyResult& r) {
   return nlohmann::json::parse(summary_json_text(c, r));
 }
 
+namespace {
+
+// The sampled population's fits: mean +- SD (min - max) over the subjects whose fit is ok.
+std::string population_markdown(const StudyConfig& c, const StudyResult& r) {
+  std::ostringstream os;
+  os << "## The population\n\nOver the " << r.points.size()
+     << " sampled subjects whose sine fit is ok: mean +- SD (min - max).\n\n"
+     << "| Hypothesis | subjects | peak abs(dPS) [deg] | amplitude A [deg] | frequency [cycles/rev] | phase [deg] |\n"
+     << "|---|--:|---|---|---|---|\n";
+  const auto cell = [](const std::vector<double>& v, int digits) {
+    if (v.empty()) return std::string("-");
+    const Descriptive d = describe(v);
+    return fixed(d.mean, digits) + " +- " + fixed(d.sd, digits) + " (" +
+           fixed(*std::min_element(v.begin(), v.end()), digits) + " - " +
+           fixed(*std::max_element(v.begin(), v.end()), digits) + ")";
+  };
+  for (std::size_t h = 0; h < c.hypotheses.size(); ++h) {
+    std::vector<double> peak, amplitude, frequency, phase;
+    for (const PointResult& p : r.points) {
+      const HypothesisResult& hr = p.hypotheses[h];
+      if (!hr.fit.ok() || !fitted_targets(hr, c.checks)) continue;
+      peak.push_back(hr.peak_abs_delta_ps_deg);
+      amplitude.push_back(hr.fit.amplitude);
+      frequency.push_back(hr.fit.frequency);
+      phase.push_back(hr.fit.phase * kRadToDeg);
+    }
+    os << "| `" << c.hypotheses[h].name << "` | " << peak.size() << " | " << cell(peak, 3) << " | "
+       << cell(amplitude, 3) << " | " << cell(frequency, 3) << " | " << cell(phase, 1) << " |\n";
+  }
+  os << "\nPhases as fitted, in [0, 360) deg (not averaged on the circle).\n\n";
+  return os.str();
+}
+
+}  // namespace
+
 std::string report_markdown(const StudyConfig& c, const StudyResult& r) {
   std::ostringstream os;
   const ExperimentalFits& e = c.experiment;
@@ -429,6 +465,7 @@ std::string report_markdown(const StudyConfig& c, const StudyResult& r) {
     }
     os << "\nwarned / failed: targets whose prediction is a warning or failed (reasons under each point and in "
           "summary.json).\n\n";
+    if (c.sweep_kind == SweepKind::kMonteCarlo) os << population_markdown(c, r);
   }
 
   if (c.thesis && !c.thesis->numbers.empty()) {
