@@ -1,6 +1,7 @@
 #include "wristlab/numerics/newton_kkt.hpp"
 
 #include <Eigen/SparseCore>
+#include <Eigen/SparseCholesky>
 #include <Eigen/SparseLU>
 
 #include <algorithm>
@@ -12,6 +13,7 @@
 namespace wristlab {
 namespace {
 
+constexpr double kPenalty = 1e4;  // rho = kPenalty max|H| / max|J|^2 in the second-order check
 constexpr int kFreeSteps = 10;  // first iterations whose step is taken whole (the first attempt)
 
 // The KKT residuals at (x, lambda): dual |grad f + J^T lambda|_inf (free variables only) and
@@ -69,6 +71,11 @@ class NewtonSolver {
       lambda = std::move(lt);
       res = rt;
     }
+    // Converged to a KKT point: it must be a strict local minimum (Newton's method also finds
+    // saddles and maxima), checked by the positive definiteness of H + rho J^T J on the free
+    // variables, which implies that of the Hessian on the constraints' null space (a check that
+    // may refuse a minimum for too small a rho, never accept a saddle; refused, Ipopt decides).
+    if (const std::string e = second_order_check(x, lambda); !e.empty()) return fail(r, x, it, evaluations, e);
     // Converged: every bound that is not fixed must be inactive (else Ipopt's answer is needed).
     for (int i = 0; i < n_; ++i)
       if (!fixed_[static_cast<std::size_t>(i)] && (x[i] <= xl_[i] || x[i] >= xu_[i]))
@@ -93,6 +100,45 @@ class NewtonSolver {
     r.objective = std::numeric_limits<double>::quiet_NaN();
     r.max_violation = std::numeric_limits<double>::infinity();
     return r;
+  }
+
+  std::string second_order_check(const Eigen::VectorXd& x, const Eigen::VectorXd& lambda) {
+    nlp_.hessian_values(x, 1.0, lambda, hess_.data());
+    nlp_.jacobian_values(x, jac_.data());
+    // Both in the free variables' own order (0 .. free_ - 1), the constraints in theirs.
+    std::vector<int> order(static_cast<std::size_t>(n_), -1);
+    {
+      std::vector<std::pair<int, int>> pos;
+      for (int i = 0; i < n_; ++i)
+        if (column_[static_cast<std::size_t>(i)] >= 0) pos.emplace_back(column_[static_cast<std::size_t>(i)], i);
+      std::sort(pos.begin(), pos.end());
+      for (std::size_t k = 0; k < pos.size(); ++k) order[static_cast<std::size_t>(pos[k].second)] = static_cast<int>(k);
+    }
+    std::vector<Eigen::Triplet<double>> th, tj;
+    double hmax = 0.0, jmax = 0.0;
+    const auto& hs = nlp_.hessian_structure();
+    for (std::size_t k = 0; k < hs.size(); ++k) {
+      const int r = order[static_cast<std::size_t>(hs[k].row)], c = order[static_cast<std::size_t>(hs[k].col)];
+      if (r < 0 || c < 0) continue;
+      th.emplace_back(r, c, hess_[k]);
+      if (r != c) th.emplace_back(c, r, hess_[k]);
+      hmax = std::max(hmax, std::abs(hess_[k]));
+    }
+    const auto& js = nlp_.jacobian_structure();
+    for (std::size_t k = 0; k < js.size(); ++k) {
+      const int c = order[static_cast<std::size_t>(js[k].col)];
+      if (c < 0) continue;
+      tj.emplace_back(js[k].row, c, jac_[k]);
+      jmax = std::max(jmax, std::abs(jac_[k]));
+    }
+    Eigen::SparseMatrix<double> H(free_, free_), J(m_, free_);
+    H.setFromTriplets(th.begin(), th.end());
+    J.setFromTriplets(tj.begin(), tj.end());
+    const double rho = kPenalty * std::max(hmax, 1e-300) / std::max(jmax * jmax, 1e-300);
+    const Eigen::SparseMatrix<double> A = H + rho * Eigen::SparseMatrix<double>(J.transpose() * J);
+    Eigen::SimplicialLLT<Eigen::SparseMatrix<double>> llt(A);
+    if (llt.info() != Eigen::Success) return "the answer is not a strict local minimum (H + rho J^T J is not positive definite)";
+    return "";
   }
 
   // Applicability, the fixed variables set in x, and the KKT matrix's pattern.
