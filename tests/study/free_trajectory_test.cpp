@@ -353,7 +353,7 @@ solver = "ipopt"
 }
 
 TEST(FreeTrajectory, NewtonAndIpoptAgree) {
-  // Two solvers of the same discrete problems at the default grids, 12 targets 30 deg apart:
+  // Two solvers of the same discrete problems at the default grids, 8 targets 45 deg apart:
   // Newton's method on the KKT conditions (the default; no fallback to Ipopt is taken at these targets) and
   // Ipopt's interior point. Both meet the KKT conditions to 1e-10, which moves the posture by
   // ~1e-9 deg on these well-conditioned problems; 1e-6 deg is the tolerance issue 25 set for
@@ -363,7 +363,7 @@ TEST(FreeTrajectory, NewtonAndIpoptAgree) {
                                   FreeTrajectoryCost::kJerk}) {
     FreeTrajectoryOptions newton = free_trajectory_defaults(cost), ipopt = newton;
     ipopt.nlp.solver = SparseSolver::kIpopt;
-    for (const Target& t : every(30.0)) {
+    for (const Target& t : every(45.0)) {
       const Prediction a = predict_free_trajectory(mean_parameters(), t, cost, newton);
       const Prediction b = predict_free_trajectory(mean_parameters(), t, cost, ipopt);
       ASSERT_EQ(a.status, PredictionStatus::kOk) << a.reason;

@@ -4,7 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -140,6 +142,42 @@ TEST_F(ReportTest, ReportSaysWhichSummaryAndHowToGetTheOther) {
   const std::string md_compact = report_markdown(compact, run_study(compact, o));
   EXPECT_NE(md_compact.find("- summary.json: compact ("), std::string::npos);
   EXPECT_NE(md_compact.find("`[output] summary = \"full\"` writes every target"), std::string::npos);
+}
+
+TEST_F(ReportTest, MonteCarloReportGivesThePopulationsFits) {
+  // test_report's dPS is 3 sin(theta) deg scaled by K_aa(mean) / K_aa(subject), so each sampled
+  // subject's amplitude is known without the fit: the section's mean +- SD (min - max) of the
+  // amplitudes must be those of 3 K_aa(mean) / K_aa(subject) over the subjects.
+  const StudyConfig c = load(R"(study = "p"
+[hypotheses]
+run = ["test_report"]
+[targets]
+count = 8
+[sweep]
+kind = "monte_carlo"
+samples = 4
+seed = 5
+[sweep.draws]
+K_aa_scale = { distribution = "lognormal", median = 1.0, log_sd = 0.3 }
+)");
+  StudyRunOptions o;
+  o.threads = 1;
+  const std::string md = report_markdown(c, run_study(c, o));
+  std::vector<double> a;
+  for (const SweepPoint& p : c.sweep) a.push_back(3.0 * mean_parameters().K(0, 0) / p.parameters.K(0, 0));
+  double mean = 0.0, ss = 0.0;
+  for (double v : a) mean += v / static_cast<double>(a.size());
+  for (double v : a) ss += (v - mean) * (v - mean);
+  const double sd = std::sqrt(ss / static_cast<double>(a.size() - 1));
+  char cell[200];
+  std::snprintf(cell, sizeof cell, "%.3f +- %.3f (%.3f - %.3f)", mean, sd, *std::min_element(a.begin(), a.end()),
+                *std::max_element(a.begin(), a.end()));
+  ASSERT_NE(md.find("## The population"), std::string::npos) << md;
+  EXPECT_NE(md.find("| `test_report` | 4 | " + std::string(cell) + " | " + cell + " | 1.000 +- 0.000"),
+            std::string::npos)
+      << cell << "\n" << md;
+  // A grid sweep has no such section.
+  EXPECT_EQ(report_markdown(load(kStudy), run_study(load(kStudy), o)).find("## The population"), std::string::npos);
 }
 
 TEST_F(ReportTest, BadOutputValuesAreRefusedWithFileLineAndKey) {
