@@ -75,7 +75,9 @@ class NewtonSolver {
     // saddles and maxima), checked by the positive definiteness of H + rho J^T J on the free
     // variables, which implies that of the Hessian on the constraints' null space (a check that
     // may refuse a minimum for too small a rho, never accept a saddle; refused, Ipopt decides).
-    if (const std::string e = second_order_check(x, lambda); !e.empty()) return fail(r, x, it, evaluations, e);
+    // The Hessian of the last iteration serves (at the iterate one step, of the size of the
+    // tolerances, before the answer); a solve that needed no step evaluates it here.
+    if (const std::string e = second_order_check(x, lambda, it == 0); !e.empty()) return fail(r, x, it, evaluations, e);
     // Converged: every bound that is not fixed must be inactive (else Ipopt's answer is needed).
     for (int i = 0; i < n_; ++i)
       if (!fixed_[static_cast<std::size_t>(i)] && (x[i] <= xl_[i] || x[i] >= xu_[i]))
@@ -102,8 +104,8 @@ class NewtonSolver {
     return r;
   }
 
-  std::string second_order_check(const Eigen::VectorXd& x, const Eigen::VectorXd& lambda) {
-    nlp_.hessian_values(x, 1.0, lambda, hess_.data());
+  std::string second_order_check(const Eigen::VectorXd& x, const Eigen::VectorXd& lambda, bool evaluate) {
+    if (evaluate) nlp_.hessian_values(x, 1.0, lambda, hess_.data());
     nlp_.jacobian_values(x, jac_.data());
     // Both in the free variables' own order (0 .. free_ - 1), the constraints in theirs.
     std::vector<int> order(static_cast<std::size_t>(n_), -1);
