@@ -19,8 +19,10 @@
 /// answer a = 1 and the convergence is quadratic. No barrier, no inertia correction: it is meant for problems
 /// started close to a strict local minimum (the free trajectories from a minimum-jerk path),
 /// and it reports failure rather than guess: an inequality constraint or a non-fixed bound that
-/// is active or violated at the answer, no Hessian, a singular KKT matrix, or no convergence
-/// within the iterations, each with its reason; the caller then solves with Ipopt
+/// is active or violated at the answer, no Hessian, a singular KKT matrix, no convergence within
+/// the iterations, or a KKT point that is not a strict local minimum (H + rho J^T J not positive
+/// definite on the free variables, rho = 1e4 max|H| / max|J|^2, the last iteration's H: Newton's
+/// method converges to saddles too), each with its reason; the caller then solves with Ipopt
 /// (solve_sparse_nlp). Plain C++ and Eigen, no global state: safe on any number of threads.
 
 #include <Eigen/Core>
