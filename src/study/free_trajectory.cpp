@@ -337,6 +337,11 @@ FreeTrajectory solve_free_trajectory(const Parameters& p, const Target& target, 
   co.grading = o.grading;
   SparseNlpOptions so = o.nlp;
   so.hessian = o.hessian;
+  // Newton's first attempt: damped steps for min_torque (whole ones diverge at 10 of the 72
+  // targets, measured: its Hessian, 2 J^T J + 2 sum r_i d2 r_i, need not be positive far from the
+  // answer; damped: 5.2 iterations on average), whole steps for the others (damped ones take 13
+  // and more iterations for min_torque_change; whole: 4.4).
+  so.newton_whole_steps = cost == FreeTrajectoryCost::kTorque ? 0 : 10;
   const OptimalControlResult r = solve_optimal_control(fp.problem, fp.guess, co, so);
 
   FreeTrajectory tr;
@@ -364,13 +369,13 @@ Prediction predict_free_trajectory(const Parameters& p, const Target& target, Fr
   FreeTrajectory tr = solve_free_trajectory(p, target, cost, o);
   pred.cost = tr.cost;
   pred.solver = tr.summary;
-  pred.diagnostics["ipopt_constraint_violation"] = tr.max_violation;
+  pred.diagnostics["constraint_violation"] = tr.max_violation;
   const Eigen::Vector3d q_end = tr.q.back();
   pred.diagnostics["path_distance_from_minimum_jerk_deg"] =
       largest_distance_from_minimum_jerk(predicted_movement(tr)) / kDeg;
   if (!tr.summary.ok()) {
     pred.status = PredictionStatus::kFailed;
-    pred.reason = "ipopt: " + tr.summary.message;
+    pred.reason = "ipopt: " + tr.summary.message;  // a Newton failure ends in Ipopt
     if (trajectory) *trajectory = std::move(tr);
     return pred;
   }
