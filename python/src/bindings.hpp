@@ -28,6 +28,7 @@ void bind_hypotheses(py::module_& m);
 void bind_study(py::module_& m);
 void bind_recordings(py::module_& m);
 void bind_tremor(py::module_& m);
+void bind_control(py::module_& m);
 
 /// A checked view of joint vectors: an array-like of shape (3,) (one state) or (N, 3), of a
 /// real dtype (integers and floats; booleans, complex numbers, objects and strings refused),

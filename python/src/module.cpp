@@ -30,4 +30,5 @@ PYBIND11_MODULE(_wristlab, m) {
   wristlab::python::bind_study(m);
   wristlab::python::bind_recordings(m);
   wristlab::python::bind_tremor(m);
+  wristlab::python::bind_control(m);
 }

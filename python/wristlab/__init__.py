@@ -22,8 +22,10 @@ from ._wristlab import (  # noqa: F401  (the public API)
     frequency_response,
     hypotheses,
     inverse_dynamics,
+    kalman_lqg,
     mass_matrix,
     minimum_jerk,
+    minimum_variance,
     modes,
     pointing_direction,
     posture_for,
@@ -42,6 +44,7 @@ __all__ = [
     "inverse_dynamics", "mass_matrix", "minimum_jerk", "pointing_direction", "posture_for", "predict",
     "register_hypothesis", "screen_coordinates", "simulate", "targets", "run_study", "analyze_torques",
     "analyze_pointing", "modes", "frequency_response", "simulate_tremor", "stiffness",
+    "kalman_lqg", "minimum_variance",
 ]
 
 

@@ -5,26 +5,10 @@
 #include <sstream>
 
 #include "wristlab/common/error.hpp"
+#include "wristlab/numerics/random.hpp"
 
 namespace wristlab {
 namespace {
-
-// SplitMix64: decorrelates the per-sample seeds derived from (seed, k).
-std::uint64_t splitmix(std::uint64_t x) {
-  x += 0x9e3779b97f4a7c15ull;
-  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ull;
-  x = (x ^ (x >> 27)) * 0x94d049bb133111ebull;
-  return x ^ (x >> 31);
-}
-
-// Inverse-CDF-free draws from the engine's raw output keep the sample identical across
-// standard libraries: uniform from 53 random bits, normal by Box-Muller.
-double uniform01(std::mt19937_64& g) { return (static_cast<double>(g() >> 11) + 0.5) * 0x1.0p-53; }
-
-double standard_normal(std::mt19937_64& g) {
-  const double u1 = uniform01(g), u2 = uniform01(g);
-  return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * 3.14159265358979323846 * u2);
-}
 
 double draw(const ParameterDraw& d, std::mt19937_64& g) {
   switch (d.kind) {
@@ -55,7 +39,7 @@ std::string validate(const MonteCarloDesign& d) {
 }
 
 Parameters sample_subject(const Parameters& base, const MonteCarloDesign& d, std::size_t k) {
-  std::mt19937_64 gen(splitmix(d.seed ^ splitmix(static_cast<std::uint64_t>(k) + 1)));
+  std::mt19937_64 gen = item_engine(d.seed, static_cast<std::uint64_t>(k));
   const Parameters male = male_parameters(), female = female_parameters();
   std::string last_problem;
   for (int attempt = 0; attempt <= d.max_redraws; ++attempt) {

@@ -1,0 +1,256 @@
+#include "wristlab/numerics/kalman_lqg.hpp"
+
+#include <Eigen/Cholesky>
+#include <cmath>
+#include <sstream>
+#include <string>
+
+#include "wristlab/common/error.hpp"
+#include "wristlab/common/parallel_for.hpp"
+#include "linear_checks.hpp"
+#include "wristlab/numerics/random.hpp"
+
+namespace wristlab {
+namespace {
+
+using Eigen::MatrixXd;
+using Eigen::VectorXd;
+
+// The arguments' checks, each naming the argument as the Python signature does.
+struct LqgSizes {
+  Eigen::Index nx = 0, nu = 0, ny = 0, T = 0;
+};
+
+LqgSizes checked_sizes(const MatrixXd& A, const MatrixXd& B, const std::vector<MatrixXd>& C, const MatrixXd& C0,
+                       const MatrixXd& H, const std::vector<MatrixXd>& D, const MatrixXd& D0, const MatrixXd& E0,
+                       const std::vector<MatrixXd>& Q, const MatrixXd& R, const VectorXd& X1, const MatrixXd& S1,
+                       const KalmanLqgOptions& o) {
+  const char* fn = "kalman_lqg";
+  LqgSizes s;
+  if (A.rows() < 1 || A.rows() != A.cols()) throw InputError(shape_message(fn, "A", A, "square, at least 1 x 1"));
+  s.nx = A.rows();
+  if (B.rows() != s.nx || B.cols() < 1) throw InputError(shape_message(fn, "B", B, "nx x nu with nx = A's size and nu >= 1"));
+  s.nu = B.cols();
+  if (H.cols() != s.nx || H.rows() < 1) throw InputError(shape_message(fn, "H", H, "ny x nx with ny >= 1"));
+  s.ny = H.rows();
+  s.T = static_cast<Eigen::Index>(Q.size());
+  if (s.T < 2) throw InputError("kalman_lqg: Q must hold T >= 2 matrices (one per time point x_1..x_T), got " + std::to_string(s.T));
+  for (std::size_t i = 0; i < C.size(); ++i)
+    require_shape(fn, "C[:, :, " + std::to_string(i) + "]", C[i], s.nx, s.nu);
+  require_shape(fn, "C0", C0, s.nx, s.nx);
+  for (std::size_t j = 0; j < D.size(); ++j)
+    require_shape(fn, "D[:, :, " + std::to_string(j) + "]", D[j], s.ny, s.nx);
+  require_shape(fn, "D0", D0, s.ny, s.ny);
+  require_shape(fn, "E0", E0, s.nx, s.nx);
+  require_shape(fn, "R", R, s.nu, s.nu);
+  require_shape(fn, "S1", S1, s.nx, s.nx);
+  if (X1.size() != s.nx)
+    throw InputError("kalman_lqg: X1 must have nx = " + std::to_string(s.nx) + " elements, got " + std::to_string(X1.size()));
+  require_finite(fn, "A", A);
+  require_finite(fn, "B", B);
+  require_finite(fn, "C0", C0);
+  require_finite(fn, "H", H);
+  require_finite(fn, "D0", D0);
+  require_finite(fn, "E0", E0);
+  require_finite(fn, "X1", X1);
+  for (std::size_t i = 0; i < C.size(); ++i) require_finite(fn, "C", C[i]);
+  for (std::size_t j = 0; j < D.size(); ++j) require_finite(fn, "D", D[j]);
+  for (Eigen::Index t = 0; t < s.T; ++t) {
+    const auto k = static_cast<std::size_t>(t);
+    require_shape(fn, "Q[:, :, " + std::to_string(t) + "]", Q[k], s.nx, s.nx);
+    if (t > 0 && Q[k] == Q[k - 1]) continue;  // the same matrix as before: checked
+    require_finite(fn, "Q", Q[k]);
+    require_psd(fn, "Q[:, :, " + std::to_string(t) + "]", Q[k]);
+  }
+  require_finite(fn, "R", R);
+  require_pd(fn, "R", R);
+  require_finite(fn, "S1", S1);
+  require_psd(fn, "S1", S1);
+  if (!(o.tolerance >= 0.0) || !std::isfinite(o.tolerance))
+    throw InputError("kalman_lqg: tolerance must be finite and >= 0, got " + std::to_string(o.tolerance));
+  if (o.max_iterations < 1) throw InputError("kalman_lqg: max_iterations must be >= 1, got " + std::to_string(o.max_iterations));
+  if (o.simulate < 0) throw InputError("kalman_lqg: simulate must be >= 0, got " + std::to_string(o.simulate));
+  if (o.threads < 1) throw InputError("kalman_lqg: threads must be >= 1, got " + std::to_string(o.threads));
+  return s;
+}
+
+MatrixXd symmetric(const MatrixXd& M) { return 0.5 * (M + M.transpose()); }
+
+// The optimal filter for the controller L (Todorov 2005, Eq. 5.1-5.3, in the form that holds
+// for any gain, so that the moments are those of the gains returned): the moments of the
+// estimate xhat (second moment SiX), of the error e = x - xhat (SiE) and their cross moment
+// SiXE = E[xhat e'].
+void forward_pass(const MatrixXd& A, const MatrixXd& B, const std::vector<MatrixXd>& C, const MatrixXd& C0C0,
+                  const MatrixXd& H, const std::vector<MatrixXd>& D, const MatrixXd& D0D0, const MatrixXd& E0E0,
+                  const VectorXd& X1, const MatrixXd& S1, const std::vector<MatrixXd>& L, std::vector<MatrixXd>& K) {
+  MatrixXd SiE = S1, SiX = X1 * X1.transpose();
+  MatrixXd SiXE = MatrixXd::Zero(A.rows(), A.rows());
+  for (std::size_t k = 0; k < K.size(); ++k) {
+    // The sensory noise's covariance, with the state-dependent part from E[x x'].
+    MatrixXd N = D0D0;
+    if (!D.empty()) {
+      const MatrixXd Exx = SiE + SiX + SiXE + SiXE.transpose();
+      for (const MatrixXd& Dj : D) N.noalias() += Dj * Exx * Dj.transpose();
+    }
+    const MatrixXd innovation = symmetric(H * SiE * H.transpose() + N);
+    const MatrixXd HSA = H * SiE * A.transpose();  // ny x nx
+    // Pivoted LDL': a zero pivot (an innovation without noise or uncertainty) gives a zero gain
+    // along it, as the pseudo-inverse of Todorov's code does.
+    K[k] = innovation.ldlt().solve(HSA).transpose();
+    const MatrixXd AK = A - K[k] * H;
+    const MatrixXd ABL = A - B * L[k];
+    const MatrixXd KNK = K[k] * N * K[k].transpose();
+    MatrixXd control_noise = MatrixXd::Zero(A.rows(), A.rows());
+    if (!C.empty()) {
+      const MatrixXd LSL = L[k] * SiX * L[k].transpose();
+      for (const MatrixXd& Ci : C) control_noise.noalias() += Ci * LSL * Ci.transpose();
+    }
+    const MatrixXd KH = K[k] * H;
+    const MatrixXd newX = ABL * SiX * ABL.transpose() + KH * SiE * KH.transpose() + KNK + E0E0 +
+                          ABL * SiXE * KH.transpose() + KH * SiXE.transpose() * ABL.transpose();
+    const MatrixXd newE = AK * SiE * AK.transpose() + KNK + C0C0 + control_noise + E0E0;
+    const MatrixXd newXE = ABL * SiXE * AK.transpose() + KH * SiE * AK.transpose() - KNK - E0E0;
+    SiX = symmetric(newX);
+    SiE = symmetric(newE);
+    SiXE = newXE;
+  }
+}
+
+// The optimal controller for the filter K (Todorov 2005, Eq. 4.2-4.4) and the expected cost of
+// the pair: the cost-to-go x' Sx x + e' Se e + s, from t = T back to t = 1.
+double backward_pass(const MatrixXd& A, const MatrixXd& B, const std::vector<MatrixXd>& C, const MatrixXd& C0C0,
+                     const MatrixXd& H, const std::vector<MatrixXd>& D, const MatrixXd& D0D0, const MatrixXd& E0E0,
+                     const std::vector<MatrixXd>& Q, const MatrixXd& R, const VectorXd& X1, const MatrixXd& S1,
+                     const std::vector<MatrixXd>& K, std::vector<MatrixXd>& L) {
+  MatrixXd Sx = Q.back();
+  MatrixXd Se = MatrixXd::Zero(A.rows(), A.rows());
+  double s = 0.0;
+  for (std::size_t k = K.size(); k-- > 0;) {
+    s += (Sx * C0C0).trace() + (Se * (K[k] * D0D0 * K[k].transpose() + E0E0 + C0C0)).trace();
+    MatrixXd G = R + B.transpose() * Sx * B;
+    if (!C.empty()) {
+      const MatrixXd Sxe = Sx + Se;
+      for (const MatrixXd& Ci : C) G.noalias() += Ci.transpose() * Sxe * Ci;
+    }
+    const MatrixXd BSA = B.transpose() * Sx * A;
+    L[k] = symmetric(G).ldlt().solve(BSA);
+    const MatrixXd AK = A - K[k] * H;
+    MatrixXd newSe = A.transpose() * Sx * B * L[k] + AK.transpose() * Se * AK;
+    MatrixXd newSx = Q[k] + A.transpose() * Sx * (A - B * L[k]);
+    if (!D.empty()) {
+      const MatrixXd KSeK = K[k].transpose() * Se * K[k];
+      for (const MatrixXd& Dj : D) newSx.noalias() += Dj.transpose() * KSeK * Dj;
+    }
+    Sx = symmetric(newSx);
+    Se = symmetric(newSe);
+  }
+  return s + X1.dot(Sx * X1) + ((Sx + Se) * S1).trace();
+}
+
+// One closed-loop trial with its own random engine: the states, the commands and the cost.
+struct LqgTrial {
+  MatrixXd x, u;
+  double cost = 0.0;
+};
+
+LqgTrial simulate_trial(const MatrixXd& A, const MatrixXd& B, const std::vector<MatrixXd>& C, const MatrixXd& C0,
+                        const MatrixXd& H, const std::vector<MatrixXd>& D, const MatrixXd& D0, const MatrixXd& E0,
+                        const std::vector<MatrixXd>& Q, const MatrixXd& R, const VectorXd& X1, const MatrixXd& sqrtS1,
+                        const KalmanLqgResult& r, std::uint64_t seed, std::size_t n) {
+  std::mt19937_64 g = item_engine(seed, n);
+  const Eigen::Index nx = A.rows(), ny = H.rows(), T = static_cast<Eigen::Index>(Q.size());
+  auto normals = [&g](Eigen::Index m) {
+    VectorXd v(m);
+    for (Eigen::Index i = 0; i < m; ++i) v[i] = standard_normal(g);
+    return v;
+  };
+  LqgTrial trial;
+  trial.x.resize(nx, T);
+  trial.u.resize(B.cols(), T - 1);
+  VectorXd x = X1 + sqrtS1 * normals(nx);
+  VectorXd xhat = X1;
+  for (Eigen::Index t = 0; t + 1 < T; ++t) {
+    const auto k = static_cast<std::size_t>(t);
+    trial.x.col(t) = x;
+    const VectorXd u = -r.L[k] * xhat;
+    trial.u.col(t) = u;
+    trial.cost += x.dot(Q[k] * x) + u.dot(R * u);
+    // Draw order per step: control noise (nc), sensory noise (ny, then nd), process (nx), estimator (nx).
+    VectorXd xn = A * x + B * u;
+    for (const MatrixXd& Ci : C) xn.noalias() += standard_normal(g) * (Ci * u);
+    VectorXd y = H * x + D0 * normals(ny);
+    for (const MatrixXd& Dj : D) y.noalias() += standard_normal(g) * (Dj * x);
+    xn.noalias() += C0 * normals(nx);
+    xhat = A * xhat + B * u + r.K[k] * (y - H * xhat) + E0 * normals(nx);
+    x = xn;
+  }
+  trial.x.col(T - 1) = x;
+  trial.cost += x.dot(Q.back() * x);
+  return trial;
+}
+
+}  // namespace
+
+MatrixXd psd_square_root(const MatrixXd& S) {
+  // S = P' L D L' P (pivoted LDL'), so F = P' L sqrt(D) has F F' = S; pivots below zero by
+  // rounding count as zero.
+  const Eigen::LDLT<MatrixXd> ldlt(symmetric(S));
+  const MatrixXd LD = MatrixXd(ldlt.matrixL()) * ldlt.vectorD().cwiseMax(0.0).cwiseSqrt().asDiagonal();
+  return ldlt.transpositionsP().transpose() * LD;
+}
+
+KalmanLqgResult kalman_lqg(const MatrixXd& A, const MatrixXd& B, const std::vector<MatrixXd>& C, const MatrixXd& C0,
+                           const MatrixXd& H, const std::vector<MatrixXd>& D, const MatrixXd& D0, const MatrixXd& E0,
+                           const std::vector<MatrixXd>& Q, const MatrixXd& R, const VectorXd& X1, const MatrixXd& S1,
+                           const KalmanLqgOptions& o) {
+  const LqgSizes s = checked_sizes(A, B, C, C0, H, D, D0, E0, Q, R, X1, S1, o);
+  const MatrixXd C0C0 = C0 * C0.transpose(), D0D0 = D0 * D0.transpose(), E0E0 = E0 * E0.transpose();
+  KalmanLqgResult r;
+  const auto steps = static_cast<std::size_t>(s.T - 1);
+  r.K.assign(steps, MatrixXd::Zero(s.nx, s.ny));
+  r.L.assign(steps, MatrixXd::Zero(s.nu, s.nx));
+  // Alternate filter (for the current controller; L = 0 at first) and controller until the
+  // expected cost settles.
+  for (int iter = 1; iter <= o.max_iterations; ++iter) {
+    forward_pass(A, B, C, C0C0, H, D, D0D0, E0E0, X1, S1, r.L, r.K);
+    const double cost = backward_pass(A, B, C, C0C0, H, D, D0D0, E0E0, Q, R, X1, S1, r.K, r.L);
+    if (!std::isfinite(cost))
+      throw NumericalError("kalman_lqg: the expected cost is not finite at iteration " + std::to_string(iter));
+    r.cost_history.push_back(cost);
+    r.cost = cost;
+    r.iterations = iter;
+    if (iter > 1 && std::abs(cost - r.cost_history[r.cost_history.size() - 2]) <= o.tolerance * std::abs(cost)) {
+      r.converged = true;
+      break;
+    }
+  }
+  // The mean of the closed loop: E[x] = E[xhat], since the error has mean zero.
+  r.mean.resize(s.nx, s.T);
+  r.mean.col(0) = X1;
+  for (Eigen::Index t = 0; t + 1 < s.T; ++t)
+    r.mean.col(t + 1) = (A - B * r.L[static_cast<std::size_t>(t)]) * r.mean.col(t);
+  // Monte Carlo trials of the closed loop, each with its own engine: the same set whatever the threads.
+  if (o.simulate > 0) {
+    const MatrixXd sqrtS1 = psd_square_root(S1);
+    const auto n = static_cast<std::size_t>(o.simulate);
+    std::vector<LqgTrial> trials(n);
+    parallel_for(n, o.threads, [&](std::size_t i) {
+      trials[i] = simulate_trial(A, B, C, C0, H, D, D0, E0, Q, R, X1, sqrtS1, r, o.seed, i);
+    });
+    double sum = 0.0;
+    for (const LqgTrial& t : trials) sum += t.cost;
+    r.simulated_cost = sum / static_cast<double>(n);
+    double ss = 0.0;
+    for (const LqgTrial& t : trials) ss += (t.cost - r.simulated_cost) * (t.cost - r.simulated_cost);
+    r.simulated_cost_se = n > 1 ? std::sqrt(ss / static_cast<double>(n - 1) / static_cast<double>(n)) : 0.0;
+    r.x.reserve(n);
+    r.u.reserve(n);
+    for (LqgTrial& t : trials) {
+      r.x.push_back(std::move(t.x));
+      r.u.push_back(std::move(t.u));
+    }
+  }
+  return r;
+}
+
+}  // namespace wristlab
