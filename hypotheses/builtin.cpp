@@ -12,7 +12,8 @@ void register_builtin_hypotheses() {
     for (HypothesisInfo (*entry)() :
          {work_hypothesis, effort_hypothesis, postural_effort_hypothesis, potential_energy_hypothesis,
           path_length_hypothesis, interaction_hypothesis, coupled_interaction_hypothesis, min_torque_hypothesis,
-          min_torque_change_hypothesis, min_jerk_free_hypothesis})
+          min_torque_change_hypothesis, min_jerk_free_hypothesis, minimum_variance_hypothesis,
+          optimal_feedback_hypothesis})
       RegisterHypothesis{entry()};
   });
 }

@@ -45,14 +45,14 @@ void require_finite(const char* fn, const std::string& name, const Eigen::Matrix
 void require_psd(const char* fn, const std::string& name, const Eigen::MatrixXd& M) {
   require_symmetric(fn, name, M);
   if (M.size() == 0) return;
-  // A symmetric matrix is congruent to the D of its pivoted LDL' factorisation (Sylvester's law
-  // of inertia): positive semidefinite exactly when no pivot is negative.
-  const Eigen::LDLT<Eigen::MatrixXd> ldlt(0.5 * (M + M.transpose()));
-  const double lowest = ldlt.info() == Eigen::Success ? ldlt.vectorD().minCoeff() : -1.0;
-  if (lowest < -kRelativeSymmetryTol * scale_of(M)) {
+  // Positive semidefinite to the tolerance exactly when M + tol I is positive definite: a
+  // Cholesky factorisation of the shifted matrix (robust also for the rank-deficient matrices
+  // G' G that costs are built of, where a pivoted LDL' meets rounding-sized pivots).
+  const double shift = kRelativeSymmetryTol * scale_of(M);
+  const Eigen::MatrixXd shifted = 0.5 * (M + M.transpose()) + shift * Eigen::MatrixXd::Identity(M.rows(), M.cols());
+  if (Eigen::LLT<Eigen::MatrixXd>(shifted).info() != Eigen::Success) {
     std::ostringstream os;
-    os << fn << ": " << name << " must be positive semidefinite";
-    if (ldlt.info() == Eigen::Success) os << " (a pivot of its LDL' factorisation is " << lowest << ")";
+    os << fn << ": " << name << " must be positive semidefinite (it has an eigenvalue below " << -shift << ")";
     throw InputError(os.str());
   }
 }

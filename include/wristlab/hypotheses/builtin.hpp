@@ -24,5 +24,7 @@ HypothesisInfo coupled_interaction_hypothesis();
 HypothesisInfo min_torque_hypothesis();
 HypothesisInfo min_torque_change_hypothesis();
 HypothesisInfo min_jerk_free_hypothesis();
+HypothesisInfo minimum_variance_hypothesis();
+HypothesisInfo optimal_feedback_hypothesis();
 
 }  // namespace wristlab

@@ -1,0 +1,211 @@
+/// \file optimal_feedback.cpp
+/// Optimal feedback control with signal-dependent noise (Todorov & Jordan 2002; Todorov 2005):
+/// the wrist plant of study/stochastic_plant.hpp with delayed, noisy feedback of the joint angles
+/// and velocities (the delay by state augmentation), internal estimation noise, and the expected
+/// cost of the pointing error during the hold (the screen coordinates against the target's,
+/// through the screen Jacobian) plus effort_weight * sum |u|^2; the final posture is not
+/// prescribed. Solved by numerics/kalman_lqg.hpp; by default the pointing is re-linearised along
+/// the mean movement until the mean final posture converges. Delta-PS is the mean final PS.
+/// docs/hypotheses.md.
+
+#include <cmath>
+#include <memory>
+#include <sstream>
+
+#include "wristlab/common/units.hpp"
+#include "wristlab/hypotheses/builtin.hpp"
+#include "wristlab/model/kinematics.hpp"
+#include "wristlab/numerics/kalman_lqg.hpp"
+#include "wristlab/study/stochastic_plant.hpp"
+
+namespace wristlab {
+namespace {
+
+/// Where the pointing error of the cost is linearised.
+enum class FeedbackLinearization {
+  kMean,   ///< along the mean movement, until it converges (iterative LQG)
+  kStart,  ///< at the start posture once
+};
+constexpr std::array<Spelling<FeedbackLinearization>, 2> option_spellings(FeedbackLinearization) {
+  return {{{FeedbackLinearization::kMean, "mean", "the exact pointing re-linearised along the mean movement until it converges"},
+           {FeedbackLinearization::kStart, "start", "the pointing linearised at the start posture once"}}};
+}
+
+struct OptimalFeedbackOptions {
+  double duration_s = 0.5;            ///< movement time [s]; Section 3.2.2
+  double hold_s = 0.1;                ///< hold after the movement, where the pointing error costs [s]
+  double dt_s = 0.01;                 ///< time step [s]
+  double tau_muscle_s = 0.04;         ///< torque filter time constant [s]
+  double feedback_delay_s = 0.05;     ///< sensory delay [s], a whole number of steps
+  double c_sdn = 0.1;                 ///< signal-dependent noise, sd c_sdn |u_j|
+  double sigma_sensory = 0.005;       ///< sensory noise of the joint angles [rad]
+  double sigma_sensory_velocity = 0.05;  ///< sensory noise of the joint velocities [rad/s]
+  double sigma_internal = 0.0;        ///< internal (estimation) noise per state of the estimate
+  double effort_weight = 1e-4;        ///< weight of sum |u|^2 [1/(N m)^2]
+  FeedbackLinearization linearization = FeedbackLinearization::kMean;
+  double linearization_tolerance_deg = 1e-4;  ///< mean final posture change that ends re-linearisation [deg]
+  int max_linearizations = 20;        ///< re-linearisations at most
+  double lqg_tolerance = 1e-9;        ///< relative cost change that ends kalman_lqg's iteration
+  int lqg_max_iterations = 200;       ///< kalman_lqg's passes at most
+
+  template <class Fields>
+  void fields(Fields& f) {
+    f("duration_s", duration_s, Range{0.05, 10.0}, "s", "movement time (Section 3.2.2: 0.5 s)");
+    f("hold_s", hold_s, Range{0.0, 10.0}, "s", "hold after the movement over which the pointing error costs (0: the last point only)");
+    f("dt_s", dt_s, Range{1e-3, 0.1}, "s", "time step of the discrete plant and controller");
+    f("tau_muscle_s", tau_muscle_s, Range{1e-3, 1.0}, "s", "time constant of the first-order torque filter");
+    f("feedback_delay_s", feedback_delay_s, Range{0.0, 0.5}, "s", "sensory delay, rounded to whole steps dt_s");
+    f("c_sdn", c_sdn, Range{0.0, 10.0}, "", "signal-dependent noise of the command, sd = c_sdn |u_j| per joint");
+    f("sigma_sensory", sigma_sensory, Range{0.0, 1.0}, "rad", "sensory noise (sd) of each joint angle");
+    f("sigma_sensory_velocity", sigma_sensory_velocity, Range{0.0, 100.0}, "rad/s", "sensory noise (sd) of each joint velocity");
+    f("sigma_internal", sigma_internal, Range{0.0, 1.0}, "", "internal noise (sd) added to each joint angle and velocity of the estimate per step");
+    f("effort_weight", effort_weight, Range{1e-12, 1e6}, "1/(N m)^2", "weight of the summed squared commands against the mean squared pointing error of the hold");
+    f("linearization", linearization, "where the pointing error is linearised");
+    f("linearization_tolerance_deg", linearization_tolerance_deg, Range{1e-12, 10.0}, "deg",
+      "largest change of the mean final posture that ends the re-linearisation");
+    f("max_linearizations", max_linearizations, Range{1, 1000}, "", "re-linearisations at most (a warning when reached)");
+    f("lqg_tolerance", lqg_tolerance, Range{0.0, 1.0}, "", "relative change of the expected cost that ends the controller-filter iteration");
+    f("lqg_max_iterations", lqg_max_iterations, Range{1, 100000}, "", "controller-filter passes at most (a warning when reached)");
+  }
+  std::string validate() const {
+    if (steps(duration_s) < 2) return "duration_s must be at least 2 time steps dt_s";
+    return "";
+  }
+  int steps(double s) const { return static_cast<int>(std::lround(s / dt_s)); }
+};
+
+// The augmented problem: the plant (9), a constant 1 (the pointing error's offset) and the
+// delayed observations (6 per step of delay).
+struct FeedbackProblem {
+  Eigen::MatrixXd A, B, C0, H, D0, E0, R, S1;
+  std::vector<Eigen::MatrixXd> C, D, Q;
+  Eigen::VectorXd X1;
+  int T = 0, hold = 0;
+};
+
+constexpr Eigen::Index kConstant = 9;
+
+FeedbackProblem feedback_problem(const WristPlant& plant, const OptimalFeedbackOptions& o) {
+  FeedbackProblem p;
+  const int delay = o.steps(o.feedback_delay_s);
+  const Eigen::Index nx = 10 + 6 * delay;
+  p.T = o.steps(o.duration_s) + o.steps(o.hold_s) + 1;
+  p.hold = o.steps(o.hold_s) + 1;
+  p.A = Eigen::MatrixXd::Zero(nx, nx);
+  p.A.topLeftCorner(9, 9) = plant.A;
+  p.A(kConstant, kConstant) = 1.0;
+  for (int i = 0; i < delay; ++i) {
+    const Eigen::Index row = 10 + 6 * i;
+    if (i == 0) p.A.block(row, 0, 6, 6).setIdentity();  // z_1 <- (dq, dq') now
+    else p.A.block(row, row - 6, 6, 6).setIdentity();    // z_{i+1} <- z_i
+  }
+  p.B = Eigen::MatrixXd::Zero(nx, 3);
+  p.B.topRows(9) = plant.B;
+  for (int j = 0; j < 3; ++j) {
+    Eigen::MatrixXd Cj = Eigen::MatrixXd::Zero(nx, 3);
+    Cj.col(j) = o.c_sdn * p.B.col(j);
+    if (o.c_sdn > 0.0) p.C.push_back(Cj);
+  }
+  p.C0 = Eigen::MatrixXd::Zero(nx, nx);
+  p.H = Eigen::MatrixXd::Zero(6, nx);
+  p.H.block(0, delay == 0 ? 0 : 10 + 6 * (delay - 1), 6, 6).setIdentity();
+  p.D0 = Eigen::MatrixXd::Zero(6, 6);
+  p.D0.diagonal() << Eigen::Vector3d::Constant(o.sigma_sensory), Eigen::Vector3d::Constant(o.sigma_sensory_velocity);
+  p.E0 = Eigen::MatrixXd::Zero(nx, nx);
+  p.E0.diagonal().head(6).setConstant(o.sigma_internal);
+  p.R = o.effort_weight * Eigen::MatrixXd::Identity(3, 3);
+  p.X1 = Eigen::VectorXd::Zero(nx);
+  p.X1[kConstant] = 1.0;
+  p.S1 = Eigen::MatrixXd::Zero(nx, nx);
+  p.Q.assign(static_cast<std::size_t>(p.T), Eigen::MatrixXd::Zero(nx, nx));
+  return p;
+}
+
+// The hold's cost, the mean squared pointing error, linearised at the postures qbar[t] of the
+// held points: e = s(qbar) + S(qbar) (q - qbar) - s*, written G x with the constant state.
+void set_pointing_cost(FeedbackProblem& p, const WristPlant& plant, const std::vector<Eigen::Vector3d>& qbar,
+                       const Target& target) {
+  for (int h = 0; h < p.hold; ++h) {
+    const Eigen::Vector3d& q = qbar[static_cast<std::size_t>(h)];
+    const Eigen::Matrix<double, 2, 3> S = screen_jacobian(q);
+    Eigen::MatrixXd G = Eigen::MatrixXd::Zero(2, p.A.rows());
+    G.leftCols(3) = S;
+    G.col(kConstant) = screen_coordinates(q) - S * (q - plant.linear.posture) - target.screen;
+    p.Q[static_cast<std::size_t>(p.T - p.hold + h)] = G.transpose() * G / static_cast<double>(p.hold);
+  }
+}
+
+class OptimalFeedback final : public Hypothesis {
+ public:
+  explicit OptimalFeedback(const OptimalFeedbackOptions& o) : o_(o) {}
+
+  Prediction predict(const Parameters& params, const Target& target, const PredictionRequest& request) const override {
+    Prediction pred;
+    const DynamicsModel model(params);
+    const WristPlant plant = wrist_plant(model, Eigen::Vector3d::Zero(), o_.dt_s, o_.tau_muscle_s);
+    FeedbackProblem p = feedback_problem(plant, o_);
+    std::vector<Eigen::Vector3d> qbar(static_cast<std::size_t>(p.hold), plant.linear.posture);
+    KalmanLqgOptions lo;
+    lo.tolerance = o_.lqg_tolerance;
+    lo.max_iterations = o_.lqg_max_iterations;
+    KalmanLqgResult r;
+    int linearizations = 0, lqg_iterations = 0;
+    bool settled = o_.linearization == FeedbackLinearization::kStart;
+    Eigen::Vector3d last_final = Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
+    for (;;) {
+      set_pointing_cost(p, plant, qbar, target);
+      r = kalman_lqg(p.A, p.B, p.C, p.C0, p.H, p.D, p.D0, p.E0, p.Q, p.R, p.X1, p.S1, lo);
+      ++linearizations;
+      lqg_iterations += r.iterations;
+      const Eigen::Vector3d final = plant.linear.posture + r.mean.col(p.T - 1).head<3>();
+      if (o_.linearization == FeedbackLinearization::kStart) break;
+      settled = (final - last_final).cwiseAbs().maxCoeff() <= o_.linearization_tolerance_deg * kDeg;
+      if (settled || linearizations >= o_.max_linearizations) break;
+      last_final = final;
+      for (int h = 0; h < p.hold; ++h)
+        qbar[static_cast<std::size_t>(h)] = plant.linear.posture + r.mean.col(p.T - p.hold + h).head<3>();
+    }
+    const Eigen::Vector3d q = plant.linear.posture + r.mean.col(p.T - 1).head<3>();
+    pred.posture = q;
+    pred.delta_ps = q.x();
+    pred.cost = r.cost;
+    pred.pointing_error = angle_between(pointing_direction(q), target.direction);
+    pred.diagnostics["linearizations"] = linearizations;
+    pred.diagnostics["lqg_iterations"] = lqg_iterations;
+    std::ostringstream why;
+    if (!r.converged) why << "kalman_lqg reached lqg_max_iterations = " << o_.lqg_max_iterations << "; ";
+    if (!settled) why << "the mean movement did not converge in max_linearizations = " << o_.max_linearizations << "; ";
+    if (!why.str().empty()) {
+      pred.status = PredictionStatus::kWarning;
+      pred.reason = why.str().substr(0, why.str().size() - 2);
+    }
+    if (request.movement) {
+      auto mv = std::make_shared<PredictedMovement>();
+      mv->path = MovementPath::kFree;
+      for (int t = 0; t < p.T; ++t) {
+        mv->t.push_back(t * o_.dt_s);
+        mv->q.push_back(plant.linear.posture + r.mean.col(t).head<3>());
+        mv->qd.push_back(r.mean.col(t).segment<3>(3));
+        mv->tau.push_back(plant.linear.holding_torque + r.mean.col(t).segment<3>(6));
+      }
+      pred.movement = std::move(mv);
+    }
+    return pred;
+  }
+
+ private:
+  OptimalFeedbackOptions o_;
+};
+
+}  // namespace
+
+HypothesisInfo optimal_feedback_hypothesis() {
+  return declared_hypothesis<OptimalFeedbackOptions>(
+    "optimal_feedback",
+    "optimal feedback control with signal-dependent noise, delayed noisy feedback and a pointing cost during the hold (Todorov & Jordan 2002)",
+    OptimalFeedbackOptions{},
+    [](const OptimalFeedbackOptions& o) -> std::unique_ptr<Hypothesis> { return std::make_unique<OptimalFeedback>(o); },
+    [](const OptimalFeedbackOptions&) { return HypothesisTraits{false, MovementPath::kFree}; });
+}
+
+}  // namespace wristlab
