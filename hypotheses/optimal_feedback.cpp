@@ -34,7 +34,7 @@ constexpr std::array<Spelling<FeedbackLinearization>, 2> option_spellings(Feedba
 struct OptimalFeedbackOptions {
   double duration_s = 0.5;            ///< movement time [s]; Section 3.2.2
   double hold_s = 0.1;                ///< hold after the movement, where the pointing error costs [s]
-  double dt_s = 0.01;                 ///< time step [s]
+  double dt_s = 0.025;                ///< time step [s]; 2 steps of delay
   double tau_muscle_s = 0.04;         ///< torque filter time constant [s]
   double feedback_delay_s = 0.05;     ///< sensory delay [s], a whole number of steps
   double c_sdn = 0.1;                 ///< signal-dependent noise, sd c_sdn |u_j|
@@ -43,9 +43,9 @@ struct OptimalFeedbackOptions {
   double sigma_internal = 0.0;        ///< internal (estimation) noise per state of the estimate
   double effort_weight = 1e-4;        ///< weight of sum |u|^2 [1/(N m)^2]
   FeedbackLinearization linearization = FeedbackLinearization::kMean;
-  double linearization_tolerance_deg = 1e-4;  ///< mean final posture change that ends re-linearisation [deg]
+  double linearization_tolerance_deg = 1e-3;  ///< mean final posture change that ends re-linearisation [deg]
   int max_linearizations = 20;        ///< re-linearisations at most
-  double lqg_tolerance = 1e-9;        ///< relative cost change that ends kalman_lqg's iteration
+  double lqg_tolerance = 1e-7;        ///< relative cost change that ends kalman_lqg's iteration
   int lqg_max_iterations = 200;       ///< kalman_lqg's passes at most
 
   template <class Fields>
@@ -155,6 +155,7 @@ class OptimalFeedback final : public Hypothesis {
     for (;;) {
       set_pointing_cost(p, plant, qbar, target);
       r = kalman_lqg(p.A, p.B, p.C, p.C0, p.H, p.D, p.D0, p.E0, p.Q, p.R, p.X1, p.S1, lo);
+      lo.initial_L = r.L;  // the next linearisation starts from this controller
       ++linearizations;
       lqg_iterations += r.iterations;
       const Eigen::Vector3d final = plant.linear.posture + r.mean.col(p.T - 1).head<3>();

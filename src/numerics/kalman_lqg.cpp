@@ -209,6 +209,16 @@ KalmanLqgResult kalman_lqg(const MatrixXd& A, const MatrixXd& B, const std::vect
   const auto steps = static_cast<std::size_t>(s.T - 1);
   r.K.assign(steps, MatrixXd::Zero(s.nx, s.ny));
   r.L.assign(steps, MatrixXd::Zero(s.nu, s.nx));
+  if (!o.initial_L.empty()) {
+    if (o.initial_L.size() != steps)
+      throw InputError("kalman_lqg: initial_L must hold T-1 = " + std::to_string(steps) + " matrices, got " +
+                       std::to_string(o.initial_L.size()));
+    for (std::size_t k = 0; k < steps; ++k) {
+      require_shape("kalman_lqg", "initial_L[" + std::to_string(k) + "]", o.initial_L[k], s.nu, s.nx);
+      require_finite("kalman_lqg", "initial_L", o.initial_L[k]);
+    }
+    r.L = o.initial_L;
+  }
   // Alternate filter (for the current controller; L = 0 at first) and controller until the
   // expected cost settles.
   for (int iter = 1; iter <= o.max_iterations; ++iter) {

@@ -42,6 +42,10 @@ struct KalmanLqgOptions {
   int simulate = 0;          ///< closed-loop trials to simulate (0: none)
   std::uint64_t seed = 1;    ///< seed of the trials: trial n draws from item_engine(seed, n)
   int threads = 1;           ///< threads for the trials (the result does not depend on it)
+  /// The controller the first forward pass filters for: T-1 matrices nu x nx, or empty for
+  /// L = 0 as in Todorov's code. A warm start (e.g. the controller of a nearby problem, when a
+  /// problem is re-linearised) saves passes; the converged pair is the same to the tolerance.
+  std::vector<Eigen::MatrixXd> initial_L;
 };
 
 /// The controller, the filter, their expected cost and the optional simulated trials.
