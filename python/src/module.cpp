@@ -31,4 +31,5 @@ PYBIND11_MODULE(_wristlab, m) {
   wristlab::python::bind_recordings(m);
   wristlab::python::bind_tremor(m);
   wristlab::python::bind_control(m);
+  wristlab::python::bind_variability(m);
 }

@@ -10,11 +10,11 @@
 namespace wristlab {
 namespace {
 
-double draw(const ParameterDraw& d, std::mt19937_64& g) {
+double draw(const ParameterDraw& d, RandomStream& g) {
   switch (d.kind) {
-    case ParameterDraw::Kind::kNormal: return d.a + d.b * standard_normal(g);
-    case ParameterDraw::Kind::kLognormal: return d.a * std::exp(d.b * standard_normal(g));
-    case ParameterDraw::Kind::kUniform: return d.a + (d.b - d.a) * uniform01(g);
+    case ParameterDraw::Kind::kNormal: return d.a + d.b * g.normal();
+    case ParameterDraw::Kind::kLognormal: return d.a * std::exp(d.b * g.normal());
+    case ParameterDraw::Kind::kUniform: return d.a + (d.b - d.a) * g.uniform();
   }
   return d.a;
 }
@@ -39,13 +39,13 @@ std::string validate(const MonteCarloDesign& d) {
 }
 
 Parameters sample_subject(const Parameters& base, const MonteCarloDesign& d, std::size_t k) {
-  std::mt19937_64 gen = item_engine(d.seed, static_cast<std::uint64_t>(k));
+  RandomStream gen(derive_seed(d.seed, static_cast<std::uint64_t>(k)));
   const Parameters male = male_parameters(), female = female_parameters();
   std::string last_problem;
   for (int attempt = 0; attempt <= d.max_redraws; ++attempt) {
     Parameters p = base;
     if (d.between_presets) {
-      const double u = uniform01(gen);
+      const double u = gen.uniform();
       for (const ParameterField& f : parameter_fields())
         if (f.name != "g") f.set(p, f.get(male) + u * (f.get(female) - f.get(male)));
     }

@@ -157,11 +157,11 @@ LqgTrial simulate_trial(const MatrixXd& A, const MatrixXd& B, const std::vector<
                         const MatrixXd& H, const std::vector<MatrixXd>& D, const MatrixXd& D0, const MatrixXd& E0,
                         const std::vector<MatrixXd>& Q, const MatrixXd& R, const VectorXd& X1, const MatrixXd& sqrtS1,
                         const KalmanLqgResult& r, std::uint64_t seed, std::size_t n) {
-  std::mt19937_64 g = item_engine(seed, n);
+  RandomStream g(derive_seed(seed, n));
   const Eigen::Index nx = A.rows(), ny = H.rows(), T = static_cast<Eigen::Index>(Q.size());
   auto normals = [&g](Eigen::Index m) {
     VectorXd v(m);
-    for (Eigen::Index i = 0; i < m; ++i) v[i] = standard_normal(g);
+    for (Eigen::Index i = 0; i < m; ++i) v[i] = g.normal();
     return v;
   };
   LqgTrial trial;
@@ -177,9 +177,9 @@ LqgTrial simulate_trial(const MatrixXd& A, const MatrixXd& B, const std::vector<
     trial.cost += x.dot(Q[k] * x) + u.dot(R * u);
     // Draw order per step: control noise (nc), sensory noise (ny, then nd), process (nx), estimator (nx).
     VectorXd xn = A * x + B * u;
-    for (const MatrixXd& Ci : C) xn.noalias() += standard_normal(g) * (Ci * u);
+    for (const MatrixXd& Ci : C) xn.noalias() += g.normal() * (Ci * u);
     VectorXd y = H * x + D0 * normals(ny);
-    for (const MatrixXd& Dj : D) y.noalias() += standard_normal(g) * (Dj * x);
+    for (const MatrixXd& Dj : D) y.noalias() += g.normal() * (Dj * x);
     xn.noalias() += C0 * normals(nx);
     xhat = A * xhat + B * u + r.K[k] * (y - H * xhat) + E0 * normals(nx);
     x = xn;

@@ -40,7 +40,7 @@ struct KalmanLqgOptions {
   double tolerance = 1e-14;  ///< stop when |cost_k - cost_{k-1}| <= tolerance * |cost_k|
   int max_iterations = 500;  ///< passes at most (Todorov's code: 500); reaching it is flagged
   int simulate = 0;          ///< closed-loop trials to simulate (0: none)
-  std::uint64_t seed = 1;    ///< seed of the trials: trial n draws from item_engine(seed, n)
+  std::uint64_t seed = 1;    ///< seed of the trials: trial n draws from RandomStream(derive_seed(seed, n))
   int threads = 1;           ///< threads for the trials (the result does not depend on it)
   /// The controller the first forward pass filters for: T-1 matrices nu x nx, or empty for
   /// L = 0 as in Todorov's code. A warm start (e.g. the controller of a nearby problem, when a
