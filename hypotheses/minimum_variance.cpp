@@ -18,6 +18,8 @@
 #include "wristlab/numerics/scalar_search.hpp"
 #include "wristlab/study/static_posture.hpp"
 #include "wristlab/study/stochastic_plant.hpp"
+#include "wristlab/study/trials.hpp"
+#include "wristlab/numerics/random.hpp"
 
 namespace wristlab {
 namespace {
@@ -105,6 +107,26 @@ class MinimumVarianceHypothesis final : public Hypothesis {
     if (!m.summary.ok()) {
       pred.status = PredictionStatus::kWarning;
       pred.reason = "minimum-variance search over alpha: " + m.summary.message;
+    }
+    // Its own trials ([trials]): the plan's commands with their signal-dependent noise on the
+    // linear plant (so their variance is the plan's), trial k drawing from trial_seed(k).
+    if (request.trials && request.trials->count > 0) {
+      auto trials = std::make_shared<TrialSet>();
+      for (int n = 0; n < request.trials->count; ++n) {
+        RandomStream g(request.trials->trial_seed(n));
+        Trial trial;
+        Eigen::Matrix<double, 9, 1> x = Eigen::Matrix<double, 9, 1>::Zero();
+        for (int t = 0; t < T; ++t) {
+          trial.t.push_back(t * o_.dt_s);
+          trial.q.push_back(plant.linear.posture + x.head<3>());
+          if (t + 1 == T) break;
+          Eigen::Vector3d u = plan.u.col(t);
+          for (int j = 0; j < 3; ++j) u[j] += o_.c_sdn * std::abs(u[j]) * g.normal();
+          x = plant.A * x + plant.B * u;
+        }
+        trials->push_back(std::move(trial));
+      }
+      pred.trials = std::move(trials);
     }
     if (request.movement) {
       auto mv = std::make_shared<PredictedMovement>();

@@ -17,6 +17,7 @@
 #include "wristlab/model/kinematics.hpp"
 #include "wristlab/numerics/kalman_lqg.hpp"
 #include "wristlab/study/stochastic_plant.hpp"
+#include "wristlab/study/trials.hpp"
 
 namespace wristlab {
 namespace {
@@ -179,6 +180,25 @@ class OptimalFeedback final : public Hypothesis {
     if (!why.str().empty()) {
       pred.status = PredictionStatus::kWarning;
       pred.reason = why.str().substr(0, why.str().size() - 2);
+    }
+    // Its own closed-loop trials ([trials]): the controller and filter of the last linearisation
+    // on the plant with the hypothesis's noise, trial k drawing from the request's trial_seed(k).
+    if (request.trials && request.trials->count > 0) {
+      KalmanLqgOptions so = lo;
+      so.simulate = request.trials->count;
+      so.seed = request.trials->seed;
+      const KalmanLqgResult sim = kalman_lqg(p.A, p.B, p.C, p.C0, p.H, p.D, p.D0, p.E0, p.Q, p.R, p.X1, p.S1, so);
+      auto trials = std::make_shared<TrialSet>();
+      for (const Eigen::MatrixXd& x : sim.x) {
+        Trial trial;
+        for (int t = 0; t < p.T; ++t) {
+          trial.t.push_back(t * o_.dt_s);
+          trial.q.push_back(plant.linear.posture + x.col(t).head<3>());
+        }
+        trials->push_back(std::move(trial));
+      }
+      pred.trials = std::move(trials);
+      pred.diagnostics["trial_cost"] = sim.simulated_cost;
     }
     if (request.movement) {
       auto mv = std::make_shared<PredictedMovement>();

@@ -3,7 +3,6 @@
 #include <unsupported/Eigen/MatrixFunctions>
 
 #include "wristlab/common/error.hpp"
-#include "wristlab/model/kinematics.hpp"
 
 namespace wristlab {
 
@@ -34,14 +33,6 @@ Eigen::Matrix<double, 9, 1> rest_state(const WristPlant& plant, const Eigen::Vec
   x.head<3>() = dq;
   x.tail<3>() = plant.linear.K * dq;
   return x;
-}
-
-Eigen::Matrix<double, 2, 3> screen_jacobian(const Eigen::Vector3d& q) {
-  const Eigen::Matrix3d J = pointing_jacobian(q);
-  Eigen::Matrix<double, 2, 3> S;
-  S.row(0) = -J.row(0);
-  S.row(1) = J.row(2);
-  return S;
 }
 
 }  // namespace wristlab

@@ -14,6 +14,7 @@
 #include "wristlab/model/kinematics.hpp"
 #include "wristlab/study/stochastic_plant.hpp"
 #include "wristlab/study/targets.hpp"
+#include "wristlab/study/trials.hpp"
 
 namespace wristlab {
 namespace {
@@ -96,6 +97,34 @@ TEST(MinimumVarianceHypothesis, PicksTheLeastVariancePostureOfAScanAlongThePoint
     if (pr.status == PredictionStatus::kFailed) continue;
     EXPECT_GE(pr.cost, best.cost * (1.0 - 1e-9)) << "alpha " << a;
   }
+}
+
+TEST(OptimalFeedback, ItsClosedLoopTrialsVaryAlongTheManifold) {
+  // The minimal intervention principle: pooled over 8 targets, the final postures of 40
+  // closed-loop trials each vary more along the postures that point at the target than across
+  // them (dV > 0). A sampling margin is not needed: dV of this controller is far from 0
+  // (docs/hypotheses.md), and the trials are seeded.
+  const Parameters p = mean_parameters();
+  const auto h = make_hypothesis("optimal_feedback");
+  TrialOptions to;
+  to.count = 40;
+  UcmOptions ucm = to.ucm_options();
+  ucm.bootstrap = 0;
+  std::vector<TrialSummary> summaries;
+  const std::vector<Target> targets = make_targets(8, 15.0);
+  for (std::size_t i = 0; i < targets.size(); ++i) {
+    const TrialRequest tr = trial_request(to, i);
+    PredictionRequest rq;
+    rq.trials = &tr;
+    const Prediction pr = h->predict(p, targets[i], rq);
+    ASSERT_TRUE(pr.trials) << pr.reason;
+    ASSERT_EQ(pr.trials->size(), 40u);
+    summaries.push_back(summarise_trials(*pr.trials, ucm));
+  }
+  std::vector<TargetTrialsRef> refs;
+  for (std::size_t i = 0; i < targets.size(); ++i) refs.push_back({targets[i].angle_deg, &summaries[i]});
+  const HypothesisVariability v = analyse_study_trials(refs, ucm);
+  EXPECT_GT(ucm_values(v.pooled.end).dv, 0.0);
 }
 
 TEST(StochasticHypotheses, AreDeterministicAcrossThreads) {

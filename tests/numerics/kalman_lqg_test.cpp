@@ -146,6 +146,19 @@ TEST(KalmanLqg, MaxIterationsReturnsTheLastIterateFlagged) {
   EXPECT_EQ(r.L.size(), 39u);
 }
 
+TEST(KalmanLqg, AWarmStartReachesTheSamePairInFewerPasses) {
+  const LqgProblem p = noisy_masses(true);
+  const KalmanLqgResult cold = solve_lqg(p);
+  KalmanLqgOptions o;
+  o.initial_L = cold.L;
+  const KalmanLqgResult warm = solve_lqg(p, o);
+  EXPECT_LT(warm.iterations, cold.iterations);
+  // Both stop within the default tolerance of the same fixed point: costs to ~1e-13 relative.
+  EXPECT_NEAR(warm.cost, cold.cost, 1e-12 * cold.cost);
+  o.initial_L.pop_back();
+  EXPECT_THROW(solve_lqg(p, o), InputError);
+}
+
 TEST(KalmanLqg, TrialsDoNotDependOnTheThreadCount) {
   const LqgProblem p = noisy_masses(true);
   KalmanLqgOptions o;

@@ -9,12 +9,14 @@
 ///
 /// dq = q - q0 and tau the torque beyond the holding torque of q0, with the state
 /// x = (dq, dq', tau) (9) discretised exactly for a command held over each step dt
-/// (zero-order hold, by the matrix exponential). Also the screen coordinates' Jacobian.
+/// (zero-order hold, by the matrix exponential). The task Jacobian is variability/ucm.hpp's
+/// screen_jacobian().
 
 #include <Eigen/Core>
 
 #include "wristlab/model/dynamics_kernel.hpp"
 #include "wristlab/model/linearization.hpp"
+#include "wristlab/variability/ucm.hpp"
 
 namespace wristlab {
 
@@ -33,9 +35,5 @@ WristPlant wrist_plant(const DynamicsModel& model, const Eigen::Vector3d& q0, do
 /// The state of the plant at rest at posture q (dq = q - q0, no velocity, the torque that holds
 /// dq in the linear model, Kt dq): an equilibrium of the plant.
 Eigen::Matrix<double, 9, 1> rest_state(const WristPlant& plant, const Eigen::Vector3d& q);
-
-/// d(x_s, y_s)/dq at q: the screen coordinates (Eq. 3-1/3-2, C = 1: x_s = -p_x, y_s = p_z) of the
-/// pointing direction, differentiated [1/rad].
-Eigen::Matrix<double, 2, 3> screen_jacobian(const Eigen::Vector3d& q);
 
 }  // namespace wristlab
