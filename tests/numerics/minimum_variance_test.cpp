@@ -24,7 +24,7 @@ struct MvPlant {
   MatrixXd A, B;
 };
 
-MvPlant double_integrator(double dt = 0.01) {
+MvPlant mv_double_integrator(double dt = 0.01) {
   MvPlant p;
   p.A = MatrixXd::Identity(2, 2);
   p.A(0, 1) = dt;
@@ -148,7 +148,7 @@ TEST(MinimumVariance, NoRandomFeasiblePerturbationDoesBetter) {
 TEST(MinimumVariance, DoubleIntegratorVelocityIsBellShaped) {
   // Harris & Wolpert (1998), Figure 2: the minimum-variance movement's velocity is a single,
   // nearly symmetric bell. Full state (position, velocity) held over the last 10 points.
-  const MvPlant p = double_integrator();
+  const MvPlant p = mv_double_integrator();
   const int T = 61, hold = 11;
   VectorXd goal(2);
   goal << 1.0, 0.0;
@@ -169,7 +169,7 @@ TEST(MinimumVariance, DoubleIntegratorVelocityIsBellShaped) {
 }
 
 TEST(MinimumVariance, PlanDoesNotDependOnKAndVarianceScalesWithIt) {
-  const MvPlant p = double_integrator();
+  const MvPlant p = mv_double_integrator();
   VectorXd goal(2);
   goal << 1.0, 0.0;
   const MinimumVarianceResult a = minimum_variance(p.A, p.B, 1.0, VectorXd::Zero(2), goal, 31, 6);
@@ -189,7 +189,7 @@ std::string mv_error(const MvPlant& p, double k, const VectorXd& x0, const Vecto
 }
 
 TEST(MinimumVariance, RefusesBadArgumentsNamingThem) {
-  const MvPlant p = double_integrator();
+  const MvPlant p = mv_double_integrator();
   const VectorXd z = VectorXd::Zero(2);
   VectorXd goal(2);
   goal << 1.0, 0.0;
