@@ -39,7 +39,7 @@ TEST(ReadyConfigs, EveryConfigLoads) {
     ++loaded;
   }
   // The configs listed in docs/study.md, chapter2-torques, pointing-experiment and variability-pointing.
-  EXPECT_EQ(loaded, 19);
+  EXPECT_EQ(loaded, 20);
 }
 
 TEST(ReadyConfigs, TheDefaultStudyIsTheThesisChapter3Setup) {
