@@ -10,6 +10,8 @@
 namespace wristlab {
 namespace {
 
+// The draws come from numerics/random.hpp's streams (raw-output uniforms, Box-Muller normals), so
+// the sample is identical across standard libraries.
 double draw(const ParameterDraw& d, RandomStream& g) {
   switch (d.kind) {
     case ParameterDraw::Kind::kNormal: return d.a + d.b * g.normal();
