@@ -47,6 +47,7 @@ PointingStudyConfig parse_pointing_study(const toml::table& root, const std::str
   const StudyStart start = read_study_start(top, base_dir);
   c.header = start.header;
   c.output_dir = start.output_dir;
+  c.html = start.html;
 
   c.analysis = read_options<PointingOptions>(top.table("analysis"), source, "analysis");
   c.analysis.signal = read_options<SignalOptions>(top.table("signal"), source, "signal");
@@ -159,7 +160,7 @@ PointingStudyConfig load_pointing_study(const std::string& path) {
 }
 
 std::string PointingStudyConfig::resolved_toml() const {
-  toml::table out = study_start_table(header, output_dir);
+  toml::table out = study_start_table(header, output_dir, html);
   out.insert("analysis", options_table(analysis));
   out.insert("signal", options_table(analysis.signal));
   out.insert("fit", options_table(analysis.fit));

@@ -239,6 +239,29 @@ std::string pointing_report_markdown(const PointingStudyConfig& c, const Pointin
   return o.str();
 }
 
+std::vector<ReportFigure> pointing_report_figures(const PointingStudyResult& r) {
+  const PointingAnalysis& a = r.analysis;
+  ReportFigure f;
+  f.section = "Subject fits";
+  f.plot.title = "Delta-PS against the drift-corrected target angle";
+  f.plot.x_label = "target angle theta [deg]";
+  f.plot.y_label = "Delta-PS [deg]";
+  f.plot.series.push_back({"mean over subjects", a.mean.angle_deg, a.mean.mean_deg, PlotSeries::Style::kPoints});
+  constexpr double kDeg = 3.14159265358979323846 / 180.0;
+  for (const SubjectPointingFit& s : a.fits) {
+    if (!s.fit.ok()) continue;
+    PlotSeries curve{"fit " + s.subject, {}, {}, PlotSeries::Style::kLine};
+    for (int k = 0; k <= 360; k += 3) {
+      curve.x.push_back(k);
+      curve.y.push_back(s.fit(k * kDeg));
+    }
+    f.plot.series.push_back(std::move(curve));
+  }
+  f.caption = "The mean Delta-PS of the subjects at each target angle (mean_curve.csv) and each subject's sine fit "
+              "(subject_fits.csv; of Delta-PS less the bias when [analysis] removes it).";
+  return {f};
+}
+
 void write_pointing_study(const PointingStudyConfig& c, const PointingStudyResult& r, const std::string& dir) {
   const PointingAnalysis& a = r.analysis;
   const auto rows = [](const std::vector<SubjectPointingFit>& fits) {
@@ -274,7 +297,9 @@ void write_pointing_study(const PointingStudyConfig& c, const PointingStudyResul
         << ',' << a.mean_uncorrected.subjects[i] << ",none\n";
   });
   add("summary.json", [&](std::ostream& o) { o << pointing_summary_json(c, r).dump(2) << '\n'; });
-  add("report.md", [&](std::ostream& o) { o << pointing_report_markdown(c, r); });
+  const std::string report = pointing_report_markdown(c, r);
+  add("report.md", [&](std::ostream& o) { o << report; });
+  if (c.html) add(kReportHtmlFile, [&](std::ostream& o) { o << report_html(report, pointing_report_figures(r)); });
   add("config.toml", [&](std::ostream& o) { o << c.resolved_toml(); });
   for (const auto& [name, text] : files)
     write_file_atomically((fs::path(dir) / name).string(), [&](std::ostream& o) { o << text; });

@@ -108,6 +108,7 @@ TorqueStudyConfig parse_torque_study(const toml::table& root, const std::string&
   const StudyStart start = read_study_start(top, base_dir);
   c.header = start.header;
   c.output_dir = start.output_dir;
+  c.html = start.html;
   c.signal = read_options<SignalOptions>(top.table("signal"), path, "signal");
   c.recording = read_options<RecordingOptions>(top.table("recordings"), path, "recordings");
   c.synthetic = top.has("synthetic");
@@ -151,7 +152,7 @@ TorqueStudyConfig parse_torque_study(const toml::table& root, const std::string&
 }
 
 std::string TorqueStudyConfig::resolved_toml() const {
-  toml::table out = study_start_table(header, output_dir);
+  toml::table out = study_start_table(header, output_dir, html);
   out.insert("signal", options_table(signal));
   out.insert("recordings", options_table(recording));
   if (synthetic) out.insert("synthetic", options_table(TorqueSyntheticOptions{protocol, synthetic_format}));

@@ -7,6 +7,7 @@
 
 #include "wristlab/common/error.hpp"
 #include "wristlab/io/atomic_file.hpp"
+#include "wristlab/io/html_report.hpp"
 #include "wristlab/io/options_toml.hpp"
 #include "wristlab/io/share_dir.hpp"
 #include "wristlab/io/toml.hpp"
@@ -263,10 +264,12 @@ void write_torque_study(const TorqueStudyConfig& c, const TorqueStudyResult& r, 
   const std::string json = torque_summary_json(c, r).dump(2) + "\n";
   const std::string report = torque_report_markdown(c, r);
   const std::string config = c.resolved_toml();
+  const std::string html = c.html ? report_html(report) : std::string();
   write_file_atomically((d / "movements.csv").string(), [&](std::ostream& o) { o << csv.str(); });
   write_file_atomically((d / "summary.json").string(), [&](std::ostream& o) { o << json; });
   write_file_atomically((d / "report.md").string(), [&](std::ostream& o) { o << report; });
   write_file_atomically((d / "config.toml").string(), [&](std::ostream& o) { o << config; });
+  if (c.html) write_file_atomically((d / kReportHtmlFile).string(), [&](std::ostream& o) { o << html; });
 }
 
 }  // namespace wristlab

@@ -195,6 +195,7 @@ StudyConfig parse_study_config(const toml::table& root, const std::string& text,
   // The summary's extent, once the number of sweep points is known.
   c.summary = output.summary == SummaryMode::kAuto ? default_summary_mode(c.sweep.size()) : output.summary;
   c.mat = output.mat;
+  c.html = output.html;
 
   top.finish();
   return c;
@@ -217,6 +218,7 @@ std::string StudyConfig::resolved_toml() const {
   output.summary = summary;
   output.trajectories = trajectories;
   output.mat = mat;
+  output.html = html;
   out.insert("output", options_table(output));
   // The parameters as given: a preset and overrides (io/parameter_file.hpp writes no defaults
   // of its own: the preset is the default).

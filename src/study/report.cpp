@@ -440,6 +440,50 @@ std::string report_markdown(const StudyConfig& c, const StudyResult& r) {
   return os.str();
 }
 
+std::vector<ReportFigure> report_figures(const StudyConfig& c, const StudyResult& r) {
+  std::vector<ReportFigure> figures;
+  // The points report_markdown() shows, each under its own heading.
+  const std::size_t shown = c.sensitivity ? 1 : r.points.size();
+  const std::size_t drawn = shown > kHtmlFigurePoints ? 1 : shown;
+  const ExperimentalFits& e = c.experiment;
+  SineFit experiment;
+  experiment.amplitude = e.amplitude_deg.mean;
+  experiment.frequency = e.frequency_cycles_per_rev.mean;
+  experiment.phase = e.phase_deg.mean / kRadToDeg;
+  std::vector<double> curve_deg;
+  for (int k = 0; k <= 360; k += 2) curve_deg.push_back(k);
+  const auto curve = [&](const SineFit& f) {
+    std::vector<double> y;
+    for (const double t : curve_deg) y.push_back(f(t / kRadToDeg));
+    return y;
+  };
+  for (std::size_t p = 0; p < drawn && p < r.points.size(); ++p) {
+    const std::string section = shown > 1 ? "Sweep point " + std::to_string(p) + ":" : "Results:";
+    for (const HypothesisResult& h : r.points[p].hypotheses) {
+      ReportFigure f;
+      f.section = section;
+      f.plot.title = h.name + (shown > 1 ? " (point " + std::to_string(p) + ")" : "");
+      f.plot.x_label = "target angle theta [deg]";
+      f.plot.y_label = "Delta-PS [deg]";
+      PlotSeries points{"prediction", {}, {}, PlotSeries::Style::kPoints};
+      for (const TargetResult& t : h.targets)
+        if (t.prediction.status != PredictionStatus::kFailed) {
+          points.x.push_back(t.target.angle_deg);
+          points.y.push_back(t.prediction.delta_ps * kRadToDeg);
+        }
+      f.plot.series.push_back(points);
+      if (h.fit.ok()) f.plot.series.push_back({"its sine fit", curve_deg, curve(h.fit), PlotSeries::Style::kLine});
+      f.plot.series.push_back({"experiment (mean fit)", curve_deg, curve(experiment), PlotSeries::Style::kDashed});
+      f.caption = "`" + h.name + "`: Delta-PS at the " + std::to_string(points.x.size()) +
+                  " usable targets, its sine fit, and the experiment's mean fit A sin(B theta + C) with A = " +
+                  fixed(experiment.amplitude, 2) + " deg, B = " + fixed(experiment.frequency, 3) +
+                  " cycles/rev, C = " + fixed(e.phase_deg.mean, 1) + " deg.";
+      figures.push_back(std::move(f));
+    }
+  }
+  return figures;
+}
+
 void write_study_outputs(const StudyConfig& c, const StudyResult& r, const std::string& dir) {
   // Render everything first, so that an error leaves the folder as it was.
   const std::string csv = predictions_csv(c, r);
@@ -452,6 +496,7 @@ void write_study_outputs(const StudyConfig& c, const StudyResult& r, const std::
   std::vector<std::pair<std::string, std::string>> extra;
   if (r.analyses && r.analyses->sensitivity) extra.emplace_back("elasticities.csv", elasticities_csv(*r.analyses->sensitivity));
   if (r.analyses && r.analyses->estimate) extra.emplace_back("estimate.csv", estimate_csv(c, *r.analyses->estimate));
+  if (c.html) extra.emplace_back(kReportHtmlFile, report_html(md, report_figures(c, r)));
   for (std::size_t k = 0; k < 4; ++k)
     write_file_atomically((d / kStudyOutputFiles[k]).string(), [&](std::ostream& os) { os << *texts[k]; });
   if (r.movements) extra.emplace_back("trajectories.csv", trajectories_csv(c, r));

@@ -46,13 +46,15 @@ StudyStart read_study_start(TomlOptions& top, const std::string& base_dir) {
   s.header = read_study_header(top);
   const auto output = read_options<OutputFolder>(top.table("output"), top.source(), "output", base_dir);
   s.output_dir = output_folder(output, s.header.name);
+  s.html = output.html;
   return s;
 }
 
-toml::table study_start_table(const StudyHeader& header, const std::string& output_dir) {
+toml::table study_start_table(const StudyHeader& header, const std::string& output_dir, bool html) {
   toml::table out = options_table(header);
   OutputFolder folder;
   folder.folder = output_dir;
+  folder.html = html;
   out.insert("output", options_table(folder));
   return out;
 }

@@ -7,6 +7,8 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
+#include <string>
 #include <nlohmann/json.hpp>
 
 #include "study_fixture.hpp"
@@ -148,7 +150,7 @@ TEST_F(ReportTest, BadOutputValuesAreRefusedWithFileLineAndKey) {
   EXPECT_EQ(error_of(kStudy + "[output]\nsummary = true\n"),
             "cfg.toml:9:11: key 'output.summary' must be a string: one of auto, full or compact");
   EXPECT_EQ(error_of(kStudy + "[output]\nsumary = \"full\"\n"),
-            "cfg.toml:9:1: unknown key 'output.sumary' (valid: folder, mat, summary, trajectories)");
+            "cfg.toml:9:1: unknown key 'output.sumary' (valid: folder, html, mat, summary, trajectories)");
   EXPECT_EQ(error_of("output = 3\n" + kStudy),
             "cfg.toml:1:10: key 'output' must be a table");
 }
@@ -174,6 +176,41 @@ TEST_F(ReportTest, WrittenSummaryIsTheTextWithANewline) {
   std::ifstream in(dir_ / "out" / "summary.json");
   const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   EXPECT_EQ(text, summary_json_text(c, r) + "\n");
+}
+
+// report.html is report.md rendered: every heading of the Markdown (a section added to the
+// writer later included) is a heading of the page, each hypothesis has its Delta-PS figure in the
+// results' section, and [output] html = false writes no page (and says so in config.toml).
+TEST_F(ReportTest, HtmlPageRendersEverySectionOfTheMarkdownWithTheFigures) {
+  const StudyConfig c = load(kStudy);
+  StudyRunOptions o;
+  o.threads = 1;
+  const StudyResult r = run_study(c, o);
+  write_study_outputs(c, r, (dir_ / "html").string());
+  std::ifstream in(dir_ / "html" / "report.html");
+  const std::string page((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string md = report_markdown(c, r);
+  std::istringstream lines(md);
+  int headings = 0;
+  for (std::string line; std::getline(lines, line);)
+    if (line.rfind("## ", 0) == 0) {
+      ++headings;
+      std::string text = line.substr(3);
+      std::erase(text, '`');
+      EXPECT_NE(page.find(text), std::string::npos) << text;
+    }
+  EXPECT_GE(headings, 2);
+  std::size_t figures = 0;
+  for (std::size_t k = page.find("<figure>"); k != std::string::npos; k = page.find("<figure>", k + 1)) ++figures;
+  EXPECT_EQ(figures, c.hypotheses.size());
+  EXPECT_GT(page.find("<figure>"), page.find("id=\"results-"));
+
+  const StudyConfig off = load(kStudy + "[output]\nhtml = false\n");
+  EXPECT_FALSE(off.html);
+  write_study_outputs(off, r, (dir_ / "no-html").string());
+  EXPECT_TRUE(fs::exists(dir_ / "no-html" / "report.md"));
+  EXPECT_FALSE(fs::exists(dir_ / "no-html" / "report.html"));
+  EXPECT_FALSE(parse_study_config(off.resolved_toml(), "resolved.toml", "").html);
 }
 
 }  // namespace

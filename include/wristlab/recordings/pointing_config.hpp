@@ -103,6 +103,7 @@ struct SpreadOptions {
 struct PointingStudyConfig {
   StudyHeader header;                       ///< study, description, threads (over subjects)
   std::string output_dir;                   ///< [output] folder, resolved (default results/<study>)
+  bool html = true;  ///< [output] html: also write report.html
   std::string source, text;                 ///< config file and its text, for the record
   PointingOptions analysis;
   RecordingOptions recording;

@@ -12,6 +12,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "wristlab/io/html_report.hpp"
 #include "wristlab/recordings/pointing_study.hpp"
 
 namespace wristlab {
@@ -27,7 +28,10 @@ void write_pointing_movements_csv(std::ostream& out, const std::vector<PointingM
 /// report.md.
 std::string pointing_report_markdown(const PointingStudyConfig& c, const PointingStudyResult& r);
 
-/// Writes every output into `dir`, each atomically, after every one of them is formatted.
+/// report.html's figure: the mean curve and each subject's fit, in the subject fits' section.
+std::vector<ReportFigure> pointing_report_figures(const PointingStudyResult& r);
+
+/// Writes every output (report.html too, unless c.html is false) into `dir`, each atomically, after every one of them is formatted.
 void write_pointing_study(const PointingStudyConfig& c, const PointingStudyResult& r,
                           const std::string& dir);
 

@@ -56,6 +56,7 @@ struct TorqueSyntheticOptions {
 struct TorqueStudyConfig {
   StudyHeader header;                   ///< study, description, threads (over subjects)
   std::string output_dir;               ///< [output] folder, resolved (default results/<study>)
+  bool html = true;  ///< [output] html: also write report.html
   std::string source;                   ///< config file, for messages and provenance
   std::string text;                     ///< the config's text as read
   SignalOptions signal;

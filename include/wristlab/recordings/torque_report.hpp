@@ -25,7 +25,8 @@ void write_movements_csv(std::ostream& out, const std::vector<MovementRecord>& m
 /// report.md: the thesis's numbers beside the study's.
 std::string torque_report_markdown(const TorqueStudyConfig& c, const TorqueStudyResult& r);
 
-/// Writes movements.csv, summary.json, report.md and config.toml into `dir`, each atomically,
+/// Writes movements.csv, summary.json, report.md, config.toml and (unless c.html is false)
+/// report.html into `dir`, each atomically,
 /// after every one of them is formatted.
 void write_torque_study(const TorqueStudyConfig& c, const TorqueStudyResult& r,
                         const std::string& dir);

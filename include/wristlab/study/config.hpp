@@ -238,6 +238,7 @@ struct StudyConfig {
   /// movement) whose movements go to trajectories.csv; empty: none.
   std::vector<std::string> trajectories;
   bool mat = false;  ///< [output] mat: predictions.mat beside predictions.csv
+  bool html = true;  ///< [output] html: report.html beside report.md
   std::optional<SensitivitySpec> sensitivity;  ///< [sensitivity], if given
   std::optional<EstimateSpec> estimate;        ///< [estimate], if given
 

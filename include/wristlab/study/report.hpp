@@ -8,6 +8,7 @@
 #include <string>
 #include <nlohmann/json.hpp>
 
+#include "wristlab/io/html_report.hpp"
 #include "wristlab/study/config.hpp"
 #include "wristlab/study/runner.hpp"
 
@@ -54,11 +55,23 @@ nlohmann::json summary_json(const StudyConfig& config, const StudyResult& result
 /// against the swept keys.
 std::string report_markdown(const StudyConfig& config, const StudyResult& result);
 
-/// The files write_study_outputs() writes, in order.
+/// The sweep points that get figures in report.html: every point shown in report.md up to this
+/// many, only the first beyond (a figure per hypothesis and point).
+inline constexpr std::size_t kHtmlFigurePoints = 4;
+
+/// report.html's figures: for each hypothesis at each sweep point with figures, its Delta-PS at
+/// every usable target and its sine fit against the experiment's fit (the subjects' mean A, B
+/// and C), placed in the point's section.
+std::vector<ReportFigure> report_figures(const StudyConfig& config, const StudyResult& result);
+
+/// The files write_study_outputs() writes, in order (and report.html after report.md unless
+/// [output] html is false).
 inline constexpr const char* kStudyOutputFiles[] = {"predictions.csv", "summary.json", "report.md",
                                                     "config.toml"};
 
-/// Renders every output (and trajectories.csv when result.movements is set), then writes each atomically into `dir` (created if missing).
+/// Renders every output (and trajectories.csv when result.movements is set; report.html, which is
+/// report_markdown() rendered by report_html() with report_figures(), unless config.html is
+/// false), then writes each atomically into `dir` (created if missing).
 void write_study_outputs(const StudyConfig& config, const StudyResult& result, const std::string& dir);
 
 }  // namespace wristlab

@@ -39,10 +39,12 @@ struct StudyHeader {
 /// The [output] table of the torque and the pointing analyses (the redundancy study adds keys).
 struct OutputFolder {
   std::string folder;  ///< "": results/<study> relative to the working directory
+  bool html = true;    ///< also write report.html (io/html_report.hpp)
 
   template <class Fields>
   void fields(Fields& f) {
     f.path("folder", folder, "where the outputs go (default results/<study>)");
+    f("html", html, "also write report.html: report.md as one self-contained page with figures and sortable tables");
   }
 };
 
@@ -61,10 +63,11 @@ std::string output_folder(const OutputFolder& output, const std::string& name);
 struct StudyStart {
   StudyHeader header;
   std::string output_dir;
+  bool html = true;  ///< [output] html
 };
 /// read_study_header(), then [output] (paths relative to `base_dir`).
 StudyStart read_study_start(TomlOptions& top, const std::string& base_dir);
-/// The resolved config's start: the header's keys and [output] folder.
-toml::table study_start_table(const StudyHeader& header, const std::string& output_dir);
+/// The resolved config's start: the header's keys and [output] folder and html.
+toml::table study_start_table(const StudyHeader& header, const std::string& output_dir, bool html = true);
 
 }  // namespace wristlab
