@@ -3,7 +3,8 @@
 # PYTHONPATH=<build>/python imports it; `cmake --install` copies the package into the
 # interpreter's site-packages. The bindings are a consumer of the library, like src/cli/.
 file(GLOB WRISTLAB_PYTHON_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
-file(GLOB WRISTLAB_PYTHON_FILES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/wristlab/*.py)
+file(GLOB WRISTLAB_PYTHON_FILES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/wristlab/*.py
+  ${CMAKE_CURRENT_SOURCE_DIR}/wristlab/*.pyi ${CMAKE_CURRENT_SOURCE_DIR}/wristlab/py.typed)
 set(WRISTLAB_PYTHON_PACKAGE_DIR ${PROJECT_BINARY_DIR}/python/wristlab)
 
 # NO_EXTRAS: no link-time optimisation (the loops call the library, which is not LTO-compiled).

@@ -41,8 +41,16 @@ __all__ = [
     "Parameters", "Target", "StudyResult", "AnalysisResult", "forward_acceleration", "hypotheses",
     "inverse_dynamics", "mass_matrix", "minimum_jerk", "pointing_direction", "posture_for", "predict",
     "register_hypothesis", "screen_coordinates", "simulate", "targets", "run_study", "analyze_torques",
-    "analyze_pointing", "modes", "frequency_response", "simulate_tremor", "stiffness",
+    "analyze_pointing", "modes", "frequency_response", "simulate_tremor", "stiffness", "share_dir",
 ]
+
+
+def share_dir():
+    """The folder with the ready configs (configs/), the thesis's reference data (data/) and the
+    plot scripts (scripts/): the source tree for the package of a build folder, the package's
+    own share/wristlab when installed with pip, P/share/wristlab under a CMake prefix P
+    (WRISTLAB_DATA_DIR overrides it)."""
+    return _wristlab._share_dir()
 
 
 def _columns(csv_text):

@@ -72,8 +72,10 @@ std::string share_dir() {
   if (!lib_dir.empty() && !same_folder(lib_dir, exe_dir)) {
     if (inside(lib_dir, WRISTLAB_BINARY_DIR) && fs::is_directory(WRISTLAB_SOURCE_DIR, ec))
       return WRISTLAB_SOURCE_DIR;
+    // From the extension's own folder up: a wheel (pip install) carries the share folder inside
+    // the package (site-packages/wristlab/share/wristlab).
     int levels = 0;
-    for (fs::path d = lib_dir.parent_path(); !d.empty() && levels < 5; d = d.parent_path(), ++levels) {
+    for (fs::path d = lib_dir; !d.empty() && levels < 6; d = d.parent_path(), ++levels) {
       if (fs::is_directory(d / "share" / "wristlab", ec)) return (d / "share" / "wristlab").string();
       if (d == d.parent_path()) break;
     }
