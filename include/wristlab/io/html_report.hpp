@@ -9,7 +9,7 @@
 ///
 /// The Markdown understood is what the report writers use: ATX headings, paragraphs, `-`/`*`
 /// and numbered lists (with indented continuation lines), pipe tables with an alignment row,
-/// fenced code blocks, and inline `code`, **strong**, *emphasis* and [links](url). Anything
+/// fenced code blocks, and inline `code`, **strong**, *emphasis* and `[links](url)`. Anything
 /// else is kept as text (escaped), never dropped.
 
 #include <string>
