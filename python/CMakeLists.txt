@@ -42,6 +42,21 @@ if(WRISTLAB_BUILD_TESTS)
       WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
     set_tests_properties(python.${name} PROPERTIES ENVIRONMENT "${env}")
   endforeach()
+  # The browser test of report.html and the documentation site (tests/browser/; skipped, saying
+  # why, without Chromium or a built site), and the package installed with pip and as a wheel
+  # (tests/packaging/), reusing this build's extension and program.
+  file(GLOB tests CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/browser/test_*.py
+    ${PROJECT_SOURCE_DIR}/tests/packaging/test_*.py)
+  foreach(test IN LISTS tests)
+    get_filename_component(name ${test} NAME_WE)
+    get_filename_component(kind ${test} DIRECTORY)
+    get_filename_component(kind ${kind} NAME)
+    add_test(NAME ${kind}.${name}
+      COMMAND ${Python_EXECUTABLE} -m pytest -q -rs -p no:cacheprovider ${test}
+      WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+    set_tests_properties(${kind}.${name} PROPERTIES ENVIRONMENT
+      "${env};WRISTLAB_DOCS_HTML=${PROJECT_BINARY_DIR}/docs/html;WRISTLAB_BUILD_DIR=${PROJECT_BINARY_DIR}")
+  endforeach()
   file(GLOB examples CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/examples/python/*.py)
   foreach(example IN LISTS examples)
     get_filename_component(name ${example} NAME_WE)

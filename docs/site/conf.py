@@ -24,7 +24,7 @@ autodoc_default_options = {"members": True, "undoc-members": False}
 html_theme = "alabaster"
 html_theme_options = {"description": "Dynamics and control of wrist and forearm movements", "fixed_sidebar": False}
 html_title = f"wristlab {release}"
-html_static_path = []
+html_static_path = ["_static"]
 html_copy_source = False
 html_show_sourcelink = False
 # Nothing from elsewhere: no web fonts, no MathJax from a CDN. The pages have no equations, so
