@@ -33,7 +33,7 @@ install(FILES ${WRISTLAB_PYTHON_FILES} DESTINATION ${WRISTLAB_PYTHON_INSTALL_DIR
 # and every example of examples/python/ (plots drawn off-screen into the build folder).
 if(WRISTLAB_BUILD_TESTS)
   set(env "PYTHONPATH=${PROJECT_BINARY_DIR}/python" "PYTHONDONTWRITEBYTECODE=1" "MPLBACKEND=Agg"
-    "WRISTLAB_CLI=$<TARGET_FILE:wristlab>")
+    "WRISTLAB_CLI=$<TARGET_FILE:wristlab>" "WRISTLAB_BUILD_DIR=${PROJECT_BINARY_DIR}")
   file(GLOB tests CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/python/test_*.py)
   foreach(test IN LISTS tests)
     get_filename_component(name ${test} NAME_WE)
@@ -55,7 +55,7 @@ if(WRISTLAB_BUILD_TESTS)
       COMMAND ${Python_EXECUTABLE} -m pytest -q -rs -p no:cacheprovider ${test}
       WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
     set_tests_properties(${kind}.${name} PROPERTIES ENVIRONMENT
-      "${env};WRISTLAB_DOCS_HTML=${PROJECT_BINARY_DIR}/docs/html;WRISTLAB_BUILD_DIR=${PROJECT_BINARY_DIR}")
+      "${env};WRISTLAB_DOCS_HTML=${PROJECT_BINARY_DIR}/docs/html")
   endforeach()
   file(GLOB examples CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/examples/python/*.py)
   foreach(example IN LISTS examples)

@@ -5,6 +5,7 @@ with outputs stripped, exactly as scripts/make_notebooks.py writes them."""
 
 import json
 import os
+import pathlib
 import subprocess
 import sys
 import time
@@ -21,6 +22,10 @@ pytest.importorskip("ipykernel")
 NOTEBOOKS = ROOT / "examples" / "notebooks"
 # The issue's limit for one notebook, kernel start included.
 MINUTE = 60.0
+# Each notebook's time, for CI's log (.ci/run prints it).
+TIMES = (pathlib.Path(os.environ["WRISTLAB_BUILD_DIR"]) / "notebook-times.txt") if "WRISTLAB_BUILD_DIR" in os.environ else None
+if TIMES is not None and TIMES.exists():
+    TIMES.unlink()
 
 
 def execute(name, out):
@@ -41,6 +46,9 @@ def execute(name, out):
             else:
                 os.environ[k] = v
     print(f"notebook {name}: {seconds:.1f} s")
+    if TIMES is not None:
+        with open(TIMES, "a") as f:
+            f.write(f"notebook {name}: {seconds:.1f} s\n")
     assert seconds < MINUTE, f"{name} took {seconds:.1f} s"
     return nb, seconds
 
