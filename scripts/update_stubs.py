@@ -21,8 +21,15 @@ def fix(text):
     # numpy.ndarray[numpy.float64[3, 1]], numpy.ndarray[numpy.float64[m, 3]], ... -> NDArray.
     text = re.sub(r"numpy\.ndarray\[numpy\.(\w+)(\[[^\]]*\])?(, flags\.\w+)*\]", r"numpy.typing.NDArray[numpy.\1]", text)
     text = re.sub(r"numpy\.ndarray\[([^\[\]]*)\]", r"numpy.typing.NDArray[numpy.float64]", text)
-    # pybind11's "annotations" of its own kinds become what Python's typing calls them.
-    text = text.replace("function", "typing.Callable[..., typing.Any]") if "def function" not in text else text
+    # pybind11's names of its own argument kinds: a py::function is a callable, a py::handle
+    # anything (a path or a dict, an array or a number: the bindings check and raise ValueError).
+    text = re.sub(r": function\b", ": typing.Callable[..., typing.Any]", text)
+    text = re.sub(r"\bhandle\b", "typing.Any", text)
+    # A class with __eq__ and no hash, and __eq__ as object's signature says (mypy's rules).
+    text = text.replace("__hash__: ClassVar[None] = ...", "__hash__: ClassVar[None] = ...  # type: ignore[assignment]")
+    text = re.sub(r"def __eq__\(self, arg0: \w+\)", "def __eq__(self, arg0: object)", text)
+    # stubgen leaves out module attributes with dunder names.
+    text = text.rstrip("\n") + "\n\n__version__: str\n"
     if "numpy.typing" in text and "import numpy.typing" not in text:
         text = re.sub(r"^(import numpy\n)", r"\1import numpy.typing\n", text, count=1, flags=re.M)
         if "import numpy.typing" not in text:
@@ -35,7 +42,8 @@ def fix(text):
 
 def generate():
     with tempfile.TemporaryDirectory() as out:
-        r = subprocess.run([sys.executable, "-m", "mypy.stubgen", "-m", "wristlab._wristlab", "-o", out],
+        r = subprocess.run([sys.executable, "-c", "from mypy.stubgen import main; main()",
+                            "-m", "wristlab._wristlab", "-o", out],
                            capture_output=True, text=True)
         if r.returncode != 0:
             sys.exit(f"stubgen failed:\n{r.stdout}{r.stderr}")

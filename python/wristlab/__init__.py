@@ -76,7 +76,7 @@ def _columns(csv_text):
 
 
 def _to_pandas(columns):
-    import pandas
+    import pandas  # type: ignore[import]
 
     return pandas.DataFrame(columns)
 

@@ -102,13 +102,13 @@ def test_pip_install_into_a_virtual_environment_and_mypy(tmp_path):
     good.write_text("import wristlab\np = wristlab.Parameters('mean')\nm = wristlab.modes(p)\n"
                     "s = wristlab.run_study('x.toml')\nprint(s.summary, m)\n")
     bad = tmp_path / "bad.py"
-    bad.write_text("import wristlab\nwristlab.minimum_jerk('start', 1, 2, 3)\n")
+    bad.write_text("import wristlab\nwristlab.targets(count='72')\n")
     mypy = shutil.which("mypy") or "/usr/bin/mypy"
     args = [mypy, "--python-executable", python, "--no-incremental", "--cache-dir", tmp_path / "mypy-cache"]
     r = subprocess.run([*map(str, args), str(good)], capture_output=True, text=True, cwd=tmp_path, env=clean_env())
     assert r.returncode == 0, r.stdout + r.stderr
     r = subprocess.run([*map(str, args), str(bad)], capture_output=True, text=True, cwd=tmp_path, env=clean_env())
-    assert r.returncode == 1 and "minimum_jerk" in r.stdout, r.stdout + r.stderr
+    assert r.returncode == 1 and '"targets"' in r.stdout, r.stdout + r.stderr
 
 
 def test_wheel_builds_and_installs_into_a_second_environment(tmp_path):
