@@ -403,7 +403,9 @@ body { margin: 0 auto; max-width: 72rem; padding: 1rem clamp(0.75rem, 3vw, 2.5re
 h1 { font-size: 1.7em; line-height: 1.2; } h2 { font-size: 1.35em; margin-top: 2em; border-bottom: 1px solid var(--line); }
 h3 { font-size: 1.1em; }
 a { color: var(--accent); }
-code { font-family: ui-monospace, "DejaVu Sans Mono", monospace; font-size: 0.92em; }
+code { font-family: ui-monospace, "DejaVu Sans Mono", monospace; font-size: 0.92em; overflow-wrap: anywhere; }
+p, li, figcaption { overflow-wrap: anywhere; }
+td code, th code { overflow-wrap: normal; }
 pre { overflow-x: auto; padding: 0.6em; background: var(--head); }
 nav.toc { font-size: 0.92em; border: 1px solid var(--line); padding: 0.3em 1em; margin: 1em 0; }
 nav.toc ul { padding-left: 1.2em; margin: 0.3em 0; }

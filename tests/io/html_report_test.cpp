@@ -36,7 +36,7 @@ TEST(HtmlReport, TablesKeepEveryCellAndTheirAlignment) {
   const std::string html = markdown_to_html(
       "| Hypothesis | A [deg] | note |\n|---|--:|:-:|\n| `a|b` | 1.5 | x |\n| `c` | -0.25 |  |\n");
   EXPECT_EQ(html_count(html, "<table class=\"sortable\">"), 1u);
-  EXPECT_EQ(html_count(html, "<th"), 3u);
+  EXPECT_EQ(html_count(html, "<th "), 3u);
   EXPECT_EQ(html_count(html, "<tr>"), 3u);  // the header row and two body rows
   // The pipe inside `code` is part of the cell, not a column boundary.
   EXPECT_NE(html.find("<td><code>a|b</code></td><td class=\"a-right\">1.5</td><td class=\"a-center\">x</td>"),

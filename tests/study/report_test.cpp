@@ -202,8 +202,13 @@ TEST_F(ReportTest, HtmlPageRendersEverySectionOfTheMarkdownWithTheFigures) {
   EXPECT_GE(headings, 2);
   std::size_t figures = 0;
   for (std::size_t k = page.find("<figure>"); k != std::string::npos; k = page.find("<figure>", k + 1)) ++figures;
-  EXPECT_EQ(figures, c.hypotheses.size());
-  EXPECT_GT(page.find("<figure>"), page.find("id=\"results-"));
+  // A figure per hypothesis and sweep point (two points here), each in its point's section.
+  EXPECT_EQ(figures, c.hypotheses.size() * c.sweep.size());
+  const std::size_t point0 = page.find("id=\"sweep-point-0"), point1 = page.find("id=\"sweep-point-1");
+  ASSERT_NE(point1, std::string::npos);
+  EXPECT_LT(point0, page.find("<figure>"));
+  EXPECT_LT(page.find("<figure>"), point1);
+  EXPECT_LT(point1, page.rfind("<figure>"));
 
   const StudyConfig off = load(kStudy + "[output]\nhtml = false\n");
   EXPECT_FALSE(off.html);
