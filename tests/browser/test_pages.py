@@ -93,7 +93,7 @@ def figure_sizes(driver):
 
 def column(driver, table, k):
     return driver.execute_script(
-        "return Array.from(arguments[0].tBodies[0].rows).map(function (r) { return r.cells[arguments[1]].textContent.trim(); });",
+        "var k = arguments[1]; return Array.from(arguments[0].tBodies[0].rows).map(function (r) { return r.cells[k].textContent.trim(); });",
         table, k)
 
 
