@@ -104,7 +104,7 @@ for name, rows in p.groupby("hypothesis", sort=False):
     ax.plot(rows.target_angle_deg, rows.delta_ps_deg, label=name)
 ax.set_xlabel("target angle [deg]"); ax.set_ylabel("Delta-PS [deg]"); ax.legend()
 # The same curve, target by target, from the function itself (no study): the test compares.
-params = wristlab.Parameters("mean")
+params = wristlab.Parameters.preset("mean")
 direct = [float(np.degrees(least_elastic_energy(params, t)["posture"][0])) for t in wristlab.targets()]
 elastic = p[p.hypothesis == "elastic_energy"].delta_ps_deg.to_numpy()
 print("largest difference study - direct:", np.max(np.abs(elastic - direct)), "deg")

@@ -17,7 +17,26 @@ ROOT = pathlib.Path(__file__).resolve().parent.parent
 STUB = ROOT / "python" / "wristlab" / "_wristlab.pyi"
 
 
+def static_methods():
+    """{class name: [its static methods]} of the module, which stubgen writes as instance methods."""
+    import inspect
+
+    from wristlab import _wristlab
+    return {name: [m for m, v in cls.__dict__.items() if isinstance(v, staticmethod)]
+            for name, cls in inspect.getmembers(_wristlab, inspect.isclass)}
+
+
 def fix(text):
+    for cls, methods in static_methods().items():
+        head = text.find(f"class {cls}")
+        if head < 0:
+            continue
+        end = text.find("\nclass ", head + 1)
+        end = len(text) if end < 0 else end
+        body = text[head:end]
+        for m in methods:
+            body = re.sub(rf"\n    def {m}\(self(, )?", lambda g: f"\n    @staticmethod\n    def {m}(", body)
+        text = text[:head] + body + text[end:]
     # numpy.ndarray[numpy.float64[3, 1]], numpy.ndarray[numpy.float64[m, 3]], ... -> NDArray.
     text = re.sub(r"numpy\.ndarray\[numpy\.(\w+)(\[[^\]]*\])?(, flags\.\w+)*\]", r"numpy.typing.NDArray[numpy.\1]", text)
     text = re.sub(r"numpy\.ndarray\[([^\[\]]*)\]", r"numpy.typing.NDArray[numpy.float64]", text)

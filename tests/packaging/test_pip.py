@@ -99,7 +99,7 @@ def test_pip_install_into_a_virtual_environment_and_mypy(tmp_path):
     # A user's script, checked by mypy against the installed stubs: a correct one passes, a
     # wrong argument type is reported.
     good = tmp_path / "good.py"
-    good.write_text("import wristlab\np = wristlab.Parameters('mean')\nm = wristlab.modes(p)\n"
+    good.write_text("import wristlab\np = wristlab.Parameters.preset('mean')\nm = wristlab.modes(p)\n"
                     "s = wristlab.run_study('x.toml')\nprint(s.summary, m)\n")
     bad = tmp_path / "bad.py"
     bad.write_text("import wristlab\nwristlab.targets(count='72')\n")
