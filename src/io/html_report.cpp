@@ -416,6 +416,7 @@ th { background: var(--head); cursor: pointer; user-select: none; position: stic
 th:focus { outline: 2px solid var(--accent); }
 th[aria-sort="ascending"]::after { content: " \25B2"; } th[aria-sort="descending"]::after { content: " \25BC"; }
 .a-right { text-align: right; } .a-center { text-align: center; } .a-left { text-align: left; }
+td.a-right, td.a-center { white-space: nowrap; }
 figure { margin: 1.5em 0; }
 .figures { display: grid; grid-template-columns: repeat(auto-fill, minmax(min(100%, 26rem), 1fr)); gap: 1rem; }
 svg.plot { width: 100%; height: auto; display: block; }
