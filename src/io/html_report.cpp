@@ -287,7 +287,8 @@ std::vector<Block> parse_blocks(const std::string& markdown) {
 }
 
 // Tick positions: 4 to 10 steps of 1, 2 or 5 times a power of ten covering [lo, hi].
-std::vector<double> ticks(double& lo, double& hi) {
+// Or of the given spacing, when positive.
+std::vector<double> ticks(double& lo, double& hi, double given_step = 0.0) {
   if (!(hi > lo)) {
     const double pad = std::abs(lo) > 0 ? std::abs(lo) * 0.1 : 1.0;
     lo -= pad;
@@ -296,11 +297,15 @@ std::vector<double> ticks(double& lo, double& hi) {
   const double raw = (hi - lo) / 6.0;
   const double mag = std::pow(10.0, std::floor(std::log10(raw)));
   double step = mag;
-  for (const double f : {1.0, 2.0, 5.0, 10.0})
-    if (f * mag >= raw) {
-      step = f * mag;
-      break;
-    }
+  if (given_step > 0 && (hi - lo) / given_step <= 50) {
+    step = given_step;
+  } else {
+    for (const double f : {1.0, 2.0, 5.0, 10.0})
+      if (f * mag >= raw) {
+        step = f * mag;
+        break;
+      }
+  }
   lo = std::floor(lo / step) * step;
   hi = std::ceil(hi / step) * step;
   std::vector<double> t;
@@ -330,7 +335,7 @@ std::string svg_plot(const Plot& plot) {
         y1 = std::max(y1, s.y[k]);
       }
   if (!std::isfinite(x0)) x0 = 0, x1 = 1, y0 = 0, y1 = 1;
-  const std::vector<double> xt = ticks(x0, x1), yt = ticks(y0, y1);
+  const std::vector<double> xt = ticks(x0, x1, plot.x_step), yt = ticks(y0, y1);
   const double pw = W - left - right, ph = H - top - bottom;
   const auto px = [&](double x) { return left + (x - x0) / (x1 - x0) * pw; };
   const auto py = [&](double y) { return top + (y1 - y) / (y1 - y0) * ph; };

@@ -246,6 +246,7 @@ std::vector<ReportFigure> pointing_report_figures(const PointingStudyResult& r) 
   f.plot.title = "Delta-PS against the drift-corrected target angle";
   f.plot.x_label = "target angle theta [deg]";
   f.plot.y_label = "Delta-PS [deg]";
+  f.plot.x_step = 60.0;
   f.plot.series.push_back({"mean over subjects", a.mean.angle_deg, a.mean.mean_deg, PlotSeries::Style::kPoints});
   constexpr double kDeg = 3.14159265358979323846 / 180.0;
   for (const SubjectPointingFit& s : a.fits) {

@@ -465,6 +465,7 @@ std::vector<ReportFigure> report_figures(const StudyConfig& c, const StudyResult
       f.plot.title = h.name + (shown > 1 ? " (point " + std::to_string(p) + ")" : "");
       f.plot.x_label = "target angle theta [deg]";
       f.plot.y_label = "Delta-PS [deg]";
+      f.plot.x_step = 60.0;
       PlotSeries points{"prediction", {}, {}, PlotSeries::Style::kPoints};
       for (const TargetResult& t : h.targets)
         if (t.prediction.status != PredictionStatus::kFailed) {

@@ -92,6 +92,14 @@ TEST(HtmlReport, PlotMapsDataOntoTheFrameLinearly) {
   p.series[0].y[1] = std::nan("");
   EXPECT_EQ(html_count(svg_plot(p), "<circle cx="), 3u);  // two points and the legend's marker
   EXPECT_EQ(svg_plot(p).find("nan"), std::string::npos);
+  // A given x spacing: ticks at 0, 60, ..., 360 for angles over [0, 355].
+  Plot angles;
+  angles.x_step = 60.0;
+  angles.series.push_back({"a", {0.0, 355.0}, {0.0, 1.0}, PlotSeries::Style::kLine});
+  const std::string a = svg_plot(angles);
+  EXPECT_NE(a.find(">360</text>"), std::string::npos);
+  EXPECT_EQ(a.find(">400</text>"), std::string::npos);
+  EXPECT_EQ(html_count(a, "text-anchor=\"middle\">") - 3, 7u);  // 0..360 by 60, less title and labels
 }
 
 }  // namespace

@@ -29,6 +29,7 @@ struct PlotSeries {
 struct Plot {
   std::string title, x_label, y_label;
   std::vector<PlotSeries> series;
+  double x_step = 0.0;  ///< spacing of the x ticks (60 for angles in degrees); 0: chosen from the data
 };
 
 /// The plot as an <svg> element (with a viewBox, so it scales with the page; no size of its
