@@ -256,6 +256,28 @@ std::string torque_report_markdown(const TorqueStudyConfig& c, const TorqueStudy
   return r.str();
 }
 
+std::vector<ReportFigure> torque_report_figures(const TorqueStudyResult& r) {
+  const TorqueSummary& s = r.summary;
+  ReportFigure f;
+  f.section = "Mean torque-vector magnitude";
+  f.plot.title = "Element torques against movement duration (Figure 2-2)";
+  f.plot.x_label = "movement duration [s] (bins of 0.1 s)";
+  f.plot.y_label = "mean torque-vector magnitude [N m]";
+  for (int e = 3; e >= 0; --e) {
+    PlotSeries line{element_name(e), {}, {}, PlotSeries::Style::kLine};
+    for (const DurationBin& b : s.durations)
+      if (b.movements.count > 0) {
+        line.x.push_back(0.5 * (b.from_s + b.to_s));
+        line.y.push_back(b.movements.elements[static_cast<std::size_t>(e)].mean);
+      }
+    f.plot.series.push_back(std::move(line));
+  }
+  f.caption = "Each element's mean Eq. 2-3 magnitude over the movements of each duration bin (summary.json's "
+              "`durations`).";
+  if (f.plot.series.empty() || f.plot.series.front().x.empty()) return {};
+  return {f};
+}
+
 void write_torque_study(const TorqueStudyConfig& c, const TorqueStudyResult& r, const std::string& dir) {
   const fs::path d(dir);
   // Everything is formatted before the first file is replaced.
@@ -264,7 +286,7 @@ void write_torque_study(const TorqueStudyConfig& c, const TorqueStudyResult& r, 
   const std::string json = torque_summary_json(c, r).dump(2) + "\n";
   const std::string report = torque_report_markdown(c, r);
   const std::string config = c.resolved_toml();
-  const std::string html = c.html ? report_html(report) : std::string();
+  const std::string html = c.html ? report_html(report, torque_report_figures(r)) : std::string();
   write_file_atomically((d / "movements.csv").string(), [&](std::ostream& o) { o << csv.str(); });
   write_file_atomically((d / "summary.json").string(), [&](std::ostream& o) { o << json; });
   write_file_atomically((d / "report.md").string(), [&](std::ostream& o) { o << report; });

@@ -117,3 +117,22 @@ def test_mat_files_written_by_scipy_read_through_the_column_mapping(tmp_path):
         wristlab.analyze_torques(mat, columns={"alpha": "ps"})
     with pytest.raises(ValueError, match="a sign is"):
         wristlab.analyze_torques(mat, columns={"alpha": "pro_sup_r"}, recordings={"signs": {"beta": 0.5}})
+
+
+@pytest.mark.parametrize("command,config", [("analyze-torques", TORQUES), ("analyze-pointing", POINTING)])
+def test_analyses_write_report_html_unless_told_not_to(tmp_path, command, config):
+    """report.html beside report.md, with the analysis's figure and every section of report.md;
+    [output] html = false leaves it out and config.toml records the choice."""
+    path = tmp_path / "study.toml"
+    path.write_text(config)
+    run_cli(command, path, "--out", tmp_path / "on", "--no-plots")
+    page = (tmp_path / "on" / "report.html").read_text()
+    assert page.count("<figure>") == 1 and "<svg" in page
+    headings = [line[3:].replace("`", "") for line in (tmp_path / "on" / "report.md").read_text().splitlines()
+                if line.startswith("## ")]
+    assert headings and all(h.replace("&", "&amp;").replace("<", "&lt;").replace(">", "&gt;") in page for h in headings)
+    assert tomllib.loads((tmp_path / "on" / "config.toml").read_text())["output"]["html"] is True
+    path.write_text(config + "[output]\nhtml = false\n")
+    run_cli(command, path, "--out", tmp_path / "off", "--no-plots")
+    assert (tmp_path / "off" / "report.md").exists() and not (tmp_path / "off" / "report.html").exists()
+    assert tomllib.loads((tmp_path / "off" / "config.toml").read_text())["output"]["html"] is False

@@ -11,6 +11,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "wristlab/io/html_report.hpp"
 #include "wristlab/recordings/torque_study.hpp"
 
 namespace wristlab {
@@ -24,6 +25,10 @@ void write_movements_csv(std::ostream& out, const std::vector<MovementRecord>& m
 
 /// report.md: the thesis's numbers beside the study's.
 std::string torque_report_markdown(const TorqueStudyConfig& c, const TorqueStudyResult& r);
+
+/// report.html's figure: each element's mean magnitude per duration bin (Figure 2-2), in the
+/// elements' section; none when no movement was found.
+std::vector<ReportFigure> torque_report_figures(const TorqueStudyResult& r);
 
 /// Writes movements.csv, summary.json, report.md, config.toml and (unless c.html is false)
 /// report.html into `dir`, each atomically,
