@@ -1,6 +1,6 @@
 """The pages people read, opened in a real browser (headless Chromium through Selenium): the
 default study's report.html, copied alone into an empty folder, and the documentation site's
-index and one guide (build/docs/html, from scripts/docs). Each page must load with no console
+index, one guide and one notebook (build/docs/html, from scripts/docs). Each page must load with no console
 error and no failed request and fetch nothing from the network, every figure must render with a
 non-zero size, the page must fit a phone's width and a projector's (tables scroll inside their
 frame), and clicking a table's header must sort its rows by that column.
@@ -141,7 +141,7 @@ def test_report_of_the_default_study_alone_in_its_folder(browser, lone_report):
         assert abs(float(a) - fits[name]) <= 0.0005 + 1e-12, name  # report.md rounds A to 3 decimals
 
 
-@pytest.mark.parametrize("page", ["index.html", "model.html"])
+@pytest.mark.parametrize("page", ["index.html", "model.html", "notebooks/chapter3-study.html"])
 def test_documentation_site_pages(browser, page):
     path = DOCS / page
     if not path.exists():
@@ -150,4 +150,4 @@ def test_documentation_site_pages(browser, page):
     assert all(w > 0 and h > 0 and ok for w, h, ok in figure_sizes(browser))
     # The site's navigation lists the guides.
     links = browser.execute_script("return Array.from(document.querySelectorAll('a')).map(function (a) { return a.getAttribute('href'); })")
-    assert any(l and l.startswith("study.html") for l in links), links[:20]
+    assert any(l and l.split("/")[-1].startswith("study.html") for l in links), links[:20]

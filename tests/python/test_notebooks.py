@@ -49,6 +49,11 @@ def execute(name, out):
     if TIMES is not None:
         with open(TIMES, "a") as f:
             f.write(f"notebook {name}: {seconds:.1f} s\n")
+        # The executed notebook, for the documentation site (scripts/docs shows it with its
+        # outputs instead of the stripped one): the notebooks run once.
+        executed = TIMES.parent / "notebooks-executed"
+        executed.mkdir(exist_ok=True)
+        nbformat.write(nb, executed / name)
     assert seconds < MINUTE, f"{name} took {seconds:.1f} s"
     return nb, seconds
 
