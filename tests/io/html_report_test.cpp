@@ -7,7 +7,7 @@
 
 #include <gtest/gtest.h>
 
-#include <regex>
+#include <cmath>
 #include <string>
 
 namespace wristlab {
@@ -67,12 +67,11 @@ TEST(HtmlReport, FiguresGoToTheEndOfTheirSectionAndThePageIsSelfContained) {
   // Nothing loaded from elsewhere: no src= at all, and the only href= are anchors, the data:
   // icon (which stops the browser asking for favicon.ico) and the SVG namespace (not a fetch).
   EXPECT_EQ(page.find(" src="), std::string::npos);
-  std::smatch m;
-  std::string rest = page;
-  while (std::regex_search(rest, m, std::regex("href=\"([^\"]*)\""))) {
-    const std::string target = m[1];
+  // (No std::regex: GCC 12 warns falsely in its code at -O1, the sanitizer build's level.)
+  for (std::size_t k = page.find("href=\""); k != std::string::npos; k = page.find("href=\"", k + 1)) {
+    const std::size_t begin = k + 6, end = page.find('"', begin);
+    const std::string target = page.substr(begin, end - begin);
     EXPECT_TRUE(target.rfind("#", 0) == 0 || target == "data:,") << target;
-    rest = m.suffix();
   }
 }
 
