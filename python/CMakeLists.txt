@@ -3,7 +3,8 @@
 # PYTHONPATH=<build>/python imports it; `cmake --install` copies the package into the
 # interpreter's site-packages. The bindings are a consumer of the library, like src/cli/.
 file(GLOB WRISTLAB_PYTHON_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
-file(GLOB WRISTLAB_PYTHON_FILES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/wristlab/*.py)
+file(GLOB WRISTLAB_PYTHON_FILES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/wristlab/*.py
+  ${CMAKE_CURRENT_SOURCE_DIR}/wristlab/*.pyi ${CMAKE_CURRENT_SOURCE_DIR}/wristlab/py.typed)
 set(WRISTLAB_PYTHON_PACKAGE_DIR ${PROJECT_BINARY_DIR}/python/wristlab)
 
 # NO_EXTRAS: no link-time optimisation (the loops call the library, which is not LTO-compiled).
@@ -32,7 +33,7 @@ install(FILES ${WRISTLAB_PYTHON_FILES} DESTINATION ${WRISTLAB_PYTHON_INSTALL_DIR
 # and every example of examples/python/ (plots drawn off-screen into the build folder).
 if(WRISTLAB_BUILD_TESTS)
   set(env "PYTHONPATH=${PROJECT_BINARY_DIR}/python" "PYTHONDONTWRITEBYTECODE=1" "MPLBACKEND=Agg"
-    "WRISTLAB_CLI=$<TARGET_FILE:wristlab>")
+    "WRISTLAB_CLI=$<TARGET_FILE:wristlab>" "WRISTLAB_BUILD_DIR=${PROJECT_BINARY_DIR}")
   file(GLOB tests CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/python/test_*.py)
   foreach(test IN LISTS tests)
     get_filename_component(name ${test} NAME_WE)
@@ -40,6 +41,21 @@ if(WRISTLAB_BUILD_TESTS)
       COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${test}
       WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
     set_tests_properties(python.${name} PROPERTIES ENVIRONMENT "${env}")
+  endforeach()
+  # The browser test of report.html and the documentation site (tests/browser/; skipped, saying
+  # why, without Chromium or a built site), and the package installed with pip and as a wheel
+  # (tests/packaging/), reusing this build's extension and program.
+  file(GLOB tests CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/browser/test_*.py
+    ${PROJECT_SOURCE_DIR}/tests/packaging/test_*.py)
+  foreach(test IN LISTS tests)
+    get_filename_component(name ${test} NAME_WE)
+    get_filename_component(kind ${test} DIRECTORY)
+    get_filename_component(kind ${kind} NAME)
+    add_test(NAME ${kind}.${name}
+      COMMAND ${Python_EXECUTABLE} -m pytest -q -rs -p no:cacheprovider ${test}
+      WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+    set_tests_properties(${kind}.${name} PROPERTIES ENVIRONMENT
+      "${env};WRISTLAB_DOCS_HTML=${PROJECT_BINARY_DIR}/docs/html")
   endforeach()
   file(GLOB examples CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/examples/python/*.py)
   foreach(example IN LISTS examples)
