@@ -74,7 +74,7 @@ TEST(MotorNoise, SilentNoiseIsTheNoiseFreeIntegrationBitForBit) {
   }
   // Open loop, the inverse-dynamics torques replayed reach the planned posture: the error is
   // the linear interpolation of the torque between the plan's 101 samples (5 ms apart) and
-  // CVODE's tolerance; 1e-3 rad (0.06 deg) bounds it with room (measured ~1e-5 rad).
+  // CVODE's tolerance; 1e-3 rad (0.06 deg) bounds both with room.
   EXPECT_LT((trial.q.back() - m.q.back()).norm(), 1e-3);
 }
 
