@@ -103,13 +103,25 @@ nlohmann::json variability_json(const StudyConfig& c, const StudyResult& r) {
       const UcmValues e = ucm_values(v.pooled.end);
       json dv_end = json::array();
       for (const TargetUcm& t : v.targets) dv_end.push_back(json_number(ucm_values(t.end).dv));
+      // The pooled analysis at every normalised time (per target: variability.csv).
+      json series = {{"time", v.pooled.time}, {"v_ucm", json::array()}, {"v_ort", json::array()},
+                     {"v_tot", json::array()}, {"dv", json::array()}, {"dvz", json::array()}};
+      for (const UcmSums& s : v.pooled.series) {
+        const UcmValues u = ucm_values(s);
+        series["v_ucm"].push_back(json_number(u.v_ucm));
+        series["v_ort"].push_back(json_number(u.v_ort));
+        series["v_tot"].push_back(json_number(u.v_tot));
+        series["dv"].push_back(json_number(u.dv));
+        series["dvz"].push_back(json_number(u.dvz));
+      }
       hyps[h.name] = {{"targets", v.targets.size()},
                       {"pooled_end",
                        {{"v_ucm", json_number(e.v_ucm)}, {"v_ort", json_number(e.v_ort)}, {"v_tot", json_number(e.v_tot)},
                         {"dv", json_number(e.dv)}, {"dvz", json_number(e.dvz)},
                         {"dv_ci", {json_number(v.pooled.dv_end_ci.low), json_number(v.pooled.dv_end_ci.high)}}}},
                       {"target_angle_deg", v.angle_deg},
-                      {"dv_end", dv_end}};
+                      {"dv_end", dv_end},
+                      {"pooled_series", series}};
     }
     points.push_back(hyps);
   }

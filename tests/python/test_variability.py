@@ -81,7 +81,10 @@ def test_study_variability_tables_as_dataframes():
     series = r.to_pandas("variability")
     assert len(series) == 4 * 101  # three targets and the pooled rows at 101 normalised times
     assert series["v_tot"].iloc[0] == 0.0  # t = 0: every trial starts at rest at neutral
-    assert "variability" in r.summary
+    pooled = r.summary["variability"]["points"][0]["work"]
+    assert len(pooled["pooled_series"]["dv"]) == 101 and len(pooled["dv_end"]) == 3
+    # The pooled series at t = 1 is the pooled end (the same sums).
+    assert pooled["pooled_series"]["v_ucm"][-1] == pytest.approx(pooled["pooled_end"]["v_ucm"], rel=1e-15)
     with pytest.raises(ValueError, match="no trials"):
         wristlab.run_study({"study": "p", "targets": {"count": 3}, "hypotheses": {"run": ["work"]}},
                            threads=1).to_pandas("variability")

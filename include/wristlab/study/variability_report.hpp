@@ -24,7 +24,7 @@ std::string variability_csv(const StudyConfig& config, const StudyResult& result
 /// variability-end.csv.
 std::string variability_end_csv(const StudyConfig& config, const StudyResult& result);
 /// summary.json's "variability": per point and hypothesis the pooled values at the end with the
-/// CI of dV, and dV at the end per target.
+/// CI of dV, dV at the end per target, and the pooled values at every normalised time.
 nlohmann::json variability_json(const StudyConfig& config, const StudyResult& result);
 /// The report's variability section ("" without trials).
 std::string variability_markdown(const StudyConfig& config, const StudyResult& result);
