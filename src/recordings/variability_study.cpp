@@ -13,6 +13,7 @@
 #include "wristlab/common/units.hpp"
 #include "wristlab/io/atomic_file.hpp"
 #include "wristlab/io/csv.hpp"
+#include "wristlab/io/html_report.hpp"
 #include "wristlab/io/options_toml.hpp"
 #include "wristlab/io/table_file.hpp"
 #include "wristlab/io/toml.hpp"
@@ -148,6 +149,7 @@ VariabilityStudyConfig parse_variability_study(const std::string& text, const st
   const StudyStart start = read_study_start(top, base_dir);
   c.header = start.header;
   c.output_dir = start.output_dir;
+  c.html = start.html;
   TomlOptions tr(top.table("trials"), path, "trials");
   if (!tr.present()) throw InputError(top.where("trials") + " is missing: give file, files or pointing");
   // files = [{file, target_angle_deg}, ...], read by hand; the rest declared.
@@ -189,7 +191,7 @@ VariabilityStudyConfig parse_variability_study(const std::string& text, const st
 }
 
 std::string VariabilityStudyConfig::resolved_toml() const {
-  toml::table out = study_start_table(header, output_dir);
+  toml::table out = study_start_table(header, output_dir, html);
   toml::table trials = options_table(synthetic);
   if (!file.empty()) trials.insert("file", fs::absolute(file).string());
   if (!pointing.empty()) trials.insert("pointing", fs::absolute(pointing).string());
@@ -325,13 +327,15 @@ void write_variability_study(const VariabilityStudyConfig& c, const VariabilityS
   if (!c.pointing.empty()) md << section;
   else md << section.substr(section.find("\n\n", section.find("\n\n") + 2) + 2);
   const std::string toml = c.resolved_toml();
+  const std::string report = md.str();
+  const std::string html = c.html ? report_html(report, variability_figures(sc, sr)) : std::string();
   const fs::path d(dir);
   fs::create_directories(d);
   for (const auto& [name, text] : {std::pair<const char*, const std::string*>{"variability.csv", &csv},
                                    {"variability-end.csv", &end}, {"summary.json", &json}, {"config.toml", &toml}})
     write_file_atomically((d / name).string(), [&](std::ostream& os) { os << *text; });
-  const std::string report = md.str();
   write_file_atomically((d / "report.md").string(), [&](std::ostream& os) { os << report; });
+  if (c.html) write_file_atomically((d / kReportHtmlFile).string(), [&](std::ostream& os) { os << html; });
 }
 
 }  // namespace wristlab

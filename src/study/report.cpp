@@ -522,6 +522,7 @@ std::vector<ReportFigure> report_figures(const StudyConfig& c, const StudyResult
       figures.push_back(std::move(f));
     }
   }
+  for (ReportFigure& f : variability_figures(c, r)) figures.push_back(std::move(f));
   return figures;
 }
 

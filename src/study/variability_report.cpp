@@ -195,4 +195,34 @@ std::string variability_markdown(const StudyConfig& c, const StudyResult& r) {
   return os.str();
 }
 
+std::vector<ReportFigure> variability_figures(const StudyConfig& c, const StudyResult& r) {
+  std::vector<ReportFigure> figures;
+  if (!c.trials) return figures;
+  const std::size_t shown = c.sensitivity ? 1 : r.points.size();
+  for (std::size_t p = 0; p < shown && p < r.points.size(); ++p) {
+    const std::string at = shown > 1 ? " (point " + std::to_string(p) + ")" : "";
+    ReportFigure end{"Variability:", "", {}}, time{"Variability:", "", {}};
+    end.plot = {"dV at the movement's end" + at, "target angle theta [deg]", "dV", {}, 60.0};
+    time.plot = {"pooled dV over the movement" + at, "normalised time", "dV", {}, 0.0};
+    for (const HypothesisResult& h : r.points[p].hypotheses) {
+      if (!h.variability) continue;
+      const HypothesisVariability& v = *h.variability;
+      PlotSeries e{h.name, v.angle_deg, {}, PlotSeries::Style::kPoints};
+      for (const TargetUcm& t : v.targets) e.y.push_back(ucm_values(t.end).dv);
+      end.plot.series.push_back(std::move(e));
+      PlotSeries s{h.name, v.pooled.time, {}, PlotSeries::Style::kLine};
+      for (const UcmSums& u : v.pooled.series) s.y.push_back(ucm_values(u).dv);
+      time.plot.series.push_back(std::move(s));
+    }
+    if (end.plot.series.empty()) continue;
+    end.caption = "dV = (V_UCM - V_ORT) / V_TOT of each target's final postures, per hypothesis: above 0, more "
+                  "variance along the manifold of postures that point at the target than across it.";
+    time.caption = "dV of the sums pooled over targets at each normalised time (undefined at t = 0, where the "
+                   "simulated trials coincide).";
+    figures.push_back(std::move(end));
+    figures.push_back(std::move(time));
+  }
+  return figures;
+}
+
 }  // namespace wristlab

@@ -57,8 +57,13 @@ TEST(CliAnalyzeVariability, ManifoldTrialsGiveDvNearThree) {
   ASSERT_EQ(t.rows.size(), 3u);  // two targets and the pooled row
   EXPECT_EQ(t.rows[2][t.column("target_angle_deg")], "pooled");
   EXPECT_EQ(t.rows[2][t.column("trials")], "8");
-  for (const char* f : {"variability.csv", "report.md", "config.toml"})
+  for (const char* f : {"variability.csv", "report.md", "report.html", "config.toml"})
     EXPECT_TRUE(std::filesystem::exists(dir.file(std::string("out/") + f))) << f;
+  // report.html carries the variability section's figure of dV at the end, drawn from the two
+  // targets' points (an <svg> with the figure's title).
+  const std::string html = test::read_text(dir.file("out/report.html"));
+  EXPECT_NE(html.find("<svg"), std::string::npos);
+  EXPECT_NE(html.find("dV at the movement's end"), std::string::npos);
 }
 
 // Runs the command on a CSV derived from the good one and expects a one-line error with `needle`

@@ -75,6 +75,7 @@ struct TrialFileSpec {
 struct VariabilityStudyConfig {
   StudyHeader header;
   std::string output_dir;
+  bool html = true;                     ///< [output] html: also write report.html
   std::string source, text;
   std::string file;                     ///< [trials] file (resolved), or ""
   std::vector<TrialFileSpec> files;     ///< [trials] files, or empty
@@ -102,7 +103,7 @@ struct VariabilityStudyResult {
 /// Reads (or synthesises) the trials, checks them and analyses them. Throws InputError.
 VariabilityStudyResult run_variability_study(const VariabilityStudyConfig& config);
 
-/// variability.csv, variability-end.csv, summary.json, report.md, config.toml (atomically,
+/// variability.csv, variability-end.csv, summary.json, report.md, report.html, config.toml (atomically,
 /// all rendered before any is written).
 void write_variability_study(const VariabilityStudyConfig& config, const VariabilityStudyResult& result,
                              const std::string& dir);

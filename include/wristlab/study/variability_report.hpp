@@ -8,6 +8,9 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include <vector>
+
+#include "wristlab/io/html_report.hpp"
 #include "wristlab/study/runner.hpp"
 
 namespace wristlab {
@@ -28,5 +31,8 @@ std::string variability_end_csv(const StudyConfig& config, const StudyResult& re
 nlohmann::json variability_json(const StudyConfig& config, const StudyResult& result);
 /// The report's variability section ("" without trials).
 std::string variability_markdown(const StudyConfig& config, const StudyResult& result);
+/// report.html's figures of that section (none without trials): per sweep point shown, dV at the
+/// end against target angle and pooled dV against normalised time, one series per hypothesis.
+std::vector<ReportFigure> variability_figures(const StudyConfig& config, const StudyResult& result);
 
 }  // namespace wristlab
