@@ -38,8 +38,8 @@ TEST(ReadyConfigs, EveryConfigLoads) {
     }
     ++loaded;
   }
-  // The configs listed in docs/study.md, chapter2-torques, pointing-experiment and variability-pointing.
-  EXPECT_EQ(loaded, 20);
+  // The configs listed in docs/study.md (stochastic-control among them), chapter2-torques, pointing-experiment and variability-pointing.
+  EXPECT_EQ(loaded, 21);
 }
 
 TEST(ReadyConfigs, TheDefaultStudyIsTheThesisChapter3Setup) {
