@@ -18,6 +18,20 @@ void append_values(std::string& out, const UcmSums& s) {
   }
 }
 
+std::string angle_field(double angle_deg) {
+  std::string out;
+  append_number(out, angle_deg);
+  return out;
+}
+
+// f(point index, hypothesis, its analysis) for every hypothesis with trials, in output order.
+template <class F>
+void for_each_variability(const StudyResult& r, F&& f) {
+  for (std::size_t p = 0; p < r.points.size(); ++p)
+    for (const HypothesisResult& h : r.points[p].hypotheses)
+      if (h.variability) f(p, h, *h.variability);
+}
+
 std::string trials_field(double dof, int ddof) { return std::to_string(static_cast<long>(std::lround(dof + ddof))); }
 
 std::string fixed_or_dash(double v, int digits) {
@@ -40,27 +54,20 @@ std::string variability_csv(const StudyConfig& c, const StudyResult& r) {
   out += '\n';
   if (!c.trials) return out;
   const int ddof = c.trials->ucm.ddof;
-  for (std::size_t p = 0; p < r.points.size(); ++p)
-    for (const HypothesisResult& h : r.points[p].hypotheses) {
-      if (!h.variability) continue;
-      const HypothesisVariability& v = *h.variability;
-      const std::string head = std::to_string(p) + ',' + csv_field(h.name) + ',';
-      const auto rows = [&](const std::string& angle, const std::vector<double>& time, const std::vector<UcmSums>& s) {
-        for (std::size_t k = 0; k < s.size(); ++k) {
-          out += head + angle + ',';
-          append_number(out, time[k]);
-          out += ',' + trials_field(s[k].dof, ddof);
-          append_values(out, s[k]);
-          out += '\n';
-        }
-      };
-      for (std::size_t k = 0; k < v.targets.size(); ++k) {
-        std::string angle;
-        append_number(angle, v.angle_deg[k]);
-        rows(angle, v.targets[k].time, v.targets[k].series);
+  for_each_variability(r, [&](std::size_t p, const HypothesisResult& h, const HypothesisVariability& v) {
+    const std::string head = std::to_string(p) + ',' + csv_field(h.name) + ',';
+    const auto rows = [&](const std::string& angle, const std::vector<double>& time, const std::vector<UcmSums>& s) {
+      for (std::size_t k = 0; k < s.size(); ++k) {
+        out += head + angle + ',';
+        append_number(out, time[k]);
+        out += ',' + trials_field(s[k].dof, ddof);
+        append_values(out, s[k]);
+        out += '\n';
       }
-      rows("pooled", v.pooled.time, v.pooled.series);
-    }
+    };
+    for (std::size_t k = 0; k < v.targets.size(); ++k) rows(angle_field(v.angle_deg[k]), v.targets[k].time, v.targets[k].series);
+    rows("pooled", v.pooled.time, v.pooled.series);
+  });
   return out;
 }
 
@@ -69,26 +76,19 @@ std::string variability_end_csv(const StudyConfig& c, const StudyResult& r) {
   out += '\n';
   if (!c.trials) return out;
   const int ddof = c.trials->ucm.ddof;
-  for (std::size_t p = 0; p < r.points.size(); ++p)
-    for (const HypothesisResult& h : r.points[p].hypotheses) {
-      if (!h.variability) continue;
-      const HypothesisVariability& v = *h.variability;
-      const auto row = [&](const std::string& angle, const UcmSums& s, const ConfidenceInterval& ci) {
-        out += std::to_string(p) + ',' + csv_field(h.name) + ',' + angle + ',' + trials_field(s.dof, ddof);
-        append_values(out, s);
-        for (const double x : {ci.low, ci.high}) {
-          out += ',';
-          append_number(out, x);
-        }
-        out += '\n';
-      };
-      for (std::size_t k = 0; k < v.targets.size(); ++k) {
-        std::string angle;
-        append_number(angle, v.angle_deg[k]);
-        row(angle, v.targets[k].end, v.targets[k].dv_end_ci);
+  for_each_variability(r, [&](std::size_t p, const HypothesisResult& h, const HypothesisVariability& v) {
+    const auto row = [&](const std::string& angle, const UcmSums& s, const ConfidenceInterval& ci) {
+      out += std::to_string(p) + ',' + csv_field(h.name) + ',' + angle + ',' + trials_field(s.dof, ddof);
+      append_values(out, s);
+      for (const double x : {ci.low, ci.high}) {
+        out += ',';
+        append_number(out, x);
       }
-      row("pooled", v.pooled.end, v.pooled.dv_end_ci);
-    }
+      out += '\n';
+    };
+    for (std::size_t k = 0; k < v.targets.size(); ++k) row(angle_field(v.angle_deg[k]), v.targets[k].end, v.targets[k].dv_end_ci);
+    row("pooled", v.pooled.end, v.pooled.dv_end_ci);
+  });
   return out;
 }
 
