@@ -7,8 +7,11 @@
 #include <fstream>
 #include <random>
 #include <sstream>
+#include <thread>
+#include <gtest/gtest.h>
 #include <toml++/toml.h>
 
+#include "wristlab/common/error.hpp"
 #include "wristlab/common/units.hpp"
 
 namespace wristlab::test {
@@ -69,6 +72,28 @@ std::unique_ptr<Hypothesis> make_hypothesis_with(const std::string& name, const 
   table = toml::parse(toml_text, std::string_view("inline.toml"));
   TomlOptions o(&table, "inline.toml", "hypotheses." + name);
   return make_hypothesis(name, o);
+}
+
+std::vector<double> delta_ps_on_two_threads(const Hypothesis& h, const Parameters& p, const std::vector<Target>& targets) {
+  std::vector<double> out(targets.size());
+  const auto share = [&](std::size_t first) {
+    for (std::size_t i = first; i < targets.size(); i += 2) out[i] = h.predict(p, targets[i]).delta_ps;
+  };
+  std::thread a(share, 0), b(share, 1);
+  a.join();
+  b.join();
+  return out;
+}
+
+void expect_options_refused(const std::vector<RefusedOption>& cases) {
+  for (const RefusedOption& c : cases) {
+    try {
+      make_hypothesis_with(c.hypothesis, c.toml);
+      ADD_FAILURE() << c.hypothesis << ": no error for " << c.toml;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(c.expected), std::string::npos) << e.what();
+    }
+  }
 }
 
 std::vector<std::string> project_hypotheses() {

@@ -53,6 +53,20 @@ std::string read_text(const std::string& path);
 /// them (strict: an unknown key is an InputError).
 std::unique_ptr<Hypothesis> make_hypothesis_with(const std::string& name, const std::string& toml_text);
 
+/// `hypothesis`'s Delta-PS at `targets`, the even-indexed ones on one thread and the odd on a
+/// second, at once (for the tests that a prediction does not depend on the thread it runs on).
+std::vector<double> delta_ps_on_two_threads(const Hypothesis& hypothesis, const Parameters& p,
+                                            const std::vector<Target>& targets);
+
+/// A bad option of a hypothesis and a piece of the error it must give.
+struct RefusedOption {
+  const char* hypothesis;
+  const char* toml;
+  const char* expected;
+};
+/// Expects make_hypothesis_with() to throw InputError containing `expected` for each case.
+void expect_options_refused(const std::vector<RefusedOption>& cases);
+
 /// The hypotheses of hypotheses/ (the test suite registers test-only ones besides).
 std::vector<std::string> project_hypotheses();
 

@@ -466,27 +466,15 @@ TEST(AllHypotheses, AreDeterministicAndThreadSafe) {
   const std::vector<Target> targets = every(10.0);
   for (const std::string& name : test::project_hypotheses()) {
     const auto h = make_hypothesis(name);
-    std::vector<double> serial, parallel(targets.size());
+    std::vector<double> serial;
     for (const Target& t : targets) serial.push_back(h->predict(p, t).delta_ps);
-    std::thread a([&] {
-      for (std::size_t i = 0; i < targets.size(); i += 2) parallel[i] = h->predict(p, targets[i]).delta_ps;
-    });
-    std::thread b([&] {
-      for (std::size_t i = 1; i < targets.size(); i += 2) parallel[i] = h->predict(p, targets[i]).delta_ps;
-    });
-    a.join();
-    b.join();
+    const std::vector<double> parallel = test::delta_ps_on_two_threads(*h, p, targets);
     for (std::size_t i = 0; i < targets.size(); ++i) EXPECT_EQ(serial[i], parallel[i]) << name;
   }
 }
 
 TEST(AllHypotheses, RefuseBadOptionsWithFileLineAndKey) {
-  struct Case {
-    const char* name;
-    const char* toml;
-    const char* expected;
-  };
-  const Case cases[] = {
+  test::expect_options_refused({
       {"postural_effort", "\nscan_pts = 10\n", "inline.toml:2:1: unknown key 'hypotheses.postural_effort.scan_pts'"},
       {"path_length", "scan_points = 1\n", "inline.toml:1:15: key 'hypotheses.path_length.scan_points' must be an integer"},
       {"work", "\n\nquadrature = \"simpson\"\n", "inline.toml:3:14: key 'hypotheses.work.quadrature'"},
@@ -495,15 +483,7 @@ TEST(AllHypotheses, RefuseBadOptionsWithFileLineAndKey) {
       {"interaction", "plan_model = \"2dof\"\n", "key 'hypotheses.interaction.plan_model': '2dof' is not one of"},
       {"coupled_interaction", "alpha_max_deg = \"90\"\n", "key 'hypotheses.coupled_interaction.alpha_max_deg' must be a number"},
       {"potential_energy", "cross_check = 1\n", "key 'hypotheses.potential_energy.cross_check' must be true or false"},
-  };
-  for (const Case& c : cases) {
-    try {
-      make_hypothesis_with(c.name, c.toml);
-      ADD_FAILURE() << c.name << ": no error";
-    } catch (const InputError& e) {
-      EXPECT_NE(std::string(e.what()).find(c.expected), std::string::npos) << e.what();
-    }
-  }
+  });
 }
 
 // ---------------------------------------------------------------------------------------------

@@ -132,42 +132,22 @@ TEST(StochasticHypotheses, AreDeterministicAcrossThreads) {
   for (const char* name : {"minimum_variance", "optimal_feedback"}) {
     const auto h = make_hypothesis(name);
     const std::vector<Target> targets = make_targets(4, 15.0);
-    std::vector<double> serial, parallel(targets.size());
+    std::vector<double> serial;
     for (const Target& t : targets) serial.push_back(h->predict(p, t).delta_ps);
-    std::thread a([&] {
-      for (std::size_t i = 0; i < targets.size(); i += 2) parallel[i] = h->predict(p, targets[i]).delta_ps;
-    });
-    std::thread b([&] {
-      for (std::size_t i = 1; i < targets.size(); i += 2) parallel[i] = h->predict(p, targets[i]).delta_ps;
-    });
-    a.join();
-    b.join();
+    const std::vector<double> parallel = test::delta_ps_on_two_threads(*h, p, targets);
     for (std::size_t i = 0; i < targets.size(); ++i) EXPECT_EQ(serial[i], parallel[i]) << name;
   }
 }
 
 TEST(StochasticHypotheses, RefuseBadOptionsWithFileLineAndKey) {
-  struct Case {
-    const char* name;
-    const char* toml;
-    const char* expected;
-  };
-  const Case cases[] = {
+  test::expect_options_refused({
       {"optimal_feedback", "c_sdn = -0.1\n", "key 'hypotheses.optimal_feedback.c_sdn' must be a number in"},
       {"optimal_feedback", "sigma_sensory = -1.0\n", "key 'hypotheses.optimal_feedback.sigma_sensory' must be a number in"},
       {"optimal_feedback", "linearization = \"end\"\n", "inline.toml:1:17: key 'hypotheses.optimal_feedback.linearization': 'end' is not one of"},
       {"optimal_feedback", "\neffort = 1\n", "inline.toml:2:1: unknown key 'hypotheses.optimal_feedback.effort'"},
       {"minimum_variance", "c_sdn = 0.0\n", "key 'hypotheses.minimum_variance.c_sdn' must be a number in"},
       {"minimum_variance", "duration_s = 0.05\ndt_s = 0.05\n", "duration_s must be at least 2 time steps"},
-  };
-  for (const Case& c : cases) {
-    try {
-      test::make_hypothesis_with(c.name, c.toml);
-      ADD_FAILURE() << c.name << ": no error for " << c.toml;
-    } catch (const InputError& e) {
-      EXPECT_NE(std::string(e.what()).find(c.expected), std::string::npos) << e.what();
-    }
-  }
+  });
 }
 
 }  // namespace
