@@ -9,6 +9,7 @@
 #include "wristlab/model/dynamics.hpp"
 #include "wristlab/model/kinematics.hpp"
 #include "wristlab/numerics/dual.hpp"
+#include "wristlab/numerics/dual2.hpp"
 
 namespace wristlab {
 namespace {
@@ -201,6 +202,55 @@ TEST_P(DynamicsKernel, LightDualNumbersEqualAutoDiffScalarBitForBit) {
     }
     expect_same(joint_torque_magnitude(tau_light, light[1]), joint_torque_magnitude(tau_eigen, eigen[1]));
     expect_same(dynamics_kernel::potential_energy(m, light), dynamics_kernel::potential_energy(m, eigen));
+  }
+}
+
+// The Hessian of w . tau(q, qd, qdd) by the second-order dual number (what the transcriptions'
+// Hessians use) against AutoDiffScalar nested in itself (what they used before) and against
+// central differences of the forward-mode Jacobian.
+TEST_P(DynamicsKernel, SecondOrderDualHessianEqualsNestedAutoDiffAndCentralDifferences) {
+  const Parameters p = params();
+  const DynamicsModel m(p);
+  using Inner = AutoDiff9;
+  using Nested = Eigen::AutoDiffScalar<Eigen::Matrix<Inner, 9, 1>>;
+  const Vec w(0.7, -1.2, 0.4);
+  for (unsigned s = 0; s < 5; ++s) {
+    const Vec q = random_posture(s), qd = random_velocity(s + 100), qdd = random_velocity(s + 200);
+    Eigen::Matrix<double, 9, 1> z;
+    z << q, qd, qdd;
+    Eigen::Matrix<Dual2<9>, 3, 1> d[3];
+    Eigen::Matrix<Nested, 3, 1> n[3];
+    for (int k = 0; k < 3; ++k)
+      for (int i = 0; i < 3; ++i) {
+        const int idx = 3 * k + i;
+        d[k][i] = Dual2<9>::variable(z[idx], idx);
+        n[k][i].value() = Inner(z[idx], 9, idx);
+        n[k][i].derivatives() = Eigen::Matrix<Inner, 9, 1>::Zero();
+        n[k][i].derivatives()[idx] = Inner(1.0, Eigen::Matrix<double, 9, 1>::Zero());
+      }
+    const Eigen::Matrix<Dual2<9>, 3, 1> td = inverse_dynamics_total(m, d[0], d[1], d[2]);
+    const Eigen::Matrix<Nested, 3, 1> tn = inverse_dynamics_total(m, n[0], n[1], n[2]);
+    Eigen::Matrix<double, 9, 9> Hd = Eigen::Matrix<double, 9, 9>::Zero(), Hn = Hd, Hf = Hd;
+    for (int r = 0; r < 3; ++r)
+      for (int j = 0; j < 9; ++j) {
+        for (int i = 0; i < 9; ++i) Hd(i, j) += w[r] * td[r].second(i, j);
+        if (tn[r].derivatives()[j].derivatives().size() == 9) Hn.col(j) += w[r] * tn[r].derivatives()[j].derivatives();
+      }
+    const double h = 1e-5;
+    for (int j = 0; j < 9; ++j) {
+      Eigen::Matrix<double, 9, 1> zp = z, zm = z;
+      zp[j] += h;
+      zm[j] -= h;
+      const Linearised a = differentiate(m, zp.segment<3>(0), zp.segment<3>(3), zp.segment<3>(6));
+      const Linearised b = differentiate(m, zm.segment<3>(0), zm.segment<3>(3), zm.segment<3>(6));
+      Hf.col(j) = ((a.jacobian - b.jacobian) / (2.0 * h)).transpose() * w;
+    }
+    const double scale = Hn.cwiseAbs().maxCoeff();
+    // Both exact: the same products summed in another order, roundoff of the largest entry.
+    EXPECT_LT((Hd - Hn).cwiseAbs().maxCoeff(), 1e-13 * scale + 1e-15) << s;
+    // Central differences: truncation h^2 |tau''''| / 6 and roundoff eps |J| / h, both far
+    // under 1e-6 of the entries' scale here.
+    EXPECT_LT((Hd - Hf).cwiseAbs().maxCoeff(), 1e-6 * scale + 1e-9) << s;
   }
 }
 

@@ -7,14 +7,26 @@
 ///
 /// AutoDiffFunction makes one from a functor written once for any scalar type: the values in
 /// double, the Jacobian by forward-mode automatic differentiation (Eigen's AutoDiffScalar with
-/// a fixed-size derivative vector, no heap allocation) and the Hessians by AD nested in AD.
+/// a fixed-size derivative vector, no heap allocation) and the Hessians by a second-order dual
+/// number (numerics/dual2.hpp: value, gradient and packed Hessian in one evaluation; it replaced
+/// AutoDiffScalar nested in itself, which cost about 5x as much on the free-trajectory problems).
 
 #include <Eigen/Core>
 #include <unsupported/Eigen/AutoDiff>
 
 #include <utility>
 
+#include "wristlab/numerics/dual2.hpp"
+
 namespace wristlab {
+
+/// The symmetric N x N matrix of a packed upper triangle (Dual2<N>::hessian's layout).
+template <int N, class Packed, class Out>
+void unpack_symmetric(const Packed& packed, Out& out) {
+  int p = 0;
+  for (int j = 0; j < N; ++j)
+    for (int i = 0; i <= j; ++i, ++p) out(i, j) = out(j, i) = packed[p];
+}
 
 /// y = f(z), z of size inputs(), y of size outputs(). Implementations are immutable and
 /// thread-safe.
@@ -37,14 +49,14 @@ class LocalFunction {
 };
 
 /// A LocalFunction from a functor `f(const Eigen::Matrix<S, NIn, 1>& z, Eigen::Matrix<S, NOut, 1>& y)`
-/// callable for S = double and for Eigen::AutoDiffScalar types (a generic lambda does). With
+/// callable for S = double, Eigen::AutoDiffScalar and Dual2 (a generic lambda does). With
 /// SecondOrder false the Hessian is not provided and the functor is never instantiated for the
-/// nested type (for functors whose own scalar code is AD already, e.g. a time derivative).
+/// Dual2 type (for functors whose own scalar code is AD already, e.g. a time derivative).
 template <int NIn, int NOut, class F, bool SecondOrder = true>
 class AutoDiffFunction final : public LocalFunction {
  public:
   using First = Eigen::AutoDiffScalar<Eigen::Matrix<double, NIn, 1>>;
-  using Second = Eigen::AutoDiffScalar<Eigen::Matrix<First, NIn, 1>>;
+  using Second = Dual2<NIn>;
 
   explicit AutoDiffFunction(F f, bool is_affine = false) : f_(std::move(f)), affine_(is_affine) {}
 
@@ -83,30 +95,21 @@ class AutoDiffFunction final : public LocalFunction {
       (void)z, (void)weights;
       return false;
     } else {
-      return nested_hessian(z, weights, H);
+      return dual2_hessian(z, weights, H);
     }
   }
 
  private:
-  bool nested_hessian(const double* z, const double* weights,
+  bool dual2_hessian(const double* z, const double* weights,
                       Eigen::Map<Eigen::Matrix<double, NIn, NIn>>& H) const {
     Eigen::Matrix<Second, NIn, 1> za;
-    for (int i = 0; i < NIn; ++i) {
-      za[i].value() = First(z[i], NIn, i);
-      za[i].derivatives() = Eigen::Matrix<First, NIn, 1>::Zero();
-      za[i].derivatives()[i] = First(1.0, Eigen::Matrix<double, NIn, 1>::Zero());
-    }
+    for (int i = 0; i < NIn; ++i) za[i] = Second::variable(z[i], i);
     Eigen::Matrix<Second, NOut, 1> ya;
     f_(za, ya);
-    H.setZero();
-    for (int r = 0; r < NOut; ++r) {
-      if (weights[r] == 0.0 || ya[r].derivatives().size() != NIn) continue;
-      for (int j = 0; j < NIn; ++j) {
-        const auto& d = ya[r].derivatives()[j].derivatives();
-        if (d.size() == NIn) H.col(j) += weights[r] * d;
-      }
-    }
-    H = 0.5 * (H + H.transpose()).eval();  // exact up to roundoff; make it exactly symmetric
+    typename Second::Packed sum = Second::Packed::Zero();
+    for (int r = 0; r < NOut; ++r)
+      if (weights[r] != 0.0) sum += weights[r] * ya[r].hessian;
+    unpack_symmetric<NIn>(sum, H);
     return true;
   }
 
@@ -116,15 +119,15 @@ class AutoDiffFunction final : public LocalFunction {
 
 /// L(z) = |r(z)|^2 (one output) for a residual r of NRes entries that is affine in its last
 /// NIn - NNonlinear inputs, from a functor `r(const Eigen::Matrix<S, NIn, 1>& z,
-/// Eigen::Matrix<S, NRes, 1>& r)`. The Hessian is 2 J^T J + 2 sum_i r_i d^2 r_i / dz^2, the
-/// second term by AD nested only over the first NNonlinear inputs (its rows for the affine
-/// inputs follow by symmetry, and their own block is zero): the same numbers as
-/// AutoDiffFunction on |r|^2 at NNonlinear / NIn of its cost.
+/// Eigen::Matrix<S, NRes, 1>& r)`. The Hessian is 2 J^T J + 2 sum_i r_i d^2 r_i / dz^2, both
+/// terms from one evaluation of r in Dual2<NIn>: the same numbers as AutoDiffFunction on |r|^2
+/// to roundoff, without the second derivatives of the squares. NNonlinear documents which
+/// inputs r is nonlinear in (the affine inputs' own block of the second term is zero).
 template <int NIn, int NRes, int NNonlinear, class F>
 class SquaredResidualFunction final : public LocalFunction {
  public:
   using First = Eigen::AutoDiffScalar<Eigen::Matrix<double, NIn, 1>>;
-  using Second = Eigen::AutoDiffScalar<Eigen::Matrix<First, NNonlinear, 1>>;
+  using Second = Dual2<NIn>;
   static_assert(NNonlinear >= 1 && NNonlinear <= NIn, "NNonlinear must be in [1, NIn]");
 
   explicit SquaredResidualFunction(F f) : f_(std::move(f)) {}
@@ -154,30 +157,18 @@ class SquaredResidualFunction final : public LocalFunction {
 
   bool weighted_hessian(const double* z, const double* weights, double* hessian) const override {
     Eigen::Matrix<Second, NIn, 1> za;
-    for (int i = 0; i < NIn; ++i) {
-      za[i].value() = First(z[i], NIn, i);
-      za[i].derivatives() = Eigen::Matrix<First, NNonlinear, 1>::Zero();
-      if (i < NNonlinear) za[i].derivatives()[i] = First(1.0, Eigen::Matrix<double, NIn, 1>::Zero());
-    }
+    for (int i = 0; i < NIn; ++i) za[i] = Second::variable(z[i], i);
     Eigen::Matrix<Second, NRes, 1> r;
     f_(za, r);
-    Eigen::Matrix<double, NRes, NIn> J = Eigen::Matrix<double, NRes, NIn>::Zero();
-    Eigen::Matrix<double, NIn, NIn> C = Eigen::Matrix<double, NIn, NIn>::Zero();  // sum r_i Hess r_i
+    Eigen::Matrix<double, NRes, NIn> J;
+    typename Second::Packed C = Second::Packed::Zero();  // sum r_k Hess r_k
     for (int k = 0; k < NRes; ++k) {
-      const First& v = r[k].value();
-      if (v.derivatives().size() == NIn) J.row(k) = v.derivatives().transpose();
-      if (r[k].derivatives().size() != NNonlinear) continue;
-      for (int j = 0; j < NNonlinear; ++j) {
-        const auto& d = r[k].derivatives()[j].derivatives();
-        if (d.size() == NIn) C.row(j) += v.value() * d.transpose();
-      }
+      J.row(k) = r[k].gradient.matrix().transpose();
+      C += r[k].value * r[k].hessian;
     }
-    // The affine inputs' rows from symmetry; their own block stays zero.
-    C.bottomLeftCorner(NIn - NNonlinear, NNonlinear) = C.topRightCorner(NNonlinear, NIn - NNonlinear).transpose();
-    C.topLeftCorner(NNonlinear, NNonlinear) =
-        0.5 * (C.topLeftCorner(NNonlinear, NNonlinear) + C.topLeftCorner(NNonlinear, NNonlinear).transpose()).eval();
     Eigen::Map<Eigen::Matrix<double, NIn, NIn>> H(hessian);
-    H = weights[0] * 2.0 * (J.transpose() * J + C);
+    unpack_symmetric<NIn>(C, H);
+    H = weights[0] * 2.0 * (J.transpose() * J + H);
     return true;
   }
 
