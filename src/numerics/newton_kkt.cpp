@@ -1,8 +1,9 @@
 #include "wristlab/numerics/newton_kkt.hpp"
 
+#include "wristlab/numerics/banded_lu.hpp"
+
 #include <Eigen/SparseCore>
 #include <Eigen/SparseCholesky>
-#include <Eigen/SparseLU>
 
 #include <algorithm>
 #include <cmath>
@@ -216,7 +217,7 @@ class NewtonSolver {
       const int row = con_pos_[static_cast<std::size_t>(e.row)];
       jac_slot_.push_back(c < 0 ? std::pair{-1, -1} : std::pair{slot(row, c), slot(c, row)});
     }
-    lu_.analyzePattern(kkt_);
+    lu_.analyze(kkt_);
     hess_.resize(nlp_.hessian_structure().size());
     jac_.resize(nlp_.jacobian_structure().size());
     return "";
@@ -263,14 +264,14 @@ class NewtonSolver {
     }
     if (!std::all_of(v, v + kkt_.nonZeros(), [](double e) { return std::isfinite(e); }))
       return "non-finite Hessian or Jacobian";
-    lu_.factorize(kkt_);
-    if (lu_.info() != Eigen::Success) return "the KKT matrix is singular";
+    if (!lu_.factorize(kkt_)) return "the KKT matrix is singular";
     Eigen::VectorXd rhs(free_ + m_);
     for (int i = 0; i < n_; ++i)
       if (const int c = column_[static_cast<std::size_t>(i)]; c >= 0) rhs[c] = -grad_[i];
     for (int j = 0; j < m_; ++j) rhs[con_pos_[static_cast<std::size_t>(j)]] = -(g_[j] - gl_[j]);
-    const Eigen::VectorXd s = lu_.solve(rhs);
-    if (lu_.info() != Eigen::Success || !s.allFinite()) return "the KKT solve failed";
+    lu_.solve(rhs);
+    const Eigen::VectorXd& s = rhs;
+    if (!s.allFinite()) return "the KKT solve failed";
     dx = Eigen::VectorXd::Zero(n_);
     for (int i = 0; i < n_; ++i)
       if (const int c = column_[static_cast<std::size_t>(i)]; c >= 0) dx[i] = s[c];
@@ -288,7 +289,7 @@ class NewtonSolver {
   std::vector<int> con_pos_;  // the KKT position of each constraint's multiplier
   Eigen::SparseMatrix<double> kkt_;
   std::vector<std::pair<int, int>> hess_slot_, jac_slot_;
-  Eigen::SparseLU<Eigen::SparseMatrix<double>, Eigen::NaturalOrdering<int>> lu_;
+  BandedLu lu_;  // the KKT matrix is banded in the order above
   std::vector<double> hess_, jac_;
   Eigen::VectorXd grad_, g_;
 };

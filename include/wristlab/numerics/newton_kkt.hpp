@@ -10,9 +10,10 @@
 ///     [ H(x, lambda)  J(x)^T ] [ dx         ]     [ -grad f(x) ]
 ///     [ J(x)          0      ] [ lambda_new ]  =  [ -c(x)      ],   c = g - g_lower,
 ///
-/// over the free variables by a sparse LU (Eigen's SparseLU in a banded order of the unknowns:
-/// each multiplier right after the last variable its constraint involves; the pattern is
-/// analysed once), starting from lambda = 0, then steps x + a dx, lambda + a (lambda_new -
+/// over the free variables by a band LU with partial pivoting (numerics/banded_lu.hpp) in a
+/// banded order of the unknowns (each multiplier right after the last variable its constraint
+/// involves; the band widths are found once; it replaced Eigen's SparseLU, which took 1.8x the
+/// instructions on the free trajectories), starting from lambda = 0, then steps x + a dx, lambda + a (lambda_new -
 /// lambda): first with a = 1 for the first 10 iterations (fastest where it works, 4-5
 /// iterations on the free trajectories), and if that does not converge once more from the
 /// start with a halved until |grad f + J^T lambda|^2 + |c|^2 decreases (Armijo). Near the
