@@ -6,16 +6,17 @@
 /// variables of one point in time only, so its derivatives are small dense blocks.
 ///
 /// AutoDiffFunction makes one from a functor written once for any scalar type: the values in
-/// double, the Jacobian by forward-mode automatic differentiation (Eigen's AutoDiffScalar with
-/// a fixed-size derivative vector, no heap allocation) and the Hessians by a second-order dual
+/// double, the Jacobian by forward-mode automatic differentiation (numerics/dual.hpp's Dual<N>,
+/// the same numbers as Eigen's AutoDiffScalar at a lower cost) and the Hessians by a second-order dual
 /// number (numerics/dual2.hpp: value, gradient and packed Hessian in one evaluation; it replaced
-/// AutoDiffScalar nested in itself, which cost about 5x as much on the free-trajectory problems).
+/// AutoDiffScalar nested in itself, which took 1.7x the instructions on min_torque).
 
 #include <Eigen/Core>
 #include <unsupported/Eigen/AutoDiff>
 
 #include <utility>
 
+#include "wristlab/numerics/dual.hpp"
 #include "wristlab/numerics/dual2.hpp"
 
 namespace wristlab {
@@ -49,13 +50,13 @@ class LocalFunction {
 };
 
 /// A LocalFunction from a functor `f(const Eigen::Matrix<S, NIn, 1>& z, Eigen::Matrix<S, NOut, 1>& y)`
-/// callable for S = double, Eigen::AutoDiffScalar and Dual2 (a generic lambda does). With
+/// callable for S = double, Dual and Dual2 (a generic lambda does). With
 /// SecondOrder false the Hessian is not provided and the functor is never instantiated for the
 /// Dual2 type (for functors whose own scalar code is AD already, e.g. a time derivative).
 template <int NIn, int NOut, class F, bool SecondOrder = true>
 class AutoDiffFunction final : public LocalFunction {
  public:
-  using First = Eigen::AutoDiffScalar<Eigen::Matrix<double, NIn, 1>>;
+  using First = Dual<NIn>;
   using Second = Dual2<NIn>;
 
   explicit AutoDiffFunction(F f, bool is_affine = false) : f_(std::move(f)), affine_(is_affine) {}
@@ -73,15 +74,13 @@ class AutoDiffFunction final : public LocalFunction {
       return;
     }
     Eigen::Matrix<First, NIn, 1> za;
-    for (int i = 0; i < NIn; ++i) za[i] = First(z[i], NIn, i);
+    for (int i = 0; i < NIn; ++i) za[i] = First::variable(z[i], i);
     Eigen::Matrix<First, NOut, 1> ya;
     f_(za, ya);
     Eigen::Map<Eigen::Matrix<double, NOut, NIn>> J(jacobian);
     for (int r = 0; r < NOut; ++r) {
-      y[r] = ya[r].value();
-      // A result that does not depend on z has an empty derivative vector.
-      if (ya[r].derivatives().size() == NIn) J.row(r) = ya[r].derivatives().transpose();
-      else J.row(r).setZero();
+      y[r] = ya[r].value;
+      J.row(r) = ya[r].derivative.template head<NIn>().matrix().transpose();
     }
   }
 
@@ -126,7 +125,7 @@ class AutoDiffFunction final : public LocalFunction {
 template <int NIn, int NRes, int NNonlinear, class F>
 class SquaredResidualFunction final : public LocalFunction {
  public:
-  using First = Eigen::AutoDiffScalar<Eigen::Matrix<double, NIn, 1>>;
+  using First = Dual<NIn>;
   using Second = Dual2<NIn>;
   static_assert(NNonlinear >= 1 && NNonlinear <= NIn, "NNonlinear must be in [1, NIn]");
 
@@ -143,15 +142,15 @@ class SquaredResidualFunction final : public LocalFunction {
       return;
     }
     Eigen::Matrix<First, NIn, 1> za;
-    for (int i = 0; i < NIn; ++i) za[i] = First(z[i], NIn, i);
+    for (int i = 0; i < NIn; ++i) za[i] = First::variable(z[i], i);
     Eigen::Matrix<First, NRes, 1> r;
     f_(za, r);
     Eigen::Map<Eigen::Matrix<double, 1, NIn>> g(jacobian);
     g.setZero();
     y[0] = 0.0;
     for (int k = 0; k < NRes; ++k) {
-      y[0] += r[k].value() * r[k].value();
-      if (r[k].derivatives().size() == NIn) g += 2.0 * r[k].value() * r[k].derivatives().transpose();
+      y[0] += r[k].value * r[k].value;
+      g += 2.0 * r[k].value * r[k].derivative.template head<NIn>().matrix().transpose();
     }
   }
 
