@@ -167,14 +167,24 @@ class NewtonSolver {
       }
     }
     free_ = free;
-    // A banded order of the KKT unknowns: each constraint's multiplier right after the last free
-    // variable it involves (for a collocation in time order: each point's variables, then its
-    // defects), so the factorisation's fill stays within a band of a few points.
-    std::vector<int> last(static_cast<std::size_t>(m_), -1);
-    for (const SparseEntry& e : nlp_.jacobian_structure())
-      last[static_cast<std::size_t>(e.row)] = std::max(last[static_cast<std::size_t>(e.row)], column_[static_cast<std::size_t>(e.col)]);
+    // A banded order of the KKT unknowns: each constraint's multiplier right after the middle one
+    // of the free variables it involves (for a collocation in time order: each point's variables,
+    // then the defects centred there), so that the band is about half a defect's span (after the
+    // last variable it was a whole span, and the band LU took 1.8x the instructions).
+    std::vector<int> last(static_cast<std::size_t>(m_), -1), first(static_cast<std::size_t>(m_), free_);
+    for (const SparseEntry& e : nlp_.jacobian_structure()) {
+      const int c = column_[static_cast<std::size_t>(e.col)];
+      if (c < 0) continue;
+      last[static_cast<std::size_t>(e.row)] = std::max(last[static_cast<std::size_t>(e.row)], c);
+      first[static_cast<std::size_t>(e.row)] = std::min(first[static_cast<std::size_t>(e.row)], c);
+    }
     std::vector<std::vector<int>> after(static_cast<std::size_t>(free_ + 1));
-    for (int j = 0; j < m_; ++j) after[static_cast<std::size_t>(last[static_cast<std::size_t>(j)] + 1)].push_back(j);
+    for (int j = 0; j < m_; ++j) {
+      const std::size_t r = static_cast<std::size_t>(j);
+      // After the middle of its variables: the band is half the constraint's span.
+      const int at = last[r] < 0 ? -1 : (first[r] + last[r]) / 2;
+      after[static_cast<std::size_t>(at + 1)].push_back(j);
+    }
     std::vector<int> var_pos(static_cast<std::size_t>(free_));
     con_pos_.assign(static_cast<std::size_t>(m_), -1);
     int next = 0;

@@ -11,8 +11,8 @@
 ///     [ J(x)          0      ] [ lambda_new ]  =  [ -c(x)      ],   c = g - g_lower,
 ///
 /// over the free variables by a band LU with partial pivoting (numerics/banded_lu.hpp) in a
-/// banded order of the unknowns (each multiplier right after the last variable its constraint
-/// involves; the band widths are found once; it replaced Eigen's SparseLU, which took 1.8x the
+/// banded order of the unknowns (each multiplier right after the middle one of the variables its
+/// constraint involves; the band widths are found once; it replaced Eigen's SparseLU, which took 1.8x the
 /// instructions on the free trajectories), starting from lambda = 0, then steps x + a dx, lambda + a (lambda_new -
 /// lambda): first with a = 1 for the first 10 iterations (fastest where it works, 4-5
 /// iterations on the free trajectories), and if that does not converge once more from the
