@@ -3,7 +3,8 @@
 /// LU factorisation with partial pivoting of a square band matrix (LAPACK's dgbtf2 algorithm,
 /// written out): the KKT systems of a collocation in time order (numerics/newton_kkt.hpp) are
 /// banded, of a few points' variables and defects, and a dense band of that width factorises in
-/// about a third of the instructions of Eigen's general SparseLU on the same matrix.
+/// fewer instructions than Eigen's general SparseLU on the same matrix (1.3-1.8x fewer on the
+/// free trajectories, callgrind).
 ///
 /// The band is stored by columns: A(i, j), j - ku - kl <= i <= j + kl, at band_[j * ld + i - j +
 /// ku + kl], ld = 2 kl + ku + 1; the kl extra rows above hold the fill of row exchanges.

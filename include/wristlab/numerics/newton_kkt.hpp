@@ -12,9 +12,9 @@
 ///
 /// over the free variables by a band LU with partial pivoting (numerics/banded_lu.hpp) in a
 /// banded order of the unknowns (each multiplier right after the middle one of the variables its
-/// constraint involves; the band widths are found once; it replaced Eigen's SparseLU, which took 1.8x the
-/// instructions on the free trajectories), starting from lambda = 0, then steps x + a dx, lambda + a (lambda_new -
-/// lambda): first with a = 1 for the first 10 iterations (fastest where it works, 4-5
+/// constraint involves; the band widths are found once; it replaced Eigen's SparseLU, which
+/// took 1.3-1.8x the instructions on the free trajectories), starting from lambda = 0, then
+/// steps x + a dx, lambda + a (lambda_new - lambda): first with a = 1 for the first 10 iterations (fastest where it works, 4-5
 /// iterations on the free trajectories), and if that does not converge once more from the
 /// start with a halved until |grad f + J^T lambda|^2 + |c|^2 decreases (Armijo). Near the
 /// answer a = 1 and the convergence is quadratic. No barrier, no inertia correction: it is meant for problems
