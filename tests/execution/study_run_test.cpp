@@ -53,6 +53,10 @@ void expect_same_outputs(const std::string& a, const std::string& b) {
   if (fs::exists(a + "/trajectories.csv")) {
     EXPECT_EQ(read_text(a + "/trajectories.csv"), read_text(b + "/trajectories.csv"));
   }
+  EXPECT_EQ(fs::exists(a + "/variability.csv"), fs::exists(b + "/variability.csv"));
+  if (fs::exists(a + "/variability.csv")) {
+    EXPECT_EQ(read_text(a + "/variability.csv"), read_text(b + "/variability.csv"));
+  }
 }
 
 TEST(StudyExecution, ShardsMergedEqualTheWholeRun) {
@@ -282,12 +286,11 @@ TEST(StudyExecution, KilledMpiRankResumesWithTwoRanksOrOne) {
   expect_same_outputs(dir.file("whole"), copy);
 }
 
-TEST(StudyExecution, FreeTrajectoriesAreTheSameOnThreadsWorkersAndRanks) {
-  // min_torque_change (Newton's solver, thread-safe) on 6 targets: one thread, two threads,
-  // two worker processes and two MPI ranks (dynamic scheduling) give the same outputs.
+// Runs `config_text` on one thread, two threads, two worker processes and two MPI ranks (dynamic
+// scheduling) and expects the same outputs from all four.
+void expect_same_on_threads_workers_and_ranks(const std::string& config_text) {
   TempDir dir;
-  const std::string cfg = dir.write("f.toml", "study = \"f\"\n[targets]\ncount = 6\n[hypotheses]\nrun = "
-                                              "[\"min_torque_change\", \"coupled_interaction\"]\n");
+  const std::string cfg = dir.write("f.toml", config_text);
   const std::string cli = WRISTLAB_CLI_PATH;
   const auto run = [&](const std::string& name, const std::string& flags) {
     const auto r = test::run_cli("run '" + cfg + "' --no-plots " + flags + " --out '" + dir.file(name) + "'");
@@ -303,6 +306,20 @@ TEST(StudyExecution, FreeTrajectoriesAreTheSameOnThreadsWorkersAndRanks) {
                           dir.file("ranks") + "' > '" + dir.file("mpi.log") + "' 2>&1";
   ASSERT_EQ(std::system(cmd.c_str()), 0) << read_text(dir.file("mpi.log"));
   expect_same_outputs(dir.file("one"), dir.file("ranks"));
+}
+
+TEST(StudyExecution, FreeTrajectoriesAreTheSameOnThreadsWorkersAndRanks) {
+  // min_torque_change (Newton's solver, thread-safe) on 6 targets.
+  expect_same_on_threads_workers_and_ranks(
+      "study = \"f\"\n[targets]\ncount = 6\n[hypotheses]\nrun = [\"min_torque_change\", \"coupled_interaction\"]\n");
+}
+
+TEST(StudyExecution, StochasticControllersAndTheirTrialsAreTheSameOnThreadsWorkersAndRanks) {
+  // The two stochastic controllers with their own trials (closed-loop Monte Carlo and the plan's
+  // noisy trials, seeded per item): predictions, trials and the UCM outputs alike, byte for byte.
+  expect_same_on_threads_workers_and_ranks(
+      "study = \"s\"\n[targets]\ncount = 4\n[hypotheses]\nrun = [\"optimal_feedback\", \"minimum_variance\"]\n"
+      "[trials]\ncount = 5\n");
 }
 
 TEST(StudyExecution, ShardOptionIsChecked) {
