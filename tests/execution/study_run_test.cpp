@@ -194,12 +194,25 @@ TEST(StudyExecution, ResumeRefusesTheJournalOfAnotherConfig) {
   }
 }
 
+// 1728 fast items (interaction over 24 sweep points x 72 targets, 0.6 ms each): a run long
+// enough to be killed partway.
+constexpr const char* kKillConfig =
+    "study = \"k\"\n[targets]\ncount = 72\n[hypotheses]\nrun = "
+    "[\"interaction\"]\n[sweep]\nK_aa_scale = [1, 1.25, 1.5, 1.75, 2, 2.25, 2.5, 2.75, 3, 3.25, 3.5, "
+    "3.75, 4, 4.25, 4.5, 4.75, 5, 5.5, 6, 6.5, 7, 7.5, 8, 9]\n";
+
+// mpirun as root, any number of ranks on this machine.
+std::string mpirun(int ranks) {
+  std::string s = "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 mpirun --oversubscribe -np ";
+  s += static_cast<char>('0' + ranks);  // (appended, not "..." + to_string: a false -Wstringop-overread of g++ 12)
+  s += ' ';
+  return s;
+}
+
 TEST(StudyExecution, KilledCliRunResumesToTheSameOutputs) {
   // A real kill (SIGKILL, no chance to clean up) in the middle of a CLI run.
   TempDir dir;
-  const std::string cfg = dir.write("k.toml", "study = \"k\"\n[targets]\ncount = 72\n[hypotheses]\nrun = "
-                                              "[\"interaction\"]\n[sweep]\nK_aa_scale = [1, 1.25, 1.5, 1.75, 2, 2.25, 2.5, 2.75, 3, 3.25, 3.5, "
-                                              "3.75, 4, 4.25, 4.5, 4.75, 5, 5.5, 6, 6.5, 7, 7.5, 8, 9]\n");
+  const std::string cfg = dir.write("k.toml", kKillConfig);
   const std::string cli = WRISTLAB_CLI_PATH;
   ASSERT_EQ(std::system(("'" + cli + "' run '" + cfg + "' --no-plots --out '" + dir.file("whole") +
                          "' 2>/dev/null").c_str()), 0);
@@ -229,19 +242,10 @@ TEST(StudyExecution, TwoMpiRanksEqualOneProcess) {
   const std::string cli = WRISTLAB_CLI_PATH;
   ASSERT_EQ(std::system(("'" + cli + "' run '" + cfg + "' --no-plots --out '" + dir.file("one") +
                          "' 2>/dev/null").c_str()), 0);
-  const std::string cmd = "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 mpirun --oversubscribe -np 2 '" +
-                          cli + "' run '" + cfg + "' --threads 1 --no-plots --out '" + dir.file("two") +
+  const std::string cmd = mpirun(2) + "'" + cli + "' run '" + cfg + "' --threads 1 --no-plots --out '" + dir.file("two") +
                           "' > '" + dir.file("mpi.log") + "' 2>&1";
   ASSERT_EQ(std::system(cmd.c_str()), 0) << read_text(dir.file("mpi.log"));
   expect_same_outputs(dir.file("one"), dir.file("two"));
-}
-
-// mpirun as root, any number of ranks on this machine.
-std::string mpirun(int ranks) {
-  std::string s = "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 mpirun --oversubscribe -np ";
-  s += static_cast<char>('0' + ranks);  // (appended, not "..." + to_string: a false -Wstringop-overread of g++ 12)
-  s += ' ';
-  return s;
 }
 
 TEST(StudyExecution, KilledMpiRankResumesWithTwoRanksOrOne) {
@@ -250,9 +254,7 @@ TEST(StudyExecution, KilledMpiRankResumesWithTwoRanksOrOne) {
   // items: mpirun then ends the job; the journals keep every finished item. Resumed with two
   // ranks and (from a copy) with one process, both give the uninterrupted outputs byte for byte.
   TempDir dir;
-  const std::string cfg = dir.write("k.toml", "study = \"k\"\n[targets]\ncount = 72\n[hypotheses]\nrun = "
-                                              "[\"interaction\"]\n[sweep]\nK_aa_scale = [1, 1.25, 1.5, 1.75, 2, 2.25, 2.5, 2.75, 3, 3.25, 3.5, "
-                                              "3.75, 4, 4.25, 4.5, 4.75, 5, 5.5, 6, 6.5, 7, 7.5, 8, 9]\n");
+  const std::string cfg = dir.write("k.toml", kKillConfig);
   const std::string cli = WRISTLAB_CLI_PATH;
   ASSERT_EQ(std::system(("'" + cli + "' run '" + cfg + "' --no-plots --out '" + dir.file("whole") +
                          "' 2>/dev/null").c_str()), 0);
