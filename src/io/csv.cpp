@@ -7,23 +7,17 @@
 #include <sstream>
 
 #include "wristlab/common/error.hpp"
+#include "wristlab/common/text.hpp"
 
 namespace wristlab {
 namespace {
-
-std::string trim(std::string_view s) {
-  const auto b = s.find_first_not_of(" \t\r");
-  if (b == std::string_view::npos) return {};
-  const auto e = s.find_last_not_of(" \t\r");
-  return std::string(s.substr(b, e - b + 1));
-}
 
 std::vector<std::string> split(const std::string& line, char delimiter) {
   std::vector<std::string> cells;
   std::size_t start = 0;
   while (true) {
     const std::size_t end = line.find(delimiter, start);
-    cells.push_back(trim(std::string_view(line).substr(start, end - start)));
+    cells.push_back(trim_blanks(std::string_view(line).substr(start, end - start)));
     if (end == std::string::npos) break;
     start = end + 1;
   }
@@ -103,7 +97,7 @@ CsvTable read_delimited(std::istream& in, const std::string& source, char delimi
   bool have_header = false;
   while (std::getline(in, line)) {
     ++line_no;
-    const std::string s = trim(line);
+    const std::string s = trim_blanks(line);
     if (s.empty() || s[0] == '#') continue;
     std::vector<std::string> cells = split(s, delimiter);
     if (!have_header) {

@@ -6,6 +6,8 @@
 #include <cstdio>
 #include <sstream>
 
+#include "wristlab/common/text.hpp"
+
 namespace wristlab {
 
 namespace {
@@ -23,13 +25,6 @@ std::string escape_html(const std::string& s) {
     }
   }
   return out;
-}
-
-std::string trim(const std::string& s) {
-  const auto b = s.find_first_not_of(" \t");
-  if (b == std::string::npos) return "";
-  const auto e = s.find_last_not_of(" \t");
-  return s.substr(b, e - b + 1);
 }
 
 bool starts_with(const std::string& s, const std::string& prefix) {
@@ -98,7 +93,7 @@ std::string inline_html(const std::string& s) {
 
 // The cells of a table row: split at '|' outside `code` and not escaped.
 std::vector<std::string> table_cells(const std::string& line) {
-  std::string t = trim(line);
+  std::string t = trim_blanks(line);
   if (!t.empty() && t.front() == '|') t.erase(0, 1);
   if (!t.empty() && t.back() == '|' && (t.size() < 2 || t[t.size() - 2] != '\\')) t.pop_back();
   std::vector<std::string> cells;
@@ -112,23 +107,23 @@ std::vector<std::string> table_cells(const std::string& line) {
       code = !code;
       cell += '`';
     } else if (t[i] == '|' && !code) {
-      cells.push_back(trim(cell));
+      cells.push_back(trim_blanks(cell));
       cell.clear();
     } else {
       cell += t[i];
     }
   }
-  cells.push_back(trim(cell));
+  cells.push_back(trim_blanks(cell));
   return cells;
 }
 
 bool is_table_separator(const std::string& line) {
-  const std::string t = trim(line);
+  const std::string t = trim_blanks(line);
   if (t.empty() || t.find('-') == std::string::npos) return false;
   return std::all_of(t.begin(), t.end(), [](char c) { return c == '|' || c == '-' || c == ':' || c == ' '; });
 }
 
-bool is_table_row(const std::string& line) { return starts_with(trim(line), "|"); }
+bool is_table_row(const std::string& line) { return starts_with(trim_blanks(line), "|"); }
 
 // The list marker's length ("- ", "* ", "12. "), or 0 when the line is no list item.
 std::size_t list_marker(const std::string& line, bool& ordered) {
@@ -156,7 +151,7 @@ std::string plain_text(const std::string& s) {
   std::string out;
   for (const char c : s)
     if (c != '`' && c != '*') out += c;
-  return trim(out);
+  return trim_blanks(out);
 }
 
 std::string slug(const std::string& s) {
@@ -227,14 +222,14 @@ std::vector<Block> parse_blocks(const std::string& markdown) {
   };
   for (std::size_t i = 0; i < lines.size();) {
     const std::string& line = lines[i];
-    if (trim(line).empty()) {
+    if (trim_blanks(line).empty()) {
       ++i;
       continue;
     }
     if (const int level = heading_level(line)) {
       Block b;
       b.level = level;
-      b.text = trim(line.substr(static_cast<std::size_t>(level)));
+      b.text = trim_blanks(line.substr(static_cast<std::size_t>(level)));
       b.id = unique_id(b.text);
       b.html = "<h" + std::to_string(level) + " id=\"" + b.id + "\">" + inline_html(b.text) + "</h" +
                std::to_string(level) + ">\n";
@@ -242,9 +237,9 @@ std::vector<Block> parse_blocks(const std::string& markdown) {
       ++i;
       continue;
     }
-    if (starts_with(trim(line), "```")) {
+    if (starts_with(trim_blanks(line), "```")) {
       std::string code;
-      for (++i; i < lines.size() && !starts_with(trim(lines[i]), "```"); ++i) code += lines[i] + "\n";
+      for (++i; i < lines.size() && !starts_with(trim_blanks(lines[i]), "```"); ++i) code += lines[i] + "\n";
       if (i < lines.size()) ++i;
       blocks.push_back({0, "", "", "<pre><code>" + escape_html(code) + "</code></pre>\n"});
       continue;
@@ -263,23 +258,23 @@ std::vector<Block> parse_blocks(const std::string& markdown) {
         bool o = false;
         const std::size_t m = list_marker(lines[i], o);
         if (m > 0 && o == list_ordered) items.push_back(lines[i].substr(m));
-        else if (!items.empty() && starts_with(lines[i], "  ") && !trim(lines[i]).empty()) items.back() += " " + trim(lines[i]);
+        else if (!items.empty() && starts_with(lines[i], "  ") && !trim_blanks(lines[i]).empty()) items.back() += " " + trim_blanks(lines[i]);
         else break;
       }
       std::string html = list_ordered ? "<ol>\n" : "<ul>\n";
-      for (const std::string& item : items) html += "<li>" + inline_html(trim(item)) + "</li>\n";
+      for (const std::string& item : items) html += "<li>" + inline_html(trim_blanks(item)) + "</li>\n";
       html += list_ordered ? "</ol>\n" : "</ul>\n";
       blocks.push_back({0, "", "", html});
       continue;
     }
     std::string para;
-    for (; i < lines.size() && !trim(lines[i]).empty() && heading_level(lines[i]) == 0 &&
-           !starts_with(trim(lines[i]), "```") &&
+    for (; i < lines.size() && !trim_blanks(lines[i]).empty() && heading_level(lines[i]) == 0 &&
+           !starts_with(trim_blanks(lines[i]), "```") &&
            !(is_table_row(lines[i]) && i + 1 < lines.size() && is_table_separator(lines[i + 1]));
          ++i) {
       bool o = false;
       if (!para.empty() && list_marker(lines[i], o) > 0) break;
-      para += (para.empty() ? "" : " ") + trim(lines[i]);
+      para += (para.empty() ? "" : " ") + trim_blanks(lines[i]);
     }
     blocks.push_back({0, "", "", "<p>" + inline_html(para) + "</p>\n"});
   }

@@ -9,17 +9,11 @@
 #include <vector>
 
 #include "wristlab/common/error.hpp"
+#include "wristlab/common/text.hpp"
 #include "wristlab/common/units.hpp"
 
 namespace wristlab {
 namespace {
-
-std::string trim(std::string_view s) {
-  const auto b = s.find_first_not_of(" \t\r");
-  if (b == std::string_view::npos) return {};
-  const auto e = s.find_last_not_of(" \t\r");
-  return std::string(s.substr(b, e - b + 1));
-}
 
 std::string at_line(const std::string& source, std::size_t line) {
   return source + ":" + std::to_string(line);
@@ -57,14 +51,14 @@ Header read_header(std::istream& in, const std::string& source) {
   std::size_t line_no = 0;
   while (std::getline(in, raw)) {
     ++line_no;
-    const std::string line = trim(raw);
+    const std::string line = trim_blanks(raw);
     if (line == "endheader") {
       h.end_line = line_no;
       break;
     }
     const std::size_t eq = line.find('=');
     if (eq == std::string::npos) continue;  // the table's name or free text
-    HeaderKey k{trim(std::string_view(line).substr(0, eq)), trim(std::string_view(line).substr(eq + 1)), line_no};
+    HeaderKey k{trim_blanks(std::string_view(line).substr(0, eq)), trim_blanks(std::string_view(line).substr(eq + 1)), line_no};
     if (k.key.empty()) throw InputError(at_line(source, line_no) + ": header line '" + line + "' has no key");
     if (const HeaderKey* first = h.find(k.key))
       throw InputError(at_line(source, line_no) + ": header key '" + k.key + "' repeats line " +

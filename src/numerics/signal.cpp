@@ -4,9 +4,9 @@
 #include <initializer_list>
 #include <cmath>
 #include <numbers>
-#include <sstream>
 
 #include "wristlab/common/error.hpp"
+#include "wristlab/common/text.hpp"
 
 namespace wristlab {
 namespace {
@@ -102,12 +102,6 @@ void pass(const SosFilter& f, std::array<double, N> u0, std::initializer_list<St
   }
 }
 
-std::string num(double v) {
-  std::ostringstream o;
-  o << v;
-  return o.str();
-}
-
 }  // namespace
 
 // Only the
@@ -154,10 +148,10 @@ SosFilter butterworth_lowpass(int order, double cutoff_hz, double sample_rate_hz
                      std::to_string(order) + ")");
   if (!(sample_rate_hz > 0.0) || !std::isfinite(sample_rate_hz))
     throw InputError("Butterworth filter: sampling rate must be positive (got " +
-                     num(sample_rate_hz) + " Hz)");
+                     message_number(sample_rate_hz) + " Hz)");
   if (!(cutoff_hz > 0.0) || !(cutoff_hz < 0.5 * sample_rate_hz))
-    throw InputError("Butterworth filter: cut-off " + num(cutoff_hz) +
-                     " Hz must lie in (0, sampling rate / 2 = " + num(0.5 * sample_rate_hz) +
+    throw InputError("Butterworth filter: cut-off " + message_number(cutoff_hz) +
+                     " Hz must lie in (0, sampling rate / 2 = " + message_number(0.5 * sample_rate_hz) +
                      " Hz)");
   // Analog prototype poles Wc exp(i theta_k) in the left half plane, pre-warped cut-off, and
   // the bilinear transform s = K (1 - z^-1) / (1 + z^-1), K = 2 fs, per conjugate pair.

@@ -2,37 +2,27 @@
 
 #include <algorithm>
 #include <cmath>
-#include <sstream>
 
 #include "wristlab/common/error.hpp"
+#include "wristlab/common/text.hpp"
 #include "wristlab/common/units.hpp"
 #include "wristlab/model/kinematics.hpp"
 #include "wristlab/numerics/signal.hpp"
 
 namespace wristlab {
-namespace {
-
-std::string num(double v) {
-  std::ostringstream o;
-  o << v;
-  return o.str();
-}
-
-}  // namespace
-
 std::string SignalOptions::validate() const {
   if (filter_order < 2 || filter_order > 8 || filter_order % 2 != 0)
     return "filter_order must be even and in 2..8 (got " + std::to_string(filter_order) + ")";
   if (!(cutoff_hz > 0.0) || !std::isfinite(cutoff_hz))
-    return "cutoff_hz must be positive (got " + num(cutoff_hz) + ")";
+    return "cutoff_hz must be positive (got " + message_number(cutoff_hz) + ")";
   if (!(segment_fraction > 0.0 && segment_fraction < 1.0))
-    return "segment_fraction must lie in (0, 1) (got " + num(segment_fraction) + ")";
+    return "segment_fraction must lie in (0, 1) (got " + message_number(segment_fraction) + ")";
   if (!(min_peak_speed_deg_s > 0.0) || !std::isfinite(min_peak_speed_deg_s))
-    return "min_peak_speed_deg_s must be positive (got " + num(min_peak_speed_deg_s) + ")";
+    return "min_peak_speed_deg_s must be positive (got " + message_number(min_peak_speed_deg_s) + ")";
   if (!(still_factor >= 1.0) || !std::isfinite(still_factor))
-    return "still_factor must be >= 1 (got " + num(still_factor) + ")";
+    return "still_factor must be >= 1 (got " + message_number(still_factor) + ")";
   if (!(min_duration_s >= 0.0) || !std::isfinite(min_duration_s))
-    return "min_duration_s must be >= 0 (got " + num(min_duration_s) + ")";
+    return "min_duration_s must be >= 0 (got " + message_number(min_duration_s) + ")";
   return "";
 }
 

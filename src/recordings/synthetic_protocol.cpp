@@ -4,21 +4,15 @@
 #include <algorithm>
 #include <cmath>
 #include <random>
-#include <sstream>
 
 #include "wristlab/common/error.hpp"
+#include "wristlab/common/text.hpp"
 #include "wristlab/common/units.hpp"
 #include "wristlab/model/kinematics.hpp"
 #include "wristlab/model/trajectory.hpp"
 
 namespace wristlab {
 namespace {
-
-std::string num(double v) {
-  std::ostringstream o;
-  o << v;
-  return o.str();
-}
 
 Eigen::Matrix3d small_rotation(std::mt19937_64& rng, std::normal_distribution<double>& n, double sd) {
   const Eigen::Vector3d v(sd * n(rng), sd * n(rng), sd * n(rng));
@@ -63,7 +57,7 @@ Eigen::Vector3d target_posture(const StarTarget& t, double rotation) {
 
 std::string ProtocolOptions::validate() const {
   auto bad = [](const std::string& k, double v, const std::string& rule) {
-    return k + " = " + num(v) + ": must be " + rule;
+    return k + " = " + message_number(v) + ": must be " + rule;
   };
   if (!(sample_rate_hz > 0.0 && sample_rate_hz <= 10000.0))
     return bad("sample_rate_hz", sample_rate_hz, "in (0, 10000]");
