@@ -1,7 +1,8 @@
 /// \file minimum_variance.cpp
-/// Minimum endpoint variance (Harris & Wolpert 1998): the wrist linearised at the start posture,
-/// driven through a first-order torque filter by a command with signal-dependent noise
-/// (sd c_sdn |u_j|), moves in duration_s and holds for hold_s; among the final postures that point
+/// Minimum endpoint variance (Harris & Wolpert 1998): the wrist linearised at the start posture
+/// (or, with linearization = "mean", the nonlinear wrist re-linearised along the movement of each
+/// plan's mean command until its final posture converges), driven through a first-order torque
+/// filter by a command with signal-dependent noise (sd c_sdn |u_j|), moves in duration_s and holds for hold_s; among the final postures that point
 /// at the target (the pointing curve of Eq. 3-7/3-8, parameterised by alpha) the hypothesis picks
 /// the one whose minimum-variance plan (numerics/minimum_variance.hpp, the full rest state held
 /// over the hold) leaves the least variance of the two screen coordinates at the end (through the
@@ -24,12 +25,26 @@
 namespace wristlab {
 namespace {
 
+/// Where the plant of the plan is linearised.
+enum class VarianceLinearization {
+  kStart,  ///< at the start posture once
+  kMean,   ///< along the nonlinear movement of the mean command, until it converges
+};
+constexpr std::array<Spelling<VarianceLinearization>, 2> option_spellings(VarianceLinearization) {
+  return {{{VarianceLinearization::kStart, "start", "the plant linearised at the start posture once"},
+           {VarianceLinearization::kMean, "mean",
+            "the nonlinear plant re-linearised along the movement of the mean command until its final posture converges"}}};
+}
+
 struct MinimumVarianceOptions {
   double duration_s = 0.5;      ///< movement time [s]; Section 3.2.2
   double hold_s = 0.1;          ///< hold after the movement [s]
   double dt_s = 0.01;           ///< time step of the discrete plant [s]
   double tau_muscle_s = 0.04;   ///< torque filter time constant [s]
   double c_sdn = 0.1;           ///< signal-dependent noise: sd = c_sdn |u_j|
+  VarianceLinearization linearization = VarianceLinearization::kStart;
+  double linearization_tolerance_deg = 1e-3;  ///< final posture change that ends re-linearisation [deg]
+  int max_linearizations = 20;                ///< re-linearisations at most per plan
   PsScanOptions scan = default_scan();
 
   template <class Fields>
@@ -40,6 +55,10 @@ struct MinimumVarianceOptions {
     f("tau_muscle_s", tau_muscle_s, Range{1e-3, 1.0}, "s", "time constant of the first-order torque filter");
     f("c_sdn", c_sdn, Range{1e-6, 10.0}, "",
       "signal-dependent noise, sd = c_sdn |u_j| per joint (the plan does not depend on it; the variance scales as its square)");
+    f("linearization", linearization, "where the plant of each plan is linearised");
+    f("linearization_tolerance_deg", linearization_tolerance_deg, Range{1e-12, 10.0}, "deg",
+      "largest change of the final posture of the mean command's nonlinear movement that ends the re-linearisation");
+    f("max_linearizations", max_linearizations, Range{1, 1000}, "", "re-linearisations at most per plan (a warning when reached)");
     f("", scan, "");
   }
   std::string validate() const {
@@ -59,6 +78,63 @@ struct MinimumVarianceOptions {
   }
 };
 
+// A plan on the nonlinear plant linearised along the movement of its mean command, with the
+// time-varying plant it was made on.
+struct LinearizedPlan {
+  MinimumVarianceResult plan;
+  std::vector<Eigen::MatrixXd> A, B;
+  std::vector<Eigen::VectorXd> c;
+  int linearizations = 0;
+  bool settled = false;
+};
+
+// The plant linearised along the nominal (x[t], u[t]) for the moving steps and at the goal's rest
+// (x_goal, u_goal) for the steps of the hold, where the plan keeps the state at the goal: then
+// x_goal is an equilibrium of the linearised plant to rounding, as the constraints need.
+void linearize_plan(const DynamicsModel& model, const WristPlant& plant, const std::vector<WristState>& x,
+                    const std::vector<Eigen::Vector3d>& u, const WristState& x_goal, int first_held, LinearizedPlan& lp) {
+  const std::size_t steps = u.size();
+  lp.A.resize(steps);
+  lp.B.resize(steps);
+  lp.c.resize(steps);
+  for (std::size_t t = 0; t < steps; ++t) {
+    const bool held = static_cast<int>(t) >= first_held;
+    const WristState xbar = held ? x_goal : x[t];
+    const Eigen::Vector3d ubar = held ? Eigen::Vector3d(x_goal.tail<3>()) : u[t];
+    const WristStep step = wrist_step_linearized(model, plant, xbar, ubar);
+    lp.A[t] = step.A;
+    lp.B[t] = step.B;
+    lp.c[t] = step.next - step.A * xbar - step.B * ubar;
+  }
+}
+
+LinearizedPlan plan_along_mean(const DynamicsModel& model, const WristPlant& plant, const Eigen::Vector3d& q, double k,
+                               int T, int hold, double tolerance_rad, int max_linearizations) {
+  const WristState x_goal = nonlinear_rest_state(model, plant, q);
+  const auto steps = static_cast<std::size_t>(T - 1);
+  // The first nominal: at rest at the start posture.
+  std::vector<WristState> x(static_cast<std::size_t>(T), WristState::Zero());
+  std::vector<Eigen::Vector3d> u(steps, Eigen::Vector3d::Zero());
+  LinearizedPlan lp;
+  Eigen::Vector3d last_final = Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
+  const Eigen::VectorXd x0 = Eigen::VectorXd::Zero(9);
+  for (;;) {
+    linearize_plan(model, plant, x, u, x_goal, T - hold, lp);
+    lp.plan = minimum_variance(lp.A, lp.B, lp.c, k, x0, Eigen::VectorXd(x_goal), T, hold);
+    ++lp.linearizations;
+    // The new nominal: the mean command's movement on the nonlinear plant.
+    for (std::size_t t = 0; t < steps; ++t) {
+      u[t] = lp.plan.u.col(static_cast<Eigen::Index>(t));
+      x[t + 1] = wrist_step(model, plant, x[t], u[t]);
+    }
+    const Eigen::Vector3d final = x.back().head<3>();
+    lp.settled = (final - last_final).cwiseAbs().maxCoeff() <= tolerance_rad;
+    if (lp.settled || lp.linearizations >= max_linearizations) break;
+    last_final = final;
+  }
+  return lp;
+}
+
 class MinimumVarianceHypothesis final : public Hypothesis {
  public:
   explicit MinimumVarianceHypothesis(const MinimumVarianceOptions& o) : o_(o) {}
@@ -72,9 +148,19 @@ class MinimumVarianceHypothesis final : public Hypothesis {
     const double k = o_.c_sdn * o_.c_sdn;
     const Eigen::MatrixXd A = plant.A, B = plant.B;
     const Eigen::VectorXd x0 = Eigen::VectorXd::Zero(9);
-    // The endpoint's pointing variance of the plan to the posture at alpha on the pointing curve.
+    const bool iterative = o_.linearization == VarianceLinearization::kMean;
+    // Per plan of the last search: re-linearisations, and whether they converged.
+    int plans = 0, total_linearizations = 0, unsettled = 0;
+    LinearizedPlan last;
+    // The plan to rest at q: on the start-linearised plant, or (iterative) on the nonlinear plant
+    // linearised along the movement of its mean command.
     auto plan_to = [&](const Eigen::Vector3d& q) {
-      return minimum_variance(A, B, k, x0, Eigen::VectorXd(rest_state(plant, q)), T, hold);
+      if (!iterative) return minimum_variance(A, B, k, x0, Eigen::VectorXd(rest_state(plant, q)), T, hold);
+      last = plan_along_mean(model, plant, q, k, T, hold, o_.linearization_tolerance_deg * kDeg, o_.max_linearizations);
+      ++plans;
+      total_linearizations += last.linearizations;
+      unsettled += !last.settled;
+      return last.plan;
     };
     auto endpoint_variance = [&](const Eigen::Vector3d& q, const MinimumVarianceResult& r) {
       const Eigen::Matrix<double, 2, 3> S = screen_jacobian(q);
@@ -108,8 +194,20 @@ class MinimumVarianceHypothesis final : public Hypothesis {
       pred.status = PredictionStatus::kWarning;
       pred.reason = "minimum-variance search over alpha: " + m.summary.message;
     }
+    if (iterative) {
+      // `last` is now the final plan's linearisation (plan_to(*q) above).
+      pred.diagnostics["linearizations"] = last.linearizations;
+      pred.diagnostics["mean_linearizations_per_plan"] = static_cast<double>(total_linearizations) / plans;
+      if (!last.settled) {
+        pred.status = PredictionStatus::kWarning;
+        pred.reason = (pred.reason.empty() ? "" : pred.reason + "; ") + "the plan's movement did not converge in max_linearizations = " +
+                      std::to_string(o_.max_linearizations);
+      }
+      pred.diagnostics["unsettled_plans"] = unsettled;
+    }
     // Its own trials ([trials]): the plan's commands with their signal-dependent noise on the
-    // linear plant (so their variance is the plan's), trial k drawing from trial_seed(k).
+    // linear plant the plan was made on (with "mean" the plant linearised along the plan's
+    // movement), so their variance is the plan's; trial k draws from trial_seed(k).
     if (request.trials && request.trials->count > 0) {
       auto trials = std::make_shared<TrialSet>();
       for (int n = 0; n < request.trials->count; ++n) {
@@ -122,7 +220,12 @@ class MinimumVarianceHypothesis final : public Hypothesis {
           if (t + 1 == T) break;
           Eigen::Vector3d u = plan.u.col(t);
           for (int j = 0; j < 3; ++j) u[j] += o_.c_sdn * std::abs(u[j]) * g.normal();
-          x = plant.A * x + plant.B * u;
+          if (iterative) {
+            const auto s = static_cast<std::size_t>(t);
+            x = last.A[s] * x + last.B[s] * u + last.c[s];
+          } else {
+            x = plant.A * x + plant.B * u;
+          }
         }
         trials->push_back(std::move(trial));
       }

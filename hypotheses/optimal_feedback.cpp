@@ -22,14 +22,15 @@
 namespace wristlab {
 namespace {
 
-/// Where the pointing error of the cost is linearised.
+/// Where the plant and the pointing error of the cost are linearised.
 enum class FeedbackLinearization {
   kMean,   ///< along the mean movement, until it converges (iterative LQG)
   kStart,  ///< at the start posture once
 };
 constexpr std::array<Spelling<FeedbackLinearization>, 2> option_spellings(FeedbackLinearization) {
-  return {{{FeedbackLinearization::kMean, "mean", "the exact pointing re-linearised along the mean movement until it converges"},
-           {FeedbackLinearization::kStart, "start", "the pointing linearised at the start posture once"}}};
+  return {{{FeedbackLinearization::kMean, "mean",
+            "the nonlinear plant and the exact pointing re-linearised along the mean movement until it converges (iterative LQG)"},
+           {FeedbackLinearization::kStart, "start", "the plant and the pointing linearised at the start posture once"}}};
 }
 
 struct OptimalFeedbackOptions {
@@ -61,7 +62,7 @@ struct OptimalFeedbackOptions {
     f("sigma_sensory_velocity", sigma_sensory_velocity, Range{0.0, 100.0}, "rad/s", "sensory noise (sd) of each joint velocity");
     f("sigma_internal", sigma_internal, Range{0.0, 1.0}, "", "internal noise (sd) added to each joint angle and velocity of the estimate per step");
     f("effort_weight", effort_weight, Range{1e-12, 1e6}, "1/(N m)^2", "weight of the summed squared commands against the mean squared pointing error of the hold");
-    f("linearization", linearization, "where the pointing error is linearised");
+    f("linearization", linearization, "where the plant and the pointing error are linearised");
     f("linearization_tolerance_deg", linearization_tolerance_deg, Range{1e-12, 10.0}, "deg",
       "largest change of the mean final posture that ends the re-linearisation");
     f("max_linearizations", max_linearizations, Range{1, 1000}, "", "re-linearisations at most (a warning when reached)");
@@ -136,6 +137,62 @@ void set_pointing_cost(FeedbackProblem& p, const WristPlant& plant, const std::v
   }
 }
 
+// A nominal movement of the augmented problem: the states (nx x T) and the commands (3 x T-1).
+struct FeedbackNominal {
+  Eigen::MatrixXd x, u;
+};
+
+// The time-varying affine plant along the nominal: x_{t+1} = F(xbar_t, ubar_t) + A_t (x_t - xbar_t)
+// + B_t (u_t - ubar_t) of the nonlinear plant (study/stochastic_plant.hpp's wrist_step), the
+// offset F - A_t xbar_t - B_t ubar_t in the column of the constant state, the delay chain as in
+// the time-invariant problem; the signal-dependent noise c_sdn B_t e_j e_j' on the whole command.
+struct FeedbackDynamics {
+  std::vector<Eigen::MatrixXd> A, B;
+  std::vector<std::vector<Eigen::MatrixXd>> C;
+};
+
+void linearize_along(const FeedbackProblem& p, const DynamicsModel& model, const WristPlant& plant,
+                     const FeedbackNominal& nominal, double c_sdn, FeedbackDynamics& d) {
+  const auto steps = static_cast<std::size_t>(p.T - 1);
+  d.A.assign(steps, p.A);
+  d.B.assign(steps, p.B);
+  d.C.assign(c_sdn > 0.0 ? steps : 0, {});
+  for (std::size_t k = 0; k < steps; ++k) {
+    const auto t = static_cast<Eigen::Index>(k);
+    const WristState xbar = nominal.x.col(t).head<9>();
+    const Eigen::Vector3d ubar = nominal.u.col(t);
+    const WristStep step = wrist_step_linearized(model, plant, xbar, ubar);
+    d.A[k].topLeftCorner(9, 9) = step.A;
+    d.A[k].block(0, kConstant, 9, 1) = step.next - step.A * xbar - step.B * ubar;
+    d.B[k].topRows(9) = step.B;
+    if (c_sdn > 0.0) {
+      d.C[k].assign(3, Eigen::MatrixXd::Zero(p.A.rows(), 3));
+      for (Eigen::Index j = 0; j < 3; ++j) d.C[k][static_cast<std::size_t>(j)].col(j) = c_sdn * d.B[k].col(j);
+    }
+  }
+}
+
+// The deterministic closed loop of the controller L on the nonlinear plant (no noise, the state
+// known): u_t = ubar_t + alpha (-L_t xbar_t - ubar_t) - L_t (x_t - xbar_t) about the previous
+// nominal (alpha = 1: u_t = -L_t x_t), the delay chain and the constant state as in p.A.
+FeedbackNominal closed_loop(const FeedbackProblem& p, const DynamicsModel& model, const WristPlant& plant,
+                            const std::vector<Eigen::MatrixXd>& L, const FeedbackNominal& previous, double alpha) {
+  FeedbackNominal n;
+  n.x.resize(p.A.rows(), p.T);
+  n.u.resize(3, p.T - 1);
+  n.x.col(0) = p.X1;
+  for (Eigen::Index t = 0; t + 1 < p.T; ++t) {
+    const Eigen::MatrixXd& Lt = L[static_cast<std::size_t>(t)];
+    const Eigen::Vector3d feedforward = -Lt * previous.x.col(t);
+    const Eigen::Vector3d u = previous.u.col(t) + alpha * (feedforward - previous.u.col(t)) -
+                              Lt * (n.x.col(t) - previous.x.col(t));
+    n.u.col(t) = u;
+    n.x.col(t + 1) = p.A * n.x.col(t);
+    n.x.col(t + 1).head<9>() = wrist_step(model, plant, n.x.col(t).head<9>(), u);
+  }
+  return n;
+}
+
 class OptimalFeedback final : public Hypothesis {
  public:
   explicit OptimalFeedback(const OptimalFeedbackOptions& o) : o_(o) {}
@@ -145,27 +202,40 @@ class OptimalFeedback final : public Hypothesis {
     const DynamicsModel model(params);
     const WristPlant plant = wrist_plant(model, Eigen::Vector3d::Zero(), o_.dt_s, o_.tau_muscle_s);
     FeedbackProblem p = feedback_problem(plant, o_);
+    const bool iterative = o_.linearization == FeedbackLinearization::kMean;
     std::vector<Eigen::Vector3d> qbar(static_cast<std::size_t>(p.hold), plant.linear.posture);
     KalmanLqgOptions lo;
     lo.tolerance = o_.lqg_tolerance;
     lo.max_iterations = o_.lqg_max_iterations;
     KalmanLqgResult r;
+    FeedbackDynamics dyn;
+    // The first nominal: at rest at the start posture, no command.
+    FeedbackNominal nominal;
+    nominal.x = p.X1.replicate(1, p.T);
+    nominal.u = Eigen::MatrixXd::Zero(3, p.T - 1);
     int linearizations = 0, lqg_iterations = 0;
-    bool settled = o_.linearization == FeedbackLinearization::kStart;
+    bool settled = !iterative;
     Eigen::Vector3d last_final = Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
+    auto solve = [&](const KalmanLqgOptions& opts) {
+      if (iterative) return kalman_lqg(dyn.A, dyn.B, dyn.C, p.C0, p.H, p.D, p.D0, p.E0, p.Q, p.R, p.X1, p.S1, opts);
+      return kalman_lqg(p.A, p.B, p.C, p.C0, p.H, p.D, p.D0, p.E0, p.Q, p.R, p.X1, p.S1, opts);
+    };
     for (;;) {
       set_pointing_cost(p, plant, qbar, target);
-      r = kalman_lqg(p.A, p.B, p.C, p.C0, p.H, p.D, p.D0, p.E0, p.Q, p.R, p.X1, p.S1, lo);
+      if (iterative) linearize_along(p, model, plant, nominal, o_.c_sdn, dyn);
+      r = solve(lo);
       lo.initial_L = r.L;  // the next linearisation starts from this controller
       ++linearizations;
       lqg_iterations += r.iterations;
       const Eigen::Vector3d final = plant.linear.posture + r.mean.col(p.T - 1).head<3>();
-      if (o_.linearization == FeedbackLinearization::kStart) break;
+      if (!iterative) break;
       settled = (final - last_final).cwiseAbs().maxCoeff() <= o_.linearization_tolerance_deg * kDeg;
       if (settled || linearizations >= o_.max_linearizations) break;
       last_final = final;
+      // The new nominal: the controller's deterministic closed loop on the nonlinear plant.
+      nominal = closed_loop(p, model, plant, r.L, nominal, 1.0);
       for (int h = 0; h < p.hold; ++h)
-        qbar[static_cast<std::size_t>(h)] = plant.linear.posture + r.mean.col(p.T - p.hold + h).head<3>();
+        qbar[static_cast<std::size_t>(h)] = plant.linear.posture + nominal.x.col(p.T - p.hold + h).head<3>();
     }
     const Eigen::Vector3d q = plant.linear.posture + r.mean.col(p.T - 1).head<3>();
     pred.posture = q;
@@ -182,12 +252,14 @@ class OptimalFeedback final : public Hypothesis {
       pred.reason = why.str().substr(0, why.str().size() - 2);
     }
     // Its own closed-loop trials ([trials]): the controller and filter of the last linearisation
-    // on the plant with the hypothesis's noise, trial k drawing from the request's trial_seed(k).
+    // on the plant of that linearisation (with "mean" the time-varying plant linearised along the
+    // last nominal movement) with the hypothesis's noise, trial k drawing from the request's
+    // trial_seed(k).
     if (request.trials && request.trials->count > 0) {
       KalmanLqgOptions so = lo;
       so.simulate = request.trials->count;
       so.seed = request.trials->seed;
-      const KalmanLqgResult sim = kalman_lqg(p.A, p.B, p.C, p.C0, p.H, p.D, p.D0, p.E0, p.Q, p.R, p.X1, p.S1, so);
+      const KalmanLqgResult sim = solve(so);
       auto trials = std::make_shared<TrialSet>();
       for (const Eigen::MatrixXd& x : sim.x) {
         Trial trial;

@@ -89,13 +89,54 @@ py::array_t<double> trial_rows(const std::vector<Eigen::MatrixXd>& trials) {
   return out;
 }
 
+// A matrix per step, the time index first: shape (steps, r, c).
+std::vector<Eigen::MatrixXd> steps_argument(const Array& a) {
+  std::vector<Eigen::MatrixXd> out(static_cast<std::size_t>(a.shape(0)), Eigen::MatrixXd(a.shape(1), a.shape(2)));
+  auto v = a.unchecked<3>();
+  for (py::ssize_t k = 0; k < a.shape(0); ++k)
+    for (py::ssize_t i = 0; i < a.shape(1); ++i)
+      for (py::ssize_t j = 0; j < a.shape(2); ++j) out[static_cast<std::size_t>(k)](i, j) = v(k, i, j);
+  return out;
+}
+
+// The control-noise matrices per step: shape (steps, nx, nu, nc), the step first and the noise
+// index last.
+std::vector<std::vector<Eigen::MatrixXd>> noise_steps_argument(const Array& a) {
+  std::vector<std::vector<Eigen::MatrixXd>> out(static_cast<std::size_t>(a.shape(0)));
+  auto v = a.unchecked<4>();
+  for (py::ssize_t k = 0; k < a.shape(0); ++k) {
+    auto& ck = out[static_cast<std::size_t>(k)];
+    ck.assign(static_cast<std::size_t>(a.shape(3)), Eigen::MatrixXd(a.shape(1), a.shape(2)));
+    for (py::ssize_t n = 0; n < a.shape(3); ++n)
+      for (py::ssize_t i = 0; i < a.shape(1); ++i)
+        for (py::ssize_t j = 0; j < a.shape(2); ++j) ck[static_cast<std::size_t>(n)](i, j) = v(k, i, j, n);
+  }
+  return out;
+}
+
 py::dict kalman_lqg_dict(const py::handle& A, const py::handle& B, const py::handle& C, const py::handle& C0,
                          const py::handle& H, const py::handle& D, const py::handle& D0, const py::handle& E0,
                          const py::handle& Q, const py::handle& R, const py::handle& X1, const py::handle& S1,
                          int simulate, long long seed, double tolerance, int max_iterations, int threads) {
   const char* fn = "kalman_lqg";
-  const Eigen::MatrixXd a = matrix_argument(A, fn, "A"), b = matrix_argument(B, fn, "B");
-  const std::vector<Eigen::MatrixXd> c = stack_argument(C, fn, "C"), d = stack_argument(D, fn, "D");
+  // A, B (2-D) and C (3-D) time-invariant, or A, B (3-D) and C (4-D) with the step first: the
+  // time-varying problem, used when any of the three varies.
+  const Array a_array = real_array(A, fn, "A"), b_array = real_array(B, fn, "B"), c_array = real_array(C, fn, "C");
+  if (a_array.ndim() != 2 && a_array.ndim() != 3)
+    throw InputError(std::string(fn) + ": A must be a 2-D array (nx, nx) or a 3-D array (T-1, nx, nx), got " +
+                     std::to_string(a_array.ndim()) + " dimensions");
+  if (b_array.ndim() != 2 && b_array.ndim() != 3)
+    throw InputError(std::string(fn) + ": B must be a 2-D array (nx, nu) or a 3-D array (T-1, nx, nu), got " +
+                     std::to_string(b_array.ndim()) + " dimensions");
+  if (c_array.ndim() < 2 || c_array.ndim() > 4)
+    throw InputError(std::string(fn) + ": C must be a 3-D array (nx, nu, nc) or a 4-D array (T-1, nx, nu, nc), got " +
+                     std::to_string(c_array.ndim()) + " dimensions");
+  const bool varying = a_array.ndim() == 3 || b_array.ndim() == 3 || c_array.ndim() == 4;
+  std::vector<Eigen::MatrixXd> a_steps, b_steps;
+  std::vector<std::vector<Eigen::MatrixXd>> c_steps;
+  Eigen::MatrixXd a, b;
+  std::vector<Eigen::MatrixXd> c;
+  const std::vector<Eigen::MatrixXd> d = stack_argument(D, fn, "D");
   const Eigen::MatrixXd c0 = matrix_argument(C0, fn, "C0"), h = matrix_argument(H, fn, "H");
   const Eigen::MatrixXd d0 = matrix_argument(D0, fn, "D0"), e0 = matrix_argument(E0, fn, "E0");
   const Array q_array = real_array(Q, fn, "Q");
@@ -111,14 +152,34 @@ py::dict kalman_lqg_dict(const py::handle& A, const py::handle& B, const py::han
   o.tolerance = tolerance;
   o.max_iterations = max_iterations;
   o.threads = threads;
+  const auto steps = static_cast<std::size_t>(q.size() > 0 ? q.size() - 1 : 0);
+  if (varying) {
+    a_steps = a_array.ndim() == 3 ? steps_argument(a_array) : std::vector<Eigen::MatrixXd>(steps, matrix_argument(A, fn, "A"));
+    b_steps = b_array.ndim() == 3 ? steps_argument(b_array) : std::vector<Eigen::MatrixXd>(steps, matrix_argument(B, fn, "B"));
+    if (c_array.ndim() == 4) {
+      c_steps = noise_steps_argument(c_array);
+    } else {
+      const std::vector<Eigen::MatrixXd> c_one = stack_argument(C, fn, "C");
+      if (!c_one.empty() && c_one[0].size() > 0) c_steps.assign(steps, c_one);
+    }
+    // An empty control noise (nc = 0) in any step is no control noise.
+    if (!c_steps.empty() && c_steps[0].empty()) c_steps.clear();
+  } else {
+    a = matrix_argument(A, fn, "A");
+    b = matrix_argument(B, fn, "B");
+    c = stack_argument(C, fn, "C");
+  }
+  const Eigen::Index nx = varying ? (a_steps.empty() ? 0 : a_steps[0].rows()) : a.rows();
+  const Eigen::Index nu = varying ? (b_steps.empty() ? 0 : b_steps[0].cols()) : b.cols();
   KalmanLqgResult res;
   {
     py::gil_scoped_release nogil;
-    res = kalman_lqg(a, b, c, c0, h, d, d0, e0, q, r, x1, s1, o);
+    res = varying ? kalman_lqg(a_steps, b_steps, c_steps, c0, h, d, d0, e0, q, r, x1, s1, o)
+                  : kalman_lqg(a, b, c, c0, h, d, d0, e0, q, r, x1, s1, o);
   }
   py::dict out;
-  out["K"] = stacked(res.K, a.rows(), h.rows());
-  out["L"] = stacked(res.L, b.cols(), a.rows());
+  out["K"] = stacked(res.K, nx, h.rows());
+  out["L"] = stacked(res.L, nu, nx);
   out["cost"] = res.cost;
   out["iterations"] = res.iterations;
   out["converged"] = res.converged;
@@ -159,7 +220,8 @@ void bind_control(py::module_& m) {
         py::arg("threads") = 1,
         "Todorov's (2005) iterative optimal controller and filter for a linear system with control-dependent,\n"
         "state-dependent, additive and internal noise (docs/python.md). Shapes: A (nx, nx), B (nx, nu),\n"
-        "C (nx, nu, nc), C0 (nx, nx), H (ny, nx), D (ny, nx, nd), D0 (ny, ny), E0 (nx, nx), Q (nx, nx, T),\n"
+        "C (nx, nu, nc), or time-varying A (T-1, nx, nx), B (T-1, nx, nu), C (T-1, nx, nu, nc) (step first),\n"
+        "C0 (nx, nx), H (ny, nx), D (ny, nx, nd), D0 (ny, ny), E0 (nx, nx), Q (nx, nx, T),\n"
         "R (nu, nu), X1 (nx,), S1 (nx, nx); control noise enters as C[:, :, i] u (Todorov's code: B C_i u).\n"
         "Returns a dict: K (T-1, nx, ny), L (T-1, nu, nx), cost, iterations, converged, cost_history,\n"
         "mean (T, nx), and with simulate > 0 simulated_cost, simulated_cost_se, x (simulate, T, nx),\n"

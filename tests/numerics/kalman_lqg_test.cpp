@@ -219,5 +219,129 @@ TEST(KalmanLqg, RefusesBadArgumentsNamingThem) {
   EXPECT_NE(lqg_error(p).find("E0 has a non-finite"), std::string::npos) << lqg_error(p);
 }
 
+// A time-varying problem: the coupled masses with a spring that stiffens and a second input
+// that turns over the horizon (A_t, B_t and the control noise C_t all change with t).
+struct VaryingLqgProblem {
+  LqgProblem base;
+  std::vector<MatrixXd> A, B;
+  std::vector<std::vector<MatrixXd>> C;
+};
+
+VaryingLqgProblem varying_masses(bool noisy, int T = 40) {
+  VaryingLqgProblem v;
+  v.base = noisy ? noisy_masses(true) : coupled_masses(T);
+  const double dt = 0.02;
+  for (int t = 0; t + 1 < T; ++t) {
+    const double s = static_cast<double>(t) / (T - 2);
+    MatrixXd Ac = MatrixXd::Zero(4, 4);
+    Ac(0, 2) = Ac(1, 3) = 1.0;
+    Ac(2, 0) = -20.0 - 30.0 * s, Ac(2, 1) = 10.0 + 5.0 * s, Ac(3, 0) = 10.0, Ac(3, 1) = -30.0 + 10.0 * s * s;
+    Ac(2, 2) = -1.0, Ac(3, 3) = -2.0 - s;
+    v.A.push_back(MatrixXd::Identity(4, 4) + dt * Ac);
+    MatrixXd B = MatrixXd::Zero(4, 2);
+    B(2, 0) = dt * (1.0 + 0.5 * s), B(3, 1) = dt * std::cos(s), B(2, 1) = dt * std::sin(s);
+    v.B.push_back(B);
+    if (noisy) {
+      MatrixXd C1 = MatrixXd::Zero(4, 2), C2 = MatrixXd::Zero(4, 2);
+      C1.col(0) = 0.5 * B.col(0);  // signal-dependent noise on each command through B_t
+      C2.col(1) = (0.2 + 0.2 * s) * B.col(1);
+      v.C.push_back({C1, C2});
+    }
+  }
+  return v;
+}
+
+KalmanLqgResult solve_varying(const VaryingLqgProblem& v, const KalmanLqgOptions& o = {}) {
+  const LqgProblem& p = v.base;
+  return kalman_lqg(v.A, v.B, v.C, p.C0, p.H, p.D, p.D0, p.E0, p.Q, p.R, p.X1, p.S1, o);
+}
+
+TEST(KalmanLqg, TimeVaryingWithoutMultiplicativeNoiseIsTimeVaryingLqrAndKalmanFilter) {
+  const VaryingLqgProblem v = varying_masses(false);
+  const LqgProblem& p = v.base;
+  const KalmanLqgResult r = solve_varying(v);
+  ASSERT_TRUE(r.converged);
+  const std::size_t T = p.Q.size();
+  // Time-varying finite-horizon LQR, Joseph form, written independently of the solver's passes.
+  MatrixXd S = p.Q.back();
+  for (std::size_t t = T - 1; t-- > 0;) {
+    const MatrixXd& A = v.A[t];
+    const MatrixXd& B = v.B[t];
+    const MatrixXd L = (p.R + B.transpose() * S * B).inverse() * B.transpose() * S * A;
+    EXPECT_LT(relative_difference(r.L[t], L), kLqrTol) << "L at t = " << t + 1;
+    const MatrixXd Acl = A - B * L;
+    S = p.Q[t] + L.transpose() * p.R * L + Acl.transpose() * S * Acl;
+  }
+  // Time-varying Kalman filter, predictor form, covariance form with A_t in the time update.
+  MatrixXd Pk = p.S1;
+  const MatrixXd V = p.D0 * p.D0.transpose(), W = p.C0 * p.C0.transpose();
+  for (std::size_t t = 0; t + 1 < T; ++t) {
+    const MatrixXd Sinn = p.H * Pk * p.H.transpose() + V;
+    const MatrixXd Kf = Pk * p.H.transpose() * Sinn.inverse();
+    EXPECT_LT(relative_difference(r.K[t], v.A[t] * Kf), kLqrTol) << "K at t = " << t + 1;
+    const MatrixXd posterior = (MatrixXd::Identity(4, 4) - Kf * p.H) * Pk;
+    Pk = v.A[t] * posterior * v.A[t].transpose() + W;
+  }
+  // The mean is the closed loop x_{t+1} = (A_t - B_t L_t) x_t from X1.
+  VectorXd x = p.X1;
+  for (std::size_t t = 0; t + 1 < T; ++t) x = (v.A[t] - v.B[t] * r.L[t]) * x;
+  EXPECT_LT((r.mean.col(static_cast<Eigen::Index>(T) - 1) - x).cwiseAbs().maxCoeff(), 1e-12);
+}
+
+TEST(KalmanLqg, TimeVaryingExpectedCostIsTheMonteCarloCostWithEveryNoise) {
+  const VaryingLqgProblem v = varying_masses(true);
+  KalmanLqgOptions o;
+  o.simulate = 4000;
+  o.seed = 11;
+  const KalmanLqgResult r = solve_varying(v, o);
+  ASSERT_TRUE(r.converged);
+  // 3 standard errors, as for the time-invariant problem (fixed seed: deterministic).
+  EXPECT_NEAR(r.simulated_cost, r.cost, 3.0 * r.simulated_cost_se);
+  EXPECT_GT(r.simulated_cost_se, 0.0);
+}
+
+TEST(KalmanLqg, TimeVaryingCallWithConstantMatricesIsTheTimeInvariantCall) {
+  const LqgProblem p = noisy_masses(true);
+  const std::size_t steps = p.Q.size() - 1;
+  const std::vector<MatrixXd> A(steps, p.A), B(steps, p.B);
+  const std::vector<std::vector<MatrixXd>> C(steps, p.C);
+  const KalmanLqgResult a = solve_lqg(p);
+  const KalmanLqgResult b = kalman_lqg(A, B, C, p.C0, p.H, p.D, p.D0, p.E0, p.Q, p.R, p.X1, p.S1);
+  // The same arithmetic in the same order: identical.
+  EXPECT_EQ(a.cost, b.cost);
+  EXPECT_EQ(a.iterations, b.iterations);
+  for (std::size_t t = 0; t < steps; ++t) EXPECT_TRUE(a.L[t] == b.L[t]) << t;
+}
+
+std::string varying_lqg_error(const VaryingLqgProblem& v) {
+  try {
+    solve_varying(v);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(KalmanLqg, TimeVaryingRefusesBadArgumentsNamingThem) {
+  VaryingLqgProblem v = varying_masses(true);
+  v.A.pop_back();
+  EXPECT_NE(varying_lqg_error(v).find("A must hold T-1 = 39"), std::string::npos) << varying_lqg_error(v);
+  v = varying_masses(true);
+  v.A[3] = MatrixXd::Zero(4, 3);
+  EXPECT_NE(varying_lqg_error(v).find("A[3] must be 4 x 4"), std::string::npos) << varying_lqg_error(v);
+  v = varying_masses(true);
+  v.B[5] = MatrixXd::Zero(4, 3);
+  EXPECT_NE(varying_lqg_error(v).find("B[5] must be 4 x 2"), std::string::npos) << varying_lqg_error(v);
+  v = varying_masses(true);
+  v.C[2].pop_back();
+  EXPECT_NE(varying_lqg_error(v).find("C[2] must hold nc = 2"), std::string::npos) << varying_lqg_error(v);
+  v = varying_masses(true);
+  v.C[7][1] = MatrixXd::Zero(3, 2);
+  EXPECT_NE(varying_lqg_error(v).find("C[7][1] must be 4 x 2"), std::string::npos) << varying_lqg_error(v);
+  v = varying_masses(true);
+  v.B[1](0, 0) = std::nan("");
+  EXPECT_NE(varying_lqg_error(v).find("B[1] has a non-finite"), std::string::npos) << varying_lqg_error(v);
+}
+
 }  // namespace
 }  // namespace wristlab

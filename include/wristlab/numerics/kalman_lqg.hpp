@@ -75,6 +75,19 @@ KalmanLqgResult kalman_lqg(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, c
                            const Eigen::MatrixXd& R, const Eigen::VectorXd& X1, const Eigen::MatrixXd& S1,
                            const KalmanLqgOptions& options = {});
 
+/// The same with time-varying dynamics: x_{t+1} = A_t x_t + B_t u_t + C0 xi_t + sum_i eps_t^i C_{t,i} u_t
+/// and the estimator xhat_{t+1} = A_t xhat_t + B_t u_t + K_t (y_t - H xhat_t) + E0 eta_t:
+/// A[t-1] and B[t-1] (T-1 matrices each, nx x nx and nx x nu) are A_t and B_t, and C[t-1] the nc
+/// control-noise matrices of step t (C empty: no control noise; else T-1 sets of the same nc).
+/// An affine term c_t (a linearisation about a nominal trajectory) goes into a column of A_t that
+/// multiplies a constant state (x = 1 with A_t = 1 on its diagonal, zero variance in S1).
+/// Errors name A[t], B[t], C[t][i] (t 0-based).
+KalmanLqgResult kalman_lqg(const std::vector<Eigen::MatrixXd>& A, const std::vector<Eigen::MatrixXd>& B,
+                           const std::vector<std::vector<Eigen::MatrixXd>>& C, const Eigen::MatrixXd& C0,
+                           const Eigen::MatrixXd& H, const std::vector<Eigen::MatrixXd>& D, const Eigen::MatrixXd& D0,
+                           const Eigen::MatrixXd& E0, const std::vector<Eigen::MatrixXd>& Q, const Eigen::MatrixXd& R,
+                           const Eigen::VectorXd& X1, const Eigen::MatrixXd& S1, const KalmanLqgOptions& options = {});
+
 /// A square-root factor F of a symmetric positive semidefinite S, F F' = S (pivots below zero by
 /// rounding taken as zero): the factor that draws samples of covariance S.
 Eigen::MatrixXd psd_square_root(const Eigen::MatrixXd& S);

@@ -41,4 +41,14 @@ MinimumVarianceResult minimum_variance(const Eigen::MatrixXd& A, const Eigen::Ma
                                        const Eigen::VectorXd& x0, const Eigen::VectorXd& x_goal, int T, int hold,
                                        const std::optional<Eigen::MatrixXd>& P = std::nullopt);
 
+/// The same on time-varying affine dynamics, x_{t+1} = A_t x_t + B_t (u_t + w_t) + c_t (t = 1..T-1):
+/// A[t-1], B[t-1] and c[t-1] are A_t, B_t and c_t (T-1 each; c empty: no affine term), e.g. a
+/// nonlinear plant linearised along a nominal movement. The covariance is
+/// Cov[x_{t+1}] = A_t Cov[x_t] A_t' + k B_t diag(u_t^2) B_t', the weights and constraints those
+/// of the same weighted minimum-norm problem. Errors name A[t], B[t], c[t] (t 0-based).
+MinimumVarianceResult minimum_variance(const std::vector<Eigen::MatrixXd>& A, const std::vector<Eigen::MatrixXd>& B,
+                                       const std::vector<Eigen::VectorXd>& c, double k, const Eigen::VectorXd& x0,
+                                       const Eigen::VectorXd& x_goal, int T, int hold,
+                                       const std::optional<Eigen::MatrixXd>& P = std::nullopt);
+
 }  // namespace wristlab

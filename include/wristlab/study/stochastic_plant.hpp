@@ -11,6 +11,18 @@
 /// x = (dq, dq', tau) (9) discretised exactly for a command held over each step dt
 /// (zero-order hold, by the matrix exponential). The task Jacobian is variability/ucm.hpp's
 /// screen_jacobian().
+///
+/// The nonlinear plant of the same state (wrist_step()), for the re-linearisation along a nominal
+/// movement (iterative LQG): the full model (model/dynamics_kernel.hpp: inertia, velocity
+/// products, damping, stiffness, gravity, with tools and orthoses) at q = q0 + dq under the
+/// torque holding_torque(q0) + tau, and the same torque filter,
+///
+///     M(q) q'' + c(q, q') + B q' + tau_K(q) + g(q) = holding_torque + tau,   tau_muscle tau' = u - tau,
+///
+/// integrated over dt by classical Runge-Kutta (RK4) in equal substeps of at most
+/// kWristMaxSubstep_s, the command held; its Jacobians are those of the RK4 map itself (the
+/// variational equations through the stages, with the model's exact derivatives by dual
+/// numbers), so the linearisation is exact to rounding for the discrete nonlinear plant.
 
 #include <Eigen/Core>
 
@@ -26,7 +38,36 @@ struct WristPlant {
   Eigen::Matrix<double, 9, 9> A;               ///< state transition over dt
   Eigen::Matrix<double, 9, 3> B;               ///< command input over dt (held command)
   double dt_s = 0.0;                           ///< step [s]
+  double tau_muscle_s = 0.0;                   ///< torque filter time constant [s]
 };
+
+/// The largest RK4 substep of wrist_step() [s]: the stiffest mode of the mean parameters' plant
+/// (the torque filter's 1/tau_muscle and the wrist's modes, |lambda| below ~60 1/s) gives
+/// |lambda| h <= 0.3, where one RK4 step's relative error (|lambda| h)^5 / 120 is ~2e-5, so the
+/// discrete nonlinear plant at rest is the zero-order-hold plant of wrist_plant() to ~1e-4.
+constexpr double kWristMaxSubstep_s = 0.005;
+
+using WristState = Eigen::Matrix<double, 9, 1>;
+
+/// One step of the nonlinear plant and its linearisation: next = F(x, u), A = dF/dx, B = dF/du.
+struct WristStep {
+  WristState next;
+  Eigen::Matrix<double, 9, 9> A;
+  Eigen::Matrix<double, 9, 3> B;
+};
+
+/// The nonlinear plant's state after one step dt from x under the command u held (file
+/// comment); plant gives q0, the holding torque, dt and tau_muscle.
+WristState wrist_step(const DynamicsModel& model, const WristPlant& plant, const WristState& x, const Eigen::Vector3d& u);
+
+/// The same with its Jacobians.
+WristStep wrist_step_linearized(const DynamicsModel& model, const WristPlant& plant, const WristState& x,
+                                const Eigen::Vector3d& u);
+
+/// The nonlinear plant's rest state at posture q: dq = q - q0, no velocity, tau = the torque
+/// that holds q (static_torque(q)) beyond holding_torque(q0); with the command u = tau an
+/// equilibrium of wrist_step().
+WristState nonlinear_rest_state(const DynamicsModel& model, const WristPlant& plant, const Eigen::Vector3d& q);
 
 /// The plant linearised at q0, discretised with step dt_s [s], torque filter time constant
 /// tau_muscle_s [s] (> 0).
