@@ -15,6 +15,13 @@ using Eigen::VectorXd;
 
 namespace {
 
+// "name[t]", out of line (GCC 12's -Wstringop-overflow misfires on the concatenation inlined).
+[[gnu::noinline]] std::string indexed_name(const char* name, std::size_t t) {
+  std::ostringstream os;
+  os << name << '[' << t << ']';
+  return os.str();
+}
+
 // The dynamics of step t (0-based k = t-1): one matrix for every step or one per step, and the
 // affine term (none, or one per step).
 struct VarianceDynamics {
@@ -153,16 +160,17 @@ MinimumVarianceResult minimum_variance(const std::vector<MatrixXd>& A, const std
   if (B[0].rows() != nx || B[0].cols() < 1) throw InputError(shape_message(fn, "B[0]", B[0], "nx x nu with nx = A's size and nu >= 1"));
   const Eigen::Index nu = B[0].cols();
   for (std::size_t t = 0; t < steps_u; ++t) {
-    const std::string i = "[" + std::to_string(t) + "]";
-    require_shape(fn, "A" + i, A[t], nx, nx);
-    require_shape(fn, "B" + i, B[t], nx, nu);
-    require_finite(fn, "A" + i, A[t]);
-    require_finite(fn, "B" + i, B[t]);
+    require_shape(fn, indexed_name("A", t), A[t], nx, nx);
+    require_shape(fn, indexed_name("B", t), B[t], nx, nu);
+    require_finite(fn, indexed_name("A", t), A[t]);
+    require_finite(fn, indexed_name("B", t), B[t]);
     if (!c.empty()) {
-      if (c[t].size() != nx)
-        throw InputError(std::string(fn) + ": c" + i + " must have nx = " + std::to_string(nx) + " elements, got " +
-                         std::to_string(c[t].size()));
-      require_finite(fn, "c" + i, c[t]);
+      if (c[t].size() != nx) {
+        std::ostringstream os;
+        os << fn << ": " << indexed_name("c", t) << " must have nx = " << nx << " elements, got " << c[t].size();
+        throw InputError(os.str());
+      }
+      require_finite(fn, indexed_name("c", t), c[t]);
     }
   }
   const MatrixXd P = P_arg ? *P_arg : MatrixXd::Identity(nx, nx);
