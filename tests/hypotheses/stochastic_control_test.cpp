@@ -80,6 +80,124 @@ TEST(OptimalFeedback, ReLinearisedPointsCloserThanTheStartLinearisation) {
   EXPECT_GT(a.diagnostics.at("linearizations"), 1.0);
 }
 
+// The noiseless iterative LQG's mean movement and the commands behind it. The commands come back
+// from the mean torque: the filter's component of the step, tau_{t+1} = a tau_t + b u_t, does
+// not depend on the joints (its RK4 stages see only tau and u), so a and b are read off the step.
+struct NoiselessIlqg {
+  std::vector<Eigen::Vector3d> q, tau;  // the reported mean: postures, filtered torques beyond q0's holding torque
+  std::vector<Eigen::Vector3d> u;       // the commands
+};
+
+NoiselessIlqg noiseless_ilqg(const Parameters& p, const Target& target, double effort_weight,
+                             const std::string& linearization = "mean") {
+  const auto h = test::make_hypothesis_with(
+    "optimal_feedback", "c_sdn = 0.0\nsigma_sensory = 0.0\nsigma_sensory_velocity = 0.0\nsigma_internal = 0.0\n"
+                        "linearization_tolerance_deg = 1e-10\nmax_linearizations = 200\nlqg_tolerance = 1e-14\n"
+                        "linearization = \"" + linearization + "\"\neffort_weight = " + std::to_string(effort_weight) + "\n");
+  PredictionRequest rq;
+  rq.movement = true;
+  const Prediction pr = h->predict(p, target, rq);
+  EXPECT_EQ(pr.status, PredictionStatus::kOk) << pr.reason;
+  const DynamicsModel model(p);
+  const WristPlant plant = wrist_plant(model, Eigen::Vector3d::Zero(), 0.025, 0.04);
+  WristState unit_tau = WristState::Zero();
+  unit_tau.tail<3>().setOnes();
+  const double a = wrist_step(model, plant, unit_tau, Eigen::Vector3d::Zero())[6];
+  const double b = wrist_step(model, plant, WristState::Zero(), Eigen::Vector3d::Ones())[6];
+  NoiselessIlqg r;
+  r.q = pr.movement->q;
+  for (const Eigen::Vector3d& tau : pr.movement->tau) r.tau.push_back(tau - plant.linear.holding_torque);
+  for (std::size_t t = 0; t + 1 < r.tau.size(); ++t) r.u.push_back((r.tau[t + 1] - a * r.tau[t]) / b);
+  return r;
+}
+
+// The deterministic discrete nonlinear problem: the commands' movement on the nonlinear plant
+// (wrist_step) from rest at the start, the mean squared exact pointing error over the hold's 5
+// points plus effort_weight sum |u|^2.
+double nonlinear_cost(const Parameters& p, const Target& target, const std::vector<Eigen::Vector3d>& u, double w,
+                      std::vector<Eigen::Vector3d>* q_out = nullptr) {
+  const DynamicsModel model(p);
+  const WristPlant plant = wrist_plant(model, Eigen::Vector3d::Zero(), 0.025, 0.04);
+  const int hold = 5;
+  const std::size_t T = u.size() + 1;
+  WristState x = WristState::Zero();
+  double cost = 0.0;
+  for (std::size_t t = 0; t < T; ++t) {
+    if (q_out) q_out->push_back(x.head<3>());
+    if (t + hold >= T) cost += (screen_coordinates(Eigen::Vector3d(x.head<3>())) - target.screen).squaredNorm() / hold;
+    if (t + 1 == T) break;
+    cost += w * u[t].squaredNorm();
+    x = wrist_step(model, plant, x, u[t]);
+  }
+  return cost;
+}
+
+// |gradient| / |2 w u| of the nonlinear cost at the commands u, by central differences.
+double relative_gradient(const Parameters& p, const Target& t, const std::vector<Eigen::Vector3d>& u, double w) {
+  const double h = 1e-5;
+  double grad_sq = 0.0, effort_sq = 0.0;
+  std::vector<Eigen::Vector3d> up = u, um = u;
+  for (std::size_t k = 0; k < u.size(); ++k)
+    for (int j = 0; j < 3; ++j) {
+      up[k][j] += h, um[k][j] -= h;
+      const double g = (nonlinear_cost(p, t, up, w) - nonlinear_cost(p, t, um, w)) / (2 * h);
+      up[k][j] = um[k][j] = u[k][j];
+      grad_sq += g * g;
+      effort_sq += 4 * w * w * u[k][j] * u[k][j];
+    }
+  return std::sqrt(grad_sq / effort_sq);
+}
+
+TEST(OptimalFeedback, NoiselessIterativeLqgIsAStationaryPointOfTheNonlinearProblem) {
+  const Parameters p = mean_parameters();
+  const double w = 1e-4;
+  for (double angle : {30.0, 160.0, 290.0}) {
+    const Target t = make_target(angle, 15.0);
+    const NoiselessIlqg r = noiseless_ilqg(p, t, w);
+    ASSERT_EQ(r.u.size(), 24u);
+    // The commands' movement on the nonlinear plant is the mean the LQG reports: the last
+    // re-linearisation moved the final posture by < 1e-10 deg, and the affine model's error is
+    // second order in that move; the recovered commands carry rounding of a / b (~1e-14).
+    std::vector<Eigen::Vector3d> q;
+    nonlinear_cost(p, t, r.u, w, &q);
+    double worst = 0.0;
+    for (std::size_t k = 0; k < q.size(); ++k) worst = std::max(worst, (q[k] - r.q[k]).cwiseAbs().maxCoeff());
+    EXPECT_LT(worst, 1e-10) << "target " << angle;
+    // The gradient of the nonlinear cost with respect to the 72 commands, by central differences
+    // (h = 1e-5 N m) through the nonlinear rollout, vanishes against the effort's gradient 2 w u
+    // (which the pointing's gradient cancels at a stationary point): truncation (h^2 times the
+    // third derivative) and rounding (eps |J| / h) are both ~1e-10 of |2 w u| here, and the
+    // commands of the start-linearised controller leave a gradient larger than it (measured
+    // 160-210 times; checked below). Measured here: 2e-9 to 4e-9.
+    const double g = relative_gradient(p, t, r.u, w);
+    EXPECT_LT(g, 1e-6) << "target " << angle;
+    const double g_start = relative_gradient(p, t, noiseless_ilqg(p, t, w, "start").u, w);
+    EXPECT_GT(g_start, 1e-3) << "target " << angle;
+  }
+}
+
+TEST(OptimalFeedback, MeanAndStartLinearisationsAgreeAsTheMovementShrinks) {
+  // The plant's nonlinearity acts at second order in the movement: the relative difference of
+  // the two linearisations' mean final postures shrinks with the target's eccentricity, down to
+  // the floor of the two discretisations' difference (RK4 against the exponential, ~1e-4).
+  const Parameters p = mean_parameters();
+  const auto mean = make_hypothesis("optimal_feedback");
+  const auto start = test::make_hypothesis_with("optimal_feedback", "linearization = \"start\"\n");
+  std::vector<double> relative;
+  for (double radius : {15.0, 1.5, 0.15}) {
+    const Target t = make_target(70.0, radius);
+    const Prediction a = mean->predict(p, t), b = start->predict(p, t);
+    ASSERT_EQ(a.status, PredictionStatus::kOk) << a.reason;
+    relative.push_back((a.posture - b.posture).norm() / b.posture.norm());
+  }
+  // Measured: 0.26, 0.060, 0.0066 (each tenfold smaller target about tenfold closer: the
+  // difference is first order in the movement relative to it); 0.3 per decade leaves a factor
+  // of three, and 0.02 at 0.15 deg bounds what the discretisations could add.
+  EXPECT_LT(relative[1], 0.3 * relative[0]);
+  EXPECT_LT(relative[2], 0.3 * relative[1]);
+  EXPECT_LT(relative[2], 0.02);
+}
+
 TEST(MinimumVarianceHypothesis, PicksTheLeastVariancePostureOfAScanAlongThePointingCurve) {
   // A coarse independent check of the search: the predicted alpha's cost is no larger than the
   // cost at any of 19 alphas 10 deg apart (each a hypothesis run restricted to one point).
