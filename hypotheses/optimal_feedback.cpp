@@ -16,6 +16,7 @@
 #include "wristlab/hypotheses/builtin.hpp"
 #include "wristlab/model/kinematics.hpp"
 #include "wristlab/numerics/kalman_lqg.hpp"
+#include "wristlab/study/static_posture.hpp"
 #include "wristlab/study/stochastic_plant.hpp"
 #include "wristlab/study/trials.hpp"
 
@@ -49,6 +50,8 @@ struct OptimalFeedbackOptions {
   int max_linearizations = 20;        ///< re-linearisations at most
   double lqg_tolerance = 1e-7;        ///< relative cost change that ends kalman_lqg's iteration
   int lqg_max_iterations = 200;       ///< kalman_lqg's passes at most
+  int lqg_passes_while_moving = 1;    ///< kalman_lqg's passes per re-linearisation before the mean settles
+  int anderson_memory = 2;            ///< iterates that Anderson mixing of the nominal commands uses (0: none)
 
   template <class Fields>
   void fields(Fields& f) {
@@ -68,6 +71,11 @@ struct OptimalFeedbackOptions {
     f("max_linearizations", max_linearizations, Range{1, 1000}, "", "re-linearisations at most (a warning when reached)");
     f("lqg_tolerance", lqg_tolerance, Range{0.0, 1.0}, "", "relative change of the expected cost that ends the controller-filter iteration");
     f("lqg_max_iterations", lqg_max_iterations, Range{1, 100000}, "", "controller-filter passes at most (a warning when reached)");
+    f("anderson_memory", anderson_memory, Range{0, 20}, "",
+      "with linearization = \"mean\": past iterates whose residuals Anderson mixing of the nominal commands uses (0: the plain iteration)");
+    f("lqg_passes_while_moving", lqg_passes_while_moving, Range{1, 100000}, "",
+      "with linearization = \"mean\": controller-filter passes per re-linearisation (warm-started from the last controller) "
+      "while the mean movement still changes; once it settles, the last linearisation is solved to lqg_tolerance");
   }
   std::string validate() const {
     if (steps(duration_s) < 2) return "duration_s must be at least 2 time steps dt_s";
@@ -193,6 +201,58 @@ FeedbackNominal closed_loop(const FeedbackProblem& p, const DynamicsModel& model
   return n;
 }
 
+Eigen::VectorXd flat(const Eigen::MatrixXd& u) { return Eigen::Map<const Eigen::VectorXd>(u.data(), u.size()); }
+
+// The commands' open loop on the nonlinear plant from X1 (the delay chain and the constant state
+// as in p.A).
+FeedbackNominal open_loop(const FeedbackProblem& p, const DynamicsModel& model, const WristPlant& plant,
+                          const Eigen::VectorXd& commands) {
+  FeedbackNominal n;
+  n.u = Eigen::Map<const Eigen::MatrixXd>(commands.data(), 3, p.T - 1);
+  n.x.resize(p.A.rows(), p.T);
+  n.x.col(0) = p.X1;
+  for (Eigen::Index t = 0; t + 1 < p.T; ++t) {
+    n.x.col(t + 1) = p.A * n.x.col(t);
+    n.x.col(t + 1).head<9>() = wrist_step(model, plant, n.x.col(t).head<9>(), n.u.col(t));
+  }
+  return n;
+}
+
+// Anderson mixing (type II) of a fixed-point iteration v -> g(v): from the residuals
+// f_k = g(v_k) - v_k of the last m iterates, v_{k+1} = g_k - dG gamma with gamma the least-squares
+// fit of f_k by the residuals' differences dF. A residual larger than the last one (the
+// extrapolation overshot) restarts the memory with the plain step.
+class AndersonMixing {
+ public:
+  explicit AndersonMixing(int memory) : m_(memory) {}
+  Eigen::VectorXd next(const Eigen::VectorXd& v, const Eigen::VectorXd& g) {
+    const Eigen::VectorXd f = g - v;
+    if (!g_.empty() && f.norm() > f_.back().norm()) {
+      g_.clear();
+      f_.clear();
+    }
+    g_.push_back(g);
+    f_.push_back(f);
+    if (static_cast<int>(g_.size()) > m_ + 1) {
+      g_.erase(g_.begin());
+      f_.erase(f_.begin());
+    }
+    const auto k = static_cast<Eigen::Index>(g_.size()) - 1;
+    if (k == 0) return g;
+    Eigen::MatrixXd dF(f.size(), k), dG(f.size(), k);
+    for (Eigen::Index j = 0; j < k; ++j) {
+      dF.col(j) = f_[static_cast<std::size_t>(j + 1)] - f_[static_cast<std::size_t>(j)];
+      dG.col(j) = g_[static_cast<std::size_t>(j + 1)] - g_[static_cast<std::size_t>(j)];
+    }
+    const Eigen::VectorXd gamma = dF.colPivHouseholderQr().solve(f);
+    return g - dG * gamma;
+  }
+
+ private:
+  int m_;
+  std::vector<Eigen::VectorXd> g_, f_;
+};
+
 class OptimalFeedback final : public Hypothesis {
  public:
   explicit OptimalFeedback(const OptimalFeedbackOptions& o) : o_(o) {}
@@ -204,6 +264,10 @@ class OptimalFeedback final : public Hypothesis {
     FeedbackProblem p = feedback_problem(plant, o_);
     const bool iterative = o_.linearization == FeedbackLinearization::kMean;
     std::vector<Eigen::Vector3d> qbar(static_cast<std::size_t>(p.hold), plant.linear.posture);
+    // The iteration's first pointing linearisation: at the posture without PS that points at the
+    // target (Eqs. 3-7/3-8 at alpha = 0), near where the movement ends; "start" keeps q0.
+    if (iterative)
+      if (const auto q_guess = pointing_curve_posture(0.0, target)) qbar.assign(qbar.size(), *q_guess);
     KalmanLqgOptions lo;
     lo.tolerance = o_.lqg_tolerance;
     lo.max_iterations = o_.lqg_max_iterations;
@@ -220,20 +284,49 @@ class OptimalFeedback final : public Hypothesis {
       if (iterative) return kalman_lqg(dyn.A, dyn.B, dyn.C, p.C0, p.H, p.D, p.D0, p.E0, p.Q, p.R, p.X1, p.S1, opts);
       return kalman_lqg(p.A, p.B, p.C, p.C0, p.H, p.D, p.D0, p.E0, p.Q, p.R, p.X1, p.S1, opts);
     };
+    // While the nominal still moves, each linearisation gets a few controller-filter passes
+    // warm-started from the last controller (inexact inner solves); once the mean settles, the
+    // same linearisation is solved to lqg_tolerance, and the iteration goes on with full solves
+    // if that moved the mean final posture by more than the tolerance.
+    bool exact = !iterative || o_.lqg_passes_while_moving >= o_.lqg_max_iterations;
+    const double tolerance = o_.linearization_tolerance_deg * kDeg;
+    AndersonMixing anderson(o_.anderson_memory);
+    Eigen::VectorXd last_commands = flat(nominal.u);
     for (;;) {
       set_pointing_cost(p, plant, qbar, target);
       if (iterative) linearize_along(p, model, plant, nominal, o_.c_sdn, dyn);
+      lo.max_iterations = exact ? o_.lqg_max_iterations : o_.lqg_passes_while_moving;
       r = solve(lo);
-      lo.initial_L = r.L;  // the next linearisation starts from this controller
+      lo.initial_L = r.L;  // the next solve starts from this controller
       ++linearizations;
       lqg_iterations += r.iterations;
-      const Eigen::Vector3d final = plant.linear.posture + r.mean.col(p.T - 1).head<3>();
+      Eigen::Vector3d final = plant.linear.posture + r.mean.col(p.T - 1).head<3>();
       if (!iterative) break;
-      settled = (final - last_final).cwiseAbs().maxCoeff() <= o_.linearization_tolerance_deg * kDeg;
+      settled = (final - last_final).cwiseAbs().maxCoeff() <= tolerance;
+      if (settled && !exact) {
+        exact = true;
+        if (!r.converged) {
+          lo.max_iterations = o_.lqg_max_iterations;
+          const Eigen::Vector3d inexact_final = final;
+          r = solve(lo);
+          lo.initial_L = r.L;
+          lqg_iterations += r.iterations;
+          final = plant.linear.posture + r.mean.col(p.T - 1).head<3>();
+          settled = (final - inexact_final).cwiseAbs().maxCoeff() <= tolerance;
+        }
+      }
       if (settled || linearizations >= o_.max_linearizations) break;
       last_final = final;
-      // The new nominal: the controller's deterministic closed loop on the nonlinear plant.
+      // The new nominal: the controller's deterministic closed loop on the nonlinear plant, its
+      // commands extrapolated by Anderson mixing over the last iterates (the plain iteration
+      // converges linearly, each step ~0.3 of the last), the states the open loop of the
+      // mixed commands on the nonlinear plant.
       nominal = closed_loop(p, model, plant, r.L, nominal, 1.0);
+      if (o_.anderson_memory > 0) {
+        const Eigen::VectorXd mixed = anderson.next(last_commands, flat(nominal.u));
+        nominal = open_loop(p, model, plant, mixed);
+      }
+      last_commands = flat(nominal.u);
       for (int h = 0; h < p.hold; ++h)
         qbar[static_cast<std::size_t>(h)] = plant.linear.posture + nominal.x.col(p.T - p.hold + h).head<3>();
     }
