@@ -12,9 +12,11 @@
 #include <memory>
 #include <sstream>
 
+#include "wristlab/common/error.hpp"
 #include "wristlab/common/units.hpp"
 #include "wristlab/hypotheses/builtin.hpp"
 #include "wristlab/model/kinematics.hpp"
+#include "wristlab/numerics/anderson_mixing.hpp"
 #include "wristlab/numerics/minimum_variance.hpp"
 #include "wristlab/numerics/scalar_search.hpp"
 #include "wristlab/study/static_posture.hpp"
@@ -45,6 +47,7 @@ struct MinimumVarianceOptions {
   VarianceLinearization linearization = VarianceLinearization::kStart;
   double linearization_tolerance_deg = 1e-3;  ///< final posture change that ends re-linearisation [deg]
   int max_linearizations = 20;                ///< re-linearisations at most per plan
+  int anderson_memory = 2;                    ///< iterates Anderson mixing of the commands uses (0: none)
   PsScanOptions scan = default_scan();
 
   template <class Fields>
@@ -59,6 +62,8 @@ struct MinimumVarianceOptions {
     f("linearization_tolerance_deg", linearization_tolerance_deg, Range{1e-12, 10.0}, "deg",
       "largest change of the final posture of the mean command's nonlinear movement that ends the re-linearisation");
     f("max_linearizations", max_linearizations, Range{1, 1000}, "", "re-linearisations at most per plan (a warning when reached)");
+    f("anderson_memory", anderson_memory, Range{0, 20}, "",
+      "with linearization = \"mean\": past iterates whose residuals Anderson mixing of the plan's commands uses (0: the plain iteration)");
     f("", scan, "");
   }
   std::string validate() const {
@@ -108,29 +113,49 @@ void linearize_plan(const DynamicsModel& model, const WristPlant& plant, const s
   }
 }
 
+// The plan to rest at q on the nonlinear plant linearised along the movement of its mean
+// command, iterated until that movement's final posture changes by less than tolerance_rad: the
+// commands of each plan, extrapolated by Anderson mixing over the last iterates, give the next
+// nominal movement (their open loop on the nonlinear plant). `warm` (the commands of a plan to a
+// nearby posture, or empty) is the first nominal; empty starts at rest.
 LinearizedPlan plan_along_mean(const DynamicsModel& model, const WristPlant& plant, const Eigen::Vector3d& q, double k,
-                               int T, int hold, double tolerance_rad, int max_linearizations) {
+                               int T, int hold, double tolerance_rad, int max_linearizations, int anderson_memory,
+                               const Eigen::MatrixXd& warm) {
   const WristState x_goal = nonlinear_rest_state(model, plant, q);
   const auto steps = static_cast<std::size_t>(T - 1);
-  // The first nominal: at rest at the start posture.
   std::vector<WristState> x(static_cast<std::size_t>(T), WristState::Zero());
   std::vector<Eigen::Vector3d> u(steps, Eigen::Vector3d::Zero());
+  Eigen::VectorXd commands = Eigen::VectorXd::Zero(3 * static_cast<Eigen::Index>(steps));
+  auto roll_out = [&](const Eigen::VectorXd& v) {
+    for (std::size_t t = 0; t < steps; ++t) {
+      u[t] = v.segment<3>(3 * static_cast<Eigen::Index>(t));
+      x[t + 1] = wrist_step(model, plant, x[t], u[t]);
+    }
+    if (!x.back().allFinite() || x.back().head<3>().cwiseAbs().maxCoeff() > 10.0)
+      throw NumericalError("the movement of the mean command on the nonlinear plant diverges");
+  };
+  if (warm.size() == commands.size()) {
+    commands = Eigen::Map<const Eigen::VectorXd>(warm.data(), warm.size());
+    roll_out(commands);
+  }
   LinearizedPlan lp;
+  AndersonMixing anderson(anderson_memory, 0.5);
   Eigen::Vector3d last_final = Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
   const Eigen::VectorXd x0 = Eigen::VectorXd::Zero(9);
   for (;;) {
     linearize_plan(model, plant, x, u, x_goal, T - hold, lp);
     lp.plan = minimum_variance(lp.A, lp.B, lp.c, k, x0, Eigen::VectorXd(x_goal), T, hold);
     ++lp.linearizations;
-    // The new nominal: the mean command's movement on the nonlinear plant.
-    for (std::size_t t = 0; t < steps; ++t) {
-      u[t] = lp.plan.u.col(static_cast<Eigen::Index>(t));
-      x[t + 1] = wrist_step(model, plant, x[t], u[t]);
-    }
+    // The plan's mean final posture on the plant it was made on: its goal's, as the constraints
+    // hold it. Convergence is read on the nonlinear movement of the plan's commands.
+    const Eigen::VectorXd planned = Eigen::Map<const Eigen::VectorXd>(lp.plan.u.data(), lp.plan.u.size());
+    roll_out(planned);
     const Eigen::Vector3d final = x.back().head<3>();
     lp.settled = (final - last_final).cwiseAbs().maxCoeff() <= tolerance_rad;
     if (lp.settled || lp.linearizations >= max_linearizations) break;
     last_final = final;
+    commands = anderson.next(commands, planned);
+    roll_out(commands);
   }
   return lp;
 }
@@ -150,13 +175,16 @@ class MinimumVarianceHypothesis final : public Hypothesis {
     const Eigen::VectorXd x0 = Eigen::VectorXd::Zero(9);
     const bool iterative = o_.linearization == VarianceLinearization::kMean;
     // Per plan of the last search: re-linearisations, and whether they converged.
-    int plans = 0, total_linearizations = 0, unsettled = 0;
+    int plans = 0, total_linearizations = 0, unsettled = 0, diverged = 0;
     LinearizedPlan last;
+    Eigen::MatrixXd warm;
     // The plan to rest at q: on the start-linearised plant, or (iterative) on the nonlinear plant
     // linearised along the movement of its mean command.
     auto plan_to = [&](const Eigen::Vector3d& q) {
       if (!iterative) return minimum_variance(A, B, k, x0, Eigen::VectorXd(rest_state(plant, q)), T, hold);
-      last = plan_along_mean(model, plant, q, k, T, hold, o_.linearization_tolerance_deg * kDeg, o_.max_linearizations);
+      last = plan_along_mean(model, plant, q, k, T, hold, o_.linearization_tolerance_deg * kDeg, o_.max_linearizations,
+                             o_.anderson_memory, warm);
+      warm = last.plan.u;  // the next posture of the search is near: its plan starts from this one
       ++plans;
       total_linearizations += last.linearizations;
       unsettled += !last.settled;
@@ -169,7 +197,20 @@ class MinimumVarianceHypothesis final : public Hypothesis {
     const ScalarFunction f = [&](double alpha) {
       const auto q = pointing_curve_posture(alpha, target);
       if (!q) return std::numeric_limits<double>::infinity();
-      return endpoint_variance(*q, plan_to(*q));
+      if (!iterative) return endpoint_variance(*q, plan_to(*q));
+      // A posture whose re-linearised plan fails counts as unreachable, like one off the
+      // pointing curve: its mean command's movement diverges, or the linearisation along a
+      // movement that large leaves the rest state not quite holdable (both seen at PS beyond
+      // ~60 deg, far from the least-variance postures).
+      try {
+        return endpoint_variance(*q, plan_to(*q));
+      } catch (const NumericalError&) {
+        ++diverged;
+        return std::numeric_limits<double>::infinity();
+      } catch (const InputError&) {
+        ++diverged;
+        return std::numeric_limits<double>::infinity();
+      }
     };
     ScanOptions scan;
     scan.scan_points = o_.scan.scan_points;
@@ -182,7 +223,14 @@ class MinimumVarianceHypothesis final : public Hypothesis {
       pred.reason = "minimum-variance search over alpha: " + m.summary.message;
       return pred;
     }
-    const MinimumVarianceResult plan = plan_to(*q);
+    MinimumVarianceResult plan;
+    try {
+      plan = plan_to(*q);
+    } catch (const std::exception& e) {  // NumericalError or InputError of a re-linearised plan
+      pred.status = PredictionStatus::kFailed;
+      pred.reason = std::string("minimum-variance plan: ") + e.what();
+      return pred;
+    }
     pred.posture = *q;
     pred.delta_ps = q->x();
     pred.cost = m.value;  // the endpoint's variance of the two screen coordinates
@@ -204,6 +252,7 @@ class MinimumVarianceHypothesis final : public Hypothesis {
                       std::to_string(o_.max_linearizations);
       }
       pred.diagnostics["unsettled_plans"] = unsettled;
+      pred.diagnostics["failed_plans"] = diverged;
     }
     // Its own trials ([trials]): the plan's commands with their signal-dependent noise on the
     // linear plant the plan was made on (with "mean" the plant linearised along the plan's

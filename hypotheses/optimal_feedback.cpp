@@ -15,6 +15,7 @@
 #include "wristlab/common/units.hpp"
 #include "wristlab/hypotheses/builtin.hpp"
 #include "wristlab/model/kinematics.hpp"
+#include "wristlab/numerics/anderson_mixing.hpp"
 #include "wristlab/numerics/kalman_lqg.hpp"
 #include "wristlab/study/static_posture.hpp"
 #include "wristlab/study/stochastic_plant.hpp"
@@ -217,41 +218,6 @@ FeedbackNominal open_loop(const FeedbackProblem& p, const DynamicsModel& model, 
   }
   return n;
 }
-
-// Anderson mixing (type II) of a fixed-point iteration v -> g(v): from the residuals
-// f_k = g(v_k) - v_k of the last m iterates, v_{k+1} = g_k - dG gamma with gamma the least-squares
-// fit of f_k by the residuals' differences dF. A residual larger than the last one (the
-// extrapolation overshot) restarts the memory with the plain step.
-class AndersonMixing {
- public:
-  explicit AndersonMixing(int memory) : m_(memory) {}
-  Eigen::VectorXd next(const Eigen::VectorXd& v, const Eigen::VectorXd& g) {
-    const Eigen::VectorXd f = g - v;
-    if (!g_.empty() && f.norm() > f_.back().norm()) {
-      g_.clear();
-      f_.clear();
-    }
-    g_.push_back(g);
-    f_.push_back(f);
-    if (static_cast<int>(g_.size()) > m_ + 1) {
-      g_.erase(g_.begin());
-      f_.erase(f_.begin());
-    }
-    const auto k = static_cast<Eigen::Index>(g_.size()) - 1;
-    if (k == 0) return g;
-    Eigen::MatrixXd dF(f.size(), k), dG(f.size(), k);
-    for (Eigen::Index j = 0; j < k; ++j) {
-      dF.col(j) = f_[static_cast<std::size_t>(j + 1)] - f_[static_cast<std::size_t>(j)];
-      dG.col(j) = g_[static_cast<std::size_t>(j + 1)] - g_[static_cast<std::size_t>(j)];
-    }
-    const Eigen::VectorXd gamma = dF.colPivHouseholderQr().solve(f);
-    return g - dG * gamma;
-  }
-
- private:
-  int m_;
-  std::vector<Eigen::VectorXd> g_, f_;
-};
 
 class OptimalFeedback final : public Hypothesis {
  public:

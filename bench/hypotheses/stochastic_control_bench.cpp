@@ -1,5 +1,6 @@
 // One prediction of each stochastic optimal control hypothesis at its defaults (optimal_feedback
-// re-linearised along the mean until it converges, and linearised at the start), cycling through
+// re-linearised along the mean until it converges, and linearised at the start; minimum_variance
+// linearised at the start, and re-linearised along each plan's mean movement), cycling through
 // the 72 targets of the default study (mean parameters, 15 deg); and one kalman_lqg solve of
 // optimal_feedback's problem size. Counters: re-linearisations and kalman_lqg passes per
 // prediction (means over the run).
@@ -50,4 +51,7 @@ BENCHMARK_CAPTURE(BM_StochasticPrediction, optimal_feedback_start, std::string("
                   std::string("linearization = \"start\"\n"))
     ->Unit(benchmark::kMillisecond)->Iterations(72);
 BENCHMARK_CAPTURE(BM_StochasticPrediction, minimum_variance, std::string("minimum_variance"), std::string(""))
+    ->Unit(benchmark::kMillisecond)->Iterations(72);
+BENCHMARK_CAPTURE(BM_StochasticPrediction, minimum_variance_mean, std::string("minimum_variance"),
+                  std::string("linearization = \"mean\"\nalpha_min_deg = -10.0\nalpha_max_deg = 10.0\nscan_points = 5\n"))
     ->Unit(benchmark::kMillisecond)->Iterations(72);

@@ -217,6 +217,27 @@ TEST(MinimumVarianceHypothesis, PicksTheLeastVariancePostureOfAScanAlongThePoint
   }
 }
 
+TEST(MinimumVarianceHypothesis, MeanLinearisationConvergesAndAgreesWithTheStartForSmallMovements) {
+  // Re-linearised along each plan's nonlinear movement: on a small target the iteration settles,
+  // the mean movement ends at rest at the chosen posture of the pointing curve, and the
+  // prediction is the start-linearised one up to the plant's nonlinearity over a 2 deg movement
+  // (second order: ~1e-2 of the posture) and the two discretisations (RK4 against the
+  // exponential, ~1e-4).
+  const Parameters p = mean_parameters();
+  const std::string range = "alpha_min_deg = -20.0\nalpha_max_deg = 20.0\nscan_points = 9\n";
+  const auto mean = test::make_hypothesis_with("minimum_variance", range + "linearization = \"mean\"\n");
+  const auto start = test::make_hypothesis_with("minimum_variance", range);
+  const Target t = make_target(45.0, 2.0);
+  PredictionRequest rq;
+  rq.movement = true;
+  const Prediction a = mean->predict(p, t, rq), b = start->predict(p, t);
+  ASSERT_EQ(a.status, PredictionStatus::kOk) << a.reason;
+  EXPECT_LT(a.pointing_error, 1e-9);
+  EXPECT_LT(a.diagnostics.at("linearizations"), 20.0);
+  EXPECT_LT((a.movement->q.back() - a.posture).cwiseAbs().maxCoeff(), 1e-8);
+  EXPECT_LT((a.posture - b.posture).norm(), 0.05 * b.posture.norm());
+}
+
 TEST(OptimalFeedback, ItsClosedLoopTrialsVaryAlongTheManifold) {
   // The minimal intervention principle: pooled over 8 targets, the final postures of 40
   // closed-loop trials each vary more along the postures that point at the target than across
