@@ -115,3 +115,62 @@ def test_minimum_variance_refuses_bad_arguments():
         wristlab.minimum_variance(A, B, 1.0, [0, 0], [1, 0, 0], 31, 5)
     with pytest.raises(ValueError, match="P must be"):
         wristlab.minimum_variance(A, B, 1.0, [0, 0], [1, 0], 31, 5, P=np.eye(3))
+
+
+def _varying(T=30, noisy=True):
+    """The oscillator with a stiffness that grows and an input gain that turns over the horizon:
+    A (T-1, 2, 2), B (T-1, 2, 1) and, noisy, C (T-1, 2, 1, 1)."""
+    A0, B0, C0_, C0, H, D, D0, E0, Q, R, X1, S1 = _plant(T, noisy)
+    dt = 0.02
+    s = np.linspace(0.0, 1.0, T - 1)
+    A = np.stack([np.eye(2) + dt * np.array([[0.0, 1.0], [-25.0 - 20.0 * si, -1.5]]) for si in s])
+    B = np.stack([np.array([[0.0], [dt * (1.0 + si)]]) for si in s])
+    C = np.zeros((T - 1, 2, 1, 1))
+    if noisy:
+        C[:, :, :, 0] = 0.4 * B
+    return A, B, C, C0, H, D, D0, E0, Q, R, X1, S1
+
+
+def test_time_varying_without_multiplicative_noise_is_time_varying_lqr_and_kalman_filter():
+    A, B, C, C0, H, D, D0, E0, Q, R, X1, S1 = _varying(noisy=False)
+    r = wristlab.kalman_lqg(A, B, C, C0, H, D, D0, E0, Q, R, X1, S1)
+    T = Q.shape[2]
+    S = Q[:, :, -1]
+    for t in range(T - 2, -1, -1):
+        L = np.linalg.solve(R + B[t].T @ S @ B[t], B[t].T @ S @ A[t])
+        np.testing.assert_allclose(r["L"][t], L, rtol=1e-10, atol=1e-10)  # rounding of two forms
+        Acl = A[t] - B[t] @ L
+        S = Q[:, :, t] + L.T @ R @ L + Acl.T @ S @ Acl
+    P = S1.copy()
+    for t in range(T - 1):
+        Kf = P @ H.T @ np.linalg.inv(H @ P @ H.T + D0 @ D0.T)
+        np.testing.assert_allclose(r["K"][t], A[t] @ Kf, rtol=1e-10, atol=1e-10)
+        P = A[t] @ (np.eye(2) - Kf @ H) @ P @ A[t].T + C0 @ C0.T
+
+
+def test_time_varying_expected_cost_is_the_monte_carlo_cost():
+    r = wristlab.kalman_lqg(*_varying(), simulate=3000, seed=5)
+    # Three standard errors (a fixed seed: deterministic).
+    assert abs(r["simulated_cost"] - r["cost"]) <= 3 * r["simulated_cost_se"]
+
+
+def test_time_varying_with_constant_steps_is_the_time_invariant_call():
+    A, B, C, C0, H, D, D0, E0, Q, R, X1, S1 = _plant()
+    T = Q.shape[2]
+    a = wristlab.kalman_lqg(A, B, C, C0, H, D, D0, E0, Q, R, X1, S1)
+    b = wristlab.kalman_lqg(np.stack([A] * (T - 1)), B, C, C0, H, D, D0, E0, Q, R, X1, S1)
+    np.testing.assert_array_equal(a["L"], b["L"])
+
+
+@pytest.mark.parametrize("index,value,message", [
+    (0, np.zeros((28, 2, 2)), "A must hold T-1 = 29"),
+    (1, np.zeros((29, 3, 1)), r"B\[0\] must be nx x nu"),
+    (2, np.zeros((29, 2, 2, 1)), r"C\[0\]\[0\] must be 2 x 1"),
+    (0, np.zeros((2, 2, 2, 2)), "A must be a 2-D array"),
+    (2, np.zeros((2, 2, 2, 2, 2)), "C must be a 3-D array"),
+])
+def test_time_varying_bad_arguments_are_value_errors_naming_them(index, value, message):
+    args = list(_varying())
+    args[index] = value
+    with pytest.raises(ValueError, match=message):
+        wristlab.kalman_lqg(*args)
