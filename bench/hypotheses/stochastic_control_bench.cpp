@@ -1,6 +1,7 @@
 // One prediction of each stochastic optimal control hypothesis at its defaults (optimal_feedback
 // re-linearised along the mean until it converges, and linearised at the start; minimum_variance
-// linearised at the start, and re-linearised along each plan's mean movement), cycling through
+// linearised at the start, and re-linearised along each plan's mean movement with its search over
+// alpha narrowed to +-10 deg, since the full search takes seconds a target), cycling through
 // the 72 targets of the default study (mean parameters, 15 deg); and one kalman_lqg solve of
 // optimal_feedback's problem size. Counters: re-linearisations and kalman_lqg passes per
 // prediction (means over the run).
