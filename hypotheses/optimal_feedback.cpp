@@ -4,9 +4,10 @@
 /// and velocities (the delay by state augmentation), internal estimation noise, and the expected
 /// cost of the pointing error during the hold (the screen coordinates against the target's,
 /// through the screen Jacobian) plus effort_weight * sum |u|^2; the final posture is not
-/// prescribed. Solved by numerics/kalman_lqg.hpp; by default the pointing is re-linearised along
-/// the mean movement until the mean final posture converges. Delta-PS is the mean final PS.
-/// docs/hypotheses.md.
+/// prescribed. Solved by numerics/kalman_lqg.hpp; by default by iterative LQG (Todorov & Li
+/// 2005): the nonlinear plant and the exact pointing re-linearised along the mean movement until
+/// the mean final posture converges; linearization = "start" linearises both at the start
+/// posture once. Delta-PS is the mean final PS. docs/hypotheses.md.
 
 #include <cmath>
 #include <memory>

@@ -67,9 +67,9 @@ TEST(OptimalFeedback, WithoutNoiseEndsAtTheDeterministicLqrPosture) {
 }
 
 TEST(OptimalFeedback, ReLinearisedPointsCloserThanTheStartLinearisation) {
-  // The exact pointing re-linearised along the mean: the mean final posture misses the target by
-  // less than when the pointing is linearised at the start (a 15 deg target is outside the
-  // start linearisation's accuracy by a few tenths of a degree).
+  // The plant and the exact pointing re-linearised along the mean (iterative LQG): the mean final
+  // posture misses the target by less than when both are linearised at the start (a 15 deg
+  // target is outside the start linearisation's accuracy by degrees).
   const Parameters p = mean_parameters();
   const auto mean = make_hypothesis("optimal_feedback");
   const auto start = test::make_hypothesis_with("optimal_feedback", "linearization = \"start\"\n");
@@ -165,10 +165,10 @@ TEST(OptimalFeedback, NoiselessIterativeLqgIsAStationaryPointOfTheNonlinearProbl
     EXPECT_LT(worst, 1e-10) << "target " << angle;
     // The gradient of the nonlinear cost with respect to the 72 commands, by central differences
     // (h = 1e-5 N m) through the nonlinear rollout, vanishes against the effort's gradient 2 w u
-    // (which the pointing's gradient cancels at a stationary point): truncation (h^2 times the
-    // third derivative) and rounding (eps |J| / h) are both ~1e-10 of |2 w u| here, and the
-    // commands of the start-linearised controller leave a gradient larger than it (measured
-    // 160-210 times; checked below). Measured here: 2e-9 to 4e-9.
+    // (which the pointing's gradient cancels at a stationary point): rounding (eps |J| / h, |J| ~
+    // 1e-3) is ~1e-14 a component against |2 w u| ~ 1e-4, ~1e-9 in the norm over 72, the level
+    // measured (2e-9 to 4e-9); 1e-6 leaves a factor of 250 above it, while the commands of the
+    // start-linearised controller leave a gradient 160-210 times |2 w u| (checked below).
     const double g = relative_gradient(p, t, r.u, w);
     EXPECT_LT(g, 1e-6) << "target " << angle;
     const double g_start = relative_gradient(p, t, noiseless_ilqg(p, t, w, "start").u, w);

@@ -41,10 +41,10 @@ struct WristPlant {
   double tau_muscle_s = 0.0;                   ///< torque filter time constant [s]
 };
 
-/// The largest RK4 substep of wrist_step() [s]: the stiffest mode of the mean parameters' plant
-/// (the torque filter's 1/tau_muscle and the wrist's modes, |lambda| below ~60 1/s) gives
-/// |lambda| h <= 0.3, where one RK4 step's relative error (|lambda| h)^5 / 120 is ~2e-5, so the
-/// discrete nonlinear plant at rest is the zero-order-hold plant of wrist_plant() to ~1e-4.
+/// The largest RK4 substep of wrist_step() [s]: one RK4 step's relative error on a mode lambda is
+/// about (|lambda| h)^5 / 120, 3e-7 for the torque filter's 1/tau_muscle = 25 1/s of the default
+/// 40 ms and still 2e-5 at |lambda| h = 0.3; a test finds the step at the start posture's rest
+/// equal to the zero-order-hold plant of wrist_plant() to 1e-4 of its largest entry.
 constexpr double kWristMaxSubstep_s = 0.005;
 
 using WristState = Eigen::Matrix<double, 9, 1>;
