@@ -11,6 +11,7 @@
 
 #include <cmath>
 #include <memory>
+#include <numbers>
 #include <sstream>
 
 #include "wristlab/common/units.hpp"
@@ -203,6 +204,11 @@ FeedbackNominal closed_loop(const FeedbackProblem& p, const DynamicsModel& model
   return n;
 }
 
+// A nominal that stays finite and within the joints' range, |q - q0| <= pi.
+bool bounded_nominal(const FeedbackNominal& n) {
+  return n.x.allFinite() && n.u.allFinite() && n.x.topRows(3).cwiseAbs().maxCoeff() <= std::numbers::pi;
+}
+
 Eigen::VectorXd flat(const Eigen::MatrixXd& u) { return Eigen::Map<const Eigen::VectorXd>(u.data(), u.size()); }
 
 // The commands' open loop on the nonlinear plant from X1 (the delay chain and the constant state
@@ -244,7 +250,7 @@ class OptimalFeedback final : public Hypothesis {
     FeedbackNominal nominal;
     nominal.x = p.X1.replicate(1, p.T);
     nominal.u = Eigen::MatrixXd::Zero(3, p.T - 1);
-    int linearizations = 0, lqg_iterations = 0;
+    int linearizations = 0, lqg_iterations = 0, line_search_steps = 0;
     bool settled = !iterative;
     Eigen::Vector3d last_final = Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
     auto solve = [&](const KalmanLqgOptions& opts) {
@@ -288,10 +294,27 @@ class OptimalFeedback final : public Hypothesis {
       // commands extrapolated by Anderson mixing over the last iterates (the plain iteration
       // converges linearly, each step ~0.3 of the last), the states the open loop of the
       // mixed commands on the nonlinear plant.
-      nominal = closed_loop(p, model, plant, r.L, nominal, 1.0);
+      // A closed loop that leaves the joints' range (|q| > pi) halves the step of the
+      // feedforward change (a line search, Todorov & Li 2005) until it stays; a mixed nominal
+      // that leaves it restarts the mixing from the closed loop's.
+      double alpha = 1.0;
+      FeedbackNominal next = closed_loop(p, model, plant, r.L, nominal, alpha);
+      for (int halvings = 0; !bounded_nominal(next) && halvings < 20; ++halvings) {
+        alpha *= 0.5;
+        next = closed_loop(p, model, plant, r.L, nominal, alpha);
+      }
+      if (!bounded_nominal(next)) {
+        pred.status = PredictionStatus::kFailed;
+        pred.reason = "the closed loop on the nonlinear plant leaves the joints' range at every step size (re-linearisation " +
+                      std::to_string(linearizations) + ")";
+        return pred;
+      }
+      line_search_steps += alpha < 1.0;
+      nominal = std::move(next);
       if (o_.anderson_memory > 0) {
-        const Eigen::VectorXd mixed = anderson.next(last_commands, flat(nominal.u));
-        nominal = open_loop(p, model, plant, mixed);
+        FeedbackNominal mixed = open_loop(p, model, plant, anderson.next(last_commands, flat(nominal.u)));
+        if (bounded_nominal(mixed)) nominal = std::move(mixed);
+        else anderson.reset();
       }
       last_commands = flat(nominal.u);
       for (int h = 0; h < p.hold; ++h)
@@ -304,6 +327,7 @@ class OptimalFeedback final : public Hypothesis {
     pred.pointing_error = angle_between(pointing_direction(q), target.direction);
     pred.diagnostics["linearizations"] = linearizations;
     pred.diagnostics["lqg_iterations"] = lqg_iterations;
+    if (iterative) pred.diagnostics["line_search_steps"] = line_search_steps;
     std::ostringstream why;
     if (!r.converged) why << "kalman_lqg reached lqg_max_iterations = " << o_.lqg_max_iterations << "; ";
     if (!settled) why << "the mean movement did not converge in max_linearizations = " << o_.max_linearizations << "; ";

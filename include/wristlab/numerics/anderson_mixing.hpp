@@ -20,6 +20,11 @@ class AndersonMixing {
   explicit AndersonMixing(int memory, double damping = 1.0);
   /// The next iterate from the current one v and its image g = g(v) (same size every call).
   Eigen::VectorXd next(const Eigen::VectorXd& v, const Eigen::VectorXd& g);
+  /// Forgets the past iterates: the next call is a plain (damped) step.
+  void reset() {
+    v_.clear();
+    f_.clear();
+  }
 
  private:
   int m_;
