@@ -48,6 +48,11 @@ void BM_StochasticPrediction(benchmark::State& state, const std::string& name, c
 
 BENCHMARK_CAPTURE(BM_StochasticPrediction, optimal_feedback_mean, std::string("optimal_feedback"), std::string(""))
     ->Unit(benchmark::kMillisecond)->Iterations(72);
+// The iterative LQG without its speed levers: a full controller-filter solve per
+// re-linearisation, no Anderson mixing (the first pointing linearisation near the end is kept).
+BENCHMARK_CAPTURE(BM_StochasticPrediction, optimal_feedback_mean_plain, std::string("optimal_feedback"),
+                  std::string("lqg_passes_while_moving = 200\nanderson_memory = 0\n"))
+    ->Unit(benchmark::kMillisecond)->Iterations(72);
 BENCHMARK_CAPTURE(BM_StochasticPrediction, optimal_feedback_start, std::string("optimal_feedback"),
                   std::string("linearization = \"start\"\n"))
     ->Unit(benchmark::kMillisecond)->Iterations(72);
