@@ -150,24 +150,28 @@ void forward_pass(const LqgDynamics& dyn, const MatrixXd& C0C0, const MatrixXd& 
       for (const MatrixXd& Dj : D) N.noalias() += Dj * Exx * Dj.transpose();
     }
     const MatrixXd SiEH = SiE * H.transpose();  // nx x ny
-    const MatrixXd innovation = symmetric(H * SiEH + N);
+    const MatrixXd HSiEH = H * SiEH;              // ny x ny
+    const MatrixXd innovation = symmetric(HSiEH + N);
     const MatrixXd HSA = SiEH.transpose() * A.transpose();  // ny x nx
     // Pivoted LDL': a zero pivot (an innovation without noise or uncertainty) gives a zero gain
     // along it, as the pseudo-inverse of Todorov's code does.
     K[k] = innovation.ldlt().solve(HSA).transpose();
-    const MatrixXd AK = A - K[k] * H;
+    const MatrixXd& Kk = K[k];
+    const MatrixXd AK = A - Kk * H;
     const MatrixXd ABL = A - B * L[k];
-    const MatrixXd KNK = K[k] * N * K[k].transpose();
-    const MatrixXd KH = K[k] * H;
+    // The products through K H (rank ny) are formed through K and H: K H SiE H' K' =
+    // K (H SiE H') K', K H SiE = K (SiE H')', and ABL SiXE H' K' once with its transpose.
+    const MatrixXd KNK = Kk * N * Kk.transpose();
     MatrixXd newE = AK * SiE * AK.transpose() + KNK + C0C0 + E0E0;
     if (dyn.has_c()) {
       const MatrixXd LSL = L[k] * SiX * L[k].transpose();
       for (const MatrixXd& Ci : dyn.c(k)) newE.noalias() += Ci * LSL * Ci.transpose();
     }
     const MatrixXd ABL_SiXE = ABL * SiXE;
-    const MatrixXd KH_SiE = KH * SiE;
-    const MatrixXd newX = ABL * SiX * ABL.transpose() + KH_SiE * KH.transpose() + KNK + E0E0 +
-                          ABL_SiXE * KH.transpose() + KH * ABL_SiXE.transpose();
+    const MatrixXd KH_SiE = Kk * SiEH.transpose();
+    const MatrixXd cross = (ABL_SiXE * H.transpose()) * Kk.transpose();  // ABL SiXE (K H)'
+    const MatrixXd newX = ABL * SiX * ABL.transpose() + Kk * HSiEH * Kk.transpose() + KNK + E0E0 + cross +
+                          cross.transpose();
     const MatrixXd newXE = (ABL_SiXE + KH_SiE) * AK.transpose() - KNK - E0E0;
     SiX = symmetric(newX);
     SiE = symmetric(newE);
@@ -187,7 +191,8 @@ double backward_pass(const LqgDynamics& dyn, const MatrixXd& C0C0, const MatrixX
   for (std::size_t k = K.size(); k-- > 0;) {
     const MatrixXd& A = dyn.a(k);
     const MatrixXd& B = dyn.b(k);
-    s += (Sx * C0C0).trace() + (Se * (K[k] * D0D0 * K[k].transpose() + E0E0 + C0C0)).trace();
+    // tr(Sx W) = sum of the elementwise products (W symmetric): no product for a trace.
+    s += Sx.cwiseProduct(C0C0).sum() + Se.cwiseProduct(K[k] * D0D0 * K[k].transpose() + E0E0 + C0C0).sum();
     const MatrixXd SxB = Sx * B;  // nx x nu
     MatrixXd G = R + B.transpose() * SxB;
     if (dyn.has_c()) {
