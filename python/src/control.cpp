@@ -195,17 +195,42 @@ py::dict kalman_lqg_dict(const py::handle& A, const py::handle& B, const py::han
 }
 
 py::dict minimum_variance_dict(const py::handle& A, const py::handle& B, double k, const py::handle& x0,
-                               const py::handle& x_goal, int T, int hold, const py::object& P) {
+                               const py::handle& x_goal, int T, int hold, const py::object& P, const py::object& c) {
   const char* fn = "minimum_variance";
-  const Eigen::MatrixXd a = matrix_argument(A, fn, "A"), b = matrix_argument(B, fn, "B");
+  // A (nx, nx) and B (nx, nu), or per step A (T-1, nx, nx), B (T-1, nx, nu) and the affine term
+  // c (T-1, nx): the time-varying call when any of them is given per step.
+  const Array a_array = real_array(A, fn, "A"), b_array = real_array(B, fn, "B");
+  if (a_array.ndim() != 2 && a_array.ndim() != 3)
+    throw InputError(std::string(fn) + ": A must be a 2-D array (nx, nx) or a 3-D array (T-1, nx, nx), got " +
+                     std::to_string(a_array.ndim()) + " dimensions");
+  if (b_array.ndim() != 2 && b_array.ndim() != 3)
+    throw InputError(std::string(fn) + ": B must be a 2-D array (nx, nu) or a 3-D array (T-1, nx, nu), got " +
+                     std::to_string(b_array.ndim()) + " dimensions");
+  const bool varying = a_array.ndim() == 3 || b_array.ndim() == 3 || !c.is_none();
   const Eigen::VectorXd x = vector_argument(x0, fn, "x0"), g = vector_argument(x_goal, fn, "x_goal");
   std::optional<Eigen::MatrixXd> p;
   if (!P.is_none()) p = matrix_argument(P, fn, "P");
-  const MinimumVarianceResult r = minimum_variance(a, b, k, x, g, T, hold, p);
+  MinimumVarianceResult r;
+  if (varying) {
+    if (T < 2) throw InputError(std::string(fn) + ": T must be >= 2 (time points x_1..x_T), got " + std::to_string(T));
+    const auto steps = static_cast<std::size_t>(T - 1);
+    const std::vector<Eigen::MatrixXd> a =
+      a_array.ndim() == 3 ? steps_argument(a_array) : std::vector<Eigen::MatrixXd>(steps, matrix_argument(A, fn, "A"));
+    const std::vector<Eigen::MatrixXd> b =
+      b_array.ndim() == 3 ? steps_argument(b_array) : std::vector<Eigen::MatrixXd>(steps, matrix_argument(B, fn, "B"));
+    std::vector<Eigen::VectorXd> offsets;
+    if (!c.is_none()) {
+      const Eigen::MatrixXd cm = matrix_argument(c, fn, "c");  // (T-1, nx): row t is c_{t+1}
+      for (Eigen::Index t = 0; t < cm.rows(); ++t) offsets.push_back(cm.row(t).transpose());
+    }
+    r = minimum_variance(a, b, offsets, k, x, g, T, hold, p);
+  } else {
+    r = minimum_variance(matrix_argument(A, fn, "A"), matrix_argument(B, fn, "B"), k, x, g, T, hold, p);
+  }
   py::dict out;
   out["u"] = time_rows(r.u);
   out["mean"] = time_rows(r.mean);
-  out["covariance"] = stacked(r.covariance, a.rows(), a.rows());
+  out["covariance"] = stacked(r.covariance, x.size(), x.size());
   out["objective"] = r.objective;
   out["constraint_residual"] = r.constraint_residual;
   return out;
@@ -227,10 +252,12 @@ void bind_control(py::module_& m) {
         "mean (T, nx), and with simulate > 0 simulated_cost, simulated_cost_se, x (simulate, T, nx),\n"
         "u (simulate, T-1, nu).");
   m.def("minimum_variance", &minimum_variance_dict, py::arg("A"), py::arg("B"), py::arg("k"), py::arg("x0"),
-        py::arg("x_goal"), py::arg("T"), py::arg("hold"), py::arg("P") = py::none(),
+        py::arg("x_goal"), py::arg("T"), py::arg("hold"), py::arg("P") = py::none(), py::arg("c") = py::none(),
         "Harris & Wolpert's (1998) minimum-variance plan: the commands u_1..u_{T-1} of\n"
         "x_{t+1} = A x_t + B (u_t + w_t), Var w_{t,j} = k u_{t,j}^2, that minimise the summed variance of P x_t\n"
-        "over the last `hold` points with P E[x_t] = P x_goal there (P = None: the identity). Returns a dict:\n"
+        "over the last `hold` points with P E[x_t] = P x_goal there (P = None: the identity). Time-varying\n"
+        "affine dynamics x_{t+1} = A_t x_t + B_t (u_t + w_t) + c_t: A (T-1, nx, nx), B (T-1, nx, nu), c (T-1, nx).\n"
+        "Returns a dict:\n"
         "u (T-1, nu), mean (T, nx), covariance (T, nx, nx), objective, constraint_residual.");
 }
 

@@ -174,3 +174,26 @@ def test_time_varying_bad_arguments_are_value_errors_naming_them(index, value, m
     args[index] = value
     with pytest.raises(ValueError, match=message):
         wristlab.kalman_lqg(*args)
+
+
+def test_minimum_variance_on_time_varying_affine_dynamics_meets_its_constraints():
+    """A double integrator whose input gain grows and which drifts (c_t): the plan's mean, propagated
+    here in NumPy, holds the goal over the hold to 1e-10, and the covariance is the forward one."""
+    dt, T, hold = 0.01, 41, 6
+    s = np.linspace(0.0, 1.0, T - 1)
+    A = np.stack([np.array([[1.0, dt], [0.0, 1.0 - 0.2 * dt * si]]) for si in s])
+    B = np.stack([np.array([[0.0], [dt * (1.0 + si)]]) for si in s])
+    c = np.stack([np.array([0.0, 0.05 * dt * si]) for si in s])
+    goal = np.array([1.0, 0.0])
+    r = wristlab.minimum_variance(A, B, 0.5, [0.0, 0.0], goal, T, hold, P=np.array([[1.0, 0.0]]), c=c)
+    x = np.zeros(2)
+    cov = np.zeros((2, 2))
+    for t in range(T - 1):
+        x = A[t] @ x + B[t] @ r["u"][t] + c[t]
+        cov = A[t] @ cov @ A[t].T + 0.5 * r["u"][t, 0] ** 2 * B[t] @ B[t].T
+        if t + 1 >= T - hold:
+            assert abs(x[0] - 1.0) < 1e-10
+    np.testing.assert_allclose(r["mean"][-1], x, atol=1e-12)
+    np.testing.assert_allclose(r["covariance"][-1], cov, rtol=1e-12)
+    with pytest.raises(ValueError, match=r"c\[0\] must have nx = 2"):
+        wristlab.minimum_variance(A, B, 0.5, [0.0, 0.0], goal, T, hold, c=np.zeros((T - 1, 3)))
