@@ -28,19 +28,14 @@ std::shared_ptr<const LocalFunction> local(F f, bool affine = false) {
 //   torque        (q, qdot | qddot)
 //   jerk          (q, qdot, qddot | jerk)
 //   torque change (q, qdot, tau | taudot)
-// Sum of squares of the rows the plan's model costs: all three, or FE and RUD (two_dof).
-template <class V>
-auto costed_squares(const V& v, bool two_dof) {
-  return two_dof ? v[1] * v[1] + v[2] * v[2] : v.squaredNorm();
-}
-
 // The running cost of each problem, on z = (q, qdot, qddot) or (q, qdot, qddot, jerk).
 std::shared_ptr<const LocalFunction> running_cost(const DynamicsModel* m, FreeTrajectoryCost c,
                                                   bool two_dof) {
   switch (c) {
     case FreeTrajectoryCost::kTorque: {
-      // |tau|^2 with tau affine in qddot (the last three inputs): the squared-residual form
-      // nests AD over (q, qdot) only.
+      // |tau|^2 with tau = M(q) qddot + h(q, qdot) affine in qddot (the last three inputs): the
+      // squared-residual form takes second derivatives over (q, qdot) only, and the mixed
+      // (q, qddot) block from M(q) in first-order duals.
       const auto residual = [m, two_dof](const auto& z, auto& r) {
         using S = typename std::decay_t<decltype(z)>::Scalar;
         const Eigen::Matrix<S, 3, 1> q = z.template segment<3>(0), qd = z.template segment<3>(3),
@@ -48,17 +43,21 @@ std::shared_ptr<const LocalFunction> running_cost(const DynamicsModel* m, FreeTr
         r = inverse_dynamics_total(*m, q, qd, qdd);
         if (two_dof) r[0] = S(0.0);
       };
-      return std::make_shared<SquaredResidualFunction<9, 3, 6, decltype(residual)>>(residual);
+      const auto coefficient = [m, two_dof](const auto& x, auto& a) {
+        using S = typename std::decay_t<decltype(x)>::Scalar;
+        const Eigen::Matrix<S, 3, 1> q = x.template head<3>();
+        a = mass_matrix(*m, q);
+        if (two_dof) a.row(0).setConstant(S(0.0));
+      };
+      return std::make_shared<SquaredResidualFunction<9, 3, 6, decltype(residual), decltype(coefficient)>>(
+          residual, coefficient);
     }
     case FreeTrajectoryCost::kTorqueChange:
-      // z = (q, qdot, tau, taudot): the cost is the control's square.
-      return local<12, 1>(
-          [two_dof](const auto& z, auto& y) { y[0] = costed_squares(z.template segment<3>(9), two_dof); });
     case FreeTrajectoryCost::kJerk:
-      return local<12, 1>(
-          [two_dof](const auto& z, auto& y) {
-            y[0] = costed_squares(z.template segment<3>(9), two_dof);
-          });
+      // z = (q, qdot, tau, taudot) or (q, qdot, qddot, jerk): the cost is the control's square,
+      // a constant quadratic.
+      return std::make_shared<InputSquaresFunction<12>>(two_dof ? std::vector<int>{10, 11}
+                                                                : std::vector<int>{9, 10, 11});
   }
   throw InputError("free trajectory: unknown cost");
 }
@@ -84,9 +83,33 @@ Eigen::Matrix<S, 3, 1> plan_acceleration(const DynamicsModel& m, const Eigen::Ma
   return a;
 }
 
+// d plan_acceleration / d tau, the plan's M^-1 (q) by the same Cramer's rule (rows of the
+// cofactors over det); for two_dof the inverse of the FE/RUD block, PS row and column zero.
+template <class S>
+Eigen::Matrix<S, 3, 3> plan_inverse_mass(const DynamicsModel& m, const Eigen::Matrix<S, 3, 1>& q, bool two_dof) {
+  const Eigen::Matrix<S, 3, 3> M = mass_matrix(m, q);
+  Eigen::Matrix<S, 3, 3> w;
+  if (two_dof) {
+    const S det = M(1, 1) * M(2, 2) - M(1, 2) * M(2, 1);
+    w.row(0).setConstant(S(0.0));
+    w(1, 0) = w(2, 0) = S(0.0);
+    w(1, 1) = M(2, 2) / det;
+    w(1, 2) = -M(1, 2) / det;
+    w(2, 1) = -M(2, 1) / det;
+    w(2, 2) = M(1, 1) / det;
+    return w;
+  }
+  const Eigen::Matrix<S, 3, 1> c0 = M.col(0), c1 = M.col(1), c2 = M.col(2);
+  const S det = c0.dot(c1.cross(c2));
+  w.row(0) = (c1.cross(c2) / det).transpose();
+  w.row(1) = (c2.cross(c0) / det).transpose();
+  w.row(2) = (c0.cross(c1) / det).transpose();
+  return w;
+}
+
 // d/dt (q, qdot, tau) = (qdot, plan_acceleration(q, qdot, tau), taudot) on z = (q, qdot, tau,
 // taudot): only the middle rows are nonlinear, and they do not depend on taudot, so AD runs on
-// those 9 inputs only.
+// those 9 inputs only, and second-order AD on (q, qdot) alone (affine in tau).
 struct PlanAcceleration {
   const DynamicsModel* m;
   bool two_dof;
@@ -99,9 +122,22 @@ struct PlanAcceleration {
   }
 };
 
+// The acceleration is affine in tau: its coefficient M^-1 (q), on x = (q, qdot).
+struct PlanInverseMass {
+  const DynamicsModel* m;
+  bool two_dof;
+  template <class X, class A>
+  void operator()(const X& x, A& a) const {
+    using S = typename X::Scalar;
+    const Eigen::Matrix<S, 3, 1> q = x.template head<3>();
+    a = plan_inverse_mass(*m, q, two_dof);
+  }
+};
+
 class TorqueStateDynamics final : public LocalFunction {
  public:
-  TorqueStateDynamics(const DynamicsModel* m, bool two_dof) : acc_(PlanAcceleration{m, two_dof}) {}
+  TorqueStateDynamics(const DynamicsModel* m, bool two_dof)
+      : acc_(PlanAcceleration{m, two_dof}, PlanInverseMass{m, two_dof}) {}
   int inputs() const override { return 12; }
   int outputs() const override { return 9; }
   void evaluate(const double* z, double* y, double* jacobian) const override {
@@ -131,7 +167,8 @@ class TorqueStateDynamics final : public LocalFunction {
   }
 
  private:
-  AutoDiffFunction<9, 3, PlanAcceleration> acc_;
+  // Second derivatives over (q, qdot) only: the acceleration is affine in tau.
+  AffineTailFunction<9, 3, 6, PlanAcceleration, PlanInverseMass> acc_;
 };
 
 // The chain of integrators: d/dt (q, qdot[, qddot]) = (qdot, qddot[, jerk]).

@@ -209,7 +209,9 @@ TEST(LocalFunction, AutoDiffMatchesTheAnalyticDerivatives) {
 
 TEST(LocalFunction, SquaredResidualEqualsTheFullNestedHessian) {
   // r affine in its last two inputs; |r|^2 by both adapters: the same value, gradient and
-  // Hessian to roundoff (the squared-residual form only skips zero and symmetric work).
+  // Hessian to roundoff (the squared-residual form takes second derivatives over the first two
+  // inputs alone and the mixed block from the affine inputs' coefficient; a wrong mixed or
+  // affine block would differ by O(1)).
   const auto r = [](const auto& z, auto& y) {
     using std::cos;
     using std::sin;
@@ -222,7 +224,16 @@ TEST(LocalFunction, SquaredResidualEqualsTheFullNestedHessian) {
     r(z, v);
     y[0] = v.squaredNorm();
   };
-  const SquaredResidualFunction<4, 2, 2, decltype(r)> a(r);
+  // dr/d(z2, z3), the coefficient of the affine inputs.
+  const auto coefficient = [](const auto& x, auto& A) {
+    using std::cos;
+    using std::sin;
+    A(0, 0) = sin(x[0]);
+    A(0, 1) = x[1] * x[1];
+    A(1, 0) = -x[0];
+    A(1, 1) = cos(x[1]);
+  };
+  const SquaredResidualFunction<4, 2, 2, decltype(r), decltype(coefficient)> a(r, coefficient);
   const AutoDiffFunction<4, 1, decltype(sq)> b(sq);
   const double z[4] = {0.3, -0.7, 1.1, 0.4}, w = 1.7;
   double ya, yb, ga[4], gb[4], Ha[16], Hb[16];
@@ -233,6 +244,56 @@ TEST(LocalFunction, SquaredResidualEqualsTheFullNestedHessian) {
   EXPECT_NEAR(ya, yb, 1e-14);
   for (int i = 0; i < 4; ++i) EXPECT_NEAR(ga[i], gb[i], 1e-13) << i;
   for (int i = 0; i < 16; ++i) EXPECT_NEAR(Ha[i], Hb[i], 1e-13) << i;
+}
+
+TEST(LocalFunction, AffineTailEqualsTheFullSecondOrderDuals) {
+  // f affine in its last two inputs, by AffineTailFunction (second derivatives over the first
+  // two, the mixed block from the coefficient) and by AutoDiffFunction (over all four): the
+  // same values, Jacobian and weighted Hessian to roundoff (1e-13 on entries of order 1).
+  const auto f = [](const auto& z, auto& y) {
+    using std::cos;
+    using std::exp;
+    using std::sin;
+    y[0] = sin(z[0]) * z[2] + z[1] * z[1] * z[3] + exp(z[0] * z[1]);
+    y[1] = cos(z[1]) * z[3] - z[0] * z[2] + z[0] * z[1];
+    y[2] = z[0] * z[0] * z[1] * z[3] - z[2];
+  };
+  const auto coefficient = [](const auto& x, auto& A) {
+    using std::cos;
+    using std::sin;
+    A(0, 0) = sin(x[0]);
+    A(0, 1) = x[1] * x[1];
+    A(1, 0) = -x[0];
+    A(1, 1) = cos(x[1]);
+    A(2, 0) = -1.0 + 0.0 * x[0];
+    A(2, 1) = x[0] * x[0] * x[1];
+  };
+  const AffineTailFunction<4, 3, 2, decltype(f), decltype(coefficient)> a(f, coefficient);
+  const AutoDiffFunction<4, 3, decltype(f)> b(f);
+  const double z[4] = {0.3, -0.7, 1.1, 0.4}, w[3] = {1.7, -0.6, 2.3};
+  double ya[3], yb[3], Ja[12], Jb[12], Ha[16], Hb[16];
+  a.evaluate(z, ya, Ja);
+  b.evaluate(z, yb, Jb);
+  ASSERT_TRUE(a.weighted_hessian(z, w, Ha));
+  ASSERT_TRUE(b.weighted_hessian(z, w, Hb));
+  for (int i = 0; i < 3; ++i) EXPECT_NEAR(ya[i], yb[i], 1e-14) << i;
+  for (int i = 0; i < 12; ++i) EXPECT_NEAR(Ja[i], Jb[i], 1e-13) << i;
+  for (int i = 0; i < 16; ++i) EXPECT_NEAR(Ha[i], Hb[i], 1e-13) << i;
+}
+
+TEST(LocalFunction, InputSquaresHasTheClosedFormDerivatives) {
+  // z1^2 + z3^2: gradient 2 z on those inputs, Hessian 2 w on their diagonal, zero elsewhere
+  // (exact in floating point).
+  const InputSquaresFunction<4> f({1, 3});
+  const double z[4] = {0.5, -0.75, 1.25, 0.25}, w = 1.5;  // binary fractions: exact arithmetic
+  double y, g[4], H[16];
+  f.evaluate(z, &y, g);
+  ASSERT_TRUE(f.weighted_hessian(z, &w, H));
+  EXPECT_EQ(y, 0.625);
+  EXPECT_EQ(g[0], 0.0);
+  EXPECT_EQ(g[1], -1.5);
+  EXPECT_EQ(g[3], 0.5);
+  for (int i = 0; i < 16; ++i) EXPECT_EQ(H[i], i == 5 || i == 15 ? 3.0 : 0.0) << i;
 }
 
 }  // namespace
