@@ -17,6 +17,7 @@ void BandedLu::analyze(const Eigen::SparseMatrix<double>& a) {
   ld_ = static_cast<std::size_t>(2 * kl_ + ku_ + 1);
   band_.assign(static_cast<std::size_t>(n_) * ld_, 0.0);
   pivot_.assign(static_cast<std::size_t>(n_), 0);
+  lower_count_.assign(static_cast<std::size_t>(n_), 0);
 }
 
 bool BandedLu::factorize(const Eigen::SparseMatrix<double>& a) {
@@ -32,17 +33,25 @@ bool BandedLu::factorize(const Eigen::SparseMatrix<double>& a) {
       if (std::abs(at(i, j)) > best) best = std::abs(at(i, j)), p = i;
     pivot_[static_cast<std::size_t>(j)] = p;
     if (!(best > 0.0) || !std::isfinite(best)) return false;
-    const int last = std::min(j + kv, n_ - 1);
+    int last = std::min(j + kv, n_ - 1);
     if (p != j)
       for (int c = j; c <= last; ++c) std::swap(at(j, c), at(p, c));
+    // The band is mostly structural zeros: only the rows of L's column down to its last nonzero
+    // and the columns of U's row up to its last nonzero take part (skipping the rest changes no
+    // number: they would subtract zero products).
+    int kz = km;
+    while (kz > 0 && at(j + kz, j) == 0.0) --kz;
+    while (last > j && at(j, last) == 0.0) --last;
+    lower_count_[static_cast<std::size_t>(j)] = kz;
     const double inv = 1.0 / at(j, j);
     double* l = &at(j + 1 < n_ ? j + 1 : j, j);
-    for (int i = 0; i < km; ++i) l[i] *= inv;
+    for (int i = 0; i < kz; ++i) l[i] *= inv;
+    if (kz == 0) continue;
     for (int c = j + 1; c <= last; ++c) {
       const double u = at(j, c);
       if (u == 0.0) continue;
       double* col = &at(j + 1, c);
-      for (int i = 0; i < km; ++i) col[i] -= l[i] * u;
+      for (int i = 0; i < kz; ++i) col[i] -= l[i] * u;
     }
   }
   return true;
@@ -52,7 +61,7 @@ void BandedLu::solve(Eigen::VectorXd& b) const {
   for (int j = 0; j < n_; ++j) {
     const int p = pivot_[static_cast<std::size_t>(j)];
     if (p != j) std::swap(b[j], b[p]);
-    const int km = std::min(kl_, n_ - 1 - j);
+    const int km = lower_count_[static_cast<std::size_t>(j)];
     const double bj = b[j];
     for (int i = 1; i <= km; ++i) b[j + i] -= at(j + i, j) * bj;
   }

@@ -1,9 +1,9 @@
 #include "wristlab/numerics/newton_kkt.hpp"
 
+#include "wristlab/numerics/banded_cholesky.hpp"
 #include "wristlab/numerics/banded_lu.hpp"
 
 #include <Eigen/SparseCore>
-#include <Eigen/SparseCholesky>
 
 #include <algorithm>
 #include <cmath>
@@ -108,39 +108,24 @@ class NewtonSolver {
   std::string second_order_check(const Eigen::VectorXd& x, const Eigen::VectorXd& lambda, bool evaluate) {
     if (evaluate) nlp_.hessian_values(x, 1.0, lambda, hess_.data());
     nlp_.jacobian_values(x, jac_.data());
-    // Both in the free variables' own order (0 .. free_ - 1), the constraints in theirs.
-    std::vector<int> order(static_cast<std::size_t>(n_), -1);
-    {
-      std::vector<std::pair<int, int>> pos;
-      for (int i = 0; i < n_; ++i)
-        if (column_[static_cast<std::size_t>(i)] >= 0) pos.emplace_back(column_[static_cast<std::size_t>(i)], i);
-      std::sort(pos.begin(), pos.end());
-      for (std::size_t k = 0; k < pos.size(); ++k) order[static_cast<std::size_t>(pos[k].second)] = static_cast<int>(k);
-    }
-    std::vector<Eigen::Triplet<double>> th, tj;
+    // H + rho J^T J on the free variables in their own order (0 .. free_ - 1), a band matrix
+    // (the band found in setup()) factorised by a band Cholesky.
     double hmax = 0.0, jmax = 0.0;
-    const auto& hs = nlp_.hessian_structure();
-    for (std::size_t k = 0; k < hs.size(); ++k) {
-      const int r = order[static_cast<std::size_t>(hs[k].row)], c = order[static_cast<std::size_t>(hs[k].col)];
-      if (r < 0 || c < 0) continue;
-      th.emplace_back(r, c, hess_[k]);
-      if (r != c) th.emplace_back(c, r, hess_[k]);
-      hmax = std::max(hmax, std::abs(hess_[k]));
-    }
-    const auto& js = nlp_.jacobian_structure();
-    for (std::size_t k = 0; k < js.size(); ++k) {
-      const int c = order[static_cast<std::size_t>(js[k].col)];
-      if (c < 0) continue;
-      tj.emplace_back(js[k].row, c, jac_[k]);
-      jmax = std::max(jmax, std::abs(jac_[k]));
-    }
-    Eigen::SparseMatrix<double> H(free_, free_), J(m_, free_);
-    H.setFromTriplets(th.begin(), th.end());
-    J.setFromTriplets(tj.begin(), tj.end());
+    for (std::size_t k = 0; k < hess_.size(); ++k)
+      if (hess_free_[k].first >= 0) hmax = std::max(hmax, std::abs(hess_[k]));
+    for (std::size_t k = 0; k < jac_.size(); ++k)
+      if (jac_free_[k] >= 0) jmax = std::max(jmax, std::abs(jac_[k]));
     const double rho = kPenalty * std::max(hmax, 1e-300) / std::max(jmax * jmax, 1e-300);
-    const Eigen::SparseMatrix<double> A = H + rho * Eigen::SparseMatrix<double>(J.transpose() * J);
-    Eigen::SimplicialLLT<Eigen::SparseMatrix<double>> llt(A);
-    if (llt.info() != Eigen::Success) return "the answer is not a strict local minimum (H + rho J^T J is not positive definite)";
+    check_.reset(free_, check_band_);
+    for (std::size_t k = 0; k < hess_.size(); ++k)
+      if (const auto [r, c] = hess_free_[k]; r >= 0) check_.add(r, c, hess_[k]);
+    for (const std::vector<int>& row : jac_rows_)
+      for (std::size_t a = 0; a < row.size(); ++a)
+        for (std::size_t b = 0; b <= a; ++b) {
+          const auto ka = static_cast<std::size_t>(row[a]), kb = static_cast<std::size_t>(row[b]);
+          check_.add(jac_free_[ka], jac_free_[kb], rho * jac_[ka] * jac_[kb]);  // each pair once
+        }
+    if (!check_.factorize()) return "the answer is not a strict local minimum (H + rho J^T J is not positive definite)";
     return "";
   }
 
@@ -167,6 +152,32 @@ class NewtonSolver {
       }
     }
     free_ = free;
+    // The second-order check's matrix H + rho J^T J in the free variables' own order: where each
+    // Hessian and Jacobian value goes, the Jacobian's rows, and the band width.
+    {
+      std::vector<int> own(static_cast<std::size_t>(n_), -1);
+      for (int i = 0; i < n_; ++i) own[static_cast<std::size_t>(i)] = column_[static_cast<std::size_t>(i)];
+      int band = 0;
+      hess_free_.clear();
+      for (const SparseEntry& e : nlp_.hessian_structure()) {
+        const int r = own[static_cast<std::size_t>(e.row)], c = own[static_cast<std::size_t>(e.col)];
+        hess_free_.push_back(r < 0 || c < 0 ? std::pair{-1, -1} : std::pair{r, c});
+        if (r >= 0 && c >= 0) band = std::max(band, std::abs(r - c));
+      }
+      jac_free_.clear();
+      jac_rows_.assign(static_cast<std::size_t>(m_), {});
+      const auto& js = nlp_.jacobian_structure();
+      for (std::size_t k = 0; k < js.size(); ++k) {
+        const int c = own[static_cast<std::size_t>(js[k].col)];
+        jac_free_.push_back(c);
+        if (c >= 0) jac_rows_[static_cast<std::size_t>(js[k].row)].push_back(static_cast<int>(k));
+      }
+      for (const std::vector<int>& row : jac_rows_)
+        for (int a : row)
+          for (int b : row)
+            band = std::max(band, std::abs(jac_free_[static_cast<std::size_t>(a)] - jac_free_[static_cast<std::size_t>(b)]));
+      check_band_ = band;
+    }
     // A banded order of the KKT unknowns: each constraint's multiplier right after the middle one
     // of the free variables it involves (for a collocation in time order: each point's variables,
     // then the defects centred there), so that the band is about half a defect's span (after the
@@ -300,6 +311,11 @@ class NewtonSolver {
   Eigen::SparseMatrix<double> kkt_;
   std::vector<std::pair<int, int>> hess_slot_, jac_slot_;
   BandedLu lu_;  // the KKT matrix is banded in the order above
+  std::vector<std::pair<int, int>> hess_free_;  // each Hessian value's (row, column) among the free variables
+  std::vector<int> jac_free_;                   // each Jacobian value's free column (-1: fixed)
+  std::vector<std::vector<int>> jac_rows_;      // the Jacobian values of each constraint (free columns)
+  int check_band_ = 0;
+  BandedCholesky check_;  // H + rho J^T J
   std::vector<double> hess_, jac_;
   Eigen::VectorXd grad_, g_;
 };

@@ -130,5 +130,29 @@ TEST(NewtonKkt, AnInequalityConstraintIsRefused) {
   EXPECT_EQ(r.summary.message, "newton: constraint 0 is an inequality");
 }
 
+TEST(NewtonKkt, TheSecondOrderCheckRefusesASaddle) {
+  // x'' = u, rest at 0 at both ends, minimise integral (u^2 - c x^2): x = 0 is a KKT point for
+  // every c, a strict minimum while c is below the first eigenvalue of d^4/dt^4 with clamped
+  // ends, (4.7300407)^4 = 500.56 (the clamped beam), and a saddle above it. The check (band
+  // Cholesky of H + rho J^T J) must accept it at c = 100 and refuse it at c = 2000, factors of
+  // 5 and 4 from the threshold, well outside the discretisation's error at N = 20.
+  for (const double c : {100.0, 2000.0}) {
+    OptimalControlProblem p = newton_swing(0.0);
+    p.running_cost = newton_local<3, 1>([c](const auto& z, auto& y) { y[0] = z[2] * z[2] - c * z[0] * z[0]; });
+    p.final_lower = Eigen::Vector3d(0, 0, -kNoBound);
+    p.final_upper = Eigen::Vector3d(0, 0, kNoBound);
+    CollocationOptions co;
+    co.intervals = 20;
+    CollocationNlp nlp(p, co);
+    const SparseNlpResult r = solve_sparse_newton(nlp, nlp.variables_of(newton_zero_guess));
+    if (c < 500.0) {
+      EXPECT_TRUE(r.summary.ok()) << r.summary.message;
+    } else {
+      EXPECT_FALSE(r.summary.ok());
+      EXPECT_NE(r.summary.message.find("not a strict local minimum"), std::string::npos) << r.summary.message;
+    }
+  }
+}
+
 }  // namespace
 }  // namespace wristlab

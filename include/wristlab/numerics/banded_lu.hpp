@@ -34,6 +34,7 @@ class BandedLu {
   std::size_t ld_ = 1;
   std::vector<double> band_;
   std::vector<int> pivot_;
+  std::vector<int> lower_count_;  // per column, the rows of L down to its last nonzero
 };
 
 }  // namespace wristlab
