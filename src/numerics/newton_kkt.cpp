@@ -16,6 +16,9 @@ namespace {
 
 constexpr double kPenalty = 1e4;  // rho = kPenalty max|H| / max|J|^2 in the second-order check
 constexpr int kFreeSteps = 10;  // first iterations whose step is taken whole (the first attempt)
+// The descent attempt's regularisation H + delta I (as Ipopt's: first 1e-4, then x8, at most
+// 1e40; the next iteration starts from a third of the last) and its curvature test.
+constexpr double kDeltaFirst = 1e-4, kDeltaMin = 1e-20, kDeltaMax = 1e40, kCurvature = 1e-8;
 
 // The KKT residuals at (x, lambda): dual |grad f + J^T lambda|_inf (free variables only) and
 // primal |g - g_lower|_inf; grad, g and the Jacobian's values are left in the arguments.
@@ -72,6 +75,31 @@ class NewtonSolver {
       lambda = std::move(lt);
       res = rt;
     }
+    return finish(r, x, lambda, res, it, evaluations);
+  }
+
+  // |c|_1 of constraint values g.
+  double constraint_l1(const Eigen::VectorXd& g) const {
+    double s = 0.0;
+    for (int j = 0; j < m_; ++j) s += std::abs(g[j] - gl_[j]);
+    return s;
+  }
+
+  // dx^T (H + delta I) dx over the free variables, H the last evaluated Hessian (lower triangle).
+  double curvature(const Eigen::VectorXd& dx, double delta) const {
+    double s = 0.0;
+    const auto& hs = nlp_.hessian_structure();
+    for (std::size_t k = 0; k < hs.size(); ++k) {
+      if (hess_free_[k].first < 0) continue;
+      const double v = hess_[k] * dx[hs[k].row] * dx[hs[k].col];
+      s += hs[k].row == hs[k].col ? v : 2.0 * v;
+    }
+    return s + delta * dx.squaredNorm();
+  }
+
+  // After convergence to a KKT point: the second-order check and the bounds.
+  SparseNlpResult finish(SparseNlpResult& r, const Eigen::VectorXd& x, const Eigen::VectorXd& lambda,
+                         const Residual& res, int it, int evaluations) {
     // Converged to a KKT point: it must be a strict local minimum (Newton's method also finds
     // saddles and maxima), checked by the positive definiteness of H + rho J^T J on the free
     // variables, which implies that of the Hessian on the constraints' null space (a check that
@@ -93,8 +121,68 @@ class NewtonSolver {
     return r;
   }
 
+  // The descent attempt: a line-search SQP. The Hessian block is regularised, H + delta I,
+  // until the step has positive curvature, dx^T (H + delta I) dx >= kCurvature |dx|^2 (an
+  // inertia-free test, Chiang and Zavala 2016, as an LU gives no inertia), so that dx descends
+  // the l1 merit f + nu |c|_1 (nu >= 1.1 max|lambda_new|); steps halved until Armijo holds on
+  // it. Without regularisation and with whole steps near the answer it is Newton's method.
+  SparseNlpResult solve_descent(const Eigen::VectorXd& x0) {
+    SparseNlpResult r;
+    r.x = x0;
+    if (const std::string e = setup(x0, r.x); !e.empty()) {
+      r.summary.message = "newton: " + e;
+      return r;
+    }
+    Eigen::VectorXd x = r.x, lambda = Eigen::VectorXd::Zero(m_);
+    Residual res = residual(x, lambda);
+    int it = 0, evaluations = 1;
+    double nu = 0.0, last_delta = 0.0;
+    Eigen::VectorXd g;
+    for (;; ++it) {
+      if (!std::isfinite(res.sum())) return fail(r, x, it, evaluations, "non-finite values");
+      if (res.primal <= o_.constraint_tolerance && res.dual <= o_.tolerance * std::max(1.0, res.gradient))
+        break;
+      if (it >= o_.max_iterations) {
+        r.summary.status = SolverStatus::kMaxIterations;
+        return fail(r, x, it, evaluations, "no convergence within max_iterations");
+      }
+      const Eigen::VectorXd grad = grad_;
+      const double violation = constraint_l1(g_);
+      Eigen::VectorXd dx, lambda_new;
+      double delta = 0.0;
+      for (bool first = true;; first = false) {
+        if (const std::string e = step(x, lambda, dx, lambda_new, delta, first); !e.empty() && delta == 0.0 && e.find("singular") == std::string::npos)
+          return fail(r, x, it, evaluations, e);
+        else if (e.empty() && (curvature(dx, delta) >= kCurvature * dx.squaredNorm() ||
+                               grad.dot(dx) - std::max(nu, 1.1 * lambda_new.cwiseAbs().maxCoeff()) * violation < 0.0))
+          break;  // positive curvature, or a descent direction of the merit already
+        delta = delta == 0.0 ? (last_delta > 0.0 ? std::max(kDeltaMin, last_delta / 3.0) : kDeltaFirst) : 8.0 * delta;
+        if (delta > kDeltaMax) return fail(r, x, it, evaluations, "no regularisation gives a step of positive curvature");
+      }
+      last_delta = delta;
+      nu = std::max(nu, 1.1 * lambda_new.cwiseAbs().maxCoeff());
+      const double phi = nlp_.objective(x) + nu * violation;
+      const double slope = grad.dot(dx) - nu * violation;  // the merit's directional derivative
+      double a = 1.0;
+      Eigen::VectorXd xt;
+      for (;;) {
+        xt = x + a * dx;
+        nlp_.constraint_values(xt, g);
+        const double pt = nlp_.objective(xt) + nu * constraint_l1(g);
+        ++evaluations;
+        if (std::isfinite(pt) && pt <= phi + 1e-4 * a * std::min(slope, 0.0)) break;
+        a *= 0.5;
+        if (a < 1e-10) return fail(r, x, it, evaluations, "the line search found no decrease of the l1 merit");
+      }
+      x = std::move(xt);
+      lambda += a * (lambda_new - lambda);
+      res = residual(x, lambda);
+    }
+    return finish(r, x, lambda, res, it, evaluations);
+  }
+
  private:
-  SparseNlpResult& fail(SparseNlpResult& r, const Eigen::VectorXd& x, int it, int evaluations, const std::string& why) {
+  SparseNlpResult fail(SparseNlpResult& r, const Eigen::VectorXd& x, int it, int evaluations, const std::string& why) {
     if (r.summary.status == SolverStatus::kConverged) r.summary.status = SolverStatus::kFailed;
     r.x = x;
     r.summary.iterations = it;
@@ -238,6 +326,8 @@ class NewtonSolver {
       const int row = con_pos_[static_cast<std::size_t>(e.row)];
       jac_slot_.push_back(c < 0 ? std::pair{-1, -1} : std::pair{slot(row, c), slot(c, row)});
     }
+    for (int c : column_)
+      if (c >= 0) diag_slot_.push_back(slot(c, c));
     lu_.analyze(kkt_);
     hess_.resize(nlp_.hessian_structure().size());
     jac_.resize(nlp_.jacobian_structure().size());
@@ -268,11 +358,14 @@ class NewtonSolver {
   }
 
   // Solves the KKT system at x (grad_, g_, jac_ current) with the Hessian at (x, lambda).
+  // With delta > 0 the Hessian block is H + delta I (H as last evaluated unless `evaluate`).
   std::string step(const Eigen::VectorXd& x, const Eigen::VectorXd& lambda, Eigen::VectorXd& dx,
-                   Eigen::VectorXd& lambda_new) {
+                   Eigen::VectorXd& lambda_new, double delta = 0.0, bool evaluate = true) {
     double* v = kkt_.valuePtr();
     std::fill(v, v + kkt_.nonZeros(), 0.0);
-    nlp_.hessian_values(x, 1.0, lambda, hess_.data());
+    if (evaluate) nlp_.hessian_values(x, 1.0, lambda, hess_.data());
+    if (delta > 0.0)
+      for (int slot : diag_slot_) v[slot] += delta;
     for (std::size_t k = 0; k < hess_.size(); ++k) {
       const auto [a, b] = hess_slot_[k];
       if (a >= 0) v[a] += hess_[k];
@@ -310,6 +403,7 @@ class NewtonSolver {
   std::vector<int> con_pos_;  // the KKT position of each constraint's multiplier
   Eigen::SparseMatrix<double> kkt_;
   std::vector<std::pair<int, int>> hess_slot_, jac_slot_;
+  std::vector<int> diag_slot_;  // the free variables' diagonal entries
   BandedLu lu_;  // the KKT matrix is banded in the order above
   std::vector<std::pair<int, int>> hess_free_;  // each Hessian value's (row, column) among the free variables
   std::vector<int> jac_free_;                   // each Jacobian value's free column (-1: fixed)
@@ -329,18 +423,40 @@ SparseNlpResult solve_sparse_newton(SparseNlp& nlp, const Eigen::VectorXd& x0, c
     r.summary.message = "newton: " + e;
     return r;
   }
-  // Whole first steps (fast where they work: 4-5 iterations), then, if that did not converge,
-  // steps halved from the start until the residual decreases; or the other way round.
+  // The attempts in order: whole first steps (fast where they work: 4-5 iterations), steps
+  // halved from the start until the KKT residual decreases, or the other way round; the descent
+  // attempt (the regularised SQP on the l1 merit) last, or first with newton_descent_first.
+  // Each from x0; the first that converges answers, its message naming the ones before.
   const int whole = std::max(o.newton_whole_steps, 0);
-  SparseNlpResult r = NewtonSolver(nlp, o).solve(x0, whole);
-  if (r.summary.ok()) return r;
-  const std::string first = r.summary.message;
-  const int first_iterations = r.summary.iterations, first_evaluations = r.summary.evaluations;
-  r = NewtonSolver(nlp, o).solve(x0, whole > 0 ? 0 : kFreeSteps);
-  r.summary.iterations += first_iterations;
-  r.summary.evaluations += first_evaluations;
-  if (r.summary.ok())
-    r.summary.message += (whole > 0 ? " (damped; whole steps: " : " (whole steps; damped: ") + first.substr(8) + ")";
+  enum class Attempt { kWhole, kDamped, kDescent };
+  std::vector<Attempt> order = whole > 0 ? std::vector{Attempt::kWhole, Attempt::kDamped}
+                                         : std::vector{Attempt::kDamped, Attempt::kWhole};
+  order.insert(o.newton_descent_first ? order.begin() : order.end(), Attempt::kDescent);
+  const auto name = [](Attempt a) {
+    return a == Attempt::kWhole ? "whole steps" : a == Attempt::kDamped ? "damped" : "descent";
+  };
+  SparseNlpResult r;
+  std::string earlier;
+  int iterations = 0, evaluations = 0;
+  for (std::size_t k = 0; k < order.size(); ++k) {
+    const Attempt a = order[k];
+    NewtonSolver solver(nlp, o);
+    r = a == Attempt::kDescent ? solver.solve_descent(x0)
+                               : solver.solve(x0, a == Attempt::kWhole ? (whole > 0 ? whole : kFreeSteps) : 0);
+    iterations += r.summary.iterations;
+    evaluations += r.summary.evaluations;
+    r.summary.iterations = iterations;
+    r.summary.evaluations = evaluations;
+    if (r.summary.ok()) {
+      if (k > 0) r.summary.message += std::string(" (") + name(a) + "; " + earlier + ")";
+      return r;
+    }
+    if (r.summary.message.rfind("newton: the start", 0) == 0 || r.summary.message.rfind("newton: the problem", 0) == 0 ||
+        r.summary.message.rfind("newton: constraint", 0) == 0)
+      return r;  // does not apply: no other attempt would
+    earlier += (earlier.empty() ? "" : "; ") + std::string(name(a)) + ": " + r.summary.message.substr(8);
+  }
+  r.summary.message = "newton: " + earlier;
   return r;
 }
 

@@ -379,6 +379,12 @@ FreeTrajectory solve_free_trajectory(const Parameters& p, const Target& target, 
   // answer; damped: 5.2 iterations on average), whole steps for the others (damped ones take 13
   // and more iterations for min_torque_change; whole: 4.4).
   so.newton_whole_steps = cost == FreeTrajectoryCost::kTorque ? 0 : 10;
+  // min_torque: the descent attempt first. The damped one stalled at 2 of the 72 targets (335,
+  // 340 deg: at a point where the KKT residual has a local minimum that is not zero; the whole
+  // steps diverged there too, and Ipopt answered); the descent attempt converges at all 72 in
+  // 5.3 iterations on average, to the same answers (1.5e-7 deg from Ipopt's at those two).
+  // min_torque_change keeps whole steps first (the descent attempt takes 16.8 iterations).
+  so.newton_descent_first = cost == FreeTrajectoryCost::kTorque;
   const OptimalControlResult r = solve_optimal_control(fp.problem, fp.guess, co, so);
 
   FreeTrajectory tr;

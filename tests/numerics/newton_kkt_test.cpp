@@ -154,5 +154,21 @@ TEST(NewtonKkt, TheSecondOrderCheckRefusesASaddle) {
   }
 }
 
+TEST(NewtonKkt, TheDescentAttemptAgreesWithIpopt) {
+  // The regularised SQP on the l1 merit as the first attempt: it converges itself (no earlier
+  // attempt named in the message) to the KKT point Ipopt finds, within 1e-8 as above.
+  CollocationOptions co;
+  co.intervals = 20;
+  CollocationNlp a(newton_swing(3.0), co), b(newton_swing(3.0), co);
+  SparseNlpOptions o;
+  o.newton_descent_first = true;
+  const SparseNlpResult newton = solve_sparse_newton(a, a.variables_of(newton_zero_guess), o);
+  const SparseNlpResult ipopt = solve_sparse_ipopt(b, b.variables_of(newton_zero_guess));
+  ASSERT_TRUE(newton.summary.ok()) << newton.summary.message;
+  ASSERT_TRUE(ipopt.summary.ok()) << ipopt.summary.message;
+  EXPECT_EQ(newton.summary.message, "newton: converged");
+  EXPECT_LT((newton.x - ipopt.x).cwiseAbs().maxCoeff(), 1e-8);
+}
+
 }  // namespace
 }  // namespace wristlab

@@ -389,5 +389,25 @@ TEST(FreeTrajectory, ReportsIpoptsNumbersPerTarget) {
   }
 }
 
+TEST(FreeTrajectory, NewtonsDescentAttemptReachesIpoptsAnswerWhereDampedStepsStalled) {
+  // min_torque at 335 and 340 deg, mean parameters: halved Newton steps on the KKT residual
+  // stalled there (a nonzero local minimum of the residual) and whole steps diverged, so Ipopt
+  // used to answer. The descent attempt (regularised SQP on the l1 merit, min_torque's first)
+  // must converge there itself, with no Ipopt fallback, to Ipopt's minimum: 1e-6 deg, issue
+  // 25's tolerance for unchanged predictions (measured: 1.5e-7 deg, Ipopt's own tolerance).
+  const FreeTrajectoryOptions newton = free_trajectory_defaults(FreeTrajectoryCost::kTorque);
+  FreeTrajectoryOptions ipopt = newton;
+  ipopt.nlp.solver = SparseSolver::kIpopt;
+  for (double angle : {335.0, 340.0}) {
+    const Target t = make_target(angle, 15.0);
+    const Prediction a = predict_free_trajectory(mean_parameters(), t, FreeTrajectoryCost::kTorque, newton);
+    const Prediction b = predict_free_trajectory(mean_parameters(), t, FreeTrajectoryCost::kTorque, ipopt);
+    ASSERT_EQ(a.status, PredictionStatus::kOk) << a.reason;
+    ASSERT_EQ(b.status, PredictionStatus::kOk) << b.reason;
+    EXPECT_EQ(a.solver->message, "newton: converged") << angle;
+    for (int j = 0; j < 3; ++j) EXPECT_NEAR(a.posture[j] / kDeg, b.posture[j] / kDeg, 1e-6) << angle;
+  }
+}
+
 }  // namespace
 }  // namespace wristlab

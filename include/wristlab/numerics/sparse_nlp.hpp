@@ -83,6 +83,9 @@ struct SparseNlpOptions {
   /// start); the second attempt, if needed, the other way (numerics/newton_kkt.hpp). Chosen by
   /// the problem's owner, not a config key.
   int newton_whole_steps = 10;
+  /// Newton's descent attempt (a regularised SQP on the l1 merit, numerics/newton_kkt.hpp)
+  /// before the others rather than after them. Chosen by the problem's owner, not a config key.
+  bool newton_descent_first = false;
 
   /// The Ipopt keys of a config (the Hessian is chosen by the problem's owner).
   template <class Fields>
