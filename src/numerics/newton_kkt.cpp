@@ -151,11 +151,13 @@ class NewtonSolver {
       Eigen::VectorXd dx, lambda_new;
       double delta = 0.0;
       for (bool first = true;; first = false) {
-        if (const std::string e = step(x, lambda, dx, lambda_new, delta, first); !e.empty() && delta == 0.0 && e.find("singular") == std::string::npos)
-          return fail(r, x, it, evaluations, e);
-        else if (e.empty() && (curvature(dx, delta) >= kCurvature * dx.squaredNorm() ||
-                               grad.dot(dx) - std::max(nu, 1.1 * lambda_new.cwiseAbs().maxCoeff()) * violation < 0.0))
-          break;  // positive curvature, or a descent direction of the merit already
+        const std::string e = step(x, lambda, dx, lambda_new, delta, first);
+        if (!e.empty() && e.find("singular") == std::string::npos) return fail(r, x, it, evaluations, e);
+        // Accepted: positive curvature, or a descent direction of the merit already (a singular
+        // KKT matrix is regularised too).
+        if (e.empty() && (curvature(dx, delta) >= kCurvature * dx.squaredNorm() ||
+                          grad.dot(dx) - std::max(nu, 1.1 * lambda_new.cwiseAbs().maxCoeff()) * violation < 0.0))
+          break;
         delta = delta == 0.0 ? (last_delta > 0.0 ? std::max(kDeltaMin, last_delta / 3.0) : kDeltaFirst) : 8.0 * delta;
         if (delta > kDeltaMax) return fail(r, x, it, evaluations, "no regularisation gives a step of positive curvature");
       }

@@ -10,6 +10,10 @@
 /// the same numbers as Eigen's AutoDiffScalar at a lower cost) and the Hessians by a second-order dual
 /// number (numerics/dual2.hpp: value, gradient and packed Hessian in one evaluation; it replaced
 /// AutoDiffScalar nested in itself, which took 1.7x the instructions on min_torque).
+/// AffineTailFunction and SquaredResidualFunction take second derivatives over the inputs a
+/// function is nonlinear in only, given the coefficient of the inputs it is affine in (issue
+/// 25: min_torque's inverse dynamics are affine in qddot, min_torque_change's acceleration in
+/// tau); InputSquaresFunction is a constant quadratic in closed form.
 
 #include <Eigen/Core>
 #include <unsupported/Eigen/AutoDiff>

@@ -79,9 +79,10 @@ struct SparseNlpOptions {
   int max_iterations = 500;             ///< Ipopt max_iter; >= 1
   HessianMode hessian = HessianMode::kExact;  ///< falls back to limited memory without has_hessian()
   SparseSolver solver = SparseSolver::kNewton;  ///< solve_sparse_nlp()'s choice
-  /// Newton's first attempt takes whole steps for this many first iterations (0: damped from the
-  /// start); the second attempt, if needed, the other way (numerics/newton_kkt.hpp). Chosen by
-  /// the problem's owner, not a config key.
+  /// Newton's whole-step attempt takes whole steps for this many first iterations; with 0 the
+  /// damped attempt comes before it (then with 10); the descent attempt last, or first with
+  /// newton_descent_first (numerics/newton_kkt.hpp). Chosen by the problem's owner, not a config
+  /// key.
   int newton_whole_steps = 10;
   /// Newton's descent attempt (a regularised SQP on the l1 merit, numerics/newton_kkt.hpp)
   /// before the others rather than after them. Chosen by the problem's owner, not a config key.
