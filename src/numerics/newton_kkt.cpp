@@ -123,9 +123,11 @@ class NewtonSolver {
 
   // The descent attempt: a line-search SQP. The Hessian block is regularised, H + delta I,
   // until the step has positive curvature, dx^T (H + delta I) dx >= kCurvature |dx|^2 (an
-  // inertia-free test, Chiang and Zavala 2016, as an LU gives no inertia), so that dx descends
-  // the l1 merit f + nu |c|_1 (nu >= 1.1 max|lambda_new|); steps halved until Armijo holds on
-  // it. Without regularisation and with whole steps near the answer it is Newton's method.
+  // inertia-free test after Chiang and Zavala 2016, as an LU gives no inertia), or already
+  // descends the l1 merit f + nu |c|_1 (nu >= 1.1 max|lambda_new|; the curvature test alone kept
+  // delta ~1e-8 near the answer, where dx has a normal part, and the convergence linear); steps
+  // halved until Armijo holds on the merit. Without regularisation and with whole steps near
+  // the answer it is Newton's method.
   SparseNlpResult solve_descent(const Eigen::VectorXd& x0) {
     SparseNlpResult r;
     r.x = x0;
