@@ -1,6 +1,7 @@
-// One free-trajectory solve (Ipopt on the Hermite-Simpson transcription) at the default grid,
-// per hypothesis and Hessian, cycling through the 72 targets of the default study (mean
-// parameters, 15 deg). Counters: Ipopt iterations per solve (mean over the run).
+// One free-trajectory solve (Newton's method on the KKT conditions of the Hermite-Simpson
+// transcription, Ipopt where it falls back; or Ipopt alone) at the default grid, per hypothesis
+// and Hessian, cycling through the 72 targets of the default study (mean parameters, 15 deg).
+// Counters: iterations per solve, the share of solves Ipopt answered, failures (means over the run).
 // Run: build/free_trajectory_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 // The whole-run timing of configs/free-trajectory.toml is bench/free_trajectory.sh.
 
