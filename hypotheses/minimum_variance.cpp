@@ -8,6 +8,7 @@
 /// over the hold) leaves the least variance of the two screen coordinates at the end (through the
 /// screen Jacobian at the final posture). docs/hypotheses.md.
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 #include <sstream>
@@ -46,6 +47,7 @@ struct MinimumVarianceOptions {
   double c_sdn = 0.1;           ///< signal-dependent noise: sd = c_sdn |u_j|
   VarianceLinearization linearization = VarianceLinearization::kStart;
   double linearization_tolerance_deg = 1e-3;  ///< final posture change that ends re-linearisation [deg]
+  double command_tolerance = 1e-3;            ///< relative change of the plan's commands that ends it too
   int max_linearizations = 20;                ///< re-linearisations at most per plan
   int anderson_memory = 2;                    ///< iterates Anderson mixing of the commands uses (0: none)
   PsScanOptions scan = default_scan();
@@ -61,6 +63,9 @@ struct MinimumVarianceOptions {
     f("linearization", linearization, "where the plant of each plan is linearised");
     f("linearization_tolerance_deg", linearization_tolerance_deg, Range{1e-12, 10.0}, "deg",
       "largest change of the final posture of the mean command's nonlinear movement that ends the re-linearisation");
+    f("command_tolerance", command_tolerance, Range{1e-12, 1.0}, "",
+      "largest relative change |u_plan - u_nominal| / |u_plan| of the plan's commands that ends the re-linearisation too "
+      "(the endpoint variance the search compares is that of a plan converged to about this)");
     f("max_linearizations", max_linearizations, Range{1, 1000}, "", "re-linearisations at most per plan (a warning when reached)");
     f("anderson_memory", anderson_memory, Range{0, 20}, "",
       "with linearization = \"mean\": past iterates whose residuals Anderson mixing of the plan's commands uses (0: the plain iteration)");
@@ -114,13 +119,14 @@ void linearize_plan(const DynamicsModel& model, const WristPlant& plant, const s
 }
 
 // The plan to rest at q on the nonlinear plant linearised along the movement of its mean
-// command, iterated until that movement's final posture changes by less than tolerance_rad: the
+// command, iterated until that movement's final posture changes by less than tolerance_rad and
+// the plan's commands differ from those it was made along by less than command_tolerance: the
 // commands of each plan, extrapolated by Anderson mixing over the last iterates, give the next
 // nominal movement (their open loop on the nonlinear plant). `warm` (the commands of a plan to a
 // nearby posture, or empty) is the first nominal; empty starts at rest.
 LinearizedPlan plan_along_mean(const DynamicsModel& model, const WristPlant& plant, const Eigen::Vector3d& q, double k,
-                               int T, int hold, double tolerance_rad, int max_linearizations, int anderson_memory,
-                               const Eigen::MatrixXd& warm) {
+                               int T, int hold, double tolerance_rad, double command_tolerance, int max_linearizations,
+                               int anderson_memory, const Eigen::MatrixXd& warm) {
   const WristState x_goal = nonlinear_rest_state(model, plant, q);
   const auto steps = static_cast<std::size_t>(T - 1);
   std::vector<WristState> x(static_cast<std::size_t>(T), WristState::Zero());
@@ -149,9 +155,11 @@ LinearizedPlan plan_along_mean(const DynamicsModel& model, const WristPlant& pla
     // The plan's mean final posture on the plant it was made on: its goal's, as the constraints
     // hold it. Convergence is read on the nonlinear movement of the plan's commands.
     const Eigen::VectorXd planned = Eigen::Map<const Eigen::VectorXd>(lp.plan.u.data(), lp.plan.u.size());
+    // The fixed-point residual: the plan against the commands whose movement it was made along.
+    const double command_change = (planned - commands).norm() / std::max(planned.norm(), 1e-300);
     roll_out(planned);
     const Eigen::Vector3d final = x.back().head<3>();
-    lp.settled = (final - last_final).cwiseAbs().maxCoeff() <= tolerance_rad;
+    lp.settled = (final - last_final).cwiseAbs().maxCoeff() <= tolerance_rad && command_change <= command_tolerance;
     if (lp.settled || lp.linearizations >= max_linearizations) break;
     last_final = final;
     commands = anderson.next(commands, planned);
@@ -182,8 +190,8 @@ class MinimumVarianceHypothesis final : public Hypothesis {
     // linearised along the movement of its mean command.
     auto plan_to = [&](const Eigen::Vector3d& q) {
       if (!iterative) return minimum_variance(A, B, k, x0, Eigen::VectorXd(rest_state(plant, q)), T, hold);
-      last = plan_along_mean(model, plant, q, k, T, hold, o_.linearization_tolerance_deg * kDeg, o_.max_linearizations,
-                             o_.anderson_memory, warm);
+      last = plan_along_mean(model, plant, q, k, T, hold, o_.linearization_tolerance_deg * kDeg, o_.command_tolerance,
+                             o_.max_linearizations, o_.anderson_memory, warm);
       warm = last.plan.u;  // the next posture of the search is near: its plan starts from this one
       ++plans;
       total_linearizations += last.linearizations;
@@ -248,7 +256,7 @@ class MinimumVarianceHypothesis final : public Hypothesis {
       pred.diagnostics["mean_linearizations_per_plan"] = static_cast<double>(total_linearizations) / plans;
       if (!last.settled) {
         pred.status = PredictionStatus::kWarning;
-        pred.reason = (pred.reason.empty() ? "" : pred.reason + "; ") + "the plan's movement did not converge in max_linearizations = " +
+        pred.reason = (pred.reason.empty() ? "" : pred.reason + "; ") + "the plan (its final posture and commands) did not converge in max_linearizations = " +
                       std::to_string(o_.max_linearizations);
       }
       pred.diagnostics["unsettled_plans"] = unsettled;
