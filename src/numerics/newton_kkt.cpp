@@ -35,18 +35,13 @@ class NewtonSolver {
   // free_steps: how many first iterations take the whole Newton step (unless non-finite).
   SparseNlpResult solve(const Eigen::VectorXd& x0, int free_steps) {
     SparseNlpResult r;
-    r.x = x0;
-    if (const std::string e = setup(x0, r.x); !e.empty()) {
-      r.summary.message = "newton: " + e;
-      return r;
-    }
+    if (!start(x0, r)) return r;
     Eigen::VectorXd x = r.x, lambda = Eigen::VectorXd::Zero(m_);
     Residual res = residual(x, lambda);
     int it = 0, evaluations = 1;
     for (;; ++it) {
       if (!std::isfinite(res.sum())) return fail(r, x, it, evaluations, "non-finite values");
-      if (res.primal <= o_.constraint_tolerance && res.dual <= o_.tolerance * std::max(1.0, res.gradient))
-        break;
+      if (converged(res)) break;
       if (it >= o_.max_iterations) {
         r.summary.status = SolverStatus::kMaxIterations;
         return fail(r, x, it, evaluations, "no convergence within max_iterations");
@@ -130,11 +125,7 @@ class NewtonSolver {
   // the answer it is Newton's method.
   SparseNlpResult solve_descent(const Eigen::VectorXd& x0) {
     SparseNlpResult r;
-    r.x = x0;
-    if (const std::string e = setup(x0, r.x); !e.empty()) {
-      r.summary.message = "newton: " + e;
-      return r;
-    }
+    if (!start(x0, r)) return r;
     Eigen::VectorXd x = r.x, lambda = Eigen::VectorXd::Zero(m_);
     Residual res = residual(x, lambda);
     int it = 0, evaluations = 1;
@@ -142,8 +133,7 @@ class NewtonSolver {
     Eigen::VectorXd g;
     for (;; ++it) {
       if (!std::isfinite(res.sum())) return fail(r, x, it, evaluations, "non-finite values");
-      if (res.primal <= o_.constraint_tolerance && res.dual <= o_.tolerance * std::max(1.0, res.gradient))
-        break;
+      if (converged(res)) break;
       if (it >= o_.max_iterations) {
         r.summary.status = SolverStatus::kMaxIterations;
         return fail(r, x, it, evaluations, "no convergence within max_iterations");
@@ -219,6 +209,22 @@ class NewtonSolver {
         }
     if (!check_.factorize()) return "the answer is not a strict local minimum (H + rho J^T J is not positive definite)";
     return "";
+  }
+
+  // The KKT conditions hold to the tolerances (the dual one relative to the gradient's size).
+  bool converged(const Residual& res) const {
+    return res.primal <= o_.constraint_tolerance && res.dual <= o_.tolerance * std::max(1.0, res.gradient);
+  }
+
+  // The start of an attempt: r.x = x0 with its fixed variables set, or false with r's message
+  // saying why Newton's method does not apply.
+  bool start(const Eigen::VectorXd& x0, SparseNlpResult& r) {
+    r.x = x0;
+    if (const std::string e = setup(x0, r.x); !e.empty()) {
+      r.summary.message = "newton: " + e;
+      return false;
+    }
+    return true;
   }
 
   // Applicability, the fixed variables set in x, and the KKT matrix's pattern.

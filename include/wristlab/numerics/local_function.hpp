@@ -35,6 +35,16 @@ void unpack_symmetric(const Packed& packed, Out& out) {
     for (int i = 0; i <= j; ++i, ++p) out(i, j) = out(j, i) = packed[p];
 }
 
+/// y = f(z) in plain doubles, for an evaluation without derivatives: f(z, y) with Eigen vectors
+/// of sizes NIn and NOut.
+template <int NIn, int NOut, class F>
+void evaluate_values(const F& f, const double* z, double* y) {
+  const Eigen::Matrix<double, NIn, 1> zd = Eigen::Map<const Eigen::Matrix<double, NIn, 1>>(z);
+  Eigen::Matrix<double, NOut, 1> yd;
+  f(zd, yd);
+  for (int r = 0; r < NOut; ++r) y[r] = yd[r];
+}
+
 /// y = f(z), z of size inputs(), y of size outputs(). Implementations are immutable and
 /// thread-safe.
 class LocalFunction {
@@ -73,10 +83,7 @@ class AutoDiffFunction final : public LocalFunction {
 
   void evaluate(const double* z, double* y, double* jacobian) const override {
     if (!jacobian) {
-      const Eigen::Matrix<double, NIn, 1> zd = Eigen::Map<const Eigen::Matrix<double, NIn, 1>>(z);
-      Eigen::Matrix<double, NOut, 1> yd;
-      f_(zd, yd);
-      for (int r = 0; r < NOut; ++r) y[r] = yd[r];
+      evaluate_values<NIn, NOut>(f_, z, y);
       return;
     }
     Eigen::Matrix<First, NIn, 1> za;
@@ -179,10 +186,7 @@ class AffineTailFunction final : public LocalFunction {
 
   void evaluate(const double* z, double* y, double* jacobian) const override {
     if (!jacobian) {
-      const Eigen::Matrix<double, NIn, 1> zd = Eigen::Map<const Eigen::Matrix<double, NIn, 1>>(z);
-      Eigen::Matrix<double, NOut, 1> yd;
-      f_(zd, yd);
-      for (int r = 0; r < NOut; ++r) y[r] = yd[r];
+      evaluate_values<NIn, NOut>(f_, z, y);
       return;
     }
     using D = Dual<NNonlinear>;
