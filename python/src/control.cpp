@@ -3,6 +3,7 @@
 // published kalman_lqg code (3-D arrays with the matrix index last).
 #include "bindings.hpp"
 
+#include <array>
 #include <optional>
 #include <string>
 
@@ -44,6 +45,19 @@ Eigen::VectorXd vector_argument(const py::handle& value, const char* fn, const c
   return x;
 }
 
+// The matrices of a 3-D array taken along `axis` (0: shape (n, r, c); 2: shape (r, c, n)).
+std::vector<Eigen::MatrixXd> matrices_along(const Array& a, int axis) {
+  const int rows = axis == 0 ? 1 : 0, cols = axis == 2 ? 1 : 2;
+  std::vector<Eigen::MatrixXd> out(static_cast<std::size_t>(a.shape(axis)), Eigen::MatrixXd(a.shape(rows), a.shape(cols)));
+  auto v = a.unchecked<3>();
+  std::array<py::ssize_t, 3> at{};
+  for (at[axis] = 0; at[axis] < a.shape(axis); ++at[axis])
+    for (at[rows] = 0; at[rows] < a.shape(rows); ++at[rows])
+      for (at[cols] = 0; at[cols] < a.shape(cols); ++at[cols])
+        out[static_cast<std::size_t>(at[axis])](at[rows], at[cols]) = v(at[0], at[1], at[2]);
+  return out;
+}
+
 // A stack of matrices, the matrix index last: shape (r, c, n); a 2-D (r, c) is one matrix.
 std::vector<Eigen::MatrixXd> stack_argument(const py::handle& value, const char* fn, const char* name) {
   const Array a = real_array(value, fn, name);
@@ -51,12 +65,7 @@ std::vector<Eigen::MatrixXd> stack_argument(const py::handle& value, const char*
   if (a.ndim() != 3)
     throw InputError(std::string(fn) + ": " + name + " must be a 3-D array (rows, columns, count), got " +
                      std::to_string(a.ndim()) + " dimensions");
-  std::vector<Eigen::MatrixXd> out(static_cast<std::size_t>(a.shape(2)), Eigen::MatrixXd(a.shape(0), a.shape(1)));
-  auto v = a.unchecked<3>();
-  for (py::ssize_t k = 0; k < a.shape(2); ++k)
-    for (py::ssize_t i = 0; i < a.shape(0); ++i)
-      for (py::ssize_t j = 0; j < a.shape(1); ++j) out[static_cast<std::size_t>(k)](i, j) = v(i, j, k);
-  return out;
+  return matrices_along(a, 2);
 }
 
 // Matrices of one size as an array (count, rows, cols).
@@ -89,14 +98,19 @@ py::array_t<double> trial_rows(const std::vector<Eigen::MatrixXd>& trials) {
   return out;
 }
 
-// A matrix per step, the time index first: shape (steps, r, c).
-std::vector<Eigen::MatrixXd> steps_argument(const Array& a) {
-  std::vector<Eigen::MatrixXd> out(static_cast<std::size_t>(a.shape(0)), Eigen::MatrixXd(a.shape(1), a.shape(2)));
-  auto v = a.unchecked<3>();
-  for (py::ssize_t k = 0; k < a.shape(0); ++k)
-    for (py::ssize_t i = 0; i < a.shape(1); ++i)
-      for (py::ssize_t j = 0; j < a.shape(2); ++j) out[static_cast<std::size_t>(k)](i, j) = v(k, i, j);
-  return out;
+// A plant matrix (A or B), 2-D (r, c) or per step 3-D (T-1, r, c); `shape` names r and c.
+Array plant_array(const py::handle& value, const char* fn, const char* name, const char* shape) {
+  const Array a = real_array(value, fn, name);
+  if (a.ndim() != 2 && a.ndim() != 3)
+    throw InputError(std::string(fn) + ": " + name + " must be a 2-D array (" + shape + ") or a 3-D array (T-1, " + shape +
+                     "), got " + std::to_string(a.ndim()) + " dimensions");
+  return a;
+}
+
+// A plant matrix per step: the 3-D array's, the time index first, or the 2-D one repeated.
+std::vector<Eigen::MatrixXd> per_step(const Array& a, const py::handle& value, const char* fn, const char* name,
+                                      std::size_t steps) {
+  return a.ndim() == 3 ? matrices_along(a, 0) : std::vector<Eigen::MatrixXd>(steps, matrix_argument(value, fn, name));
 }
 
 // The control-noise matrices per step: shape (steps, nx, nu, nc), the step first and the noise
@@ -121,13 +135,8 @@ py::dict kalman_lqg_dict(const py::handle& A, const py::handle& B, const py::han
   const char* fn = "kalman_lqg";
   // A, B (2-D) and C (3-D) time-invariant, or A, B (3-D) and C (4-D) with the step first: the
   // time-varying problem, used when any of the three varies.
-  const Array a_array = real_array(A, fn, "A"), b_array = real_array(B, fn, "B"), c_array = real_array(C, fn, "C");
-  if (a_array.ndim() != 2 && a_array.ndim() != 3)
-    throw InputError(std::string(fn) + ": A must be a 2-D array (nx, nx) or a 3-D array (T-1, nx, nx), got " +
-                     std::to_string(a_array.ndim()) + " dimensions");
-  if (b_array.ndim() != 2 && b_array.ndim() != 3)
-    throw InputError(std::string(fn) + ": B must be a 2-D array (nx, nu) or a 3-D array (T-1, nx, nu), got " +
-                     std::to_string(b_array.ndim()) + " dimensions");
+  const Array a_array = plant_array(A, fn, "A", "nx, nx"), b_array = plant_array(B, fn, "B", "nx, nu");
+  const Array c_array = real_array(C, fn, "C");
   if (c_array.ndim() < 2 || c_array.ndim() > 4)
     throw InputError(std::string(fn) + ": C must be a 3-D array (nx, nu, nc) or a 4-D array (T-1, nx, nu, nc), got " +
                      std::to_string(c_array.ndim()) + " dimensions");
@@ -154,8 +163,8 @@ py::dict kalman_lqg_dict(const py::handle& A, const py::handle& B, const py::han
   o.threads = threads;
   const auto steps = static_cast<std::size_t>(q.size() > 0 ? q.size() - 1 : 0);
   if (varying) {
-    a_steps = a_array.ndim() == 3 ? steps_argument(a_array) : std::vector<Eigen::MatrixXd>(steps, matrix_argument(A, fn, "A"));
-    b_steps = b_array.ndim() == 3 ? steps_argument(b_array) : std::vector<Eigen::MatrixXd>(steps, matrix_argument(B, fn, "B"));
+    a_steps = per_step(a_array, A, fn, "A", steps);
+    b_steps = per_step(b_array, B, fn, "B", steps);
     if (c_array.ndim() == 4) {
       c_steps = noise_steps_argument(c_array);
     } else {
@@ -199,13 +208,7 @@ py::dict minimum_variance_dict(const py::handle& A, const py::handle& B, double 
   const char* fn = "minimum_variance";
   // A (nx, nx) and B (nx, nu), or per step A (T-1, nx, nx), B (T-1, nx, nu) and the affine term
   // c (T-1, nx): the time-varying call when any of them is given per step.
-  const Array a_array = real_array(A, fn, "A"), b_array = real_array(B, fn, "B");
-  if (a_array.ndim() != 2 && a_array.ndim() != 3)
-    throw InputError(std::string(fn) + ": A must be a 2-D array (nx, nx) or a 3-D array (T-1, nx, nx), got " +
-                     std::to_string(a_array.ndim()) + " dimensions");
-  if (b_array.ndim() != 2 && b_array.ndim() != 3)
-    throw InputError(std::string(fn) + ": B must be a 2-D array (nx, nu) or a 3-D array (T-1, nx, nu), got " +
-                     std::to_string(b_array.ndim()) + " dimensions");
+  const Array a_array = plant_array(A, fn, "A", "nx, nx"), b_array = plant_array(B, fn, "B", "nx, nu");
   const bool varying = a_array.ndim() == 3 || b_array.ndim() == 3 || !c.is_none();
   const Eigen::VectorXd x = vector_argument(x0, fn, "x0"), g = vector_argument(x_goal, fn, "x_goal");
   std::optional<Eigen::MatrixXd> p;
@@ -214,10 +217,7 @@ py::dict minimum_variance_dict(const py::handle& A, const py::handle& B, double 
   if (varying) {
     if (T < 2) throw InputError(std::string(fn) + ": T must be >= 2 (time points x_1..x_T), got " + std::to_string(T));
     const auto steps = static_cast<std::size_t>(T - 1);
-    const std::vector<Eigen::MatrixXd> a =
-      a_array.ndim() == 3 ? steps_argument(a_array) : std::vector<Eigen::MatrixXd>(steps, matrix_argument(A, fn, "A"));
-    const std::vector<Eigen::MatrixXd> b =
-      b_array.ndim() == 3 ? steps_argument(b_array) : std::vector<Eigen::MatrixXd>(steps, matrix_argument(B, fn, "B"));
+    const std::vector<Eigen::MatrixXd> a = per_step(a_array, A, fn, "A", steps), b = per_step(b_array, B, fn, "B", steps);
     std::vector<Eigen::VectorXd> offsets;
     if (!c.is_none()) {
       const Eigen::MatrixXd cm = matrix_argument(c, fn, "c");  // (T-1, nx): row t is c_{t+1}
