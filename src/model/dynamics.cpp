@@ -3,12 +3,12 @@
 #include <Eigen/Cholesky>
 #include <Eigen/Geometry>
 #include <cmath>
-#include <unsupported/Eigen/AutoDiff>
 
 #include "wristlab/common/error.hpp"
 #include "wristlab/common/units.hpp"
 #include "wristlab/model/distal_body.hpp"
 #include "wristlab/model/dynamics_kernel.hpp"
+#include "wristlab/numerics/dual.hpp"
 
 namespace wristlab {
 namespace {
@@ -230,24 +230,32 @@ Eigen::Vector3d forward_acceleration(const DynamicsModel& m, const Eigen::Vector
   return d.mass_matrix.llt().solve(tau - d.torques.total);
 }
 
+ForwardAccelerationDerivatives forward_acceleration_derivatives(const DynamicsModel& m, const Eigen::Vector3d& q,
+                                                                const Eigen::Vector3d& qd, const Eigen::Vector3d& tau) {
+  // tau = ID(q, qd, qdd(q, qd)) for all (q, qd), so 0 = dID/d(q, qd) + M dqdd/d(q, qd).
+  const StateDynamics d = full_dynamics(m, q, qd, Eigen::Vector3d::Zero());
+  const Eigen::LLT<Eigen::Matrix3d> llt(d.mass_matrix);
+  ForwardAccelerationDerivatives out;
+  out.qdd = llt.solve(tau - d.torques.total);
+  using D6 = Dual<6>;
+  Eigen::Matrix<D6, 3, 1> qx, qdx;
+  for (int i = 0; i < 3; ++i) {
+    qx[i] = D6::variable(q[i], i);
+    qdx[i] = D6::variable(qd[i], 3 + i);
+  }
+  const Eigen::Matrix<D6, 3, 1> id = inverse_dynamics_total<D6>(m, qx, qdx, out.qdd.cast<D6>().eval());
+  Eigen::Matrix<double, 3, 6> did;
+  for (int i = 0; i < 3; ++i) did.row(i) = id[i].derivative.head<6>().transpose();
+  out.d_state = -llt.solve(did);
+  out.d_torque = llt.solve(Eigen::Matrix3d::Identity());
+  return out;
+}
+
 Eigen::Matrix<double, 3, 6> forward_acceleration_jacobian(const DynamicsModel& m,
                                                           const Eigen::Vector3d& q,
                                                           const Eigen::Vector3d& qd,
                                                           const Eigen::Vector3d& tau) {
-  // tau = ID(q, qd, qdd(q, qd)) for all (q, qd), so 0 = dID/d(q, qd) + M dqdd/d(q, qd).
-  const StateDynamics d = full_dynamics(m, q, qd, Eigen::Vector3d::Zero());
-  const Eigen::LLT<Eigen::Matrix3d> llt(d.mass_matrix);
-  const Eigen::Vector3d qdd = llt.solve(tau - d.torques.total);
-  using Dual = Eigen::AutoDiffScalar<Eigen::Matrix<double, 6, 1>>;
-  Eigen::Matrix<Dual, 3, 1> qx, qdx;
-  for (int i = 0; i < 3; ++i) {
-    qx[i] = Dual(q[i], 6, i);
-    qdx[i] = Dual(qd[i], 6, 3 + i);
-  }
-  const Eigen::Matrix<Dual, 3, 1> id = inverse_dynamics_total(m, qx, qdx, qdd.cast<Dual>().eval());
-  Eigen::Matrix<double, 3, 6> did;
-  for (int i = 0; i < 3; ++i) did.row(i) = id[i].derivatives().transpose();
-  return -llt.solve(did);
+  return forward_acceleration_derivatives(m, q, qd, tau).d_state;
 }
 
 double kinetic_energy(const DynamicsModel& m, const Eigen::Vector3d& q, const Eigen::Vector3d& qd) {

@@ -2,12 +2,10 @@
 
 #include <unsupported/Eigen/MatrixFunctions>
 
-#include <Eigen/Cholesky>
 #include <cmath>
 
 #include "wristlab/common/error.hpp"
 #include "wristlab/model/dynamics.hpp"
-#include "wristlab/numerics/dual.hpp"
 
 namespace wristlab {
 
@@ -43,27 +41,17 @@ WristState wrist_rhs(const DynamicsModel& model, const WristPlant& plant, const 
   const Eigen::Vector3d q = plant.linear.posture + x.head<3>();
   const Eigen::Vector3d qd = x.segment<3>(3);
   const Eigen::Vector3d tau = x.tail<3>();
-  const Eigen::LLT<Eigen::Matrix3d> llt(mass_matrix<double>(model, q));
-  const Eigen::Vector3d bias = inverse_dynamics_total<double>(model, q, qd, Eigen::Vector3d::Zero());
-  const Eigen::Vector3d qdd = llt.solve(plant.linear.holding_torque + tau - bias);
+  const Eigen::Vector3d torque = plant.linear.holding_torque + tau;
+  ForwardAccelerationDerivatives fd;
+  if (J) fd = forward_acceleration_derivatives(model, q, qd, torque);
+  else fd.qdd = forward_acceleration(model, q, qd, torque);
   WristState f;
-  f << qd, qdd, (u - tau) / plant.tau_muscle_s;
+  f << qd, fd.qdd, (u - tau) / plant.tau_muscle_s;
   if (J) {
-    // tau_total = ID(q, qd, qdd(q, qd)) for all (q, qd): dqdd/d(q, qd) = -M^-1 dID/d(q, qd).
-    using D6 = Dual<6>;
-    Eigen::Matrix<D6, 3, 1> qx, qdx;
-    for (int i = 0; i < 3; ++i) {
-      qx[i] = D6::variable(q[i], i);
-      qdx[i] = D6::variable(qd[i], 3 + i);
-    }
-    const Eigen::Matrix<D6, 3, 1> qddx = qdd.cast<D6>();
-    const Eigen::Matrix<D6, 3, 1> id = inverse_dynamics_total<D6>(model, qx, qdx, qddx);
-    Eigen::Matrix<double, 3, 6> did;
-    for (int i = 0; i < 3; ++i) did.row(i) = id[i].derivative.head<6>().transpose();
     J->setZero();
     J->block<3, 3>(0, 3).setIdentity();
-    J->block<3, 6>(3, 0) = -llt.solve(did);
-    J->block<3, 3>(3, 6) = llt.solve(Eigen::Matrix3d::Identity());
+    J->block<3, 6>(3, 0) = fd.d_state;
+    J->block<3, 3>(3, 6) = fd.d_torque;
     J->block<3, 3>(6, 6) = -Eigen::Matrix3d::Identity() / plant.tau_muscle_s;
     J->block<3, 3>(6, 9) = Eigen::Matrix3d::Identity() / plant.tau_muscle_s;
   }

@@ -139,8 +139,17 @@ inline Eigen::Vector3d inverse_dynamics_total(const DynamicsModel& m, const Eige
 /// Forward dynamics of the full model: qddot = M^-1 (tau - c - B qdot - K q - g) [rad/s^2].
 Eigen::Vector3d forward_acceleration(const DynamicsModel& m, const Eigen::Vector3d& q,
                                      const Eigen::Vector3d& qd, const Eigen::Vector3d& tau);
-/// Its Jacobian at fixed tau, d qddot / d(q, qdot) = -M^-1 d tau_ID / d(q, qdot) with tau_ID the
-/// inverse dynamics at (q, qdot, qddot) (3 x 6; by dual numbers through the kernel).
+/// Forward dynamics with its derivatives: qddot, d qddot / d(q, qdot) = -M^-1 d tau_ID / d(q, qdot)
+/// with tau_ID the inverse dynamics at (q, qdot, qddot) (3 x 6; by dual numbers through the
+/// kernel), and d qddot / d tau = M^-1.
+struct ForwardAccelerationDerivatives {
+  Eigen::Vector3d qdd;
+  Eigen::Matrix<double, 3, 6> d_state;
+  Eigen::Matrix3d d_torque;
+};
+ForwardAccelerationDerivatives forward_acceleration_derivatives(const DynamicsModel& m, const Eigen::Vector3d& q,
+                                                                const Eigen::Vector3d& qd, const Eigen::Vector3d& tau);
+/// Its Jacobian at fixed tau, d qddot / d(q, qdot) (forward_acceleration_derivatives().d_state).
 Eigen::Matrix<double, 3, 6> forward_acceleration_jacobian(const DynamicsModel& m,
                                                           const Eigen::Vector3d& q,
                                                           const Eigen::Vector3d& qd,
