@@ -1,29 +1,32 @@
 /// \file minimum_variance.cpp
 /// Minimum endpoint variance (Harris & Wolpert 1998): the wrist linearised at the start posture
-/// (or, with linearization = "mean", the nonlinear wrist re-linearised along the movement of each
-/// plan's mean command until its final posture converges), driven through a first-order torque
-/// filter by a command with signal-dependent noise (sd c_sdn |u_j|), moves in duration_s and holds for hold_s; among the final postures that point
-/// at the target (the pointing curve of Eq. 3-7/3-8, parameterised by alpha) the hypothesis picks
-/// the one whose minimum-variance plan (numerics/minimum_variance.hpp, the full rest state held
-/// over the hold) leaves the least variance of the two screen coordinates at the end (through the
-/// screen Jacobian at the final posture). docs/hypotheses.md.
+/// (or, with linearization = "mean", the nonlinear wrist linearised along each plan's own
+/// movement, study/self_linearized_plans.hpp), driven through a first-order torque filter by a
+/// command with signal-dependent noise (sd c_sdn |u_j|), moves in duration_s and holds for
+/// hold_s; among the final postures that point at the target (the pointing curve of Eq. 3-7/3-8,
+/// parameterised by alpha) the hypothesis picks the one whose minimum-variance plan
+/// (numerics/minimum_variance.hpp, the full rest state held over the hold) leaves the least
+/// variance of the two screen coordinates at the end (through the screen Jacobian at the final
+/// posture). docs/hypotheses.md.
 
 #include <algorithm>
 #include <cmath>
 #include <memory>
+#include <optional>
 #include <sstream>
 
 #include "wristlab/common/error.hpp"
 #include "wristlab/common/units.hpp"
 #include "wristlab/hypotheses/builtin.hpp"
 #include "wristlab/model/kinematics.hpp"
-#include "wristlab/numerics/anderson_mixing.hpp"
 #include "wristlab/numerics/minimum_variance.hpp"
+#include "wristlab/numerics/newton_krylov.hpp"
+#include "wristlab/numerics/random.hpp"
 #include "wristlab/numerics/scalar_search.hpp"
 #include "wristlab/study/static_posture.hpp"
+#include "wristlab/study/self_linearized_plans.hpp"
 #include "wristlab/study/stochastic_plant.hpp"
 #include "wristlab/study/trials.hpp"
-#include "wristlab/numerics/random.hpp"
 
 namespace wristlab {
 namespace {
@@ -31,12 +34,12 @@ namespace {
 /// Where the plant of the plan is linearised.
 enum class VarianceLinearization {
   kStart,  ///< at the start posture once
-  kMean,   ///< along the nonlinear movement of the mean command, until it converges
+  kMean,   ///< along the nonlinear movement of the plan's own commands
 };
 constexpr std::array<Spelling<VarianceLinearization>, 2> option_spellings(VarianceLinearization) {
   return {{{VarianceLinearization::kStart, "start", "the plant linearised at the start posture once"},
            {VarianceLinearization::kMean, "mean",
-            "the nonlinear plant re-linearised along the movement of the mean command until its final posture converges"}}};
+            "the nonlinear plant linearised along the movement of the plan's own commands (a fixed point, by Newton-Krylov continued from the start posture)"}}};
 }
 
 struct MinimumVarianceOptions {
@@ -46,10 +49,9 @@ struct MinimumVarianceOptions {
   double tau_muscle_s = 0.04;   ///< torque filter time constant [s]
   double c_sdn = 0.1;           ///< signal-dependent noise: sd = c_sdn |u_j|
   VarianceLinearization linearization = VarianceLinearization::kStart;
-  double linearization_tolerance_deg = 1e-3;  ///< final posture change that ends re-linearisation [deg]
-  double command_tolerance = 1e-3;            ///< relative change of the plan's commands that ends it too
-  int max_linearizations = 20;                ///< re-linearisations at most per plan
-  int anderson_memory = 2;                    ///< iterates Anderson mixing of the commands uses (0: none)
+  double command_tolerance = 1e-8;     ///< relative residual |G(u) - u| / |u| of a converged plan
+  int max_newton_steps = 8;            ///< Newton steps a plan of the continuation at most
+  double continuation_step_deg = 5.0;  ///< longest step of the goal posture between plans
   PsScanOptions scan = default_scan();
 
   template <class Fields>
@@ -61,14 +63,13 @@ struct MinimumVarianceOptions {
     f("c_sdn", c_sdn, Range{1e-6, 10.0}, "",
       "signal-dependent noise, sd = c_sdn |u_j| per joint (the plan does not depend on it; the variance scales as its square)");
     f("linearization", linearization, "where the plant of each plan is linearised");
-    f("linearization_tolerance_deg", linearization_tolerance_deg, Range{1e-12, 10.0}, "deg",
-      "largest change of the final posture of the mean command's nonlinear movement that ends the re-linearisation");
-    f("command_tolerance", command_tolerance, Range{1e-12, 1.0}, "",
-      "largest relative change |u_plan - u_nominal| / |u_plan| of the plan's commands that ends the re-linearisation too "
-      "(the endpoint variance the search compares is that of a plan converged to about this)");
-    f("max_linearizations", max_linearizations, Range{1, 1000}, "", "re-linearisations at most per plan (a warning when reached)");
-    f("anderson_memory", anderson_memory, Range{0, 20}, "",
-      "with linearization = \"mean\": past iterates whose residuals Anderson mixing of the plan's commands uses (0: the plain iteration)");
+    f("command_tolerance", command_tolerance, Range{1e-14, 1e-2}, "",
+      "with linearization = \"mean\": largest |u_plan - u|_inf / |u|_inf of a converged plan, u its commands and u_plan the plan "
+      "made along their nonlinear movement (the endpoint variances the search compares are converged to about this)");
+    f("max_newton_steps", max_newton_steps, Range{1, 100}, "",
+      "with linearization = \"mean\": Newton-Krylov steps at most a posture of the continuation (a failure halves the step)");
+    f("continuation_step_deg", continuation_step_deg, Range{0.1, 90.0}, "deg",
+      "with linearization = \"mean\": longest change of the goal posture (max over the joints) from a planned posture to the next");
     f("", scan, "");
   }
   std::string validate() const {
@@ -88,85 +89,12 @@ struct MinimumVarianceOptions {
   }
 };
 
-// A plan on the nonlinear plant linearised along the movement of its mean command, with the
-// time-varying plant it was made on.
-struct LinearizedPlan {
-  MinimumVarianceResult plan;
-  std::vector<Eigen::MatrixXd> A, B;
-  std::vector<Eigen::VectorXd> c;
-  int linearizations = 0;
-  bool settled = false;
-};
-
-// The plant linearised along the nominal (x[t], u[t]) for the moving steps and at the goal's rest
-// (x_goal, u_goal) for the steps of the hold, where the plan keeps the state at the goal: then
-// x_goal is an equilibrium of the linearised plant to rounding, as the constraints need.
-void linearize_plan(const DynamicsModel& model, const WristPlant& plant, const std::vector<WristState>& x,
-                    const std::vector<Eigen::Vector3d>& u, const WristState& x_goal, int first_held, LinearizedPlan& lp) {
-  const std::size_t steps = u.size();
-  lp.A.resize(steps);
-  lp.B.resize(steps);
-  lp.c.resize(steps);
-  for (std::size_t t = 0; t < steps; ++t) {
-    const bool held = static_cast<int>(t) >= first_held;
-    const WristState xbar = held ? x_goal : x[t];
-    const Eigen::Vector3d ubar = held ? Eigen::Vector3d(x_goal.tail<3>()) : u[t];
-    const WristStep step = wrist_step_linearized(model, plant, xbar, ubar);
-    lp.A[t] = step.A;
-    lp.B[t] = step.B;
-    lp.c[t] = step.next - step.A * xbar - step.B * ubar;
-  }
-}
-
-// The plan to rest at q on the nonlinear plant linearised along the movement of its mean
-// command, iterated until that movement's final posture changes by less than tolerance_rad and
-// the plan's commands differ from those it was made along by less than command_tolerance: the
-// commands of each plan, extrapolated by Anderson mixing over the last iterates, give the next
-// nominal movement (their open loop on the nonlinear plant). `warm` (the commands of a plan to a
-// nearby posture, or empty) is the first nominal; empty starts at rest.
-LinearizedPlan plan_along_mean(const DynamicsModel& model, const WristPlant& plant, const Eigen::Vector3d& q, double k,
-                               int T, int hold, double tolerance_rad, double command_tolerance, int max_linearizations,
-                               int anderson_memory, const Eigen::MatrixXd& warm) {
-  const WristState x_goal = nonlinear_rest_state(model, plant, q);
-  const auto steps = static_cast<std::size_t>(T - 1);
-  std::vector<WristState> x(static_cast<std::size_t>(T), WristState::Zero());
-  std::vector<Eigen::Vector3d> u(steps, Eigen::Vector3d::Zero());
-  Eigen::VectorXd commands = Eigen::VectorXd::Zero(3 * static_cast<Eigen::Index>(steps));
-  auto roll_out = [&](const Eigen::VectorXd& v) {
-    for (std::size_t t = 0; t < steps; ++t) {
-      u[t] = v.segment<3>(3 * static_cast<Eigen::Index>(t));
-      x[t + 1] = wrist_step(model, plant, x[t], u[t]);
-    }
-    if (!x.back().allFinite() || x.back().head<3>().cwiseAbs().maxCoeff() > 10.0)
-      throw NumericalError("the movement of the mean command on the nonlinear plant diverges");
-  };
-  if (warm.size() == commands.size()) {
-    commands = Eigen::Map<const Eigen::VectorXd>(warm.data(), warm.size());
-    roll_out(commands);
-  }
-  LinearizedPlan lp;
-  AndersonMixing anderson(anderson_memory, 0.5);
-  Eigen::Vector3d last_final = Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
-  const Eigen::VectorXd x0 = Eigen::VectorXd::Zero(9);
-  for (;;) {
-    linearize_plan(model, plant, x, u, x_goal, T - hold, lp);
-    lp.plan = minimum_variance(lp.A, lp.B, lp.c, k, x0, Eigen::VectorXd(x_goal), T, hold);
-    ++lp.linearizations;
-    // The plan's mean final posture on the plant it was made on: its goal's, as the constraints
-    // hold it. Convergence is read on the nonlinear movement of the plan's commands.
-    const Eigen::VectorXd planned = Eigen::Map<const Eigen::VectorXd>(lp.plan.u.data(), lp.plan.u.size());
-    // The fixed-point residual: the plan against the commands whose movement it was made along.
-    const double command_change = (planned - commands).norm() / std::max(planned.norm(), 1e-300);
-    roll_out(planned);
-    const Eigen::Vector3d final = x.back().head<3>();
-    lp.settled = (final - last_final).cwiseAbs().maxCoeff() <= tolerance_rad && command_change <= command_tolerance;
-    if (lp.settled || lp.linearizations >= max_linearizations) break;
-    last_final = final;
-    commands = anderson.next(commands, planned);
-    roll_out(commands);
-  }
-  return lp;
-}
+// With "mean", the search's answer is checked at this distance on both sides along the curve: a
+// minimum has plans there, of more variance. A plan that cannot be made there, or one of less
+// variance (the search was stopped by postures without plans further on), puts the answer at
+// the edge of the planned postures. 0.1 deg: far above Brent's tolerance (1e-6 deg), far below
+// the scan step (5 deg), and a single continuation step from the answer's plan.
+constexpr double kFoldEdgeDeg = 0.1;
 
 class MinimumVarianceHypothesis final : public Hypothesis {
  public:
@@ -182,63 +110,88 @@ class MinimumVarianceHypothesis final : public Hypothesis {
     const Eigen::MatrixXd A = plant.A, B = plant.B;
     const Eigen::VectorXd x0 = Eigen::VectorXd::Zero(9);
     const bool iterative = o_.linearization == VarianceLinearization::kMean;
-    // Per plan of the last search: re-linearisations, and whether they converged.
-    int plans = 0, total_linearizations = 0, unsettled = 0, diverged = 0;
-    LinearizedPlan last;
-    Eigen::MatrixXd warm;
+    NewtonKrylovOptions newton;
+    newton.relative_tolerance = o_.command_tolerance;
+    newton.max_newton_steps = o_.max_newton_steps;
+    SelfLinearizedPlans along_mean(model, plant, k, T, hold, o_.continuation_step_deg * kDeg, newton);
+    LinearizedPlan last;  // with "mean": the last plan and the plant it was made on
     // The plan to rest at q: on the start-linearised plant, or (iterative) on the nonlinear plant
-    // linearised along the movement of its mean command.
-    auto plan_to = [&](const Eigen::Vector3d& q) {
+    // linearised along its movement; nothing when the continuation cannot reach q.
+    auto plan_to = [&](const Eigen::Vector3d& q) -> std::optional<MinimumVarianceResult> {
       if (!iterative) return minimum_variance(A, B, k, x0, Eigen::VectorXd(rest_state(plant, q)), T, hold);
-      last = plan_along_mean(model, plant, q, k, T, hold, o_.linearization_tolerance_deg * kDeg, o_.command_tolerance,
-                             o_.max_linearizations, o_.anderson_memory, warm);
-      warm = last.plan.u;  // the next posture of the search is near: its plan starts from this one
-      ++plans;
-      total_linearizations += last.linearizations;
-      unsettled += !last.settled;
+      std::optional<LinearizedPlan> lp = along_mean.plan(q);
+      if (!lp) return std::nullopt;
+      last = std::move(*lp);
       return last.plan;
     };
     auto endpoint_variance = [&](const Eigen::Vector3d& q, const MinimumVarianceResult& r) {
       const Eigen::Matrix<double, 2, 3> S = screen_jacobian(q);
       return (S * r.covariance.back().topLeftCorner<3, 3>() * S.transpose()).trace();
     };
-    const ScalarFunction f = [&](double alpha) {
-      const auto q = pointing_curve_posture(alpha, target);
-      if (!q) return std::numeric_limits<double>::infinity();
-      if (!iterative) return endpoint_variance(*q, plan_to(*q));
-      // A posture whose re-linearised plan fails counts as unreachable, like one off the
-      // pointing curve: its mean command's movement diverges, or the linearisation along a
-      // movement that large leaves the rest state not quite holdable (both seen at PS beyond
-      // ~60 deg, far from the least-variance postures).
-      try {
-        return endpoint_variance(*q, plan_to(*q));
-      } catch (const NumericalError&) {
-        ++diverged;
-        return std::numeric_limits<double>::infinity();
-      } catch (const InputError&) {
-        ++diverged;
-        return std::numeric_limits<double>::infinity();
-      }
-    };
+    // A posture whose re-linearised plan the continuation cannot reach counts as unreachable,
+    // like one off the pointing curve (docs/hypotheses.md: where that happens).
     ScanOptions scan;
     scan.scan_points = o_.scan.scan_points;
     scan.x_tolerance = o_.scan.alpha_tolerance_deg * kDeg;
-    const ScalarMinimum m = minimize_scalar_global(f, o_.scan.alpha_min_deg * kDeg, o_.scan.alpha_max_deg * kDeg, scan);
+    const double alpha_min = o_.scan.alpha_min_deg * kDeg, alpha_max = o_.scan.alpha_max_deg * kDeg;
+    // With "mean": first the plans along the pointing curve, continued from its scan point nearest
+    // the start that can be reached from rest, one scan step at a time each way; a direction ends at the first point the
+    // continuation cannot reach (where the plans fold, docs/hypotheses.md), beyond which the
+    // curve counts as unreachable. So the search sees one branch of plans, whatever the order in
+    // which it visits the curve, and no time goes into postures past a fold.
+    double reach_lo = -std::numeric_limits<double>::infinity(), reach_hi = std::numeric_limits<double>::infinity();
+    if (iterative) {
+      const double h = (alpha_max - alpha_min) / (scan.scan_points - 1);
+      auto grid = [&](int i) { return pointing_curve_posture(alpha_min + i * h, target); };
+      // The seed: the scan points by their distance from the start, the first one reached from rest.
+      std::vector<std::pair<double, int>> by_distance;
+      for (int i = 0; i < scan.scan_points; ++i)
+        if (const auto q = grid(i)) by_distance.emplace_back(q->cwiseAbs().maxCoeff(), i);
+      std::sort(by_distance.begin(), by_distance.end());
+      int seed = -1;
+      for (const auto& [distance, i] : by_distance)
+        if (along_mean.plan(*grid(i))) {
+          seed = i;
+          break;
+        }
+      if (seed < 0) {
+        reach_lo = reach_hi = alpha_min;  // nothing reachable
+      } else {
+        for (int i = seed + 1; i < scan.scan_points && !std::isfinite(reach_hi); ++i)
+          if (const auto q = grid(i); !q || !along_mean.plan(*q)) reach_hi = alpha_min + i * h;
+        for (int i = seed - 1; i >= 0 && !std::isfinite(reach_lo); --i)
+          if (const auto q = grid(i); !q || !along_mean.plan(*q)) reach_lo = alpha_min + i * h;
+      }
+    }
+    const ScalarFunction f = [&](double alpha) {
+      const auto q = pointing_curve_posture(alpha, target);
+      if (!q || alpha <= reach_lo || alpha >= reach_hi) return std::numeric_limits<double>::infinity();
+      const std::optional<MinimumVarianceResult> r = plan_to(*q);
+      return r ? endpoint_variance(*q, *r) : std::numeric_limits<double>::infinity();
+    };
+    const ScalarMinimum m = minimize_scalar_global(f, alpha_min, alpha_max, scan);
     const auto q = pointing_curve_posture(m.x, target);
     pred.solver = m.summary;
-    if (m.summary.status == SolverStatus::kFailed || !q) {
+    // With "mean": the search ends against postures whose plan does not exist when a posture
+    // next to its answer has no plan or less variance; the least variance is then that of the
+    // fold where the plans end, not a minimum (docs/hypotheses.md).
+    bool at_fold = false;
+    if (iterative && std::isfinite(m.value))
+      for (double side : {-1.0, 1.0}) {
+        const double a = m.x + side * kFoldEdgeDeg * kDeg;
+        if (a < alpha_min || a > alpha_max || !pointing_curve_posture(a, target)) continue;  // the range's end
+        const double v = f(a);
+        at_fold = at_fold || !std::isfinite(v) || v < m.value;
+      }
+    const std::optional<MinimumVarianceResult> found =
+      m.summary.status == SolverStatus::kFailed || !q ? std::nullopt : plan_to(*q);
+    if (!found) {
       pred.status = PredictionStatus::kFailed;
-      pred.reason = "minimum-variance search over alpha: " + m.summary.message;
+      pred.reason = "minimum-variance search over alpha: " +
+                    (m.summary.status == SolverStatus::kFailed ? m.summary.message : "no posture's plan could be made");
       return pred;
     }
-    MinimumVarianceResult plan;
-    try {
-      plan = plan_to(*q);
-    } catch (const std::exception& e) {  // NumericalError or InputError of a re-linearised plan
-      pred.status = PredictionStatus::kFailed;
-      pred.reason = std::string("minimum-variance plan: ") + e.what();
-      return pred;
-    }
+    const MinimumVarianceResult& plan = *found;
     pred.posture = *q;
     pred.delta_ps = q->x();
     pred.cost = m.value;  // the endpoint's variance of the two screen coordinates
@@ -251,16 +204,22 @@ class MinimumVarianceHypothesis final : public Hypothesis {
       pred.reason = "minimum-variance search over alpha: " + m.summary.message;
     }
     if (iterative) {
-      // `last` is now the final plan's linearisation (plan_to(*q) above).
-      pred.diagnostics["linearizations"] = last.linearizations;
-      pred.diagnostics["mean_linearizations_per_plan"] = static_cast<double>(total_linearizations) / plans;
-      if (!last.settled) {
+      pred.diagnostics["plans"] = along_mean.plans();
+      pred.diagnostics["unreached_plans"] = along_mean.unreached();
+      pred.diagnostics["newton_steps"] = static_cast<double>(along_mean.newton_steps());
+      pred.diagnostics["plan_map_evaluations"] = static_cast<double>(along_mean.evaluations());
+      // The scan points the walk along the curve planned: [-90, 90] unless the plans fold.
+      const double h = (alpha_max - alpha_min) / (scan.scan_points - 1);
+      pred.diagnostics["planned_alpha_min_deg"] = (std::isfinite(reach_lo) ? reach_lo + h : alpha_min) / kDeg;
+      pred.diagnostics["planned_alpha_max_deg"] = (std::isfinite(reach_hi) ? reach_hi - h : alpha_max) / kDeg;
+      pred.diagnostics["at_fold"] = at_fold ? 1.0 : 0.0;
+      if (at_fold) {
         pred.status = PredictionStatus::kWarning;
-        pred.reason = (pred.reason.empty() ? "" : pred.reason + "; ") + "the plan (its final posture and commands) did not converge in max_linearizations = " +
-                      std::to_string(o_.max_linearizations);
+        std::ostringstream os;
+        os << "the least-variance posture found, alpha = " << m.x / kDeg << " deg, lies against postures whose plans "
+           << "along their own movements cannot be made (a fold of those plans): not a minimum";
+        pred.reason = (pred.reason.empty() ? "" : pred.reason + "; ") + os.str();
       }
-      pred.diagnostics["unsettled_plans"] = unsettled;
-      pred.diagnostics["failed_plans"] = diverged;
     }
     // Its own trials ([trials]): the plan's commands with their signal-dependent noise on the
     // linear plant the plan was made on (with "mean" the plant linearised along the plan's

@@ -80,9 +80,40 @@ TEST(OptimalFeedback, ReLinearisedPointsCloserThanTheStartLinearisation) {
   EXPECT_GT(a.diagnostics.at("linearizations"), 1.0);
 }
 
-// The noiseless iterative LQG's mean movement and the commands behind it. The commands come back
-// from the mean torque: the filter's component of the step, tau_{t+1} = a tau_t + b u_t, does
-// not depend on the joints (its RK4 stages see only tau and u), so a and b are read off the step.
+// The commands behind a mean movement of the plant with time step dt_s (torque filter 0.04 s),
+// from its torque: the filter's component of the step, tau_{t+1} = a tau_t + b u_t, does not
+// depend on the joints (its RK4 stages see only tau and u), so a and b are read off the step.
+std::vector<Eigen::Vector3d> commands_of_mean_torque(const Parameters& p, const PredictedMovement& mv, double dt_s) {
+  const DynamicsModel model(p);
+  const WristPlant plant = wrist_plant(model, Eigen::Vector3d::Zero(), dt_s, 0.04);
+  WristState unit_tau = WristState::Zero();
+  unit_tau.tail<3>().setOnes();
+  const double a = wrist_step(model, plant, unit_tau, Eigen::Vector3d::Zero())[6];
+  const double b = wrist_step(model, plant, WristState::Zero(), Eigen::Vector3d::Ones())[6];
+  std::vector<Eigen::Vector3d> u;
+  for (std::size_t t = 0; t + 1 < mv.tau.size(); ++t) {
+    const Eigen::Vector3d tau = mv.tau[t] - plant.linear.holding_torque, next = mv.tau[t + 1] - plant.linear.holding_torque;
+    u.push_back((next - a * tau) / b);
+  }
+  return u;
+}
+
+// The largest joint-angle difference between a mean movement and its commands' movement on the
+// nonlinear plant (wrist_step from rest at the start, time step dt_s).
+double nonlinear_rollout_difference(const Parameters& p, const PredictedMovement& mv, double dt_s) {
+  const DynamicsModel model(p);
+  const WristPlant plant = wrist_plant(model, Eigen::Vector3d::Zero(), dt_s, 0.04);
+  const std::vector<Eigen::Vector3d> u = commands_of_mean_torque(p, mv, dt_s);
+  WristState x = WristState::Zero();
+  double worst = 0.0;
+  for (std::size_t t = 0; t < mv.q.size(); ++t) {
+    worst = std::max(worst, (Eigen::Vector3d(x.head<3>()) - mv.q[t]).cwiseAbs().maxCoeff());
+    if (t < u.size()) x = wrist_step(model, plant, x, u[t]);
+  }
+  return worst;
+}
+
+// The noiseless iterative LQG's mean movement and the commands behind it.
 struct NoiselessIlqg {
   std::vector<Eigen::Vector3d> q, tau;  // the reported mean: postures, filtered torques beyond q0's holding torque
   std::vector<Eigen::Vector3d> u;       // the commands
@@ -98,16 +129,9 @@ NoiselessIlqg noiseless_ilqg(const Parameters& p, const Target& target, double e
   rq.movement = true;
   const Prediction pr = h->predict(p, target, rq);
   EXPECT_EQ(pr.status, PredictionStatus::kOk) << pr.reason;
-  const DynamicsModel model(p);
-  const WristPlant plant = wrist_plant(model, Eigen::Vector3d::Zero(), 0.025, 0.04);
-  WristState unit_tau = WristState::Zero();
-  unit_tau.tail<3>().setOnes();
-  const double a = wrist_step(model, plant, unit_tau, Eigen::Vector3d::Zero())[6];
-  const double b = wrist_step(model, plant, WristState::Zero(), Eigen::Vector3d::Ones())[6];
   NoiselessIlqg r;
   r.q = pr.movement->q;
-  for (const Eigen::Vector3d& tau : pr.movement->tau) r.tau.push_back(tau - plant.linear.holding_torque);
-  for (std::size_t t = 0; t + 1 < r.tau.size(); ++t) r.u.push_back((r.tau[t + 1] - a * r.tau[t]) / b);
+  r.u = commands_of_mean_torque(p, *pr.movement, 0.025);
   return r;
 }
 
@@ -217,12 +241,15 @@ TEST(MinimumVarianceHypothesis, PicksTheLeastVariancePostureOfAScanAlongThePoint
   }
 }
 
-TEST(MinimumVarianceHypothesis, MeanLinearisationConvergesAndAgreesWithTheStartForSmallMovements) {
-  // Re-linearised along each plan's nonlinear movement: on a small target the iteration settles,
-  // the mean movement ends at rest at the chosen posture of the pointing curve, and the
-  // prediction is the start-linearised one up to the plant's nonlinearity over a 2 deg movement
-  // (second order: ~1e-2 of the posture) and the two discretisations (RK4 against the
-  // exponential, ~1e-4).
+TEST(MinimumVarianceHypothesis, MeanLinearisationIsAFixedPointAndAgreesWithTheStartForSmallMovements) {
+  // Linearised along each plan's own movement: on a small target the least-variance posture is
+  // inside the postures whose plans exist (they fold near PS -19 deg here), and it is a fixed point: its mean movement (the plan's, on the plant
+  // linearised along it) is its commands' movement on the nonlinear plant, to what the command
+  // tolerance (1e-8 relative, |u| ~ 0.1 N m) leaves, ~1e-9 rad; 1e-8 rad is the bound. The
+  // start-linearised plan's movement misses its nonlinear one by the plant's nonlinearity over
+  // a 2 deg movement (second order, ~1e-5 rad), so the check can fail. The prediction is the
+  // start-linearised one up to that nonlinearity (~1e-2 of the posture) and the two
+  // discretisations (RK4 against the exponential, ~1e-4).
   const Parameters p = mean_parameters();
   const std::string range = "alpha_min_deg = -20.0\nalpha_max_deg = 20.0\nscan_points = 9\n";
   const auto mean = test::make_hypothesis_with("minimum_variance", range + "linearization = \"mean\"\n");
@@ -230,12 +257,32 @@ TEST(MinimumVarianceHypothesis, MeanLinearisationConvergesAndAgreesWithTheStartF
   const Target t = make_target(45.0, 2.0);
   PredictionRequest rq;
   rq.movement = true;
-  const Prediction a = mean->predict(p, t, rq), b = start->predict(p, t);
+  const Prediction a = mean->predict(p, t, rq), b = start->predict(p, t, rq);
   ASSERT_EQ(a.status, PredictionStatus::kOk) << a.reason;
   EXPECT_LT(a.pointing_error, 1e-9);
-  EXPECT_LT(a.diagnostics.at("linearizations"), 20.0);
+  EXPECT_EQ(a.diagnostics.at("at_fold"), 0.0);
   EXPECT_LT((a.movement->q.back() - a.posture).cwiseAbs().maxCoeff(), 1e-8);
+  EXPECT_LT(nonlinear_rollout_difference(p, *a.movement, 0.01), 1e-8);
+  EXPECT_GT(nonlinear_rollout_difference(p, *b.movement, 0.01), 1e-6);
   EXPECT_LT((a.posture - b.posture).norm(), 0.05 * b.posture.norm());
+}
+
+TEST(MinimumVarianceHypothesis, MeanLinearisationFlagsAPredictionAtTheFoldOfItsPlans) {
+  // At 15 deg the plans along their own movements fold (docs/hypotheses.md: an eigenvalue of
+  // the plan map reaches 1): at target 240 deg the start-linearised least-variance posture
+  // (alpha ~29 deg) lies past the fold, and the endpoint variance falls towards the fold, so the
+  // search ends against it. That is no minimum and must say so; the plan it reports is still a
+  // fixed point (bound as above, the commands being ~1 N m).
+  const Parameters p = mean_parameters();
+  const auto mean = test::make_hypothesis_with("minimum_variance", "linearization = \"mean\"\n");
+  PredictionRequest rq;
+  rq.movement = true;
+  const Prediction a = mean->predict(p, make_target(240.0, 15.0), rq);
+  EXPECT_EQ(a.status, PredictionStatus::kWarning);
+  EXPECT_NE(a.reason.find("a fold"), std::string::npos) << a.reason;
+  EXPECT_EQ(a.diagnostics.at("at_fold"), 1.0);
+  EXPECT_LT(a.diagnostics.at("planned_alpha_max_deg"), 29.0);
+  EXPECT_LT(nonlinear_rollout_difference(p, *a.movement, 0.01), 1e-7);
 }
 
 TEST(OptimalFeedback, ItsClosedLoopTrialsVaryAlongTheManifold) {
@@ -286,6 +333,8 @@ TEST(StochasticHypotheses, RefuseBadOptionsWithFileLineAndKey) {
       {"optimal_feedback", "\neffort = 1\n", "inline.toml:2:1: unknown key 'hypotheses.optimal_feedback.effort'"},
       {"minimum_variance", "c_sdn = 0.0\n", "key 'hypotheses.minimum_variance.c_sdn' must be a number in"},
       {"minimum_variance", "duration_s = 0.05\ndt_s = 0.05\n", "duration_s must be at least 2 time steps"},
+      {"minimum_variance", "continuation_step_deg = 0.0\n", "key 'hypotheses.minimum_variance.continuation_step_deg' must be a number in"},
+      {"minimum_variance", "\nanderson_memory = 2\n", "inline.toml:2:1: unknown key 'hypotheses.minimum_variance.anderson_memory'"},
   });
 }
 
