@@ -7,7 +7,9 @@
 /// prescribed. Solved by numerics/kalman_lqg.hpp; by default by iterative LQG (Todorov & Li
 /// 2005): the nonlinear plant and the exact pointing re-linearised along the mean movement until
 /// the mean final posture converges; linearization = "start" linearises both at the start
-/// posture once. Delta-PS is the mean final PS. docs/hypotheses.md.
+/// posture once. Delta-PS is the mean final PS; the closed-loop trials run on the nonlinear wrist
+/// (or, with trial_plant = "linearized", on the plant of the last linearisation).
+/// docs/hypotheses.md.
 
 #include <cmath>
 #include <memory>
@@ -19,6 +21,7 @@
 #include "wristlab/model/kinematics.hpp"
 #include "wristlab/numerics/anderson_mixing.hpp"
 #include "wristlab/numerics/kalman_lqg.hpp"
+#include "wristlab/numerics/random.hpp"
 #include "wristlab/study/static_posture.hpp"
 #include "wristlab/study/stochastic_plant.hpp"
 #include "wristlab/study/trials.hpp"
@@ -35,6 +38,17 @@ constexpr std::array<Spelling<FeedbackLinearization>, 2> option_spellings(Feedba
   return {{{FeedbackLinearization::kMean, "mean",
             "the nonlinear plant and the exact pointing re-linearised along the mean movement until it converges (iterative LQG)"},
            {FeedbackLinearization::kStart, "start", "the plant and the pointing linearised at the start posture once"}}};
+}
+
+/// The plant the closed-loop trials run on.
+enum class TrialPlant {
+  kNonlinear,   ///< the nonlinear wrist (wrist_step), the controller and filter as designed
+  kLinearized,  ///< the plant of the last linearisation (kalman_lqg's own Monte Carlo)
+};
+constexpr std::array<Spelling<TrialPlant>, 2> option_spellings(TrialPlant) {
+  return {{{TrialPlant::kNonlinear, "nonlinear",
+            "the nonlinear wrist, its command with the signal-dependent noise, under the controller and the filter of the last linearisation"},
+           {TrialPlant::kLinearized, "linearized", "the linear plant of the last linearisation (kalman_lqg's Monte Carlo)"}}};
 }
 
 struct OptimalFeedbackOptions {
@@ -55,6 +69,7 @@ struct OptimalFeedbackOptions {
   int lqg_max_iterations = 200;       ///< kalman_lqg's passes at most
   int lqg_passes_while_moving = 1;    ///< kalman_lqg's passes per re-linearisation before the mean settles
   int anderson_memory = 2;            ///< iterates that Anderson mixing of the nominal commands uses (0: none)
+  TrialPlant trial_plant = TrialPlant::kNonlinear;
 
   template <class Fields>
   void fields(Fields& f) {
@@ -79,6 +94,7 @@ struct OptimalFeedbackOptions {
     f("lqg_passes_while_moving", lqg_passes_while_moving, Range{1, 100000}, "",
       "with linearization = \"mean\": controller-filter passes per re-linearisation (warm-started from the last controller) "
       "while the mean movement still changes; once it settles, the last linearisation is solved to lqg_tolerance");
+    f("trial_plant", trial_plant, "the plant the closed-loop trials ([trials]) run on");
   }
   std::string validate() const {
     if (steps(duration_s) < 2) return "duration_s must be at least 2 time steps dt_s";
@@ -226,6 +242,55 @@ FeedbackNominal open_loop(const FeedbackProblem& p, const DynamicsModel& model, 
   return n;
 }
 
+// One closed-loop trial on the nonlinear plant: the command u_t = -L_t xhat_t with its
+// signal-dependent noise, u_j (1 + c_sdn eps_j), drives wrist_step (the delay chain and the
+// constant state as in p.A); the observation and the estimator are those of the design
+// (xhat_{t+1} = A_t xhat_t + B_t u_t + K_t (y_t - H xhat_t) + E0 eta_t on the plant of the last
+// linearisation). The normals are drawn in kalman_lqg's order (the initial state's, then per step
+// the control noise, the sensory, the process and the estimator's), so with the same seed a
+// trial sees the same noise as kalman_lqg's trial on the linearised plant.
+struct FeedbackTrial {
+  Eigen::MatrixXd x;  ///< the augmented states, nx x T
+  double cost = 0.0;  ///< sum x'Q x + u'R u, as kalman_lqg's simulated cost
+};
+
+FeedbackTrial nonlinear_trial(const FeedbackProblem& p, const FeedbackDynamics& dyn, bool varying,
+                              const DynamicsModel& model, const WristPlant& plant, const KalmanLqgResult& r,
+                              double c_sdn, std::uint64_t seed) {
+  RandomStream g(seed);
+  const Eigen::Index nx = p.A.rows(), ny = p.H.rows();
+  auto normals = [&g](Eigen::Index m) {
+    Eigen::VectorXd v(m);
+    for (Eigen::Index i = 0; i < m; ++i) v[i] = g.normal();
+    return v;
+  };
+  FeedbackTrial trial;
+  trial.x.resize(nx, p.T);
+  Eigen::VectorXd x = p.X1;
+  normals(nx);  // the initial state's draws (S1 = 0)
+  Eigen::VectorXd xhat = p.X1;
+  for (Eigen::Index t = 0; t + 1 < p.T; ++t) {
+    const auto k = static_cast<std::size_t>(t);
+    const Eigen::MatrixXd& A = varying ? dyn.A[k] : p.A;
+    const Eigen::MatrixXd& B = varying ? dyn.B[k] : p.B;
+    trial.x.col(t) = x;
+    const Eigen::Vector3d u = -r.L[k] * xhat;
+    trial.cost += x.dot(p.Q[k] * x) + u.dot(p.R * u);
+    Eigen::Vector3d noisy = u;
+    if (!p.C.empty())
+      for (Eigen::Index j = 0; j < 3; ++j) noisy[j] += c_sdn * u[j] * g.normal();
+    const Eigen::VectorXd y = p.H * x + p.D0 * normals(ny);
+    normals(nx);  // the process noise's draws (C0 = 0)
+    xhat = A * xhat + B * u + r.K[k] * (y - p.H * xhat) + p.E0 * normals(nx);
+    Eigen::VectorXd next = p.A * x;
+    next.head<9>() = wrist_step(model, plant, x.head<9>(), noisy);
+    x = std::move(next);
+  }
+  trial.x.col(p.T - 1) = x;
+  trial.cost += x.dot(p.Q.back() * x);
+  return trial;
+}
+
 class OptimalFeedback final : public Hypothesis {
  public:
   explicit OptimalFeedback(const OptimalFeedbackOptions& o) : o_(o) {}
@@ -336,16 +401,29 @@ class OptimalFeedback final : public Hypothesis {
       pred.reason = why.str().substr(0, why.str().size() - 2);
     }
     // Its own closed-loop trials ([trials]): the controller and filter of the last linearisation
-    // on the plant of that linearisation (with "mean" the time-varying plant linearised along the
-    // last nominal movement) with the hypothesis's noise, trial k drawing from the request's
-    // trial_seed(k).
+    // with the hypothesis's noise on the nonlinear plant (trial_plant = "nonlinear"), or on the
+    // plant of that linearisation (with "mean" the time-varying plant along the last nominal),
+    // trial k drawing from the request's trial_seed(k).
     if (request.trials && request.trials->count > 0) {
-      KalmanLqgOptions so = lo;
-      so.simulate = request.trials->count;
-      so.seed = request.trials->seed;
-      const KalmanLqgResult sim = solve(so);
+      std::vector<Eigen::MatrixXd> xs;
+      if (o_.trial_plant == TrialPlant::kNonlinear) {
+        double cost = 0.0;
+        for (int n = 0; n < request.trials->count; ++n) {
+          FeedbackTrial trial = nonlinear_trial(p, dyn, iterative, model, plant, r, o_.c_sdn, request.trials->trial_seed(n));
+          cost += trial.cost;
+          xs.push_back(std::move(trial.x));
+        }
+        pred.diagnostics["trial_cost"] = cost / request.trials->count;
+      } else {
+        KalmanLqgOptions so = lo;
+        so.simulate = request.trials->count;
+        so.seed = request.trials->seed;
+        KalmanLqgResult sim = solve(so);
+        pred.diagnostics["trial_cost"] = sim.simulated_cost;
+        xs = std::move(sim.x);
+      }
       auto trials = std::make_shared<TrialSet>();
-      for (const Eigen::MatrixXd& x : sim.x) {
+      for (const Eigen::MatrixXd& x : xs) {
         Trial trial;
         for (int t = 0; t < p.T; ++t) {
           trial.t.push_back(t * o_.dt_s);
@@ -354,7 +432,6 @@ class OptimalFeedback final : public Hypothesis {
         trials->push_back(std::move(trial));
       }
       pred.trials = std::move(trials);
-      pred.diagnostics["trial_cost"] = sim.simulated_cost;
     }
     if (request.movement) {
       auto mv = std::make_shared<PredictedMovement>();

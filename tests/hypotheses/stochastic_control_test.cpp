@@ -313,6 +313,43 @@ TEST(OptimalFeedback, ItsClosedLoopTrialsVaryAlongTheManifold) {
   EXPECT_GT(ucm_values(v.pooled.end).dv, 0.0);
 }
 
+TEST(OptimalFeedback, ItsNonlinearTrialsAreItsLinearisedOnesToSecondOrder) {
+  // The same controller, filter and noise (the same seeds, drawn in the same order) on the
+  // nonlinear plant and on the plant linearised along the nominal: a trial's deviation from the
+  // nominal is noise-driven (~the spread of the final postures, 0.016 rad here), and the
+  // linearisation's error is second order in it, so the two final postures of a trial differ by
+  // a small fraction of the spread (measured 6e-5 rad, 0.004 of it; bound 0.02). With the plant
+  // linearised at the start instead, the controller's own plant is off by the nonlinearity over
+  // 15 deg, a first-order error: measured 5e-3 rad, 84 times the other (bound 10 times).
+  const Parameters p = mean_parameters();
+  const Target t = make_target(75.0, 15.0);
+  TrialOptions to;
+  to.count = 30;
+  const TrialRequest tr = trial_request(to, 3);
+  PredictionRequest rq;
+  rq.trials = &tr;
+  auto finals = [&](const std::string& options) {
+    const Prediction pr = test::make_hypothesis_with("optimal_feedback", options)->predict(p, t, rq);
+    EXPECT_TRUE(pr.trials) << pr.reason;
+    std::vector<Eigen::Vector3d> q;
+    for (const Trial& trial : *pr.trials) q.push_back(trial.q.back());
+    return q;
+  };
+  const auto nonlinear = finals(""), linearised = finals("trial_plant = \"linearized\"\n");
+  const auto start_nonlinear = finals("linearization = \"start\"\n");
+  const auto start_linear = finals("linearization = \"start\"\ntrial_plant = \"linearized\"\n");
+  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+  for (const auto& q : nonlinear) mean += q / nonlinear.size();
+  double spread = 0.0, differ = 0.0, differ_start = 0.0;
+  for (std::size_t k = 0; k < nonlinear.size(); ++k) {
+    spread = std::max(spread, (nonlinear[k] - mean).cwiseAbs().maxCoeff());
+    differ = std::max(differ, (nonlinear[k] - linearised[k]).cwiseAbs().maxCoeff());
+    differ_start = std::max(differ_start, (start_nonlinear[k] - start_linear[k]).cwiseAbs().maxCoeff());
+  }
+  EXPECT_LT(differ, 0.02 * spread);
+  EXPECT_GT(differ_start, 10.0 * differ);
+}
+
 TEST(StochasticHypotheses, AreDeterministicAcrossThreads) {
   const Parameters p = mean_parameters();
   for (const char* name : {"minimum_variance", "optimal_feedback"}) {
