@@ -247,17 +247,7 @@ class MinimumVarianceHypothesis final : public Hypothesis {
       }
       pred.trials = std::move(trials);
     }
-    if (request.movement) {
-      auto mv = std::make_shared<PredictedMovement>();
-      mv->path = MovementPath::kFree;
-      for (int t = 0; t < T; ++t) {
-        mv->t.push_back(t * o_.dt_s);
-        mv->q.push_back(plant.linear.posture + plan.mean.col(t).head<3>());
-        mv->qd.push_back(plan.mean.col(t).segment<3>(3));
-        mv->tau.push_back(plant.linear.holding_torque + plan.mean.col(t).tail<3>());
-      }
-      pred.movement = std::move(mv);
-    }
+    if (request.movement) pred.movement = std::make_shared<PredictedMovement>(plant_movement(plant, plan.mean));
     return pred;
   }
 

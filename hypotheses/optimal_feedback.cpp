@@ -433,17 +433,7 @@ class OptimalFeedback final : public Hypothesis {
       }
       pred.trials = std::move(trials);
     }
-    if (request.movement) {
-      auto mv = std::make_shared<PredictedMovement>();
-      mv->path = MovementPath::kFree;
-      for (int t = 0; t < p.T; ++t) {
-        mv->t.push_back(t * o_.dt_s);
-        mv->q.push_back(plant.linear.posture + r.mean.col(t).head<3>());
-        mv->qd.push_back(r.mean.col(t).segment<3>(3));
-        mv->tau.push_back(plant.linear.holding_torque + r.mean.col(t).segment<3>(6));
-      }
-      pred.movement = std::move(mv);
-    }
+    if (request.movement) pred.movement = std::make_shared<PredictedMovement>(plant_movement(plant, r.mean));
     return pred;
   }
 

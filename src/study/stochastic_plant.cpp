@@ -130,4 +130,16 @@ Eigen::Matrix<double, 9, 1> rest_state(const WristPlant& plant, const Eigen::Vec
   return x;
 }
 
+PredictedMovement plant_movement(const WristPlant& plant, const Eigen::MatrixXd& states) {
+  PredictedMovement mv;
+  mv.path = MovementPath::kFree;
+  for (Eigen::Index t = 0; t < states.cols(); ++t) {
+    mv.t.push_back(static_cast<double>(t) * plant.dt_s);
+    mv.q.push_back(plant.linear.posture + states.col(t).head<3>());
+    mv.qd.push_back(states.col(t).segment<3>(3));
+    mv.tau.push_back(plant.linear.holding_torque + states.col(t).segment<3>(6));
+  }
+  return mv;
+}
+
 }  // namespace wristlab

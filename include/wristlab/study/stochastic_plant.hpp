@@ -28,6 +28,7 @@
 
 #include "wristlab/model/dynamics_kernel.hpp"
 #include "wristlab/model/linearization.hpp"
+#include "wristlab/study/predicted_movement.hpp"
 #include "wristlab/variability/ucm.hpp"
 
 namespace wristlab {
@@ -76,5 +77,10 @@ WristPlant wrist_plant(const DynamicsModel& model, const Eigen::Vector3d& q0, do
 /// The state of the plant at rest at posture q (dq = q - q0, no velocity, the torque that holds
 /// dq in the linear model, Kt dq): an equilibrium of the plant.
 Eigen::Matrix<double, 9, 1> rest_state(const WristPlant& plant, const Eigen::Vector3d& q);
+
+/// A state trajectory of the plant as a movement (path free): column t of `states` (rows
+/// (dq, dq', tau) first, any more ignored) at t dt_s, the posture q0 + dq and the torque
+/// holding_torque(q0) + tau.
+PredictedMovement plant_movement(const WristPlant& plant, const Eigen::MatrixXd& states);
 
 }  // namespace wristlab
