@@ -274,7 +274,10 @@ TEST(MinimumVarianceHypothesis, MeanLinearisationFlagsAPredictionAtTheFoldOfItsP
   // search ends against it. That is no minimum and must say so; the plan it reports is still a
   // fixed point (bound as above, the commands being ~1 N m).
   const Parameters p = mean_parameters();
-  const auto mean = test::make_hypothesis_with("minimum_variance", "linearization = \"mean\"\n");
+  // Brent to 1e-3 deg instead of 1e-6 (still far inside the 0.1 deg probes of the flag): its
+  // last steps against the fold are the costly plans.
+  const auto mean =
+    test::make_hypothesis_with("minimum_variance", "linearization = \"mean\"\nalpha_tolerance_deg = 1e-3\n");
   PredictionRequest rq;
   rq.movement = true;
   const Prediction a = mean->predict(p, make_target(240.0, 15.0), rq);
