@@ -135,10 +135,12 @@ class MinimumVarianceHypothesis final : public Hypothesis {
     scan.x_tolerance = o_.scan.alpha_tolerance_deg * kDeg;
     const double alpha_min = o_.scan.alpha_min_deg * kDeg, alpha_max = o_.scan.alpha_max_deg * kDeg;
     // With "mean": first the plans along the pointing curve, continued from its scan point nearest
-    // the start that can be reached from rest, one scan step at a time each way; a direction ends at the first point the
-    // continuation cannot reach (where the plans fold, docs/hypotheses.md), beyond which the
-    // curve counts as unreachable. So the search sees one branch of plans, whatever the order in
-    // which it visits the curve, and no time goes into postures past a fold.
+    // the start that can be reached from rest, one scan step at a time each way; a direction ends
+    // at the first point the continuation cannot reach (where the plans fold,
+    // docs/hypotheses.md), beyond which the curve counts as unreachable. So the search sees one
+    // branch of plans, whatever the order in which it visits the curve, and no time goes into
+    // postures past a fold. `unplanned`: the alphas on the curve whose plan could not be made.
+    std::vector<double> unplanned;
     double reach_lo = -std::numeric_limits<double>::infinity(), reach_hi = std::numeric_limits<double>::infinity();
     if (iterative) {
       const double h = (alpha_max - alpha_min) / (scan.scan_points - 1);
@@ -162,11 +164,14 @@ class MinimumVarianceHypothesis final : public Hypothesis {
         for (int i = seed - 1; i >= 0 && !std::isfinite(reach_lo); --i)
           if (const auto q = grid(i); !q || !along_mean.plan(*q)) reach_lo = alpha_min + i * h;
       }
+      for (double a : {reach_lo, reach_hi})
+        if (std::isfinite(a) && pointing_curve_posture(a, target)) unplanned.push_back(a);
     }
     const ScalarFunction f = [&](double alpha) {
       const auto q = pointing_curve_posture(alpha, target);
       if (!q || alpha <= reach_lo || alpha >= reach_hi) return std::numeric_limits<double>::infinity();
       const std::optional<MinimumVarianceResult> r = plan_to(*q);
+      if (!r) unplanned.push_back(alpha);
       return r ? endpoint_variance(*q, *r) : std::numeric_limits<double>::infinity();
     };
     const ScalarMinimum m = minimize_scalar_global(f, alpha_min, alpha_max, scan);
@@ -213,6 +218,13 @@ class MinimumVarianceHypothesis final : public Hypothesis {
       pred.diagnostics["planned_alpha_min_deg"] = (std::isfinite(reach_lo) ? reach_lo + h : alpha_min) / kDeg;
       pred.diagnostics["planned_alpha_max_deg"] = (std::isfinite(reach_hi) ? reach_hi - h : alpha_max) / kDeg;
       pred.diagnostics["at_fold"] = at_fold ? 1.0 : 0.0;
+      // How close the answer came to a posture without a plan (a fold): a minimum within a
+      // degree or so of one moves with the continuation's path.
+      if (!unplanned.empty()) {
+        double nearest = std::numeric_limits<double>::infinity();
+        for (double a : unplanned) nearest = std::min(nearest, std::abs(a - m.x));
+        pred.diagnostics["alpha_to_fold_deg"] = nearest / kDeg;
+      }
       if (at_fold) {
         pred.status = PredictionStatus::kWarning;
         std::ostringstream os;

@@ -284,6 +284,7 @@ TEST(MinimumVarianceHypothesis, MeanLinearisationFlagsAPredictionAtTheFoldOfItsP
   EXPECT_EQ(a.status, PredictionStatus::kWarning);
   EXPECT_NE(a.reason.find("a fold"), std::string::npos) << a.reason;
   EXPECT_EQ(a.diagnostics.at("at_fold"), 1.0);
+  EXPECT_LT(a.diagnostics.at("alpha_to_fold_deg"), 0.1);
   EXPECT_LT(a.diagnostics.at("planned_alpha_max_deg"), 29.0);
   EXPECT_LT(nonlinear_rollout_difference(p, *a.movement, 0.01), 1e-7);
 }
