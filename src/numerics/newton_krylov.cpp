@@ -73,9 +73,14 @@ NewtonKrylovResult newton_krylov(const ResidualFunction& F, const Eigen::VectorX
     r.message = "the residual is not defined at the first point";
     return r;
   }
+  if (r.residual.size() != x0.size()) {
+    r.message = "the residual has " + std::to_string(r.residual.size()) + " elements for " + std::to_string(x0.size()) +
+                " unknowns";
+    return r;
+  }
   Eigen::VectorXd d, trial(x0.size()), f_trial(x0.size());
   for (;;) {
-    if (r.residual.cwiseAbs().maxCoeff() <= tolerance_at(r.x, o)) {
+    if (r.residual.size() == 0 || r.residual.cwiseAbs().maxCoeff() <= tolerance_at(r.x, o)) {
       r.converged = true;
       return r;
     }
