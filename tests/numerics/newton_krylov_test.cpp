@@ -104,6 +104,14 @@ TEST(NewtonKrylov, ReportsAStallAndAnUndefinedStartWithoutThrowing) {
   EXPECT_FALSE(r.converged);
   EXPECT_NE(r.message.find("not defined at the first point"), std::string::npos);
 
+  const ResidualFunction wrong_size = [](const Eigen::VectorXd&, Eigen::VectorXd& f) {
+    f = Eigen::VectorXd::Zero(2);
+    return true;
+  };
+  const NewtonKrylovResult sized = newton_krylov(wrong_size, Eigen::VectorXd::Ones(3));
+  EXPECT_FALSE(sized.converged);
+  EXPECT_NE(sized.message.find("2 elements for 3 unknowns"), std::string::npos);
+
   NewtonKrylovOptions one_step;
   one_step.max_newton_steps = 1;
   const ExpansiveMap g = expansive_map(12);
