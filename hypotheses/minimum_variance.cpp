@@ -96,6 +96,41 @@ struct MinimumVarianceOptions {
 // the scan step (5 deg), and a single continuation step from the answer's plan.
 constexpr double kFoldEdgeDeg = 0.1;
 
+// The alphas (exclusive) of the first scan points each way that the walk along the pointing
+// curve could not plan; +-infinity where it planned to the end of the scan.
+struct CurveReach {
+  double lo = -std::numeric_limits<double>::infinity(), hi = std::numeric_limits<double>::infinity();
+};
+
+// The plans along the pointing curve at alpha_min + i h (i < points), continued from the scan
+// point nearest the start that can be reached from rest, one scan step at a time each way; a
+// direction ends at the first point the continuation cannot reach (where the plans fold,
+// docs/hypotheses.md). So the search afterwards sees one branch of plans, whatever the order in
+// which it visits the curve, and no time goes into postures past a fold.
+CurveReach walk_along_curve(SelfLinearizedPlans& plans, const Target& target, double alpha_min, double h, int points) {
+  auto grid = [&](int i) { return pointing_curve_posture(alpha_min + i * h, target); };
+  std::vector<std::pair<double, int>> by_distance;  // the seed: the first reached from rest
+  for (int i = 0; i < points; ++i)
+    if (const auto q = grid(i)) by_distance.emplace_back(q->cwiseAbs().maxCoeff(), i);
+  std::sort(by_distance.begin(), by_distance.end());
+  int seed = -1;
+  for (const auto& [distance, i] : by_distance)
+    if (plans.plan(*grid(i))) {
+      seed = i;
+      break;
+    }
+  CurveReach reach;
+  if (seed < 0) {
+    reach.lo = reach.hi = alpha_min;  // nothing reachable
+    return reach;
+  }
+  for (int i = seed + 1; i < points && !std::isfinite(reach.hi); ++i)
+    if (const auto q = grid(i); !q || !plans.plan(*q)) reach.hi = alpha_min + i * h;
+  for (int i = seed - 1; i >= 0 && !std::isfinite(reach.lo); --i)
+    if (const auto q = grid(i); !q || !plans.plan(*q)) reach.lo = alpha_min + i * h;
+  return reach;
+}
+
 class MinimumVarianceHypothesis final : public Hypothesis {
  public:
   explicit MinimumVarianceHypothesis(const MinimumVarianceOptions& o) : o_(o) {}
@@ -128,48 +163,22 @@ class MinimumVarianceHypothesis final : public Hypothesis {
       const Eigen::Matrix<double, 2, 3> S = screen_jacobian(q);
       return (S * r.covariance.back().topLeftCorner<3, 3>() * S.transpose()).trace();
     };
-    // A posture whose re-linearised plan the continuation cannot reach counts as unreachable,
-    // like one off the pointing curve (docs/hypotheses.md: where that happens).
     ScanOptions scan;
     scan.scan_points = o_.scan.scan_points;
     scan.x_tolerance = o_.scan.alpha_tolerance_deg * kDeg;
     const double alpha_min = o_.scan.alpha_min_deg * kDeg, alpha_max = o_.scan.alpha_max_deg * kDeg;
-    // With "mean": first the plans along the pointing curve, continued from its scan point nearest
-    // the start that can be reached from rest, one scan step at a time each way; a direction ends
-    // at the first point the continuation cannot reach (where the plans fold,
-    // docs/hypotheses.md), beyond which the curve counts as unreachable. So the search sees one
-    // branch of plans, whatever the order in which it visits the curve, and no time goes into
-    // postures past a fold. `unplanned`: the alphas on the curve whose plan could not be made.
+    // With "mean": first the walk along the curve; beyond it the curve counts as unreachable.
+    // `unplanned`: the alphas on the curve whose plan could not be made.
+    const double h = (alpha_max - alpha_min) / (scan.scan_points - 1);
+    const CurveReach reach = iterative ? walk_along_curve(along_mean, target, alpha_min, h, scan.scan_points) : CurveReach{};
     std::vector<double> unplanned;
-    double reach_lo = -std::numeric_limits<double>::infinity(), reach_hi = std::numeric_limits<double>::infinity();
-    if (iterative) {
-      const double h = (alpha_max - alpha_min) / (scan.scan_points - 1);
-      auto grid = [&](int i) { return pointing_curve_posture(alpha_min + i * h, target); };
-      // The seed: the scan points by their distance from the start, the first one reached from rest.
-      std::vector<std::pair<double, int>> by_distance;
-      for (int i = 0; i < scan.scan_points; ++i)
-        if (const auto q = grid(i)) by_distance.emplace_back(q->cwiseAbs().maxCoeff(), i);
-      std::sort(by_distance.begin(), by_distance.end());
-      int seed = -1;
-      for (const auto& [distance, i] : by_distance)
-        if (along_mean.plan(*grid(i))) {
-          seed = i;
-          break;
-        }
-      if (seed < 0) {
-        reach_lo = reach_hi = alpha_min;  // nothing reachable
-      } else {
-        for (int i = seed + 1; i < scan.scan_points && !std::isfinite(reach_hi); ++i)
-          if (const auto q = grid(i); !q || !along_mean.plan(*q)) reach_hi = alpha_min + i * h;
-        for (int i = seed - 1; i >= 0 && !std::isfinite(reach_lo); --i)
-          if (const auto q = grid(i); !q || !along_mean.plan(*q)) reach_lo = alpha_min + i * h;
-      }
-      for (double a : {reach_lo, reach_hi})
-        if (std::isfinite(a) && pointing_curve_posture(a, target)) unplanned.push_back(a);
-    }
+    for (double a : {reach.lo, reach.hi})
+      if (std::isfinite(a) && pointing_curve_posture(a, target)) unplanned.push_back(a);
+    // A posture whose plan the continuation cannot reach counts as unreachable, like one off the
+    // pointing curve (docs/hypotheses.md: where that happens).
     const ScalarFunction f = [&](double alpha) {
       const auto q = pointing_curve_posture(alpha, target);
-      if (!q || alpha <= reach_lo || alpha >= reach_hi) return std::numeric_limits<double>::infinity();
+      if (!q || alpha <= reach.lo || alpha >= reach.hi) return std::numeric_limits<double>::infinity();
       const std::optional<MinimumVarianceResult> r = plan_to(*q);
       if (!r) unplanned.push_back(alpha);
       return r ? endpoint_variance(*q, *r) : std::numeric_limits<double>::infinity();
@@ -214,9 +223,8 @@ class MinimumVarianceHypothesis final : public Hypothesis {
       pred.diagnostics["newton_steps"] = static_cast<double>(along_mean.newton_steps());
       pred.diagnostics["plan_map_evaluations"] = static_cast<double>(along_mean.evaluations());
       // The scan points the walk along the curve planned: [-90, 90] unless the plans fold.
-      const double h = (alpha_max - alpha_min) / (scan.scan_points - 1);
-      pred.diagnostics["planned_alpha_min_deg"] = (std::isfinite(reach_lo) ? reach_lo + h : alpha_min) / kDeg;
-      pred.diagnostics["planned_alpha_max_deg"] = (std::isfinite(reach_hi) ? reach_hi - h : alpha_max) / kDeg;
+      pred.diagnostics["planned_alpha_min_deg"] = (std::isfinite(reach.lo) ? reach.lo + h : alpha_min) / kDeg;
+      pred.diagnostics["planned_alpha_max_deg"] = (std::isfinite(reach.hi) ? reach.hi - h : alpha_max) / kDeg;
       pred.diagnostics["at_fold"] = at_fold ? 1.0 : 0.0;
       // How close the answer came to a posture without a plan (a fold): a minimum within a
       // degree or so of one moves with the continuation's path.
